@@ -1,0 +1,11 @@
+//! Planar graph toolkit for steinitz.
+//!
+//! Undirected multigraphs with stable node and arc ids ([`Graph`]), and the
+//! algorithms the rest of the workspace needs on them: biconnected and
+//! triconnected components (SPQR trees), planarity with combinatorial
+//! embeddings and Kuratowski certificates, the polyhedral-graph test
+//! (Steinitz: planar and 3-connected) and canonical forms of planar maps.
+
+pub mod graph;
+
+pub use graph::{Arc, ArcId, Graph, NodeId};
