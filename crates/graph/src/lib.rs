@@ -6,6 +6,14 @@
 //! embeddings and Kuratowski certificates, the polyhedral-graph test
 //! (Steinitz: planar and 3-connected) and canonical forms of planar maps.
 
+pub mod biconnected;
+pub mod canonical;
+pub mod embedding;
+pub mod formats;
 pub mod graph;
+pub mod planarity;
+pub mod reduce;
+pub mod report;
+pub mod spqr;
 
 pub use graph::{Arc, ArcId, Graph, NodeId};
