@@ -1,1 +1,30 @@
-//! steinitz-exact
+//! Exact numbers and geometric predicates for steinitz.
+//!
+//! Everything that decides topology or answers a yes/no geometric question in
+//! the workspace goes through this crate: points are exact rationals in
+//! homogeneous integer form ([`Point`]), planes are normalized integer
+//! homogeneous tuples `(A, B, C, D)` meaning `A x + B y + C z = D` with outward
+//! normal `(A, B, C)` ([`Plane`]), and every predicate ([`side`],
+//! [`orient3d`], [`Plane::same_plane`], ...) first tries a floating-point
+//! filter with a proven error bound and falls back to exact big-integer
+//! arithmetic when the filter cannot decide.
+//!
+//! Constructions (the plane through three points, the point of three planes,
+//! rational motions) are exact too; they live beside the predicates but are
+//! kept apart from them, as in CGAL.
+//!
+//! See `docs/exact.md` at the workspace root for the bit budget.
+
+pub mod construct;
+pub mod decimal;
+pub mod number;
+pub mod plane;
+pub mod point;
+pub mod predicates;
+
+pub use construct::{intersect_planes, plane_through};
+pub use decimal::{CoordinateReader, Grid, SnapReport};
+pub use number::{Int, Rational};
+pub use plane::Plane;
+pub use point::Point;
+pub use predicates::{orient2d_in_plane, orient3d, side, Side, Sign};

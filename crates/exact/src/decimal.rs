@@ -1,0 +1,247 @@
+//! Turning file coordinates into exact rationals.
+//!
+//! A coordinate read from a file arrives as an `f64` (or `f32`). If its
+//! shortest round-trip decimal has at most [`SHORT_DECIMAL_DIGITS`]
+//! significant digits — integers and short decimals such as `14.2658` or
+//! `0.125` — the coordinate is taken to be that decimal, exactly. Any other
+//! value (the `%.17g` prints of irrational numbers, say) is snapped to a
+//! [`Grid`]: an exact multiple of a rational step, by default a power of two
+//! chosen from the bounding box so that snapped coordinates have at most
+//! [`DEFAULT_GRID_BITS`] bits in grid units. [`SnapReport`] records what was
+//! snapped and by how much at most.
+
+use crate::number::{rational_from_f64, rational_to_f64, Int, Rational};
+use dashu_int::ops::UnsignedAbs;
+use dashu_int::UBig;
+
+/// Most significant digits a decimal may have and still be taken exactly.
+pub const SHORT_DECIMAL_DIGITS: usize = 12;
+
+/// Bits of the largest coordinate, in grid units, of the default grid.
+pub const DEFAULT_GRID_BITS: i32 = 26;
+
+/// Parses a plain decimal (`-12`, `0.5`, `1.25e-3`, `+3.`) into its exact value.
+pub fn parse_decimal(s: &str) -> Option<Rational> {
+    let (digits, exp10, negative) = decimal_parts(s)?;
+    let mantissa: Int = if digits.is_empty() {
+        Int::ZERO
+    } else {
+        digits.parse().ok()?
+    };
+    let mantissa = if negative { -mantissa } else { mantissa };
+    Some(scale_by_power_of_ten(mantissa, exp10))
+}
+
+/// Splits a decimal into its significant digits (no leading zeros), the power
+/// of ten they are to be multiplied with, and the sign.
+fn decimal_parts(s: &str) -> Option<(String, i64, bool)> {
+    let s = s.trim();
+    let (negative, body) = match s.as_bytes().first()? {
+        b'-' => (true, &s[1..]),
+        b'+' => (false, &s[1..]),
+        _ => (false, s),
+    };
+    let (mantissa, exponent) = match body.find(['e', 'E']) {
+        Some(i) => (&body[..i], body[i + 1..].parse::<i64>().ok()?),
+        None => (body, 0),
+    };
+    let (int_part, frac_part) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    if int_part.is_empty() && frac_part.is_empty() {
+        return None;
+    }
+    if !int_part
+        .bytes()
+        .chain(frac_part.bytes())
+        .all(|b| b.is_ascii_digit())
+    {
+        return None;
+    }
+    let mut digits: String = int_part.chars().chain(frac_part.chars()).collect();
+    let mut exp10 = exponent.checked_sub(frac_part.len() as i64)?;
+    let trimmed = digits.trim_start_matches('0').to_string();
+    digits = trimmed;
+    while digits.ends_with('0') {
+        digits.pop();
+        exp10 += 1;
+    }
+    Some((digits, exp10, negative))
+}
+
+fn scale_by_power_of_ten(mantissa: Int, exp10: i64) -> Rational {
+    if mantissa.is_zero() {
+        return Rational::ZERO;
+    }
+    let p = UBig::from(10u8).pow(exp10.unsigned_abs() as usize);
+    if exp10 >= 0 {
+        Rational::from(mantissa * Int::from(p))
+    } else {
+        Rational::from_parts(mantissa, p)
+    }
+}
+
+/// Significant digits and value of the shortest decimal that reads back as `x`
+/// (`precision_f32` for values that came from an `f32`).
+pub fn shortest_decimal(x: f64, precision_f32: bool) -> Option<(usize, Rational)> {
+    if !x.is_finite() {
+        return None;
+    }
+    let text = if precision_f32 {
+        format!("{:e}", x as f32)
+    } else {
+        format!("{x:e}")
+    };
+    let (digits, exp10, negative) = decimal_parts(&text)?;
+    let value = if digits.is_empty() {
+        Rational::ZERO
+    } else {
+        let m: Int = digits.parse().ok()?;
+        scale_by_power_of_ten(if negative { -m } else { m }, exp10)
+    };
+    Some((digits.len(), value))
+}
+
+/// A grid of exact multiples of a positive rational step.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Grid {
+    /// The spacing of the grid.
+    pub step: Rational,
+}
+
+impl Grid {
+    /// The grid with the given spacing; `None` unless `step > 0`.
+    pub fn new(step: Rational) -> Option<Grid> {
+        (step > Rational::ZERO).then_some(Grid { step })
+    }
+
+    /// The default grid for coordinates of magnitude at most `max_abs`: the
+    /// power-of-two step that gives the largest coordinate
+    /// [`DEFAULT_GRID_BITS`] bits in grid units.
+    pub fn for_magnitude(max_abs: f64) -> Grid {
+        let m = if max_abs.is_finite() && max_abs > 0.0 {
+            max_abs
+        } else {
+            1.0
+        };
+        let e = m.log2().ceil() as i32 - DEFAULT_GRID_BITS;
+        let two = Int::from(2);
+        let step = if e >= 0 {
+            Rational::from(two.pow(e as usize))
+        } else {
+            Rational::from_parts(Int::ONE, two.pow((-e) as usize).unsigned_abs())
+        };
+        Grid { step }
+    }
+
+    /// The grid point nearest to `x` (ties away from zero).
+    pub fn snap(&self, x: &Rational) -> Rational {
+        let units = (x / &self.step).round();
+        Rational::from(units) * &self.step
+    }
+}
+
+/// What happened to the coordinates of one input.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SnapReport {
+    /// Coordinates taken exactly (integers and short decimals).
+    pub exact: usize,
+    /// Coordinates moved to the grid.
+    pub snapped: usize,
+    /// Largest distance a snapped coordinate moved.
+    pub max_displacement: f64,
+    /// The grid used for snapping (if any coordinate needed it).
+    pub grid: Option<Grid>,
+}
+
+/// Converts file coordinates to exact rationals and keeps the [`SnapReport`].
+#[derive(Clone, Debug)]
+pub struct CoordinateReader {
+    grid: Grid,
+    precision_f32: bool,
+    report: SnapReport,
+}
+
+impl CoordinateReader {
+    /// A reader that snaps to `grid` (or to the default grid for coordinates up
+    /// to `max_abs` in magnitude); `precision_f32` when values came from `f32`.
+    pub fn new(grid: Option<Grid>, max_abs: f64, precision_f32: bool) -> Self {
+        CoordinateReader {
+            grid: grid.unwrap_or_else(|| Grid::for_magnitude(max_abs)),
+            precision_f32,
+            report: SnapReport::default(),
+        }
+    }
+
+    /// The exact value given to the file coordinate `x` (which must be finite).
+    pub fn read(&mut self, x: f64) -> Rational {
+        if let Some((digits, value)) = shortest_decimal(x, self.precision_f32) {
+            if digits <= SHORT_DECIMAL_DIGITS {
+                self.report.exact += 1;
+                return value;
+            }
+        }
+        let exact = rational_from_f64(x);
+        let snapped = self.grid.snap(&exact);
+        let moved = rational_to_f64(&(&snapped - &exact)).abs();
+        self.report.snapped += 1;
+        self.report.max_displacement = self.report.max_displacement.max(moved);
+        self.report.grid = Some(self.grid.clone());
+        snapped
+    }
+
+    /// What was taken exactly and what was snapped so far.
+    pub fn report(&self) -> &SnapReport {
+        &self.report
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::rational_to_string;
+
+    fn s(r: &Rational) -> String {
+        rational_to_string(r)
+    }
+
+    #[test]
+    fn decimals_parse_exactly() {
+        assert_eq!(s(&parse_decimal("0.1").unwrap()), "1/10");
+        assert_eq!(s(&parse_decimal("-14.2658").unwrap()), "-71329/5000");
+        assert_eq!(s(&parse_decimal("1.5e2").unwrap()), "150");
+        assert_eq!(s(&parse_decimal("-0").unwrap()), "0");
+        assert_eq!(s(&parse_decimal("3.").unwrap()), "3");
+        assert_eq!(s(&parse_decimal(".5").unwrap()), "1/2");
+        assert!(parse_decimal("1.2.3").is_none());
+        assert!(parse_decimal("").is_none());
+        assert!(parse_decimal("-").is_none());
+        assert!(parse_decimal("1e").is_none());
+    }
+
+    #[test]
+    fn short_decimals_are_exact_and_long_ones_snap() {
+        let mut r = CoordinateReader::new(None, 2.0, false);
+        assert_eq!(s(&r.read(0.1)), "1/10");
+        assert_eq!(s(&r.read(-2.0)), "-2");
+        let root2 = std::f64::consts::SQRT_2;
+        let v = r.read(root2);
+        // snapped to 2^-25 (largest magnitude 2 = 2^1, 26 bits)
+        let units = &v * Rational::from(Int::from(2).pow(25));
+        assert_eq!(units.denominator(), &UBig::ONE);
+        assert!(r.report().max_displacement <= 2f64.powi(-26));
+        assert_eq!(r.report().exact, 2);
+        assert_eq!(r.report().snapped, 1);
+    }
+
+    #[test]
+    fn f32_values_use_their_own_shortest_decimal() {
+        let mut r = CoordinateReader::new(None, 1.0, true);
+        assert_eq!(s(&r.read(0.1f32 as f64)), "1/10");
+    }
+
+    #[test]
+    fn explicit_grid() {
+        let g = Grid::new(parse_decimal("0.001").unwrap()).unwrap();
+        assert_eq!(s(&g.snap(&rational_from_f64(0.123456789))), "123/1000");
+        assert!(Grid::new(Rational::ZERO).is_none());
+    }
+}

@@ -1,0 +1,95 @@
+//! The exact number types and the small integer helpers shared by the crate.
+
+use dashu_int::ops::{BitTest, Gcd, UnsignedAbs};
+pub use dashu_int::IBig as Int;
+use dashu_int::UBig;
+pub use dashu_ratio::RBig as Rational;
+
+/// Greatest common divisor of the absolute values of `values` (0 when all are 0).
+pub fn gcd_all<'a>(values: impl IntoIterator<Item = &'a Int>) -> UBig {
+    let mut g = UBig::ZERO;
+    for v in values {
+        if v.is_zero() {
+            continue;
+        }
+        if g == UBig::ONE {
+            break;
+        }
+        g = if g.is_zero() {
+            v.unsigned_abs()
+        } else {
+            (&g).gcd(v)
+        };
+    }
+    g
+}
+
+/// Number of bits of `|v|` (0 for 0).
+pub fn bits(v: &Int) -> usize {
+    v.unsigned_abs().bit_len()
+}
+
+/// Nearest `f64` to `v` (infinite when out of range).
+pub fn to_f64(v: &Int) -> f64 {
+    v.to_f64().value()
+}
+
+/// Nearest `f64` to a rational.
+pub fn rational_to_f64(r: &Rational) -> f64 {
+    r.to_f64().value()
+}
+
+/// Exact rational value of a finite `f64`.
+///
+/// # Panics
+/// If `x` is not finite (callers check; file readers reject NaN and infinity).
+pub fn rational_from_f64(x: f64) -> Rational {
+    Rational::try_from(x).expect("finite f64")
+}
+
+/// `r` as a string: `"p"` for integers, `"p/q"` otherwise.
+pub fn rational_to_string(r: &Rational) -> String {
+    if r.denominator() == &UBig::ONE {
+        r.numerator().to_string()
+    } else {
+        format!("{}/{}", r.numerator(), r.denominator())
+    }
+}
+
+/// Parses `"p"`, `"p/q"` or a plain decimal such as `"-1.25e-3"` exactly.
+pub fn parse_rational(s: &str) -> Option<Rational> {
+    let s = s.trim();
+    if let Some((p, q)) = s.split_once('/') {
+        let p: Int = p.trim().parse().ok()?;
+        let q: Int = q.trim().parse().ok()?;
+        if q.is_zero() {
+            return None;
+        }
+        return Some(Rational::from_parts_signed(p, q));
+    }
+    crate::decimal::parse_decimal(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gcd_and_bits() {
+        let v = [Int::from(12), Int::from(-18), Int::ZERO, Int::from(30)];
+        assert_eq!(gcd_all(&v), UBig::from(6u8));
+        assert_eq!(gcd_all(&[Int::ZERO]), UBig::ZERO);
+        assert_eq!(bits(&Int::from(-255)), 8);
+        assert_eq!(bits(&Int::ZERO), 0);
+    }
+
+    #[test]
+    fn rationals_print_and_parse() {
+        let r = parse_rational("-6/4").unwrap();
+        assert_eq!(rational_to_string(&r), "-3/2");
+        assert_eq!(rational_to_string(&parse_rational("2.50").unwrap()), "5/2");
+        assert_eq!(rational_to_string(&parse_rational("1e3").unwrap()), "1000");
+        assert!(parse_rational("1/0").is_none());
+        assert!(parse_rational("abc").is_none());
+    }
+}

@@ -1,0 +1,193 @@
+//! Exact points with rational coordinates.
+
+use crate::number::{bits, gcd_all, rational_to_f64, to_f64, Int, Rational};
+use dashu_int::UBig;
+use std::cmp::Ordering;
+use std::hash::{Hash, Hasher};
+
+/// A point with exact rational coordinates `(x/w, y/w, z/w)`.
+///
+/// Invariant: the homogeneous integers `[x, y, z, w]` have `w > 0` and
+/// `gcd(x, y, z, w) = 1`, so every point has exactly one representation and
+/// `==` is exact equality of positions. `approx` holds the nearest `f64` of
+/// each homogeneous integer (for floating-point filters and display only).
+#[derive(Clone, Debug)]
+pub struct Point {
+    h: [Int; 4],
+    approx: [f64; 4],
+}
+
+impl Point {
+    /// The point with homogeneous coordinates `(x, y, z, w)`; `None` when `w == 0`.
+    pub fn from_homogeneous(x: Int, y: Int, z: Int, w: Int) -> Option<Point> {
+        if w.is_zero() {
+            return None;
+        }
+        let mut h = [x, y, z, w];
+        if h[3] < Int::ZERO {
+            for v in &mut h {
+                *v = -std::mem::take(v);
+            }
+        }
+        let g = gcd_all(&h);
+        if g > UBig::ONE {
+            let g = Int::from(g);
+            for v in &mut h {
+                *v = &*v / &g;
+            }
+        }
+        Some(Point::from_normalized(h))
+    }
+
+    fn from_normalized(h: [Int; 4]) -> Point {
+        let approx = [to_f64(&h[0]), to_f64(&h[1]), to_f64(&h[2]), to_f64(&h[3])];
+        Point { h, approx }
+    }
+
+    /// The point with integer coordinates.
+    pub fn from_ints(x: i64, y: i64, z: i64) -> Point {
+        Point::from_normalized([Int::from(x), Int::from(y), Int::from(z), Int::ONE])
+    }
+
+    /// The point with the given exact rational coordinates.
+    pub fn from_rationals(c: &[Rational; 3]) -> Point {
+        let ones = c.iter().all(|r| r.denominator() == &UBig::ONE);
+        if ones {
+            return Point::from_normalized([
+                c[0].numerator().clone(),
+                c[1].numerator().clone(),
+                c[2].numerator().clone(),
+                Int::ONE,
+            ]);
+        }
+        let mut w = UBig::ONE;
+        for r in c {
+            let d = r.denominator();
+            w = &w / dashu_int::ops::Gcd::gcd(&w, d) * d;
+        }
+        let w = Int::from(w);
+        let num = |r: &Rational| r.numerator() * (&w / Int::from(r.denominator().clone()));
+        Point::from_homogeneous(num(&c[0]), num(&c[1]), num(&c[2]), w).expect("w > 0")
+    }
+
+    /// The homogeneous integers `[x, y, z, w]` (normalized, `w > 0`).
+    pub fn homogeneous(&self) -> &[Int; 4] {
+        &self.h
+    }
+
+    /// Nearest `f64` of each homogeneous integer.
+    pub fn homogeneous_approx(&self) -> &[f64; 4] {
+        &self.approx
+    }
+
+    /// True when all coordinates are integers (`w == 1`).
+    pub fn is_integral(&self) -> bool {
+        self.h[3] == Int::ONE
+    }
+
+    /// The exact coordinate `i` (0, 1, 2 for x, y, z).
+    pub fn coord(&self, i: usize) -> Rational {
+        Rational::from_parts_signed(self.h[i].clone(), self.h[3].clone())
+    }
+
+    /// The three exact coordinates.
+    pub fn coords(&self) -> [Rational; 3] {
+        [self.coord(0), self.coord(1), self.coord(2)]
+    }
+
+    /// The position for display and export.
+    pub fn to_f64(&self) -> [f64; 3] {
+        if self.approx.iter().all(|v| v.is_finite()) && self.approx[3] != 0.0 {
+            let w = self.approx[3];
+            if w == 1.0 {
+                return [self.approx[0], self.approx[1], self.approx[2]];
+            }
+            return [self.approx[0] / w, self.approx[1] / w, self.approx[2] / w];
+        }
+        let c = self.coords();
+        [
+            rational_to_f64(&c[0]),
+            rational_to_f64(&c[1]),
+            rational_to_f64(&c[2]),
+        ]
+    }
+
+    /// Largest bit size of the homogeneous integers.
+    pub fn max_bits(&self) -> usize {
+        self.h.iter().map(bits).max().unwrap_or(0)
+    }
+
+    /// Exact lexicographic comparison of positions (x, then y, then z).
+    pub fn cmp_lex(&self, other: &Point) -> Ordering {
+        for i in 0..3 {
+            let a = &self.h[i] * &other.h[3];
+            let b = &other.h[i] * &self.h[3];
+            match a.cmp(&b) {
+                Ordering::Equal => continue,
+                o => return o,
+            }
+        }
+        Ordering::Equal
+    }
+
+    /// The point moved by the rational vector `d`.
+    pub fn translated(&self, d: &[Rational; 3]) -> Point {
+        let c = self.coords();
+        Point::from_rationals(&[&c[0] + &d[0], &c[1] + &d[1], &c[2] + &d[2]])
+    }
+
+    /// The image under the affine map `x ↦ m·x + t` (rational matrix, row major).
+    pub fn transformed(&self, m: &[[Rational; 3]; 3], t: &[Rational; 3]) -> Point {
+        let c = self.coords();
+        let row = |r: usize| &m[r][0] * &c[0] + &m[r][1] * &c[1] + &m[r][2] * &c[2] + &t[r];
+        Point::from_rationals(&[row(0), row(1), row(2)])
+    }
+}
+
+impl PartialEq for Point {
+    fn eq(&self, other: &Point) -> bool {
+        self.h == other.h
+    }
+}
+
+impl Eq for Point {}
+
+impl Hash for Point {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.h.hash(state);
+    }
+}
+
+impl std::fmt::Display for Point {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let c = self.coords();
+        write!(
+            f,
+            "({}, {}, {})",
+            crate::number::rational_to_string(&c[0]),
+            crate::number::rational_to_string(&c[1]),
+            crate::number::rational_to_string(&c[2])
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_rational;
+
+    #[test]
+    fn representation_is_unique() {
+        let a = Point::from_homogeneous(2.into(), 4.into(), 6.into(), 2.into()).unwrap();
+        let b =
+            Point::from_homogeneous((-1).into(), (-2).into(), (-3).into(), (-1).into()).unwrap();
+        assert_eq!(a, b);
+        assert_eq!(a, Point::from_ints(1, 2, 3));
+        assert!(Point::from_homogeneous(1.into(), 1.into(), 1.into(), 0.into()).is_none());
+        let r = |s: &str| parse_rational(s).unwrap();
+        let p = Point::from_rationals(&[r("1/2"), r("1/3"), r("-5")]);
+        assert_eq!(p.homogeneous()[3], Int::from(6));
+        assert_eq!(p.to_string(), "(1/2, 1/3, -5)");
+        assert_eq!(p.cmp_lex(&Point::from_ints(0, 9, 9)), Ordering::Greater);
+    }
+}

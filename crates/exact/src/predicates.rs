@@ -1,0 +1,278 @@
+//! Exact geometric predicates, each a floating-point filter with an exact
+//! big-integer fallback.
+//!
+//! Every filter evaluates the predicate's polynomial on the `f64`
+//! approximations of the exact integers and compares the result with an
+//! a-priori bound on its rounding error (a multiple of the machine epsilon
+//! times the permanent, the same polynomial on absolute values). When the
+//! value is farther from zero than the bound the sign is certain; otherwise
+//! the polynomial is evaluated again in exact integer arithmetic. No answer
+//! depends on a tolerance.
+
+use crate::number::Int;
+use crate::plane::Plane;
+use crate::point::Point;
+
+/// The sign of an exact quantity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Sign {
+    /// Less than zero.
+    Negative,
+    /// Exactly zero.
+    Zero,
+    /// Greater than zero.
+    Positive,
+}
+
+impl Sign {
+    /// The sign of an exact integer.
+    pub fn of(v: &Int) -> Sign {
+        if v.is_zero() {
+            Sign::Zero
+        } else if *v > Int::ZERO {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        }
+    }
+
+    /// The opposite sign.
+    pub fn flip(self) -> Sign {
+        match self {
+            Sign::Negative => Sign::Positive,
+            Sign::Zero => Sign::Zero,
+            Sign::Positive => Sign::Negative,
+        }
+    }
+}
+
+/// Where a point lies relative to an oriented plane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// Strictly inside: `n·x < d`.
+    Below,
+    /// On the plane.
+    On,
+    /// Strictly outside, on the side the normal points to: `n·x > d`.
+    Above,
+}
+
+/// Unit roundoff of `f64`.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// Decides the sign of `value` when its rounding error is at most `bound`.
+fn filtered(value: f64, bound: f64) -> Option<Sign> {
+    if !value.is_finite() || !bound.is_finite() {
+        return None;
+    }
+    if value > bound {
+        Some(Sign::Positive)
+    } else if value < -bound {
+        Some(Sign::Negative)
+    } else if bound == 0.0 {
+        // every term was an exact zero (a nonzero integer never rounds to 0)
+        Some(Sign::Zero)
+    } else {
+        None
+    }
+}
+
+/// The side of `p` relative to `plane`, exactly.
+pub fn side(plane: &Plane, p: &Point) -> Side {
+    let s = side_sign(plane, p);
+    match s {
+        Sign::Negative => Side::Below,
+        Sign::Zero => Side::On,
+        Sign::Positive => Side::Above,
+    }
+}
+
+/// The sign of `A x + B y + C z − D w` for the plane's coefficients and the
+/// point's homogeneous coordinates (`w > 0`, so this is the sign of
+/// `n·p − d`).
+pub fn side_sign(plane: &Plane, p: &Point) -> Sign {
+    let a = plane.approx();
+    let x = p.homogeneous_approx();
+    let t = [a[0] * x[0], a[1] * x[1], a[2] * x[2], -(a[3] * x[3])];
+    let value = (t[0] + t[1]) + (t[2] + t[3]);
+    let perm = t[0].abs() + t[1].abs() + t[2].abs() + t[3].abs();
+    // inputs ≤ 2u each (two factors), product u, three sums 3u: 8u; 12u leaves room
+    if let Some(s) = filtered(value, 12.0 * U * perm) {
+        return s;
+    }
+    let c = plane.coefficients();
+    let h = p.homogeneous();
+    Sign::of(&(&c[0] * &h[0] + &c[1] * &h[1] + &c[2] * &h[2] - &c[3] * &h[3]))
+}
+
+/// Orientation of four points: `Positive` when `d` lies above the plane
+/// through `a, b, c` oriented by the right-hand rule (normal
+/// `(b − a) × (c − a)`), `Zero` when the four are coplanar.
+pub fn orient3d(a: &Point, b: &Point, c: &Point, d: &Point) -> Sign {
+    if a.is_integral() && b.is_integral() && c.is_integral() && d.is_integral() {
+        return orient3d_integral(a, b, c, d);
+    }
+    orient3d_homogeneous(a, b, c, d)
+}
+
+fn orient3d_integral(a: &Point, b: &Point, c: &Point, d: &Point) -> Sign {
+    let pa = a.homogeneous_approx();
+    let rows = [b, c, d].map(|p| {
+        let q = p.homogeneous_approx();
+        [q[0] - pa[0], q[1] - pa[1], q[2] - pa[2]]
+    });
+    let mags = [b, c, d].map(|p| {
+        let q = p.homogeneous_approx();
+        [
+            q[0].abs() + pa[0].abs(),
+            q[1].abs() + pa[1].abs(),
+            q[2].abs() + pa[2].abs(),
+        ]
+    });
+    let value = det3(&rows);
+    let perm = perm3(&mags);
+    // entries: input rounding + subtraction ≤ 3u relative to the magnitudes;
+    // three factors, a product and the sums of six terms: well under 24u
+    if let Some(s) = filtered(value, 24.0 * U * perm) {
+        return s;
+    }
+    let ha = a.homogeneous();
+    let r = [b, c, d].map(|p| {
+        let h = p.homogeneous();
+        [&h[0] - &ha[0], &h[1] - &ha[1], &h[2] - &ha[2]]
+    });
+    Sign::of(&det3_exact(&r))
+}
+
+fn orient3d_homogeneous(a: &Point, b: &Point, c: &Point, d: &Point) -> Sign {
+    let rows = [a, b, c, d].map(|p| *p.homogeneous_approx());
+    let value = det4(&rows);
+    let abs_rows = rows.map(|r| r.map(f64::abs));
+    let perm = det4_perm(&abs_rows);
+    if let Some(s) = filtered(-value, 48.0 * U * perm) {
+        return s;
+    }
+    let rows = [a, b, c, d].map(|p| p.homogeneous().clone());
+    Sign::of(&-det4_exact(&rows))
+}
+
+/// Orientation of three points projected along coordinate axis `axis`
+/// (0, 1 or 2): the sign of the 2D orientation in the remaining coordinates
+/// taken in cyclic order (`(y, z)`, `(z, x)` or `(x, y)`). `Positive` means
+/// counter-clockwise seen from the positive end of `axis`.
+pub fn orient2d_in_plane(a: &Point, b: &Point, c: &Point, axis: usize) -> Sign {
+    let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+    let rows = [a, b, c].map(|p| {
+        let q = p.homogeneous_approx();
+        [q[i], q[j], q[3]]
+    });
+    let value = det3(&rows);
+    let perm = perm3(&rows.map(|r| r.map(f64::abs)));
+    if let Some(s) = filtered(value, 16.0 * U * perm) {
+        return s;
+    }
+    let rows = [a, b, c].map(|p| {
+        let h = p.homogeneous();
+        [h[i].clone(), h[j].clone(), h[3].clone()]
+    });
+    Sign::of(&det3_exact(&rows))
+}
+
+fn det3(m: &[[f64; 3]; 3]) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+fn perm3(m: &[[f64; 3]; 3]) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] + m[1][2] * m[2][1])
+        + m[0][1] * (m[1][0] * m[2][2] + m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] + m[1][1] * m[2][0])
+}
+
+/// Exact 3×3 determinant.
+pub fn det3_exact(m: &[[Int; 3]; 3]) -> Int {
+    &m[0][0] * (&m[1][1] * &m[2][2] - &m[1][2] * &m[2][1])
+        - &m[0][1] * (&m[1][0] * &m[2][2] - &m[1][2] * &m[2][0])
+        + &m[0][2] * (&m[1][0] * &m[2][1] - &m[1][1] * &m[2][0])
+}
+
+fn det4(m: &[[f64; 4]; 4]) -> f64 {
+    // Laplace expansion by the 2×2 minors of the first two rows.
+    let s = |i: usize, j: usize| m[0][i] * m[1][j] - m[0][j] * m[1][i];
+    let c = |i: usize, j: usize| m[2][i] * m[3][j] - m[2][j] * m[3][i];
+    s(0, 1) * c(2, 3) - s(0, 2) * c(1, 3) + s(0, 3) * c(1, 2) + s(1, 2) * c(0, 3)
+        - s(1, 3) * c(0, 2)
+        + s(2, 3) * c(0, 1)
+}
+
+fn det4_perm(m: &[[f64; 4]; 4]) -> f64 {
+    let s = |i: usize, j: usize| m[0][i] * m[1][j] + m[0][j] * m[1][i];
+    let c = |i: usize, j: usize| m[2][i] * m[3][j] + m[2][j] * m[3][i];
+    s(0, 1) * c(2, 3)
+        + s(0, 2) * c(1, 3)
+        + s(0, 3) * c(1, 2)
+        + s(1, 2) * c(0, 3)
+        + s(1, 3) * c(0, 2)
+        + s(2, 3) * c(0, 1)
+}
+
+/// Exact 4×4 determinant.
+pub fn det4_exact(m: &[[Int; 4]; 4]) -> Int {
+    let s = |i: usize, j: usize| &m[0][i] * &m[1][j] - &m[0][j] * &m[1][i];
+    let c = |i: usize, j: usize| &m[2][i] * &m[3][j] - &m[2][j] * &m[3][i];
+    s(0, 1) * c(2, 3) - s(0, 2) * c(1, 3) + s(0, 3) * c(1, 2) + s(1, 2) * c(0, 3)
+        - s(1, 3) * c(0, 2)
+        + s(2, 3) * c(0, 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: i64, y: i64, z: i64) -> Point {
+        Point::from_ints(x, y, z)
+    }
+
+    #[test]
+    fn orientation_convention() {
+        let o = p(0, 0, 0);
+        assert_eq!(
+            orient3d(&o, &p(1, 0, 0), &p(0, 1, 0), &p(0, 0, 1)),
+            Sign::Positive
+        );
+        assert_eq!(
+            orient3d(&o, &p(0, 1, 0), &p(1, 0, 0), &p(0, 0, 1)),
+            Sign::Negative
+        );
+        assert_eq!(
+            orient3d(&o, &p(1, 0, 0), &p(0, 1, 0), &p(5, 7, 0)),
+            Sign::Zero
+        );
+        let half = Point::from_homogeneous(1.into(), 1.into(), 1.into(), 2.into()).unwrap();
+        assert_eq!(
+            orient3d(&o, &p(1, 0, 0), &p(0, 1, 0), &half),
+            Sign::Positive
+        );
+        assert_eq!(
+            orient2d_in_plane(&o, &p(1, 0, 0), &p(0, 1, 0), 2),
+            Sign::Positive
+        );
+        assert_eq!(
+            orient2d_in_plane(&o, &p(0, 1, 0), &p(0, 0, 1), 0),
+            Sign::Positive
+        );
+        assert_eq!(
+            orient2d_in_plane(&o, &p(0, 0, 1), &p(1, 0, 0), 1),
+            Sign::Positive
+        );
+    }
+
+    #[test]
+    fn side_convention() {
+        let z1 = Plane::new(0.into(), 0.into(), 1.into(), 1.into()).unwrap();
+        assert_eq!(side(&z1, &p(3, 4, 2)), Side::Above);
+        assert_eq!(side(&z1, &p(3, 4, 1)), Side::On);
+        assert_eq!(side(&z1, &p(3, 4, 0)), Side::Below);
+    }
+}
