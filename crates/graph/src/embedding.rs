@@ -1,1 +1,432 @@
-//! (to be written)
+//! Combinatorial embeddings (rotation systems) of multigraphs: faces, Euler
+//! genus, the dual map and the mirror image.
+//!
+//! A *dart* is an arc with a direction. Arc `a` has the two darts `2a`
+//! (leaving `ends[0]`) and `2a + 1` (leaving `ends[1]`); a self-loop has both
+//! darts at the same node. A rotation system lists, for every node, the darts
+//! leaving it in cyclic order. Faces are traced with the plantri convention:
+//! after the dart `(u, v)` comes `(v, w)`, where `w` is the neighbour that
+//! follows `u` in the rotation of `v` (i.e. the successor of the twin dart).
+
+use crate::graph::{ArcId, Graph, NodeId};
+use thiserror::Error;
+
+/// Index of a dart: `2 * arc + side`, where side 0 leaves `ends[0]` of the arc.
+pub type DartId = usize;
+
+/// The dart of `arc` that leaves `ends[side]`.
+pub fn dart(arc: ArcId, side: usize) -> DartId {
+    2 * arc + side
+}
+
+/// The arc a dart belongs to.
+pub fn dart_arc(d: DartId) -> ArcId {
+    d / 2
+}
+
+/// The same arc traversed the other way.
+pub fn twin(d: DartId) -> DartId {
+    d ^ 1
+}
+
+/// Why a proposed rotation system is not one of the given graph.
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum EmbeddingError {
+    /// The rotation has a different number of node lists than the graph has nodes.
+    #[error("rotation system has {got} node lists, the graph has {expected} nodes")]
+    NodeCount {
+        /// Nodes of the graph.
+        expected: usize,
+        /// Lists given.
+        got: usize,
+    },
+    /// A dart is listed at a node it does not leave, twice, or not at all.
+    #[error("dart {dart} is listed at node {node}, which it does not leave, or more than once")]
+    MisplacedDart {
+        /// The offending dart.
+        dart: DartId,
+        /// The node whose list holds it.
+        node: NodeId,
+    },
+    /// Some dart of the graph is missing from the rotation system.
+    #[error("dart {0} is not listed at its tail")]
+    MissingDart(DartId),
+    /// A neighbour list names a node outside the graph, or is not symmetric.
+    #[error("neighbour lists are inconsistent: {0}")]
+    Inconsistent(String),
+}
+
+/// A rotation system of a multigraph: for every node the cyclic order of the
+/// darts leaving it. Self-contained (it keeps the arc ends), so it can be used
+/// without the graph it came from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Embedding {
+    ends: Vec<[NodeId; 2]>,
+    rotation: Vec<Vec<DartId>>,
+    /// `pos[d]` = index of dart `d` in the rotation of its tail.
+    pos: Vec<usize>,
+}
+
+impl Embedding {
+    /// Checks that `rotation[v]` lists exactly the darts leaving `v` (each
+    /// dart once, self-loops contributing both darts) and builds the embedding.
+    pub fn new(graph: &Graph, rotation: Vec<Vec<DartId>>) -> Result<Self, EmbeddingError> {
+        if rotation.len() != graph.node_count() {
+            return Err(EmbeddingError::NodeCount {
+                expected: graph.node_count(),
+                got: rotation.len(),
+            });
+        }
+        let ends: Vec<[NodeId; 2]> = graph.arcs().iter().map(|a| a.ends).collect();
+        let mut pos = vec![usize::MAX; 2 * ends.len()];
+        for (v, list) in rotation.iter().enumerate() {
+            for (i, &d) in list.iter().enumerate() {
+                if d >= pos.len() || ends[d / 2][d & 1] != v || pos[d] != usize::MAX {
+                    return Err(EmbeddingError::MisplacedDart { dart: d, node: v });
+                }
+                pos[d] = i;
+            }
+        }
+        if let Some(d) = pos.iter().position(|&p| p == usize::MAX) {
+            return Err(EmbeddingError::MissingDart(d));
+        }
+        Ok(Embedding {
+            ends,
+            rotation,
+            pos,
+        })
+    }
+
+    /// Builds a simple graph and its embedding from neighbour lists in cyclic
+    /// order (as in plantri's ASCII format). One arc is created per unordered
+    /// pair `{u, v}`, in order of first appearance (`u < v` scanned by `u`).
+    /// Every `v` in the list of `u` must have `u` in its own list exactly once.
+    pub fn from_neighbour_lists(lists: &[Vec<NodeId>]) -> Result<(Graph, Self), EmbeddingError> {
+        let n = lists.len();
+        let mut g = Graph::new(n);
+        // arc id of the pair (u, v) with u < v, found by scanning u's list.
+        let mut arc_at: Vec<Vec<usize>> = lists.iter().map(|l| vec![usize::MAX; l.len()]).collect();
+        for (u, list) in lists.iter().enumerate() {
+            for (i, &v) in list.iter().enumerate() {
+                if v >= n {
+                    return Err(EmbeddingError::Inconsistent(format!(
+                        "node {u} names neighbour {v}, outside 0..{n}"
+                    )));
+                }
+                if v == u {
+                    return Err(EmbeddingError::Inconsistent(format!(
+                        "node {u} is its own neighbour"
+                    )));
+                }
+                if list[..i].contains(&v) {
+                    return Err(EmbeddingError::Inconsistent(format!(
+                        "node {u} lists neighbour {v} twice"
+                    )));
+                }
+                if u < v {
+                    arc_at[u][i] = g.add_arc(u, v);
+                }
+            }
+        }
+        for (u, list) in lists.iter().enumerate() {
+            for (i, &v) in list.iter().enumerate() {
+                if u > v {
+                    let j = lists[v].iter().position(|&x| x == u).ok_or_else(|| {
+                        EmbeddingError::Inconsistent(format!(
+                            "node {u} lists {v}, but {v} does not list {u}"
+                        ))
+                    })?;
+                    arc_at[u][i] = arc_at[v][j];
+                }
+            }
+        }
+        let rotation: Vec<Vec<DartId>> = arc_at
+            .iter()
+            .enumerate()
+            .map(|(u, arcs)| {
+                arcs.iter()
+                    .map(|&a| dart(a, usize::from(g.arc(a).ends[0] != u)))
+                    .collect()
+            })
+            .collect();
+        let emb = Embedding::new(&g, rotation)?;
+        Ok((g, emb))
+    }
+
+    /// Number of nodes.
+    pub fn node_count(&self) -> usize {
+        self.rotation.len()
+    }
+
+    /// Number of arcs.
+    pub fn arc_count(&self) -> usize {
+        self.ends.len()
+    }
+
+    /// Number of darts (twice the number of arcs).
+    pub fn dart_count(&self) -> usize {
+        2 * self.ends.len()
+    }
+
+    /// The node a dart leaves.
+    pub fn tail(&self, d: DartId) -> NodeId {
+        self.ends[d / 2][d & 1]
+    }
+
+    /// The node a dart enters.
+    pub fn head(&self, d: DartId) -> NodeId {
+        self.ends[d / 2][(d & 1) ^ 1]
+    }
+
+    /// The darts leaving `v`, in cyclic order.
+    pub fn rotation(&self, v: NodeId) -> &[DartId] {
+        &self.rotation[v]
+    }
+
+    /// All rotations, indexed by node.
+    pub fn rotations(&self) -> &[Vec<DartId>] {
+        &self.rotation
+    }
+
+    /// The neighbours of `v` in cyclic order (one per dart).
+    pub fn neighbour_order(&self, v: NodeId) -> Vec<NodeId> {
+        self.rotation[v].iter().map(|&d| self.head(d)).collect()
+    }
+
+    /// The dart after `d` in the rotation of its tail.
+    pub fn next_around(&self, d: DartId) -> DartId {
+        let r = &self.rotation[self.tail(d)];
+        let i = self.pos[d] + 1;
+        r[if i == r.len() { 0 } else { i }]
+    }
+
+    /// The dart before `d` in the rotation of its tail.
+    pub fn prev_around(&self, d: DartId) -> DartId {
+        let r = &self.rotation[self.tail(d)];
+        let i = self.pos[d];
+        r[if i == 0 { r.len() - 1 } else { i - 1 }]
+    }
+
+    /// Index of `d` in the rotation of its tail.
+    pub fn position(&self, d: DartId) -> usize {
+        self.pos[d]
+    }
+
+    /// The dart following `d` along its face: `(u,v)` is followed by `(v,w)`
+    /// with `w` after `u` in the rotation of `v`.
+    pub fn face_successor(&self, d: DartId) -> DartId {
+        self.next_around(twin(d))
+    }
+
+    /// For every dart the index of its face, and the number of faces.
+    pub fn face_index(&self) -> (Vec<usize>, usize) {
+        let mut face = vec![usize::MAX; self.dart_count()];
+        let mut count = 0;
+        for start in 0..self.dart_count() {
+            if face[start] != usize::MAX {
+                continue;
+            }
+            let mut d = start;
+            while face[d] == usize::MAX {
+                face[d] = count;
+                d = self.face_successor(d);
+            }
+            count += 1;
+        }
+        (face, count)
+    }
+
+    /// The faces, each as the cyclic sequence of its darts (isolated nodes
+    /// have no darts and hence no traced face).
+    pub fn faces(&self) -> Vec<Vec<DartId>> {
+        let mut seen = vec![false; self.dart_count()];
+        let mut faces = Vec::new();
+        for start in 0..self.dart_count() {
+            if seen[start] {
+                continue;
+            }
+            let mut f = Vec::new();
+            let mut d = start;
+            while !seen[d] {
+                seen[d] = true;
+                f.push(d);
+                d = self.face_successor(d);
+            }
+            faces.push(f);
+        }
+        faces
+    }
+
+    /// Number of connected components of the underlying graph (isolated nodes count).
+    pub fn component_count(&self) -> usize {
+        let n = self.node_count();
+        let mut seen = vec![false; n];
+        let mut count = 0;
+        let mut stack = Vec::new();
+        for s in 0..n {
+            if seen[s] {
+                continue;
+            }
+            count += 1;
+            seen[s] = true;
+            stack.push(s);
+            while let Some(v) = stack.pop() {
+                for &d in &self.rotation[v] {
+                    let w = self.head(d);
+                    if !seen[w] {
+                        seen[w] = true;
+                        stack.push(w);
+                    }
+                }
+            }
+        }
+        count
+    }
+
+    /// The Euler genus summed over components: `2c - (V - E + F)`, where every
+    /// isolated node counts as a sphere with one face. It is 0 exactly for
+    /// planar embeddings; for an orientable surface it is twice the genus.
+    pub fn euler_genus(&self) -> usize {
+        let (_, traced) = self.face_index();
+        let isolated = self.rotation.iter().filter(|r| r.is_empty()).count();
+        let chi = self.node_count() as i64 - self.arc_count() as i64 + (traced + isolated) as i64;
+        let c = self.component_count() as i64;
+        (2 * c - chi) as usize
+    }
+
+    /// True when the rotation system is a plane embedding (Euler genus 0).
+    pub fn is_planar(&self) -> bool {
+        self.euler_genus() == 0
+    }
+
+    /// True when the embedding uses exactly the arcs of `graph` with the same ends.
+    pub fn matches_graph(&self, graph: &Graph) -> bool {
+        graph.node_count() == self.node_count()
+            && graph.arc_count() == self.arc_count()
+            && graph
+                .arcs()
+                .iter()
+                .zip(&self.ends)
+                .all(|(a, e)| a.ends == *e)
+    }
+
+    /// The mirror image: every rotation reversed (faces are reversed too).
+    pub fn mirror(&self) -> Embedding {
+        let rotation: Vec<Vec<DartId>> = self
+            .rotation
+            .iter()
+            .map(|r| r.iter().rev().copied().collect())
+            .collect();
+        let mut pos = vec![0; self.dart_count()];
+        for r in &rotation {
+            for (i, &d) in r.iter().enumerate() {
+                pos[d] = i;
+            }
+        }
+        Embedding {
+            ends: self.ends.clone(),
+            rotation,
+            pos,
+        }
+    }
+
+    /// The graph the embedding is of (same node and arc ids).
+    pub fn graph(&self) -> Graph {
+        Graph::from_arcs(self.node_count(), self.ends.iter().map(|e| (e[0], e[1])))
+    }
+
+    /// The dual map. Its nodes are the faces (numbered as in
+    /// [`Embedding::face_index`]); primal arc `a` crosses dual arc `a`, and
+    /// dual dart `d` crosses primal dart `d` from the face of `d` to the face
+    /// of its twin. The rotation at a dual node is its face's dart cycle, so
+    /// the faces of the dual correspond to the nodes of the primal map.
+    /// Meaningful for connected embeddings (isolated nodes are dropped).
+    pub fn dual(&self) -> Dual {
+        let (face, count) = self.face_index();
+        let mut g = Graph::new(count);
+        for a in 0..self.arc_count() {
+            g.add_arc(face[2 * a], face[2 * a + 1]);
+        }
+        let mut rotation = vec![Vec::new(); count];
+        for f in self.faces() {
+            let id = face[f[0]];
+            rotation[id] = f;
+        }
+        let embedding =
+            Embedding::new(&g, rotation).expect("the faces of an embedding partition its darts");
+        Dual {
+            arc_of_primal: (0..self.arc_count()).collect(),
+            face_of_dart: face,
+            graph: g,
+            embedding,
+        }
+    }
+}
+
+/// The dual of an embedding, see [`Embedding::dual`].
+#[derive(Clone, Debug)]
+pub struct Dual {
+    /// The dual graph: one node per face, one arc per primal arc.
+    pub graph: Graph,
+    /// Its embedding.
+    pub embedding: Embedding,
+    /// `arc_of_primal[a]` is the dual arc crossing primal arc `a` (the identity).
+    pub arc_of_primal: Vec<ArcId>,
+    /// For every primal dart the face (dual node) on its left when traced.
+    pub face_of_dart: Vec<usize>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn k4() -> (Graph, Embedding) {
+        // plantri line "4 bcd,adc,abd,acb"
+        let lists = vec![vec![1, 2, 3], vec![0, 3, 2], vec![0, 1, 3], vec![0, 2, 1]];
+        Embedding::from_neighbour_lists(&lists).unwrap()
+    }
+
+    #[test]
+    fn tetrahedron_has_four_triangles() {
+        let (g, e) = k4();
+        assert_eq!(g.arc_count(), 6);
+        let faces = e.faces();
+        assert_eq!(faces.len(), 4);
+        assert!(faces.iter().all(|f| f.len() == 3));
+        assert_eq!(e.euler_genus(), 0);
+        assert!(e.mirror().is_planar());
+        let d = e.dual();
+        assert_eq!(d.graph.node_count(), 4);
+        assert!(d.embedding.is_planar());
+        assert_eq!(d.embedding.faces().len(), 4);
+    }
+
+    #[test]
+    fn k4_with_a_crossing_rotation_is_a_torus() {
+        let (g, _) = k4();
+        // swap two neighbours at one node: genus becomes 1 (Euler genus 2)
+        let (_, e) = k4();
+        let mut rot = e.rotations().to_vec();
+        rot[0].swap(0, 1);
+        let bad = Embedding::new(&g, rot).unwrap();
+        assert_eq!(bad.euler_genus(), 2);
+        assert!(!bad.is_planar());
+    }
+
+    #[test]
+    fn rejects_misplaced_darts() {
+        let g = Graph::from_arcs(2, [(0, 1)]);
+        assert!(Embedding::new(&g, vec![vec![1], vec![0]]).is_err());
+        assert!(Embedding::new(&g, vec![vec![0], vec![]]).is_err());
+        assert!(Embedding::new(&g, vec![vec![0], vec![1]]).is_ok());
+    }
+
+    #[test]
+    fn loops_and_digons() {
+        // node 0 with a loop, and a double arc 0-1
+        let g = Graph::from_arcs(2, [(0, 0), (0, 1), (0, 1)]);
+        let e = Embedding::new(&g, vec![vec![0, 1, 2, 4], vec![5, 3]]).unwrap();
+        assert_eq!(e.euler_genus(), 0);
+        assert_eq!(e.faces().len(), 3);
+    }
+}

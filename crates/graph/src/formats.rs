@@ -1,1 +1,432 @@
-//! (to be written)
+//! Reading graph files: edge lists, plantri ASCII and graph6, auto-detected
+//! per file.
+//!
+//! Formats (blank lines are skipped everywhere; `#` starts a comment line in
+//! the edge-list formats):
+//! - [`Format::EdgeListLines`]: one graph per line, `n m u1 v1 ... um vm`, nodes `0..n`.
+//! - [`Format::EdgePairs`]: one graph per file, one arc `u v` per line; the
+//!   node count is one more than the largest node named.
+//! - [`Format::Plantri`]: plantri's ASCII output, one graph per line,
+//!   `n` then `n` comma-separated neighbour lists; nodes are letters `a`..`z`
+//!   then `A`..`Z`. The cyclic order is kept as an [`Embedding`].
+//! - [`Format::Graph6`]: graph6 strings, one per line, optionally after a
+//!   `>>graph6<<` header (also allowed at the start of the first line).
+
+use crate::embedding::Embedding;
+use crate::graph::Graph;
+use std::path::Path;
+use thiserror::Error;
+
+/// A graph format this module reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// `n m u1 v1 ...`, one graph per line.
+    EdgeListLines,
+    /// `u v` per line, one graph per file.
+    EdgePairs,
+    /// plantri ASCII: `n adjlist,adjlist,...` with letters.
+    Plantri,
+    /// graph6, one graph per line.
+    Graph6,
+}
+
+/// One graph read from a file.
+#[derive(Clone, Debug)]
+pub struct GraphRecord {
+    /// The graph.
+    pub graph: Graph,
+    /// The rotation system when the format carries one (plantri).
+    pub embedding: Option<Embedding>,
+    /// 1-based line of the file the graph was read from (first line for [`Format::EdgePairs`]).
+    pub line: usize,
+}
+
+/// Why a graph file could not be read.
+#[derive(Debug, Error)]
+pub enum FormatError {
+    /// The file could not be read.
+    #[error("{file}: cannot read: {source}")]
+    Io {
+        /// File name as given.
+        file: String,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A line does not parse.
+    #[error("{file}:{line}: {reason}")]
+    Parse {
+        /// File name as given.
+        file: String,
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// No graph format could be recognised.
+    #[error("{file}: cannot tell the graph format: {reason}")]
+    Unknown {
+        /// File name as given.
+        file: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// Reads every graph of a file, detecting its format.
+pub fn read_graphs(path: &Path) -> Result<Vec<GraphRecord>, FormatError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| FormatError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    parse_graphs(&text, &file)
+}
+
+/// Parses every graph in `text`, detecting its format; `file` names it in errors.
+pub fn parse_graphs(text: &str, file: &str) -> Result<Vec<GraphRecord>, FormatError> {
+    let format = detect_format(text).map_err(|reason| FormatError::Unknown {
+        file: file.to_string(),
+        reason,
+    })?;
+    parse_graphs_as(text, file, format)
+}
+
+fn is_content(line: &str) -> bool {
+    let t = line.trim();
+    !t.is_empty() && !t.starts_with('#')
+}
+
+/// Guesses the format from the first content line (and, for integer-only
+/// files, from the token counts of the lines).
+pub fn detect_format(text: &str) -> Result<Format, String> {
+    let Some(first) = text.lines().find(|l| is_content(l)) else {
+        return Err("no graph in the file".into());
+    };
+    let first = first.trim();
+    if first.starts_with(">>graph6<<") {
+        return Ok(Format::Graph6);
+    }
+    let tokens: Vec<&str> = first.split_whitespace().collect();
+    if tokens.len() == 2
+        && tokens[0].parse::<usize>().is_ok()
+        && tokens[1].chars().any(|c| c.is_ascii_alphabetic())
+    {
+        return Ok(Format::Plantri);
+    }
+    if tokens.len() == 1 && first.bytes().all(|b| (63..=126).contains(&b)) {
+        return Ok(Format::Graph6);
+    }
+    if tokens.iter().all(|t| t.parse::<usize>().is_ok()) {
+        if tokens.len() == 2 {
+            let pairs = text
+                .lines()
+                .filter(|l| is_content(l))
+                .all(|l| l.split_whitespace().count() == 2);
+            // "n 0" (an edgeless graph per line) is read as a pair only if
+            // every line has two tokens, which an edge-list file of
+            // edgeless graphs would also have; pairs are by far the likelier.
+            if pairs {
+                return Ok(Format::EdgePairs);
+            }
+        }
+        if tokens.len() >= 2 {
+            let m: usize = tokens[1].parse().unwrap_or(usize::MAX);
+            if m.checked_mul(2).and_then(|x| x.checked_add(2)) == Some(tokens.len()) {
+                return Ok(Format::EdgeListLines);
+            }
+        }
+        return Err(format!(
+            "first line has {} integers, which fits neither `n m u1 v1 ...` nor `u v`",
+            tokens.len()
+        ));
+    }
+    Err(format!(
+        "first line `{}` is not an edge list, plantri ASCII or graph6",
+        first.chars().take(40).collect::<String>()
+    ))
+}
+
+/// Parses `text` in the given format.
+pub fn parse_graphs_as(
+    text: &str,
+    file: &str,
+    format: Format,
+) -> Result<Vec<GraphRecord>, FormatError> {
+    let err = |line: usize, reason: String| FormatError::Parse {
+        file: file.to_string(),
+        line,
+        reason,
+    };
+    let mut out = Vec::new();
+    match format {
+        Format::EdgePairs => {
+            let mut arcs = Vec::new();
+            let mut first_line = 0;
+            let mut n = 0usize;
+            for (i, l) in text.lines().enumerate() {
+                if !is_content(l) {
+                    continue;
+                }
+                if first_line == 0 {
+                    first_line = i + 1;
+                }
+                let t: Vec<&str> = l.split_whitespace().collect();
+                if t.len() != 2 {
+                    return Err(err(
+                        i + 1,
+                        format!("expected `u v`, found {} tokens", t.len()),
+                    ));
+                }
+                let u = parse_node(t[0]).map_err(|r| err(i + 1, r))?;
+                let v = parse_node(t[1]).map_err(|r| err(i + 1, r))?;
+                n = n.max(u + 1).max(v + 1);
+                arcs.push((u, v));
+            }
+            out.push(GraphRecord {
+                graph: Graph::from_arcs(n, arcs),
+                embedding: None,
+                line: first_line.max(1),
+            });
+        }
+        Format::EdgeListLines => {
+            for (i, l) in text.lines().enumerate() {
+                if !is_content(l) {
+                    continue;
+                }
+                let graph = parse_edge_list_line(l).map_err(|r| err(i + 1, r))?;
+                out.push(GraphRecord {
+                    graph,
+                    embedding: None,
+                    line: i + 1,
+                });
+            }
+        }
+        Format::Plantri => {
+            for (i, l) in text.lines().enumerate() {
+                if l.trim().is_empty() {
+                    continue;
+                }
+                let (graph, emb) = parse_plantri_line(l).map_err(|r| err(i + 1, r))?;
+                out.push(GraphRecord {
+                    graph,
+                    embedding: Some(emb),
+                    line: i + 1,
+                });
+            }
+        }
+        Format::Graph6 => {
+            for (i, l) in text.lines().enumerate() {
+                let mut t = l.trim();
+                if i == 0 {
+                    t = t.strip_prefix(">>graph6<<").unwrap_or(t);
+                }
+                if t.is_empty() {
+                    continue;
+                }
+                let graph = parse_graph6(t).map_err(|r| err(i + 1, r))?;
+                out.push(GraphRecord {
+                    graph,
+                    embedding: None,
+                    line: i + 1,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn parse_node(t: &str) -> Result<usize, String> {
+    t.parse::<usize>()
+        .map_err(|_| format!("`{t}` is not a node number"))
+}
+
+/// Parses one `n m u1 v1 ... um vm` line.
+pub fn parse_edge_list_line(line: &str) -> Result<Graph, String> {
+    let mut it = line.split_whitespace();
+    let n = parse_node(it.next().ok_or("empty line")?)?;
+    let m: usize = it
+        .next()
+        .ok_or("missing the arc count m")?
+        .parse()
+        .map_err(|_| "arc count m is not a number".to_string())?;
+    let rest: Vec<&str> = it.collect();
+    if rest.len() != 2 * m {
+        return Err(format!(
+            "m = {m} needs {} node numbers after `n m`, found {}",
+            2 * m,
+            rest.len()
+        ));
+    }
+    let mut g = Graph::new(n);
+    for pair in rest.chunks(2) {
+        let u = parse_node(pair[0])?;
+        let v = parse_node(pair[1])?;
+        if u >= n || v >= n {
+            return Err(format!("arc ({u}, {v}) names a node outside 0..{n}"));
+        }
+        g.add_arc(u, v);
+    }
+    Ok(g)
+}
+
+fn plantri_letter(c: char) -> Option<usize> {
+    match c {
+        'a'..='z' => Some(c as usize - 'a' as usize),
+        'A'..='Z' => Some(c as usize - 'A' as usize + 26),
+        _ => None,
+    }
+}
+
+/// Parses one plantri ASCII line into a simple graph and its rotation system.
+pub fn parse_plantri_line(line: &str) -> Result<(Graph, Embedding), String> {
+    let mut parts = line.split_whitespace();
+    let n: usize = parts
+        .next()
+        .ok_or("empty line")?
+        .parse()
+        .map_err(|_| "first token is not the node count".to_string())?;
+    let body = parts.next().ok_or("missing the neighbour lists")?;
+    if parts.next().is_some() {
+        return Err("more than two tokens".into());
+    }
+    let lists: Vec<Vec<usize>> = body
+        .split(',')
+        .map(|s| {
+            s.chars()
+                .map(|c| plantri_letter(c).ok_or_else(|| format!("`{c}` is not a node letter")))
+                .collect()
+        })
+        .collect::<Result<_, _>>()?;
+    if lists.len() != n {
+        return Err(format!("n = {n} but {} neighbour lists", lists.len()));
+    }
+    Embedding::from_neighbour_lists(&lists).map_err(|e| e.to_string())
+}
+
+/// Parses one graph6 string (no header).
+pub fn parse_graph6(s: &str) -> Result<Graph, String> {
+    let b = s.as_bytes();
+    if b.first() == Some(&b':') {
+        return Err("sparse6 is not supported".into());
+    }
+    if b.first() == Some(&b'&') {
+        return Err("digraph6 is not supported".into());
+    }
+    if let Some(p) = b.iter().position(|c| !(63..=126).contains(c)) {
+        return Err(format!("byte {} at offset {p} is not graph6", b[p]));
+    }
+    let val = |x: u8| (x - 63) as usize;
+    let (n, mut i) = match b {
+        [] => return Err("empty graph6 string".into()),
+        [126, 126, rest @ ..] => {
+            if rest.len() < 6 {
+                return Err("truncated 36-bit node count".into());
+            }
+            (rest[..6].iter().fold(0, |acc, &x| (acc << 6) | val(x)), 8)
+        }
+        [126, rest @ ..] => {
+            if rest.len() < 3 {
+                return Err("truncated 18-bit node count".into());
+            }
+            (rest[..3].iter().fold(0, |acc, &x| (acc << 6) | val(x)), 4)
+        }
+        [x, ..] => (val(*x), 1),
+    };
+    let bits = n.saturating_mul(n.saturating_sub(1)) / 2;
+    let need = bits.div_ceil(6);
+    if b.len() - i != need {
+        return Err(format!(
+            "{n} nodes need {need} bytes of adjacency, found {}",
+            b.len() - i
+        ));
+    }
+    let mut g = Graph::new(n);
+    let mut k = 0usize;
+    for j in 1..n {
+        for u in 0..j {
+            let byte = val(b[i + k / 6]);
+            if (byte >> (5 - k % 6)) & 1 == 1 {
+                g.add_arc(u, j);
+            }
+            k += 1;
+        }
+    }
+    i += need;
+    debug_assert_eq!(i, b.len());
+    Ok(g)
+}
+
+/// The graph6 string of the simple graph underlying `g` (loops dropped,
+/// parallel arcs merged).
+pub fn to_graph6(g: &Graph) -> String {
+    let n = g.node_count();
+    let mut out = Vec::new();
+    if n < 63 {
+        out.push(n as u8 + 63);
+    } else if n < 258048 {
+        out.push(126);
+        for s in [12, 6, 0] {
+            out.push(((n >> s) & 63) as u8 + 63);
+        }
+    } else {
+        out.extend([126, 126]);
+        for s in [30, 24, 18, 12, 6, 0] {
+            out.push(((n >> s) & 63) as u8 + 63);
+        }
+    }
+    let bits = n * n.saturating_sub(1) / 2;
+    let mut data = vec![0u8; bits.div_ceil(6)];
+    for a in g.arcs() {
+        let (u, v) = (a.ends[0].min(a.ends[1]), a.ends[0].max(a.ends[1]));
+        if u == v {
+            continue;
+        }
+        let k = v * (v - 1) / 2 + u;
+        data[k / 6] |= 1 << (5 - k % 6);
+    }
+    out.extend(data.iter().map(|x| x + 63));
+    String::from_utf8(out).expect("graph6 is ASCII")
+}
+
+/// The `n m u1 v1 ...` line of `g` (arcs in id order).
+pub fn to_edge_list_line(g: &Graph) -> String {
+    let mut s = format!("{} {}", g.node_count(), g.arc_count());
+    for a in g.arcs() {
+        s.push_str(&format!(" {} {}", a.ends[0], a.ends[1]));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn graph6_round_trip() {
+        let g = Graph::from_arcs(5, [(0, 1), (1, 2), (2, 3), (3, 4), (4, 0), (0, 2)]);
+        let s = to_graph6(&g);
+        let h = parse_graph6(&s).unwrap();
+        assert_eq!(h.arc_count(), 6);
+        assert_eq!(to_graph6(&h), s);
+        // K4 is "C~" in graph6
+        let k4 = Graph::from_arcs(4, [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]);
+        assert_eq!(to_graph6(&k4), "C~");
+    }
+
+    #[test]
+    fn detection_and_errors() {
+        assert_eq!(detect_format("4 bcd,adc,abd,acb\n"), Ok(Format::Plantri));
+        assert_eq!(detect_format(">>graph6<<C~\n"), Ok(Format::Graph6));
+        assert_eq!(detect_format("C~\n"), Ok(Format::Graph6));
+        assert_eq!(detect_format("3 2 0 1 1 2\n"), Ok(Format::EdgeListLines));
+        assert_eq!(detect_format("0 1\n1 2\n"), Ok(Format::EdgePairs));
+        let e = parse_graphs("3 2 0 1 1 2\n3 2 0 1 1 7\n", "x.txt").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "x.txt:2: arc (1, 7) names a node outside 0..3"
+        );
+        let e = parse_graphs("4 bcd,adc,abd,ac\n", "p.txt").unwrap_err();
+        assert!(e.to_string().starts_with("p.txt:1: "), "{e}");
+    }
+}

@@ -1,1 +1,450 @@
-//! (to be written)
+//! Planarity testing with plane embeddings and Kuratowski certificates.
+//!
+//! [`planarity`] runs the linear-time left–right test (Brandes' formulation
+//! of de Fraysseix–Rosenstiehl) on the simple graph underlying a multigraph.
+//! A planar graph gets a genus-0 [`Embedding`] that uses exactly its arcs:
+//! parallel arcs are put back as nested digons next to their representative
+//! and self-loops as empty monogons. A non-planar graph gets a [`Kuratowski`]
+//! subgraph (a subdivision of K5 or K3,3), found by deletion: a binary search
+//! for the shortest non-planar prefix fixes one essential edge per round, so
+//! extraction costs O(k · log m) planarity tests, k the certificate size.
+//! [`verify_kuratowski`] checks a certificate by brute force.
+//!
+//! [`is_polyhedral`] is Steinitz' criterion: simple, planar, 3-connected.
+
+mod lr;
+
+use crate::embedding::{dart, Embedding};
+use crate::graph::{ArcId, Graph, NodeId};
+use lr::Lr;
+
+/// Which Kuratowski graph a certificate subdivides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum KuratowskiKind {
+    /// The complete graph on five nodes.
+    K5,
+    /// The complete bipartite graph with three nodes per side.
+    K33,
+}
+
+impl std::fmt::Display for KuratowskiKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            KuratowskiKind::K5 => "K5",
+            KuratowskiKind::K33 => "K33",
+        })
+    }
+}
+
+/// A certificate of non-planarity: arcs of the graph forming a subdivision
+/// of K5 or K3,3.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Kuratowski {
+    /// K5 or K3,3.
+    pub kind: KuratowskiKind,
+    /// The arcs of the subdivision (sorted, no two parallel).
+    pub arcs: Vec<ArcId>,
+    /// Its branch nodes (degree 4 for K5, 3 for K3,3), sorted.
+    pub branch_nodes: Vec<NodeId>,
+}
+
+/// Outcome of the planarity test.
+#[derive(Clone, Debug)]
+pub enum Planarity {
+    /// Planar, with a plane embedding of every arc (genus 0).
+    Planar(Embedding),
+    /// Not planar, with a Kuratowski subgraph.
+    NonPlanar(Kuratowski),
+}
+
+impl Planarity {
+    /// True for [`Planarity::Planar`].
+    pub fn is_planar(&self) -> bool {
+        matches!(self, Planarity::Planar(_))
+    }
+}
+
+/// The simple graph under a multigraph: `edges[e] = (u, v)` with `u < v`,
+/// `arcs_of[e]` the arcs it stands for (first is the representative), and the
+/// self-loops.
+struct Simple {
+    edges: Vec<(u32, u32)>,
+    arcs_of: Vec<Vec<ArcId>>,
+    loops: Vec<ArcId>,
+}
+
+fn simple_of(g: &Graph) -> Simple {
+    let n = g.node_count();
+    // last_edge[v] = simple edge from the node being scanned to v, stamped by that node
+    let mut stamp = vec![usize::MAX; n];
+    let mut edge_to = vec![0u32; n];
+    let mut edges = Vec::new();
+    let mut arcs_of: Vec<Vec<ArcId>> = Vec::new();
+    let mut loops = Vec::new();
+    for u in 0..n {
+        for &a in g.incident(u) {
+            let v = g.arc(a).other(u);
+            if v == u {
+                loops.push(a); // listed twice; deduplicated below
+                continue;
+            }
+            if v < u {
+                continue;
+            }
+            if stamp[v] == u {
+                arcs_of[edge_to[v] as usize].push(a);
+            } else {
+                stamp[v] = u;
+                edge_to[v] = edges.len() as u32;
+                edges.push((u as u32, v as u32));
+                arcs_of.push(vec![a]);
+            }
+        }
+    }
+    loops.sort_unstable();
+    loops.dedup();
+    Simple {
+        edges,
+        arcs_of,
+        loops,
+    }
+}
+
+/// True when the simple graph with `n` nodes and these edges is planar.
+fn simple_is_planar(n: usize, edges: &[(u32, u32)]) -> bool {
+    Lr::new(n, edges).run_test()
+}
+
+/// True when `g` is planar (boolean only; cheaper than [`planarity`]).
+pub fn is_planar(g: &Graph) -> bool {
+    let s = simple_of(g);
+    simple_is_planar(g.node_count(), &s.edges)
+}
+
+/// A plane embedding of `g`, or `None` when `g` is not planar.
+pub fn planar_embedding(g: &Graph) -> Option<Embedding> {
+    let s = simple_of(g);
+    let mut lr = Lr::new(g.node_count(), &s.edges);
+    if !lr.run_test() {
+        return None;
+    }
+    Some(lift_embedding(g, &s, lr))
+}
+
+/// The planarity test: a plane embedding or a Kuratowski subgraph.
+pub fn planarity(g: &Graph) -> Planarity {
+    let s = simple_of(g);
+    let mut lr = Lr::new(g.node_count(), &s.edges);
+    if lr.run_test() {
+        Planarity::Planar(lift_embedding(g, &s, lr))
+    } else {
+        Planarity::NonPlanar(extract_kuratowski(g, &s))
+    }
+}
+
+/// Turns the rotation system of the simple graph into one of the multigraph.
+fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
+    let (simple_rotation, ends) = lr.embed();
+    let n = g.node_count();
+    let mut rotation: Vec<Vec<usize>> = (0..n).map(|v| Vec::with_capacity(g.degree(v))).collect();
+    for (v, list) in simple_rotation.iter().enumerate() {
+        for &sd in list {
+            let e = (sd / 2) as usize;
+            let at_src = sd % 2 == 0;
+            let arcs = &s.arcs_of[e];
+            let (src, _) = ends[e];
+            debug_assert_eq!(at_src, src as usize == v);
+            // at the DFS tail the parallel arcs go in order, at the head reversed,
+            // so consecutive copies bound digon faces.
+            let mut push = |a: ArcId| {
+                let side = usize::from(g.arc(a).ends[0] != v);
+                rotation[v].push(dart(a, side));
+            };
+            if at_src {
+                arcs.iter().for_each(|&a| push(a));
+            } else {
+                arcs.iter().rev().for_each(|&a| push(a));
+            }
+        }
+    }
+    for &a in &s.loops {
+        let v = g.arc(a).ends[0];
+        rotation[v].push(dart(a, 0));
+        rotation[v].push(dart(a, 1));
+    }
+    Embedding::new(g, rotation).expect("lifted rotation lists every dart once")
+}
+
+/// Finds a minimal non-planar subgraph of the simple graph by deletion.
+fn extract_kuratowski(g: &Graph, s: &Simple) -> Kuratowski {
+    let n = g.node_count();
+    let mut essential: Vec<(u32, u32)> = Vec::new();
+    let mut essential_ids: Vec<usize> = Vec::new();
+    let mut rest: Vec<usize> = (0..s.edges.len()).collect();
+    let mut buf: Vec<(u32, u32)> = Vec::new();
+    loop {
+        if !essential.is_empty() && !simple_is_planar(n, &essential) {
+            break;
+        }
+        // smallest k with essential + rest[..k] non-planar (k = rest.len() is)
+        let (mut lo, mut hi) = (1usize, rest.len());
+        while lo < hi {
+            let mid = (lo + hi) / 2;
+            buf.clear();
+            buf.extend_from_slice(&essential);
+            buf.extend(rest[..mid].iter().map(|&e| s.edges[e]));
+            if simple_is_planar(n, &buf) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        let e = rest[lo - 1];
+        essential.push(s.edges[e]);
+        essential_ids.push(e);
+        rest.truncate(lo - 1);
+    }
+    let mut deg = vec![0usize; n];
+    for &(u, v) in &essential {
+        deg[u as usize] += 1;
+        deg[v as usize] += 1;
+    }
+    let branch_nodes: Vec<NodeId> = (0..n).filter(|&v| deg[v] >= 3).collect();
+    let kind = if branch_nodes.len() == 5 {
+        KuratowskiKind::K5
+    } else {
+        KuratowskiKind::K33
+    };
+    let mut arcs: Vec<ArcId> = essential_ids.iter().map(|&e| s.arcs_of[e][0]).collect();
+    arcs.sort_unstable();
+    Kuratowski {
+        kind,
+        arcs,
+        branch_nodes,
+    }
+}
+
+/// Checks by brute force that `k` is a subdivision of K5 or K3,3 (as its
+/// `kind` says) made of arcs of `g`: no loops or parallel arcs, every node
+/// of degree 2 or a branch node (degree 4 for K5, 3 for K3,3), the paths
+/// between branch nodes internally disjoint and covering every arc, each
+/// pair of branch nodes joined at most once, and the joined pairs forming
+/// K5 (all 10 pairs) or K3,3 (3-regular bipartite on 3 + 3 nodes).
+pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
+    let n = g.node_count();
+    let (want_branch, want_deg) = match k.kind {
+        KuratowskiKind::K5 => (5, 4),
+        KuratowskiKind::K33 => (6, 3),
+    };
+    let mut used = vec![false; g.arc_count()];
+    let mut inc: Vec<Vec<ArcId>> = vec![Vec::new(); n];
+    for &a in &k.arcs {
+        if a >= g.arc_count() || used[a] {
+            return false;
+        }
+        used[a] = true;
+        let [u, v] = g.arc(a).ends;
+        if u == v {
+            return false;
+        }
+        inc[u].push(a);
+        inc[v].push(a);
+    }
+    let mut branch = Vec::new();
+    for v in 0..n {
+        match inc[v].len() {
+            0 | 2 => {}
+            d if d == want_deg => branch.push(v),
+            _ => return false,
+        }
+    }
+    if branch.len() != want_branch {
+        return false;
+    }
+    let mut sorted_claim = k.branch_nodes.clone();
+    sorted_claim.sort_unstable();
+    if sorted_claim != branch {
+        return false;
+    }
+    let index_of = |v: NodeId| branch.iter().position(|&b| b == v);
+    let mut covered = vec![false; g.arc_count()];
+    let mut joined = vec![[false; 6]; 6];
+    let mut path_count = 0;
+    for (bi, &b) in branch.iter().enumerate() {
+        for &first in &inc[b] {
+            if covered[first] {
+                continue;
+            }
+            // walk through degree-2 nodes to the next branch node
+            let mut a = first;
+            let mut v = g.arc(a).other(b);
+            covered[a] = true;
+            while index_of(v).is_none() {
+                let next = match inc[v].iter().find(|&&x| x != a) {
+                    Some(&x) => x,
+                    None => return false,
+                };
+                if covered[next] {
+                    return false;
+                }
+                covered[next] = true;
+                a = next;
+                v = g.arc(a).other(v);
+            }
+            let bj = index_of(v).expect("loop ended at a branch node");
+            if bj == bi || joined[bi][bj] {
+                return false;
+            }
+            joined[bi][bj] = true;
+            joined[bj][bi] = true;
+            path_count += 1;
+        }
+    }
+    if k.arcs.iter().any(|&a| !covered[a]) {
+        return false; // a cycle of degree-2 nodes hangs apart
+    }
+    match k.kind {
+        KuratowskiKind::K5 => path_count == 10,
+        KuratowskiKind::K33 => {
+            if path_count != 9 {
+                return false;
+            }
+            // 2-colour the contracted graph
+            let mut colour = [u8::MAX; 6];
+            colour[0] = 0;
+            let mut stack = vec![0usize];
+            while let Some(x) = stack.pop() {
+                for y in 0..6 {
+                    if joined[x][y] {
+                        if colour[y] == u8::MAX {
+                            colour[y] = 1 - colour[x];
+                            stack.push(y);
+                        } else if colour[y] == colour[x] {
+                            return false;
+                        }
+                    }
+                }
+            }
+            colour.iter().filter(|&&c| c == 0).count() == 3
+        }
+    }
+}
+
+/// Steinitz' criterion for the graph of a convex polyhedron: simple,
+/// planar and 3-connected (at least 4 nodes).
+pub fn is_polyhedral(g: &Graph) -> bool {
+    g.node_count() >= 4 && g.is_simple() && is_planar(g) && triconnected(g)
+}
+
+/// 3-connectivity (TEMPORARY O(n·m) check until `spqr::is_triconnected` lands):
+/// at least 4 nodes, connected, and no node whose removal leaves a cut node.
+fn triconnected(g: &Graph) -> bool {
+    let n = g.node_count();
+    if n < 4 || !g.is_connected() {
+        return false;
+    }
+    (0..n).all(|x| {
+        let mut map = vec![usize::MAX; n];
+        let mut k = 0;
+        for (v, slot) in map.iter_mut().enumerate() {
+            if v != x {
+                *slot = k;
+                k += 1;
+            }
+        }
+        let h = Graph::from_arcs(
+            n - 1,
+            g.arcs()
+                .iter()
+                .filter(|a| a.ends[0] != x && a.ends[1] != x)
+                .map(|a| (map[a.ends[0]], map[a.ends[1]])),
+        );
+        h.is_connected() && crate::biconnected::articulation_points(&h).is_empty()
+    })
+}
+
+/// Whether the plane embedding of `g` is unique up to mirror image, decided
+/// only where Whitney's theorem decides it: `Some(true)` for polyhedral
+/// graphs (simple, planar, 3-connected), `None` for everything else. For
+/// graphs that are not 3-connected the answer depends on the SPQR tree
+/// (e.g. a subdivided K4 is not 3-connected yet has a unique embedding, a
+/// P-node with three or more branches or an R-node meeting a cut admits
+/// several), which this function does not analyse.
+pub fn embedding_unique_up_to_mirror(g: &Graph) -> Option<bool> {
+    if is_polyhedral(g) {
+        Some(true)
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn complete(n: usize) -> Graph {
+        let mut g = Graph::new(n);
+        for u in 0..n {
+            for v in u + 1..n {
+                g.add_arc(u, v);
+            }
+        }
+        g
+    }
+
+    fn k33() -> Graph {
+        let mut g = Graph::new(6);
+        for u in 0..3 {
+            for v in 3..6 {
+                g.add_arc(u, v);
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn small_complete_graphs() {
+        for n in 0..=4 {
+            let g = complete(n);
+            match planarity(&g) {
+                Planarity::Planar(e) => assert!(e.is_planar() && e.matches_graph(&g)),
+                Planarity::NonPlanar(_) => panic!("K{n} is planar"),
+            }
+        }
+        for (g, kind) in [
+            (complete(5), KuratowskiKind::K5),
+            (k33(), KuratowskiKind::K33),
+        ] {
+            match planarity(&g) {
+                Planarity::NonPlanar(k) => {
+                    assert_eq!(k.kind, kind);
+                    assert_eq!(k.arcs.len(), g.arc_count());
+                    assert!(verify_kuratowski(&g, &k));
+                }
+                Planarity::Planar(_) => panic!("not planar"),
+            }
+        }
+    }
+
+    #[test]
+    fn multigraph_embedding_keeps_every_arc() {
+        let g = Graph::from_arcs(4, [(0, 1), (1, 0), (1, 2), (2, 2), (2, 0), (0, 1), (3, 3)]);
+        let e = planar_embedding(&g).unwrap();
+        assert!(e.matches_graph(&g));
+        assert_eq!(e.euler_genus(), 0);
+    }
+
+    #[test]
+    fn verify_rejects_broken_certificates() {
+        let g = complete(5);
+        let Planarity::NonPlanar(k) = planarity(&g) else {
+            panic!()
+        };
+        let mut short = k.clone();
+        short.arcs.pop();
+        assert!(!verify_kuratowski(&g, &short));
+        let mut wrong = k.clone();
+        wrong.kind = KuratowskiKind::K33;
+        assert!(!verify_kuratowski(&g, &wrong));
+    }
+}

@@ -1,0 +1,527 @@
+//! The left–right planarity test (de Fraysseix–Rosenstiehl, in the
+//! formulation of U. Brandes, "The Left-Right Planarity Test", 2009) on a
+//! simple graph given as an edge list. Every phase is an iterative DFS over
+//! flat arrays, so the whole test runs in O(n + m) time and memory.
+
+/// "No edge / no value" marker for the `u32` arrays.
+const NONE: u32 = u32::MAX;
+
+/// An interval of return edges `[low, high]` on one side of a conflict pair.
+#[derive(Clone, Copy, Debug)]
+struct Interval {
+    low: u32,
+    high: u32,
+}
+
+impl Interval {
+    const EMPTY: Interval = Interval {
+        low: NONE,
+        high: NONE,
+    };
+    fn is_empty(&self) -> bool {
+        self.low == NONE && self.high == NONE
+    }
+}
+
+/// Two intervals of return edges that must lie on different sides.
+#[derive(Clone, Copy, Debug)]
+struct ConflictPair {
+    left: Interval,
+    right: Interval,
+}
+
+impl ConflictPair {
+    fn swap(&mut self) {
+        std::mem::swap(&mut self.left, &mut self.right);
+    }
+}
+
+/// State of one run of the test on a simple graph with `n` nodes.
+pub(crate) struct Lr {
+    n: usize,
+    /// Both ends of every edge; after orientation `src -> dst` is the DFS direction.
+    src: Vec<u32>,
+    dst: Vec<u32>,
+    /// CSR adjacency (undirected): edges of node `v` are `adj[adj_start[v]..adj_start[v+1]]`.
+    adj_start: Vec<u32>,
+    adj: Vec<u32>,
+    height: Vec<u32>,
+    parent_edge: Vec<u32>,
+    lowpt: Vec<u32>,
+    lowpt2: Vec<u32>,
+    nesting: Vec<i64>,
+    /// Outgoing (oriented) edges of every node sorted by nesting depth, CSR.
+    out_start: Vec<u32>,
+    out: Vec<u32>,
+    roots: Vec<u32>,
+    // testing phase
+    stack: Vec<ConflictPair>,
+    stack_bottom: Vec<u32>,
+    lowpt_edge: Vec<u32>,
+    refs: Vec<u32>,
+    side: Vec<i8>,
+}
+
+impl Lr {
+    /// Prepares the test for the simple graph with `n` nodes and `edges`
+    /// (no loops, no duplicates — the caller guarantees it).
+    pub(crate) fn new(n: usize, edges: &[(u32, u32)]) -> Lr {
+        let m = edges.len();
+        let mut deg = vec![0u32; n + 1];
+        for &(u, v) in edges {
+            deg[u as usize] += 1;
+            deg[v as usize] += 1;
+        }
+        let mut adj_start = vec![0u32; n + 1];
+        for v in 0..n {
+            adj_start[v + 1] = adj_start[v] + deg[v];
+        }
+        let mut fill: Vec<u32> = adj_start[..n].to_vec();
+        let mut adj = vec![0u32; 2 * m];
+        for (e, &(u, v)) in edges.iter().enumerate() {
+            adj[fill[u as usize] as usize] = e as u32;
+            fill[u as usize] += 1;
+            adj[fill[v as usize] as usize] = e as u32;
+            fill[v as usize] += 1;
+        }
+        Lr {
+            n,
+            src: edges.iter().map(|e| e.0).collect(),
+            dst: edges.iter().map(|e| e.1).collect(),
+            adj_start,
+            adj,
+            height: vec![NONE; n],
+            parent_edge: vec![NONE; n],
+            lowpt: vec![0; m],
+            lowpt2: vec![0; m],
+            nesting: vec![0; m],
+            out_start: Vec::new(),
+            out: Vec::new(),
+            roots: Vec::new(),
+            stack: Vec::new(),
+            stack_bottom: vec![0; m],
+            lowpt_edge: vec![NONE; m],
+            refs: vec![NONE; m],
+            side: vec![1; m],
+        }
+    }
+
+    /// Runs orientation and testing; true when the graph is planar.
+    pub(crate) fn run_test(&mut self) -> bool {
+        let m = self.src.len();
+        if self.n >= 3 && m > 3 * self.n - 6 {
+            return false;
+        }
+        self.orient();
+        self.sort_out_edges(false);
+        self.test()
+    }
+
+    /// Phase 1: DFS orientation, heights, lowpoints and nesting depths.
+    fn orient(&mut self) {
+        let m = self.src.len();
+        let mut oriented = vec![false; m];
+        let mut frames: Vec<(u32, u32)> = Vec::new();
+        for s in 0..self.n {
+            if self.height[s] != NONE {
+                continue;
+            }
+            self.height[s] = 0;
+            self.roots.push(s as u32);
+            frames.push((s as u32, self.adj_start[s]));
+            while let Some(&(v, i)) = frames.last() {
+                let vu = v as usize;
+                if i < self.adj_start[vu + 1] {
+                    let top = frames.len() - 1;
+                    frames[top].1 = i + 1;
+                    let e = self.adj[i as usize] as usize;
+                    if oriented[e] {
+                        continue;
+                    }
+                    oriented[e] = true;
+                    let w = if self.src[e] == v {
+                        self.dst[e]
+                    } else {
+                        self.src[e]
+                    };
+                    self.src[e] = v;
+                    self.dst[e] = w;
+                    self.lowpt[e] = self.height[vu];
+                    self.lowpt2[e] = self.height[vu];
+                    let wu = w as usize;
+                    if self.height[wu] == NONE {
+                        self.parent_edge[wu] = e as u32;
+                        self.height[wu] = self.height[vu] + 1;
+                        frames.push((w, self.adj_start[wu]));
+                    } else {
+                        self.lowpt[e] = self.height[wu];
+                        self.finish_orient_edge(e);
+                    }
+                } else {
+                    frames.pop();
+                    let pe = self.parent_edge[vu];
+                    if pe != NONE {
+                        self.finish_orient_edge(pe as usize);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Nesting depth of `e = (v, w)` and the lowpoint update of v's parent edge.
+    fn finish_orient_edge(&mut self, e: usize) {
+        let v = self.src[e] as usize;
+        let mut nd = 2 * self.lowpt[e] as i64;
+        if self.lowpt2[e] < self.height[v] {
+            nd += 1; // chordal
+        }
+        self.nesting[e] = nd;
+        let pe = self.parent_edge[v];
+        if pe == NONE {
+            return;
+        }
+        let pe = pe as usize;
+        let (le, l2e) = (self.lowpt[e], self.lowpt2[e]);
+        if le < self.lowpt[pe] {
+            self.lowpt2[pe] = self.lowpt[pe].min(l2e);
+            self.lowpt[pe] = le;
+        } else if le > self.lowpt[pe] {
+            self.lowpt2[pe] = self.lowpt2[pe].min(le);
+        } else {
+            self.lowpt2[pe] = self.lowpt2[pe].min(l2e);
+        }
+    }
+
+    /// Bucket-sorts the outgoing edges of every node by (signed) nesting depth.
+    fn sort_out_edges(&mut self, signed: bool) {
+        let m = self.src.len();
+        let offset = if signed { 2 * self.n as i64 + 2 } else { 0 };
+        let buckets = (2 * offset + 2 * self.n as i64 + 4) as usize;
+        let mut count = vec![0u32; buckets + 1];
+        for e in 0..m {
+            count[(self.nesting[e] + offset) as usize + 1] += 1;
+        }
+        for b in 0..buckets {
+            count[b + 1] += count[b];
+        }
+        let mut sorted = vec![0u32; m];
+        for e in 0..m {
+            let b = (self.nesting[e] + offset) as usize;
+            sorted[count[b] as usize] = e as u32;
+            count[b] += 1;
+        }
+        let mut out_start = vec![0u32; self.n + 1];
+        for e in 0..m {
+            out_start[self.src[e] as usize + 1] += 1;
+        }
+        for v in 0..self.n {
+            out_start[v + 1] += out_start[v];
+        }
+        let mut fill: Vec<u32> = out_start[..self.n].to_vec();
+        let mut out = vec![0u32; m];
+        for &e in &sorted {
+            let s = self.src[e as usize] as usize;
+            out[fill[s] as usize] = e;
+            fill[s] += 1;
+        }
+        self.out_start = out_start;
+        self.out = out;
+    }
+
+    fn lowest(&self, p: &ConflictPair) -> u32 {
+        if p.left.is_empty() {
+            return self.lowpt[p.right.low as usize];
+        }
+        if p.right.is_empty() {
+            return self.lowpt[p.left.low as usize];
+        }
+        self.lowpt[p.left.low as usize].min(self.lowpt[p.right.low as usize])
+    }
+
+    fn conflicting(&self, i: &Interval, b: usize) -> bool {
+        !i.is_empty() && self.lowpt[i.high as usize] > self.lowpt[b]
+    }
+
+    /// Phase 2: the testing DFS with the stack of conflict pairs.
+    fn test(&mut self) -> bool {
+        let mut frames: Vec<(u32, u32)> = Vec::new();
+        let roots = std::mem::take(&mut self.roots);
+        for &r in &roots {
+            frames.push((r, self.out_start[r as usize]));
+            while let Some(&(v, i)) = frames.last() {
+                let vu = v as usize;
+                if i < self.out_start[vu + 1] {
+                    let ei = self.out[i as usize] as usize;
+                    self.stack_bottom[ei] = self.stack.len() as u32;
+                    let w = self.dst[ei] as usize;
+                    if self.parent_edge[w] == ei as u32 {
+                        frames.push((w as u32, self.out_start[w]));
+                        continue;
+                    }
+                    self.lowpt_edge[ei] = ei as u32;
+                    self.stack.push(ConflictPair {
+                        left: Interval::EMPTY,
+                        right: Interval {
+                            low: ei as u32,
+                            high: ei as u32,
+                        },
+                    });
+                    if !self.integrate(vu, ei, i) {
+                        self.roots = roots;
+                        return false;
+                    }
+                    let top = frames.len() - 1;
+                    frames[top].1 = i + 1;
+                } else {
+                    frames.pop();
+                    let e = self.parent_edge[vu];
+                    if e != NONE {
+                        self.remove_back_edges(e as usize);
+                        let top = frames.len() - 1;
+                        let (u, j) = frames[top];
+                        if !self.integrate(u as usize, e as usize, j) {
+                            self.roots = roots;
+                            return false;
+                        }
+                        frames[top].1 = j + 1;
+                    }
+                }
+            }
+        }
+        self.roots = roots;
+        true
+    }
+
+    /// After edge `ei` (the `i`-th outgoing edge of `v`) is done: integrate its return edges.
+    fn integrate(&mut self, v: usize, ei: usize, i: u32) -> bool {
+        if self.lowpt[ei] < self.height[v] {
+            let e = self.parent_edge[v] as usize;
+            if i == self.out_start[v] {
+                self.lowpt_edge[e] = self.lowpt_edge[ei];
+            } else if !self.add_constraints(ei, e) {
+                return false;
+            }
+        }
+        true
+    }
+
+    fn add_constraints(&mut self, ei: usize, e: usize) -> bool {
+        let mut p = ConflictPair {
+            left: Interval::EMPTY,
+            right: Interval::EMPTY,
+        };
+        // merge return edges of ei into p.right
+        loop {
+            let mut q = self.stack.pop().expect("conflict pair of ei");
+            if !q.left.is_empty() {
+                q.swap();
+            }
+            if !q.left.is_empty() {
+                return false;
+            }
+            if self.lowpt[q.right.low as usize] > self.lowpt[e] {
+                if p.right.is_empty() {
+                    p.right = q.right;
+                } else {
+                    self.refs[p.right.low as usize] = q.right.high;
+                }
+                p.right.low = q.right.low;
+            } else {
+                self.refs[q.right.low as usize] = self.lowpt_edge[e];
+            }
+            if self.stack.len() as u32 == self.stack_bottom[ei] {
+                break;
+            }
+        }
+        // merge conflicting return edges of earlier siblings into p.left
+        while let Some(top) = self.stack.last() {
+            if !(self.conflicting(&top.left, ei) || self.conflicting(&top.right, ei)) {
+                break;
+            }
+            let mut q = self.stack.pop().expect("non-empty");
+            if self.conflicting(&q.right, ei) {
+                q.swap();
+            }
+            if self.conflicting(&q.right, ei) {
+                return false;
+            }
+            self.refs[p.right.low as usize] = q.right.high;
+            if q.right.low != NONE {
+                p.right.low = q.right.low;
+            }
+            if p.left.is_empty() {
+                p.left = q.left;
+            } else {
+                self.refs[p.left.low as usize] = q.left.high;
+            }
+            p.left.low = q.left.low;
+        }
+        if !(p.left.is_empty() && p.right.is_empty()) {
+            self.stack.push(p);
+        }
+        true
+    }
+
+    fn remove_back_edges(&mut self, e: usize) {
+        let u = self.src[e];
+        let hu = self.height[u as usize];
+        while let Some(top) = self.stack.last() {
+            if self.lowest(top) != hu {
+                break;
+            }
+            let p = self.stack.pop().expect("non-empty");
+            if p.left.low != NONE {
+                self.side[p.left.low as usize] = -1;
+            }
+        }
+        if let Some(mut p) = self.stack.pop() {
+            while p.left.high != NONE && self.dst[p.left.high as usize] == u {
+                p.left.high = self.refs[p.left.high as usize];
+            }
+            if p.left.high == NONE && p.left.low != NONE {
+                self.refs[p.left.low as usize] = p.right.low;
+                self.side[p.left.low as usize] = -1;
+                p.left.low = NONE;
+            }
+            while p.right.high != NONE && self.dst[p.right.high as usize] == u {
+                p.right.high = self.refs[p.right.high as usize];
+            }
+            if p.right.high == NONE && p.right.low != NONE {
+                self.refs[p.right.low as usize] = p.left.low;
+                self.side[p.right.low as usize] = -1;
+                p.right.low = NONE;
+            }
+            self.stack.push(p);
+        }
+        if self.lowpt[e] < hu {
+            if let Some(top) = self.stack.last() {
+                let (hl, hr) = (top.left.high, top.right.high);
+                self.refs[e] = if hl != NONE
+                    && (hr == NONE || self.lowpt[hl as usize] > self.lowpt[hr as usize])
+                {
+                    hl
+                } else {
+                    hr
+                };
+            }
+        }
+    }
+
+    /// Resolves the side of `e` relative to its reference edges (iteratively).
+    fn sign(&mut self, e: usize, chain: &mut Vec<u32>) -> i8 {
+        chain.clear();
+        let mut x = e as u32;
+        while self.refs[x as usize] != NONE {
+            chain.push(x);
+            x = self.refs[x as usize];
+        }
+        for &y in chain.iter().rev() {
+            let y = y as usize;
+            let r = self.refs[y] as usize;
+            self.side[y] *= self.side[r];
+            self.refs[y] = NONE;
+        }
+        self.side[e]
+    }
+
+    /// Phase 3, after a successful [`Lr::run_test`]: the rotation system as,
+    /// for every node, its incident edges in cyclic order, each given as
+    /// `(edge, true)` when the node is the edge's `src` (in DFS orientation).
+    /// Returns the orientation too: `ends[e] = (src, dst)`.
+    pub(crate) fn embed(mut self) -> (Vec<Vec<u32>>, Vec<(u32, u32)>) {
+        let m = self.src.len();
+        let mut chain = Vec::new();
+        for e in 0..m {
+            let s = self.sign(e, &mut chain) as i64;
+            self.nesting[e] *= s;
+        }
+        self.sort_out_edges(true);
+        // doubly linked cyclic lists of darts: dart 2e at src, 2e+1 at dst
+        let mut cw = vec![NONE; 2 * m];
+        let mut ccw = vec![NONE; 2 * m];
+        let mut first = vec![NONE; self.n];
+        fn insert_cw_after(cw: &mut [u32], ccw: &mut [u32], reference: u32, d: u32) {
+            let after = cw[reference as usize];
+            cw[reference as usize] = d;
+            cw[d as usize] = after;
+            ccw[after as usize] = d;
+            ccw[d as usize] = reference;
+        }
+        for v in 0..self.n {
+            let mut prev = NONE;
+            for k in self.out_start[v]..self.out_start[v + 1] {
+                let d = 2 * self.out[k as usize];
+                if prev == NONE {
+                    cw[d as usize] = d;
+                    ccw[d as usize] = d;
+                    first[v] = d;
+                } else {
+                    insert_cw_after(&mut cw, &mut ccw, prev, d);
+                }
+                prev = d;
+            }
+        }
+        let mut left_ref = vec![NONE; self.n];
+        let mut right_ref = vec![NONE; self.n];
+        let mut frames: Vec<(u32, u32)> = Vec::new();
+        let roots = std::mem::take(&mut self.roots);
+        for &r in &roots {
+            frames.push((r, self.out_start[r as usize]));
+            while let Some(&(v, i)) = frames.last() {
+                let vu = v as usize;
+                if i >= self.out_start[vu + 1] {
+                    frames.pop();
+                    continue;
+                }
+                let top = frames.len() - 1;
+                frames[top].1 = i + 1;
+                let ei = self.out[i as usize];
+                let w = self.dst[ei as usize] as usize;
+                let d = 2 * ei + 1; // the dart at w
+                if self.parent_edge[w] == ei {
+                    // add d as first at w
+                    if first[w] == NONE {
+                        cw[d as usize] = d;
+                        ccw[d as usize] = d;
+                    } else {
+                        let before = ccw[first[w] as usize];
+                        insert_cw_after(&mut cw, &mut ccw, before, d);
+                    }
+                    first[w] = d;
+                    left_ref[vu] = 2 * ei;
+                    right_ref[vu] = 2 * ei;
+                    frames.push((w as u32, self.out_start[w]));
+                } else if self.side[ei as usize] == 1 {
+                    insert_cw_after(&mut cw, &mut ccw, right_ref[w], d);
+                } else {
+                    let reference = left_ref[w];
+                    let before = ccw[reference as usize];
+                    insert_cw_after(&mut cw, &mut ccw, before, d);
+                    if first[w] == reference {
+                        first[w] = d;
+                    }
+                    left_ref[w] = d;
+                }
+            }
+        }
+        // read the lists counter-clockwise (the order in which faces are traced
+        // by "next after the twin")
+        let mut rotation = vec![Vec::new(); self.n];
+        for v in 0..self.n {
+            let f = first[v];
+            if f == NONE {
+                continue;
+            }
+            let mut d = f;
+            loop {
+                rotation[v].push(d);
+                d = ccw[d as usize];
+                if d == f {
+                    break;
+                }
+            }
+        }
+        let ends = (0..m).map(|e| (self.src[e], self.dst[e])).collect();
+        (rotation, ends)
+    }
+}

@@ -1,0 +1,98 @@
+//! Planarity, embeddings and Kuratowski certificates on the shared data set.
+
+use steinitz_graph::formats::read_graphs;
+use steinitz_graph::planarity::{
+    is_planar, is_polyhedral, planarity, verify_kuratowski, KuratowskiKind, Planarity,
+};
+use steinitz_graph::Graph;
+
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
+
+fn read(name: &str) -> Vec<steinitz_graph::formats::GraphRecord> {
+    read_graphs(std::path::Path::new(&format!("{DATA}/{name}"))).expect(name)
+}
+
+fn assert_planar_embedding(g: &Graph, what: &str) {
+    match planarity(g) {
+        Planarity::Planar(e) => {
+            assert!(e.matches_graph(g), "{what}: embedding uses other arcs");
+            assert_eq!(e.euler_genus(), 0, "{what}: embedding not genus 0");
+        }
+        Planarity::NonPlanar(k) => panic!("{what}: reported non-planar ({:?})", k.kind),
+    }
+}
+
+#[test]
+fn plantri_sets_are_polyhedral_with_genus_zero_embeddings() {
+    let mut files = Vec::new();
+    for n in 4..=9 {
+        files.push(format!("polyhedral_n{n:02}.txt"));
+    }
+    for n in 4..=11 {
+        files.push(format!("triangulations_n{n:02}.txt"));
+    }
+    for f in files {
+        let recs = read(&f);
+        assert!(!recs.is_empty());
+        for r in &recs {
+            let what = format!("{f}:{}", r.line);
+            let e = r.embedding.as_ref().expect("plantri carries a rotation");
+            assert_eq!(e.euler_genus(), 0, "{what}: plantri rotation not genus 0");
+            assert_planar_embedding(&r.graph, &what);
+            assert!(is_polyhedral(&r.graph), "{what}: not polyhedral");
+            if f.starts_with("triangulations") {
+                let n = r.graph.node_count();
+                assert_eq!(r.graph.arc_count(), 3 * n - 6, "{what}");
+            }
+        }
+    }
+}
+
+#[test]
+fn nonplanar_random_graphs_get_verified_certificates() {
+    let recs = read("nonplanar_random.txt");
+    assert_eq!(recs.len(), 200);
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(format!("{DATA}/nonplanar_random.json")).unwrap(),
+    )
+    .unwrap();
+    let entries = json["graphs"].as_array().unwrap();
+    assert_eq!(entries.len(), 200);
+    let mut same_kind = 0;
+    for (r, entry) in recs.iter().zip(entries) {
+        assert_eq!(entry["line"].as_u64(), Some(r.line as u64));
+        assert_eq!(entry["n"].as_u64(), Some(r.graph.node_count() as u64));
+        assert!(!is_planar(&r.graph), "line {}", r.line);
+        let Planarity::NonPlanar(k) = planarity(&r.graph) else {
+            panic!("line {} reported planar", r.line)
+        };
+        assert!(
+            verify_kuratowski(&r.graph, &k),
+            "line {}: bad certificate",
+            r.line
+        );
+        let kind = match k.kind {
+            KuratowskiKind::K5 => "K5",
+            KuratowskiKind::K33 => "K33",
+        };
+        if Some(kind) == entry["kuratowski_subgraph"].as_str() {
+            same_kind += 1;
+        }
+    }
+    // a different valid certificate is fine; report how often the type agrees
+    eprintln!("Kuratowski type agrees with networkx on {same_kind}/200");
+}
+
+#[test]
+fn planar_not3conn_random_graphs_are_planar_not_polyhedral() {
+    let recs = read("planar_not3conn_random.txt");
+    assert_eq!(recs.len(), 200);
+    for r in &recs {
+        let what = format!("planar_not3conn_random.txt:{}", r.line);
+        assert_planar_embedding(&r.graph, &what);
+        assert!(
+            !is_polyhedral(&r.graph),
+            "{what}: not 3-connected yet polyhedral"
+        );
+    }
+}
