@@ -1,1 +1,355 @@
-//! steinitz-io
+//! steinitz-io: mesh file formats.
+//!
+//! Readers turn a file into a [`RawMesh`], a polygon soup of plain f64
+//! coordinates and 0-based vertex indices, together with the precision of the
+//! source ([`Precision`]) so that the exact kernel can recover the intended
+//! values: text coordinates are parsed with Rust's correctly rounded
+//! `str::parse::<f64>()`, binary f32 values are widened exactly. Readers
+//! never panic; every problem is a [`ReadError`] naming the file, the line
+//! (text) or record (binary), and the reason. Writers take a [`MeshOut`]
+//! and write atomically ([`write_atomically`]).
+//!
+//! | format | read | written | lost on writing |
+//! |---|---|---|---|
+//! | OFF ([`Format::Off`]) | `OFF`/`COFF`/`NOFF`/... header, counts on the header line (OpenSCAD) or the next, `#` comments, polygons; vertex and face colours are skipped | `OFF`, `# comment`, `nV nF 0`, shortest round-trip f64, polygons | nothing (f64 exact) |
+//! | OBJ ([`Format::Obj`]) | `v`, `f` with `a`, `a/b`, `a/b/c`, `a//c`, negative indices; `vn vt g o s usemtl mtllib l ...` skipped | `# comment`, `v`, `f` | nothing (f64 exact) |
+//! | STL ASCII ([`Format::StlAscii`]) | facets (welded into shared vertices), normals ignored | facets with shortest round-trip f64 and float normals | polygons must be triangulated by the caller; unused vertices vanish |
+//! | STL binary ([`Format::StlBinary`]) | 50-byte records, welded, [`Precision::F32`] | f32 records, header from the comment | coordinates rounded to f32; triangles only; unused vertices vanish |
+//! | PLY ([`Format::PlyAscii`], [`Format::PlyBinary`]) | ASCII, binary little and big endian; `vertex` x y z of any scalar type, `face` `vertex_indices`/`vertex_index` list of any integer types; other properties and elements skipped | ASCII or binary little endian, `double x y z`, `list uchar int vertex_indices` | nothing (f64 exact) |
+//! | GLB ([`Format::Glb`]) | not read | [`write_glb`]: positions, normals, morph targets, material colour; [`write_mesh`] writes positions and triangles only | coordinates rounded to f32; triangles only |
+//!
+//! Precision: text formats report [`Precision::F64`] (the decimal text is
+//! the truth and round-trips through f64); binary STL reports
+//! [`Precision::F32`]; binary PLY reports `F32` when every coordinate
+//! property is `float` or an integer type of at most 16 bits (all exact
+//! f32 values), `F64` otherwise. With `F32`, every coordinate `x` satisfies
+//! `x as f32 as f64 == x`.
+
+mod atomic;
+mod error;
+mod glb;
+mod obj;
+mod off;
+mod ply;
+mod stl;
+mod text;
+
+use std::fmt;
+use std::path::Path;
+
+pub use atomic::{write_atomically, write_atomically_with};
+pub use error::{Location, ReadError, ReadErrorKind, WriteError};
+pub use glb::{glb_bytes, write_glb, GlbMesh};
+
+use error::Ctx;
+
+/// A mesh file format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Format {
+    /// Geomview Object File Format (`.off`).
+    Off,
+    /// Wavefront OBJ (`.obj`).
+    Obj,
+    /// ASCII STL (`.stl`).
+    StlAscii,
+    /// Binary STL (`.stl`).
+    StlBinary,
+    /// ASCII PLY (`.ply`).
+    PlyAscii,
+    /// Binary PLY (`.ply`): little endian when written, either endianness when read.
+    PlyBinary,
+    /// Binary glTF 2.0 (`.glb`), written only.
+    Glb,
+}
+
+impl Format {
+    /// Every format, in declaration order.
+    pub const ALL: [Format; 7] = [
+        Format::Off,
+        Format::Obj,
+        Format::StlAscii,
+        Format::StlBinary,
+        Format::PlyAscii,
+        Format::PlyBinary,
+        Format::Glb,
+    ];
+
+    /// The format a file name's extension suggests (case-insensitive):
+    /// `.off`, `.obj`, `.stl` (binary), `.ply` (binary), `.glb`.
+    /// For reading, [`read_mesh`] looks at the content to tell ASCII STL or
+    /// PLY from binary; for writing, these are the defaults.
+    pub fn from_path(path: &Path) -> Option<Format> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        Some(match ext.as_str() {
+            "off" => Format::Off,
+            "obj" => Format::Obj,
+            "stl" => Format::StlBinary,
+            "ply" => Format::PlyBinary,
+            "glb" => Format::Glb,
+            _ => return None,
+        })
+    }
+
+    /// The usual file extension, without the dot.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Format::Off => "off",
+            Format::Obj => "obj",
+            Format::StlAscii | Format::StlBinary => "stl",
+            Format::PlyAscii | Format::PlyBinary => "ply",
+            Format::Glb => "glb",
+        }
+    }
+
+    /// Whether the format stores triangles only (STL, GLB).
+    pub fn triangles_only(self) -> bool {
+        matches!(self, Format::StlAscii | Format::StlBinary | Format::Glb)
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Format::Off => "OFF",
+            Format::Obj => "OBJ",
+            Format::StlAscii => "ASCII STL",
+            Format::StlBinary => "binary STL",
+            Format::PlyAscii => "ASCII PLY",
+            Format::PlyBinary => "binary PLY",
+            Format::Glb => "GLB",
+        })
+    }
+}
+
+impl std::str::FromStr for Format {
+    type Err = String;
+
+    /// Parses a format name as a user would type it: `off`, `obj`, `stl`
+    /// (binary), `stl-ascii`, `stl-binary`, `ply` (binary), `ply-ascii`,
+    /// `ply-binary`, `glb` (case-insensitive; `_` works like `-`).
+    fn from_str(s: &str) -> Result<Format, String> {
+        Ok(match s.to_ascii_lowercase().replace('_', "-").as_str() {
+            "off" => Format::Off,
+            "obj" => Format::Obj,
+            "stl" | "stl-binary" => Format::StlBinary,
+            "stl-ascii" => Format::StlAscii,
+            "ply" | "ply-binary" => Format::PlyBinary,
+            "ply-ascii" => Format::PlyAscii,
+            "glb" => Format::Glb,
+            _ => {
+                return Err(format!(
+                    "unknown mesh format \"{s}\" (known: off, obj, stl, stl-ascii, stl-binary, ply, ply-ascii, ply-binary, glb)"
+                ))
+            }
+        })
+    }
+}
+
+/// The precision of the numbers in the source file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Precision {
+    /// Every coordinate is exactly an f32 value (binary STL, float PLY):
+    /// its shortest f32 round-trip decimal is the intended value.
+    F32,
+    /// Coordinates are f64 values (text parsed correctly rounded, or double
+    /// PLY): their shortest f64 round-trip decimal is the intended value.
+    F64,
+}
+
+/// A polygon soup as read from a file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RawMesh {
+    /// Vertex coordinates, finite.
+    pub positions: Vec<[f64; 3]>,
+    /// Faces as 0-based vertex indices, in file order (OFF/OBJ/PLY polygons;
+    /// STL triangles). Every face has at least 3 indices, all in range;
+    /// repeated indices (degenerate faces) are passed through.
+    pub faces: Vec<Vec<u32>>,
+    /// 1-based source line of each face for text formats; 0 for binary.
+    pub face_lines: Vec<usize>,
+    /// 1-based source line of each vertex for text formats (for STL, the
+    /// first `vertex` line that produced it); 0 for binary.
+    pub vertex_lines: Vec<usize>,
+    /// Precision of the source numbers.
+    pub precision: Precision,
+    /// The format that was read (PLY: ASCII or binary of either endianness).
+    pub format: Format,
+}
+
+/// A mesh to write: polygons over shared vertices.
+///
+/// The STL and GLB writers require triangles and return
+/// [`WriteError::NotTriangle`] naming the first other face; triangulate first.
+#[derive(Debug, Clone, Copy)]
+pub struct MeshOut<'a> {
+    /// Vertex coordinates (finite).
+    pub positions: &'a [[f64; 3]],
+    /// Faces as 0-based indices into `positions`, at least 3 each.
+    pub faces: &'a [Vec<u32>],
+    /// Optional comment (OFF/OBJ `#` lines, PLY `comment` lines, STL solid
+    /// name / binary header, GLB `asset.extras.comment`).
+    pub comment: Option<&'a str>,
+}
+
+/// Tells the format of a file from its name, then from its content: the
+/// extension decides between OFF, OBJ, STL, PLY and GLB; for STL the size
+/// and the `solid` keyword decide ASCII or binary, for PLY the `format` line.
+/// Without a known extension, the content alone decides.
+pub fn detect_format(name: &str, bytes: &[u8]) -> Option<Format> {
+    let by_name = Format::from_path(Path::new(name));
+    let ply = || {
+        let head = &bytes[..bytes.len().min(4096)];
+        let text = String::from_utf8_lossy(head);
+        let format_line = text.lines().find(|l| l.trim_start().starts_with("format"));
+        match format_line.and_then(|l| l.split_ascii_whitespace().nth(1)) {
+            Some("ascii") => Format::PlyAscii,
+            _ => Format::PlyBinary,
+        }
+    };
+    let stl = || {
+        if stl::looks_binary(bytes) {
+            Format::StlBinary
+        } else {
+            Format::StlAscii
+        }
+    };
+    match by_name {
+        Some(Format::StlBinary | Format::StlAscii) => return Some(stl()),
+        Some(Format::PlyBinary | Format::PlyAscii) => return Some(ply()),
+        Some(f) => return Some(f),
+        None => {}
+    }
+    let start = bytes.trim_ascii_start();
+    let first_word: Vec<u8> = start
+        .iter()
+        .take_while(|b| !b.is_ascii_whitespace())
+        .copied()
+        .collect();
+    if bytes.starts_with(b"ply") && matches!(bytes.get(3), Some(b'\n' | b'\r')) {
+        return Some(ply());
+    }
+    if bytes.starts_with(b"glTF") {
+        return Some(Format::Glb);
+    }
+    if first_word.ends_with(b"OFF") {
+        return Some(Format::Off);
+    }
+    if first_word.eq_ignore_ascii_case(b"solid") || stl::looks_binary(bytes) && bytes.len() >= 84 {
+        return Some(stl());
+    }
+    let text = String::from_utf8_lossy(&bytes[..bytes.len().min(65536)]);
+    if text
+        .lines()
+        .any(|l| l.starts_with("v ") || l.starts_with("v\t") || l.starts_with("f "))
+    {
+        return Some(Format::Obj);
+    }
+    None
+}
+
+/// Reads a mesh file, telling its format by [`detect_format`].
+pub fn read_mesh(path: &Path) -> Result<RawMesh, ReadError> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| ReadError {
+        file: name.clone(),
+        location: Location::File,
+        kind: ReadErrorKind::Io(e),
+    })?;
+    let format = detect_format(&name, &bytes).ok_or_else(|| ReadError {
+        file: name.clone(),
+        location: Location::File,
+        kind: ReadErrorKind::UnknownFormat,
+    })?;
+    read_mesh_from(&bytes, format, &name)
+}
+
+/// Reads a mesh from bytes in the given format; `name` is the file name
+/// shown in errors. STL is read strictly as the given kind (ASCII or
+/// binary); for PLY either `PlyAscii` or `PlyBinary` reads any PLY, the
+/// header deciding. [`Format::Glb`] gives [`ReadErrorKind::Unsupported`].
+pub fn read_mesh_from(bytes: &[u8], format: Format, name: &str) -> Result<RawMesh, ReadError> {
+    let ctx = Ctx { file: name };
+    match format {
+        Format::Off => off::read(bytes, ctx),
+        Format::Obj => obj::read(bytes, ctx),
+        Format::StlAscii => stl::read_ascii(bytes, ctx),
+        Format::StlBinary => stl::read_binary(bytes, ctx),
+        Format::PlyAscii | Format::PlyBinary => ply::read(bytes, ctx),
+        Format::Glb => Err(ctx.whole(ReadErrorKind::Unsupported(Format::Glb))),
+    }
+}
+
+/// Checks a mesh before writing: finite coordinates, faces of at least 3
+/// in-range indices, triangles where the format needs them.
+fn validate(mesh: &MeshOut<'_>, format: Format) -> Result<(), WriteError> {
+    if let Some(vertex) = mesh
+        .positions
+        .iter()
+        .position(|p| p.iter().any(|x| !x.is_finite()))
+    {
+        return Err(WriteError::NotFinite { vertex });
+    }
+    let count = mesh.positions.len();
+    for (face, f) in mesh.faces.iter().enumerate() {
+        if f.len() < 3 {
+            return Err(WriteError::FaceTooShort { face, len: f.len() });
+        }
+        if format.triangles_only() && f.len() != 3 {
+            return Err(WriteError::NotTriangle {
+                format,
+                face,
+                len: f.len(),
+            });
+        }
+        if let Some(&index) = f.iter().find(|&&i| i as usize >= count) {
+            return Err(WriteError::IndexOutOfRange { face, index, count });
+        }
+    }
+    Ok(())
+}
+
+/// Encodes a mesh in the given format, in memory (what [`write_mesh`]
+/// writes). GLB gets positions rounded to f32, no normals, a grey material.
+pub fn mesh_bytes(mesh: &MeshOut<'_>, format: Format) -> Result<Vec<u8>, WriteError> {
+    validate(mesh, format)?;
+    Ok(match format {
+        Format::Off => off::write(mesh).into_bytes(),
+        Format::Obj => obj::write(mesh).into_bytes(),
+        Format::StlAscii => stl::write_ascii(mesh).into_bytes(),
+        Format::StlBinary => stl::write_binary(mesh)?,
+        Format::PlyAscii => ply::write_ascii(mesh)?.into_bytes(),
+        Format::PlyBinary => ply::write_binary(mesh)?,
+        Format::Glb => {
+            let positions: Vec<[f32; 3]> =
+                mesh.positions.iter().map(|p| p.map(|x| x as f32)).collect();
+            if let Some(v) = positions
+                .iter()
+                .position(|p| p.iter().any(|x| x.is_infinite()))
+            {
+                return Err(WriteError::TooLarge {
+                    format,
+                    reason: format!("vertex {v} has a coordinate beyond the f32 range"),
+                });
+            }
+            glb_bytes(&GlbMesh {
+                positions,
+                normals: None,
+                indices: mesh.faces.iter().flatten().copied().collect(),
+                morph_targets: Vec::new(),
+                target_names: Vec::new(),
+                weights: Vec::new(),
+                color: [0.8, 0.8, 0.8, 1.0],
+            })?
+        }
+    })
+}
+
+/// Writes a mesh file in the given format, atomically. STL and GLB need
+/// triangles ([`WriteError::NotTriangle`] otherwise).
+pub fn write_mesh(path: &Path, mesh: &MeshOut<'_>, format: Format) -> Result<(), WriteError> {
+    let bytes = mesh_bytes(mesh, format)?;
+    write_atomically(path, &bytes).map_err(|source| WriteError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}

@@ -1,0 +1,127 @@
+//! Wavefront OBJ: reader and writer (geometry only).
+//!
+//! Read: `v x y z [w]` (w and any colour values after it are ignored),
+//! `f` with `a`, `a/b`, `a/b/c` or `a//c` corners, 1-based or negative
+//! (relative) indices; `vn vt vp g o s usemtl mtllib l p` and any other
+//! statements are skipped. Written: `# comment`, `v x y z`, `f a b c ...`.
+
+use crate::error::{Ctx, ReadError, ReadErrorKind};
+use crate::text::{parse_coordinate, parse_integer, push_f64, Lines};
+use crate::{Format, MeshOut, Precision, RawMesh};
+
+/// Reads an OBJ file.
+pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
+    let mut lines = Lines::new(bytes, Some(b'#'));
+    let mut positions: Vec<[f64; 3]> = Vec::new();
+    let mut vertex_lines = Vec::new();
+    let mut faces: Vec<Vec<u32>> = Vec::new();
+    let mut face_lines = Vec::new();
+    while let Some(line) = lines.next_line().map_err(|e| ctx.line_err(e))? {
+        let at = |k| ctx.at_line(line.number, k);
+        let mut it = line.text.split_ascii_whitespace();
+        match it.next() {
+            Some("v") => {
+                let mut p = [0.0; 3];
+                for (k, c) in p.iter_mut().enumerate() {
+                    let token = it.next().ok_or_else(|| {
+                        at(ReadErrorKind::CoordinateCount {
+                            expected: 3,
+                            found: k,
+                        })
+                    })?;
+                    *c = parse_coordinate(token).map_err(at)?;
+                }
+                if positions.len() == u32::MAX as usize {
+                    return Err(at(ReadErrorKind::TooManyVertices));
+                }
+                positions.push(p);
+                vertex_lines.push(line.number);
+            }
+            Some("f") => {
+                let mut face = Vec::new();
+                for corner in it {
+                    let token = corner.split('/').next().unwrap_or_default();
+                    let index = parse_integer(token, "vertex index").map_err(at)?;
+                    let zero_based = match index {
+                        0 => return Err(at(ReadErrorKind::ZeroObjIndex)),
+                        i if i > 0 => i - 1,
+                        i => {
+                            let abs = positions.len() as i64 + i;
+                            if abs < 0 {
+                                return Err(at(ReadErrorKind::RelativeIndexOutOfRange {
+                                    index: i,
+                                    count: positions.len(),
+                                }));
+                            }
+                            abs
+                        }
+                    };
+                    // Forward references are checked once all vertices are known.
+                    let idx = u32::try_from(zero_based).map_err(|_| {
+                        at(ReadErrorKind::IndexOutOfRange {
+                            index,
+                            count: positions.len(),
+                        })
+                    })?;
+                    face.push(idx);
+                }
+                if face.len() < 3 {
+                    return Err(at(ReadErrorKind::FaceTooShort(face.len())));
+                }
+                faces.push(face);
+                face_lines.push(line.number);
+            }
+            _ => {}
+        }
+    }
+    let count = positions.len();
+    for (face, &line) in faces.iter().zip(&face_lines) {
+        if let Some(&bad) = face.iter().find(|&&i| i as usize >= count) {
+            return Err(ctx.at_line(
+                line,
+                ReadErrorKind::IndexOutOfRange {
+                    index: bad as i64 + 1,
+                    count,
+                },
+            ));
+        }
+    }
+    Ok(RawMesh {
+        positions,
+        faces,
+        face_lines,
+        vertex_lines,
+        precision: Precision::F64,
+        format: Format::Obj,
+    })
+}
+
+/// Writes an (already validated) mesh as OBJ text.
+pub(crate) fn write(mesh: &MeshOut<'_>) -> String {
+    let mut out = String::new();
+    if let Some(c) = mesh.comment {
+        for l in c.lines() {
+            out.push_str("# ");
+            out.push_str(l);
+            out.push('\n');
+        }
+    }
+    for p in mesh.positions {
+        out.push_str("v ");
+        push_f64(&mut out, p[0]);
+        out.push(' ');
+        push_f64(&mut out, p[1]);
+        out.push(' ');
+        push_f64(&mut out, p[2]);
+        out.push('\n');
+    }
+    for f in mesh.faces {
+        out.push('f');
+        for i in f {
+            out.push(' ');
+            out.push_str(&(u64::from(*i) + 1).to_string());
+        }
+        out.push('\n');
+    }
+    out
+}

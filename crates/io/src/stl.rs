@@ -1,0 +1,379 @@
+//! STL, ASCII and binary: readers (with vertex welding) and writers.
+//!
+//! STL stores every triangle with its own three corners. Reading welds
+//! corners with equal coordinates into one vertex (`-0` and `0` count as
+//! equal; otherwise equality is bitwise), numbering vertices in order of
+//! first appearance. Binary STL holds f32 values ([`Precision::F32`]);
+//! ASCII STL is parsed as f64 text. Facet normals are ignored when
+//! reading and recomputed (in floating point, for display only) when
+//! writing.
+
+use std::collections::HashMap;
+
+use crate::error::{Ctx, ReadError, ReadErrorKind};
+use crate::text::{capped_capacity, parse_coordinate, push_f64};
+use crate::{Format, MeshOut, Precision, RawMesh};
+
+/// Size of the binary STL header plus the triangle count.
+const BINARY_PREFIX: usize = 84;
+/// Size of one binary STL triangle record.
+const RECORD: usize = 50;
+
+/// Whether `bytes` is a binary STL, judged by size first (84 + 50 n bytes
+/// with n in bytes 80..84), then by the ASCII `solid` keyword.
+pub(crate) fn looks_binary(bytes: &[u8]) -> bool {
+    if bytes.len() >= BINARY_PREFIX {
+        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+        if BINARY_PREFIX as u64 + RECORD as u64 * n == bytes.len() as u64 {
+            return true;
+        }
+    }
+    let start = bytes.trim_ascii_start();
+    let is_solid = start.len() >= 5 && start[..5].eq_ignore_ascii_case(b"solid");
+    let sample = &bytes[..bytes.len().min(1024)];
+    !is_solid || sample.contains(&0)
+}
+
+/// Welds corners into shared vertices.
+struct Welder {
+    map: HashMap<[u64; 3], u32>,
+    positions: Vec<[f64; 3]>,
+    vertex_lines: Vec<usize>,
+}
+
+impl Welder {
+    fn new(capacity: usize) -> Self {
+        Welder {
+            map: HashMap::with_capacity(capacity),
+            positions: Vec::with_capacity(capacity),
+            vertex_lines: Vec::with_capacity(capacity),
+        }
+    }
+
+    /// The vertex number of `p`, new if `p` was not seen before.
+    fn vertex(&mut self, p: [f64; 3], line: usize) -> Result<u32, ReadErrorKind> {
+        // Adding 0.0 turns -0 into +0, so both weld together.
+        let key = p.map(|c| (c + 0.0).to_bits());
+        if let Some(&i) = self.map.get(&key) {
+            return Ok(i);
+        }
+        let i = u32::try_from(self.positions.len()).map_err(|_| ReadErrorKind::TooManyVertices)?;
+        self.map.insert(key, i);
+        self.positions.push(p);
+        self.vertex_lines.push(line);
+        Ok(i)
+    }
+}
+
+/// Reads a binary STL.
+pub(crate) fn read_binary(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
+    if bytes.len() < BINARY_PREFIX {
+        return Err(ctx.whole(ReadErrorKind::Syntax(format!(
+            "binary STL needs at least 84 bytes (header and triangle count), file has {}",
+            bytes.len()
+        ))));
+    }
+    let declared = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+    let body = (bytes.len() - BINARY_PREFIX) as u64;
+    if body != declared * RECORD as u64 {
+        return Err(ctx.whole(ReadErrorKind::StlTriangleCount {
+            declared,
+            holds: body / RECORD as u64,
+            stray: body % RECORD as u64,
+        }));
+    }
+    let n = declared as usize;
+    let mut welder = Welder::new(capped_capacity(n, bytes.len(), RECORD));
+    let mut faces = Vec::with_capacity(n);
+    for (t, rec) in bytes[BINARY_PREFIX..].chunks_exact(RECORD).enumerate() {
+        let mut face = Vec::with_capacity(3);
+        for corner in 0..3 {
+            let mut p = [0.0f64; 3];
+            for (k, c) in p.iter_mut().enumerate() {
+                let o = 12 + corner * 12 + k * 4;
+                let v = f32::from_le_bytes([rec[o], rec[o + 1], rec[o + 2], rec[o + 3]]);
+                if !v.is_finite() {
+                    return Err(ctx.at_record(
+                        "triangle",
+                        t + 1,
+                        ReadErrorKind::NotFinite(v.to_string()),
+                    ));
+                }
+                *c = f64::from(v);
+            }
+            face.push(
+                welder
+                    .vertex(p, 0)
+                    .map_err(|k| ctx.at_record("triangle", t + 1, k))?,
+            );
+        }
+        faces.push(face);
+    }
+    let face_lines = vec![0; faces.len()];
+    Ok(RawMesh {
+        vertex_lines: welder.vertex_lines,
+        positions: welder.positions,
+        faces,
+        face_lines,
+        precision: Precision::F32,
+        format: Format::StlBinary,
+    })
+}
+
+/// Whitespace-separated tokens with their 1-based line numbers.
+struct Tokens<'a, 'c> {
+    bytes: &'a [u8],
+    pos: usize,
+    /// Line of the read position.
+    line: usize,
+    /// Line of the last token returned.
+    last: usize,
+    ctx: Ctx<'c>,
+}
+
+impl<'a> Tokens<'a, '_> {
+    /// The next token and its line, or `Ok(None)` at the end.
+    fn next(&mut self) -> Result<Option<(&'a str, usize)>, ReadError> {
+        while self.pos < self.bytes.len() && self.bytes[self.pos].is_ascii_whitespace() {
+            if self.bytes[self.pos] == b'\n' {
+                self.line += 1;
+            }
+            self.pos += 1;
+        }
+        if self.pos == self.bytes.len() {
+            return Ok(None);
+        }
+        let start = self.pos;
+        while self.pos < self.bytes.len() && !self.bytes[self.pos].is_ascii_whitespace() {
+            self.pos += 1;
+        }
+        self.last = self.line;
+        let text = std::str::from_utf8(&self.bytes[start..self.pos])
+            .map_err(|_| self.ctx.at_line(self.line, ReadErrorKind::NotText))?;
+        Ok(Some((text, self.line)))
+    }
+
+    /// The next token, which must exist inside a solid.
+    fn need(&mut self) -> Result<(&'a str, usize), ReadError> {
+        match self.next()? {
+            Some(t) => Ok(t),
+            None => Err(self.ctx.at_line(
+                self.last,
+                ReadErrorKind::Syntax("file ends inside a solid (no \"endsolid\")".into()),
+            )),
+        }
+    }
+
+    /// The next token, which must be `word` (case-insensitive).
+    fn expect(&mut self, word: &str) -> Result<(), ReadError> {
+        let (t, l) = self.need()?;
+        if t.eq_ignore_ascii_case(word) {
+            Ok(())
+        } else {
+            Err(self.ctx.at_line(
+                l,
+                ReadErrorKind::Syntax(format!("expected \"{word}\", found \"{t}\"")),
+            ))
+        }
+    }
+
+    /// Skips the rest of the current line (a solid's name).
+    fn skip_line(&mut self) {
+        while self.pos < self.bytes.len() && self.bytes[self.pos] != b'\n' {
+            self.pos += 1;
+        }
+    }
+}
+
+/// Reads an ASCII STL (one or more `solid ... endsolid` blocks; facets with
+/// three or more `vertex` lines are taken as polygons).
+pub(crate) fn read_ascii(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
+    let mut tokens = Tokens {
+        bytes,
+        pos: 0,
+        line: 1,
+        last: 1,
+        ctx,
+    };
+    let mut welder = Welder::new(bytes.len() / 100);
+    let mut faces = Vec::new();
+    let mut face_lines = Vec::new();
+    let mut solids = 0usize;
+    loop {
+        match tokens.next()? {
+            None if solids > 0 => break,
+            None => return Err(ctx.whole(ReadErrorKind::Empty)),
+            Some((t, _)) if t.eq_ignore_ascii_case("solid") => tokens.skip_line(),
+            Some((t, l)) => {
+                return Err(ctx.at_line(
+                    l,
+                    ReadErrorKind::Syntax(format!("expected \"solid\", found \"{t}\"")),
+                ))
+            }
+        }
+        solids += 1;
+        loop {
+            let (t, facet_line) = tokens.need()?;
+            if t.eq_ignore_ascii_case("endsolid") {
+                tokens.skip_line();
+                break;
+            }
+            if !t.eq_ignore_ascii_case("facet") {
+                return Err(ctx.at_line(
+                    facet_line,
+                    ReadErrorKind::Syntax(format!(
+                        "expected \"facet\" or \"endsolid\", found \"{t}\""
+                    )),
+                ));
+            }
+            tokens.expect("normal")?;
+            for _ in 0..3 {
+                tokens.need()?;
+            }
+            tokens.expect("outer")?;
+            tokens.expect("loop")?;
+            let mut face = Vec::with_capacity(3);
+            loop {
+                let (t, vline) = tokens.need()?;
+                if t.eq_ignore_ascii_case("endloop") {
+                    if face.len() < 3 {
+                        return Err(ctx.at_line(vline, ReadErrorKind::FaceTooShort(face.len())));
+                    }
+                    break;
+                }
+                if !t.eq_ignore_ascii_case("vertex") {
+                    return Err(ctx.at_line(
+                        vline,
+                        ReadErrorKind::Syntax(format!(
+                            "expected \"vertex\" or \"endloop\", found \"{t}\""
+                        )),
+                    ));
+                }
+                let mut p = [0.0; 3];
+                for (k, c) in p.iter_mut().enumerate() {
+                    let (tok, l) = tokens.need()?;
+                    let word = tok.starts_with(|ch: char| ch.is_ascii_alphabetic())
+                        && !matches!(
+                            tok.to_ascii_lowercase().as_str(),
+                            "nan" | "inf" | "infinity"
+                        );
+                    if word {
+                        return Err(ctx.at_line(
+                            vline,
+                            ReadErrorKind::CoordinateCount {
+                                expected: 3,
+                                found: k,
+                            },
+                        ));
+                    }
+                    *c = parse_coordinate(tok).map_err(|e| ctx.at_line(l, e))?;
+                }
+                face.push(welder.vertex(p, vline).map_err(|k| ctx.at_line(vline, k))?);
+            }
+            tokens.expect("endfacet")?;
+            faces.push(face);
+            face_lines.push(facet_line);
+        }
+    }
+    Ok(RawMesh {
+        vertex_lines: welder.vertex_lines,
+        positions: welder.positions,
+        faces,
+        face_lines,
+        precision: Precision::F64,
+        format: Format::StlAscii,
+    })
+}
+
+/// A unit normal of triangle `t` (zero if degenerate), for display only.
+fn normal(mesh: &MeshOut<'_>, t: &[u32]) -> [f64; 3] {
+    let [a, b, c] = [0, 1, 2].map(|k| mesh.positions[t[k] as usize]);
+    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
+    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    if len > 0.0 && len.is_finite() {
+        n.map(|x| x / len)
+    } else {
+        [0.0; 3]
+    }
+}
+
+/// Writes an (already validated, triangles only) mesh as ASCII STL with
+/// shortest round-trip f64 coordinates.
+pub(crate) fn write_ascii(mesh: &MeshOut<'_>) -> String {
+    let name: String = mesh
+        .comment
+        .and_then(|c| c.lines().next())
+        .unwrap_or("steinitz")
+        .chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect();
+    let mut out = format!("solid {name}\n");
+    for t in mesh.faces {
+        let n = normal(mesh, t);
+        out.push_str("  facet normal ");
+        for (k, x) in n.iter().enumerate() {
+            if k > 0 {
+                out.push(' ');
+            }
+            push_f64(&mut out, *x);
+        }
+        out.push_str("\n    outer loop\n");
+        for &i in t {
+            let p = mesh.positions[i as usize];
+            out.push_str("      vertex ");
+            push_f64(&mut out, p[0]);
+            out.push(' ');
+            push_f64(&mut out, p[1]);
+            out.push(' ');
+            push_f64(&mut out, p[2]);
+            out.push('\n');
+        }
+        out.push_str("    endloop\n  endfacet\n");
+    }
+    out.push_str(&format!("endsolid {name}\n"));
+    out
+}
+
+/// Writes an (already validated, triangles only) mesh as binary STL; the
+/// coordinates are rounded to f32. The 80-byte header holds the comment,
+/// never starting with `solid` (which would suggest ASCII).
+pub(crate) fn write_binary(mesh: &MeshOut<'_>) -> Result<Vec<u8>, crate::WriteError> {
+    let too_large = |reason: String| crate::WriteError::TooLarge {
+        format: Format::StlBinary,
+        reason,
+    };
+    let n = u32::try_from(mesh.faces.len())
+        .map_err(|_| too_large("more than 2^32 - 1 triangles".into()))?;
+    if let Some(v) = mesh
+        .positions
+        .iter()
+        .position(|p| p.iter().any(|&x| (x as f32).is_infinite()))
+    {
+        return Err(too_large(format!(
+            "vertex {v} has a coordinate beyond the f32 range"
+        )));
+    }
+    let mut out = Vec::with_capacity(BINARY_PREFIX + RECORD * mesh.faces.len());
+    let mut header = format!("binary STL: {}", mesh.comment.unwrap_or("steinitz")).into_bytes();
+    header.resize(80, b' ');
+    out.extend_from_slice(&header[..80]);
+    out.extend_from_slice(&n.to_le_bytes());
+    for t in mesh.faces {
+        for x in normal(mesh, t) {
+            out.extend_from_slice(&(x as f32).to_le_bytes());
+        }
+        for &i in t {
+            for x in mesh.positions[i as usize] {
+                out.extend_from_slice(&(x as f32).to_le_bytes());
+            }
+        }
+        out.extend_from_slice(&0u16.to_le_bytes());
+    }
+    Ok(out)
+}

@@ -1,0 +1,156 @@
+//! Helpers shared by the text readers and writers: line splitting with
+//! comments, token parsing (correctly rounded via `str::parse::<f64>`), and
+//! shortest round-trip number formatting.
+
+use crate::error::ReadErrorKind;
+
+/// One non-blank line of a text file, comments removed.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Line<'a> {
+    /// 1-based line number.
+    pub number: usize,
+    /// The text, without the comment and the line end.
+    pub text: &'a str,
+}
+
+/// Iterates over the non-blank lines of a text file, stripping everything
+/// from the comment byte (if any) to the end of each line.
+pub(crate) struct Lines<'a> {
+    rest: &'a [u8],
+    number: usize,
+    comment: Option<u8>,
+}
+
+impl<'a> Lines<'a> {
+    /// Lines of `bytes`; `comment` starts a comment that runs to the line end.
+    pub fn new(bytes: &'a [u8], comment: Option<u8>) -> Self {
+        Lines {
+            rest: bytes,
+            number: 0,
+            comment,
+        }
+    }
+
+    /// The next non-blank line, `Ok(None)` at the end, or the line number of
+    /// a line that is not UTF-8.
+    pub fn next_line(&mut self) -> Result<Option<Line<'a>>, (usize, ReadErrorKind)> {
+        while !self.rest.is_empty() {
+            self.number += 1;
+            let (raw, rest) = match self.rest.iter().position(|&b| b == b'\n') {
+                Some(i) => (&self.rest[..i], &self.rest[i + 1..]),
+                None => (self.rest, &self.rest[self.rest.len()..]),
+            };
+            self.rest = rest;
+            let raw = match self.comment.and_then(|c| raw.iter().position(|&b| b == c)) {
+                Some(i) => &raw[..i],
+                None => raw,
+            };
+            let text =
+                std::str::from_utf8(raw).map_err(|_| (self.number, ReadErrorKind::NotText))?;
+            if !text.trim_ascii().is_empty() {
+                return Ok(Some(Line {
+                    number: self.number,
+                    text,
+                }));
+            }
+        }
+        Ok(None)
+    }
+}
+
+/// Parses a coordinate: correctly rounded decimal to f64, finite.
+pub(crate) fn parse_coordinate(token: &str) -> Result<f64, ReadErrorKind> {
+    match token.parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        Ok(_) => Err(ReadErrorKind::NotFinite(token.to_string())),
+        Err(_) => Err(ReadErrorKind::NotANumber(token.to_string())),
+    }
+}
+
+/// Parses a signed integer token (`what` names it in the error).
+pub(crate) fn parse_integer(token: &str, what: &'static str) -> Result<i64, ReadErrorKind> {
+    token
+        .parse::<i64>()
+        .map_err(|_| ReadErrorKind::NotAnInteger {
+            what,
+            token: token.to_string(),
+        })
+}
+
+/// Parses a non-negative count token.
+pub(crate) fn parse_count(token: &str, what: &'static str) -> Result<usize, ReadErrorKind> {
+    token
+        .parse::<usize>()
+        .map_err(|_| ReadErrorKind::NotAnInteger {
+            what,
+            token: token.to_string(),
+        })
+}
+
+/// Checks a 0-based index against the vertex count and narrows it to `u32`.
+pub(crate) fn check_index(index: i64, count: usize) -> Result<u32, ReadErrorKind> {
+    if index < 0 || index as u64 >= count as u64 {
+        return Err(ReadErrorKind::IndexOutOfRange { index, count });
+    }
+    u32::try_from(index).map_err(|_| ReadErrorKind::IndexOutOfRange { index, count })
+}
+
+/// Appends `x` in the shortest decimal that parses back to the same f64:
+/// plain notation for moderate magnitudes, exponent notation (`1e-300`)
+/// for very small or very large ones. `-0` stays `-0`.
+pub(crate) fn push_f64(out: &mut String, x: f64) {
+    use std::fmt::Write;
+    let a = x.abs();
+    if a == 0.0 || (1e-5..1e16).contains(&a) {
+        let _ = write!(out, "{x}");
+    } else {
+        let _ = write!(out, "{x:e}");
+    }
+}
+
+/// Capacity to reserve for `declared` items when the input has `available`
+/// bytes and each item needs at least `min_bytes`: never trusts a header
+/// count beyond what the file could hold.
+pub(crate) fn capped_capacity(declared: usize, available: usize, min_bytes: usize) -> usize {
+    declared.min(available / min_bytes.max(1) + 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formatting_round_trips_and_is_short() {
+        for &x in &[
+            0.1,
+            -0.0,
+            1e-300,
+            1.5e300,
+            123456.789,
+            1e16,
+            9.99e15,
+            1e-5,
+            3.0,
+            f64::MIN_POSITIVE,
+        ] {
+            let mut s = String::new();
+            push_f64(&mut s, x);
+            let back: f64 = s.parse().unwrap();
+            assert_eq!(back.to_bits(), x.to_bits(), "{s}");
+            assert!(s.len() <= 24, "{s}");
+        }
+        let mut s = String::new();
+        push_f64(&mut s, 0.1);
+        assert_eq!(s, "0.1");
+    }
+
+    #[test]
+    fn lines_skip_blank_and_comments() {
+        let mut l = Lines::new(b"a\n\n# c\r\n  b # x\r\n", Some(b'#'));
+        let a = l.next_line().unwrap().unwrap();
+        assert_eq!((a.number, a.text), (1, "a"));
+        let b = l.next_line().unwrap().unwrap();
+        assert_eq!((b.number, b.text.trim()), (4, "b"));
+        assert!(l.next_line().unwrap().is_none());
+    }
+}
