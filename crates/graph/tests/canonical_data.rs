@@ -1,0 +1,210 @@
+//! Canonical codes of the plantri sets: distinct within a file, as many as
+//! plantri's counts, invariant under relabelling, automorphism counts
+//! confirmed by brute force for small n.
+
+use std::collections::HashSet;
+use steinitz_graph::canonical::{
+    automorphism_count, canonical_code, graph_canonical_form, map_canonical, map_canonical_code,
+    polyhedral_isomorphic, GRAPH_CANON_BUDGET,
+};
+use steinitz_graph::formats::{read_graphs, GraphRecord};
+use steinitz_graph::Graph;
+
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
+
+fn read(name: &str) -> Vec<GraphRecord> {
+    read_graphs(std::path::Path::new(&format!("{DATA}/{name}"))).expect(name)
+}
+
+fn counts() -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(format!("{DATA}/counts.json")).unwrap()).unwrap()
+}
+
+/// Small deterministic generator (xorshift64*).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn below(&mut self, k: usize) -> usize {
+        (self.next() % k as u64) as usize
+    }
+}
+
+/// A copy of `g` with nodes permuted, arcs shuffled and arc ends swapped at random.
+fn relabel(g: &Graph, rng: &mut Rng) -> Graph {
+    let n = g.node_count();
+    let mut perm: Vec<usize> = (0..n).collect();
+    for i in (1..n).rev() {
+        perm.swap(i, rng.below(i + 1));
+    }
+    let mut arcs: Vec<(usize, usize)> = g
+        .arcs()
+        .iter()
+        .map(|a| {
+            let (u, v) = (perm[a.ends[0]], perm[a.ends[1]]);
+            if rng.below(2) == 0 {
+                (u, v)
+            } else {
+                (v, u)
+            }
+        })
+        .collect();
+    for i in (1..arcs.len()).rev() {
+        arcs.swap(i, rng.below(i + 1));
+    }
+    Graph::from_arcs(n, arcs)
+}
+
+fn files() -> Vec<(String, &'static str, usize)> {
+    let mut f = Vec::new();
+    for n in 4..=9 {
+        f.push((format!("polyhedral_n{n:02}.txt"), "polyhedral", n));
+    }
+    for n in 4..=11 {
+        f.push((format!("triangulations_n{n:02}.txt"), "triangulations", n));
+    }
+    f
+}
+
+#[test]
+fn codes_are_distinct_and_match_plantri_counts() {
+    let counts = counts();
+    for (file, kind, n) in files() {
+        let recs = read(&file);
+        let mut seen = HashSet::new();
+        for r in &recs {
+            let code = canonical_code(&r.graph).unwrap_or_else(|| panic!("{file}:{}", r.line));
+            // the embedding found by the planarity test equals plantri's up to mirror
+            let plantri_code = map_canonical_code(r.embedding.as_ref().unwrap(), true);
+            assert_eq!(code, plantri_code, "{file}:{}", r.line);
+            assert!(seen.insert(code), "{file}:{}: duplicate code", r.line);
+        }
+        let expected = counts[kind][n.to_string()]["count"].as_u64().unwrap();
+        assert_eq!(seen.len() as u64, expected, "{file}");
+    }
+}
+
+#[test]
+fn relabelled_copies_get_the_same_code_and_automorphism_count() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    for (file, _, _) in files() {
+        let recs = read(&file);
+        // every graph of the small files, a sample of the big ones
+        let step = (recs.len() / 300).max(1);
+        for r in recs.iter().step_by(step) {
+            let h = relabel(&r.graph, &mut rng);
+            assert_eq!(
+                canonical_code(&r.graph),
+                canonical_code(&h),
+                "{file}:{}",
+                r.line
+            );
+            assert_eq!(automorphism_count(&r.graph), automorphism_count(&h));
+            assert_eq!(polyhedral_isomorphic(&r.graph, &h), Some(true));
+        }
+    }
+}
+
+#[test]
+fn different_graphs_are_not_isomorphic() {
+    let recs = read("polyhedral_n07.txt");
+    for (i, a) in recs.iter().enumerate() {
+        for b in &recs[i + 1..] {
+            assert_eq!(polyhedral_isomorphic(&a.graph, &b.graph), Some(false));
+        }
+    }
+}
+
+fn brute_force_automorphisms(g: &Graph) -> u128 {
+    let n = g.node_count();
+    let mut adj = vec![vec![false; n]; n];
+    for a in g.arcs() {
+        adj[a.ends[0]][a.ends[1]] = true;
+        adj[a.ends[1]][a.ends[0]] = true;
+    }
+    let mut perm: Vec<usize> = (0..n).collect();
+    let mut count = 0;
+    // Heap's algorithm over all permutations
+    fn rec(k: usize, perm: &mut Vec<usize>, adj: &[Vec<bool>], count: &mut u128) {
+        if k == 1 {
+            let n = perm.len();
+            if (0..n).all(|u| (0..n).all(|v| adj[u][v] == adj[perm[u]][perm[v]])) {
+                *count += 1;
+            }
+            return;
+        }
+        for i in 0..k {
+            rec(k - 1, perm, adj, count);
+            if k % 2 == 0 {
+                perm.swap(i, k - 1);
+            } else {
+                perm.swap(0, k - 1);
+            }
+        }
+    }
+    rec(n, &mut perm, &adj, &mut count);
+    count
+}
+
+#[test]
+fn automorphism_counts_agree_with_brute_force() {
+    for file in [
+        "polyhedral_n04.txt",
+        "polyhedral_n05.txt",
+        "polyhedral_n06.txt",
+        "polyhedral_n07.txt",
+        "triangulations_n07.txt",
+        "triangulations_n08.txt",
+    ] {
+        for r in read(file) {
+            assert_eq!(
+                automorphism_count(&r.graph),
+                Some(brute_force_automorphisms(&r.graph)),
+                "{file}:{}",
+                r.line
+            );
+            // orientation-preserving ones alone: half, or all for chiral maps
+            let rot = map_canonical(r.embedding.as_ref().unwrap(), false).automorphisms;
+            let all = automorphism_count(&r.graph).unwrap();
+            assert!(rot == all || 2 * rot == all, "{file}:{}", r.line);
+        }
+    }
+}
+
+#[test]
+fn general_canonical_form_separates_plantri_classes_and_ignores_labels() {
+    let mut rng = Rng(12345);
+    for file in ["polyhedral_n08.txt", "triangulations_n10.txt"] {
+        let recs = read(file);
+        let mut seen = HashSet::new();
+        for r in &recs {
+            let c = graph_canonical_form(&r.graph, GRAPH_CANON_BUDGET).unwrap();
+            let h = relabel(&r.graph, &mut rng);
+            assert_eq!(c, graph_canonical_form(&h, GRAPH_CANON_BUDGET).unwrap());
+            assert!(seen.insert(c), "{file}:{}", r.line);
+        }
+    }
+}
+
+#[test]
+fn general_canonical_form_on_not_3_connected_graphs() {
+    let mut rng = Rng(777);
+    let recs = read("planar_not3conn_random.txt");
+    for r in &recs {
+        assert!(canonical_code(&r.graph).is_none());
+        let c = graph_canonical_form(&r.graph, GRAPH_CANON_BUDGET).unwrap();
+        for _ in 0..2 {
+            let h = relabel(&r.graph, &mut rng);
+            assert_eq!(
+                c,
+                graph_canonical_form(&h, GRAPH_CANON_BUDGET).unwrap(),
+                "line {}",
+                r.line
+            );
+        }
+    }
+}
