@@ -1,0 +1,96 @@
+//! Random planar graph generators shared by the planarity tests and the benchmark.
+#![allow(dead_code)]
+
+use std::collections::HashMap;
+
+/// Small deterministic generator (xorshift64*).
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    /// Uniform in `0..k` (k > 0).
+    pub fn below(&mut self, k: usize) -> usize {
+        (self.next_u64() % k as u64) as usize
+    }
+    /// True with probability `p`.
+    pub fn chance(&mut self, p: f64) -> bool {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 > 1.0 - p
+    }
+}
+
+/// A random triangulation of the sphere with `n >= 3` nodes: points inserted
+/// into random faces, then `flips` random edge flips. Edges as `(u, v)`, `u < v`.
+pub fn random_triangulation(n: usize, flips: usize, rng: &mut Rng) -> Vec<(usize, usize)> {
+    assert!(n >= 3);
+    let mut faces: Vec<[usize; 3]> = vec![[0, 1, 2], [0, 2, 1]];
+    let mut dir: HashMap<(usize, usize), usize> = HashMap::new();
+    let set = |dir: &mut HashMap<(usize, usize), usize>, f: [usize; 3], id: usize| {
+        dir.insert((f[0], f[1]), id);
+        dir.insert((f[1], f[2]), id);
+        dir.insert((f[2], f[0]), id);
+    };
+    set(&mut dir, faces[0], 0);
+    set(&mut dir, faces[1], 1);
+    for x in 3..n {
+        let fi = rng.below(faces.len());
+        let [a, b, c] = faces[fi];
+        let f1 = [a, b, x];
+        let f2 = [b, c, x];
+        let f3 = [c, a, x];
+        faces[fi] = f1;
+        set(&mut dir, f1, fi);
+        faces.push(f2);
+        set(&mut dir, f2, faces.len() - 1);
+        faces.push(f3);
+        set(&mut dir, f3, faces.len() - 1);
+    }
+    for _ in 0..flips {
+        let fi = rng.below(faces.len());
+        let k = rng.below(3);
+        let f = faces[fi];
+        let (a, b, c) = (f[k], f[(k + 1) % 3], f[(k + 2) % 3]);
+        let gi = dir[&(b, a)];
+        let g = faces[gi];
+        let j = (0..3).find(|&j| g[j] == b).unwrap();
+        assert_eq!(g[(j + 1) % 3], a);
+        let d = g[(j + 2) % 3];
+        if c == d || dir.contains_key(&(c, d)) {
+            continue;
+        }
+        dir.remove(&(a, b));
+        dir.remove(&(b, a));
+        let nf = [a, d, c];
+        let ng = [d, b, c];
+        faces[fi] = nf;
+        faces[gi] = ng;
+        set(&mut dir, nf, fi);
+        set(&mut dir, ng, gi);
+    }
+    let mut edges: Vec<(usize, usize)> = dir.keys().filter(|(u, v)| u < v).copied().collect();
+    edges.sort_unstable();
+    edges
+}
+
+/// A random planar graph: a random triangulation with each edge dropped with probability `drop`.
+pub fn random_planar(n: usize, drop: f64, rng: &mut Rng) -> Vec<(usize, usize)> {
+    let flips = 2 * n;
+    random_triangulation(n, flips, rng)
+        .into_iter()
+        .filter(|_| !rng.chance(drop))
+        .collect()
+}
+
+/// The `n m u1 v1 ...` line of an edge list.
+pub fn edge_line(n: usize, edges: &[(usize, usize)]) -> String {
+    let mut s = format!("{} {}", n, edges.len());
+    for (u, v) in edges {
+        s.push_str(&format!(" {u} {v}"));
+    }
+    s
+}
