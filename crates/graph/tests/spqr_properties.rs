@@ -1,0 +1,122 @@
+//! Property tests of the SPQR tree against brute force on random
+//! biconnected multigraphs (ear decompositions, glued wheels).
+
+mod spqr_support;
+
+use proptest::prelude::*;
+use spqr_support::*;
+use steinitz_graph::spqr::{is_triconnected, separation_pairs, spqr_tree, SpqrKind};
+use steinitz_graph::Graph;
+
+/// Separation-pair facts of a simple biconnected graph checked by brute force.
+fn check_separation_pairs(g: &Graph) {
+    let t = spqr_tree(g).expect("biconnected");
+    let pairs = separation_pairs(g).expect("biconnected");
+    for &(a, b) in &pairs {
+        assert!(
+            separates(g, a, b),
+            "virtual pair ({a}, {b}) does not separate"
+        );
+    }
+    let long_cycle = t.nodes.len() == 1
+        && t.nodes[0].kind == SpqrKind::S
+        && t.nodes[0].skeleton.graph.node_count() >= 4;
+    assert_eq!(
+        has_separation_pair_bf(g),
+        !t.edges.is_empty() || long_cycle,
+        "separation pair existence"
+    );
+    assert_eq!(is_triconnected(g), is_triconnected_bf(g), "is_triconnected");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn ear_multigraphs_rebuild(seed in any::<u64>(), cycle in 2usize..7, ears in 0usize..12, inner in 0usize..3) {
+        let mut rng = Rng(seed);
+        let g = shuffle(&random_ears(&mut rng, cycle, ears, inner), &mut rng);
+        let t = spqr_tree(&g).expect("ear decompositions are biconnected");
+        validate_tree(&g, &t, 12);
+    }
+
+    #[test]
+    fn glued_wheels_rebuild(seed in any::<u64>(), pieces in 1usize..7) {
+        let mut rng = Rng(seed);
+        let g = shuffle(&random_glued(&mut rng, pieces), &mut rng);
+        let t = spqr_tree(&g).expect("2-sums of wheels are biconnected");
+        validate_tree(&g, &t, 12);
+    }
+
+    #[test]
+    fn simple_graphs_separation_pairs(seed in any::<u64>(), cycle in 3usize..8, ears in 0usize..10) {
+        let mut rng = Rng(seed);
+        let g = random_ears(&mut rng, cycle, ears, 2);
+        let (s, _) = g.simplified();
+        let s = shuffle(&s, &mut rng);
+        let t = spqr_tree(&s).expect("simplification keeps biconnectivity");
+        validate_tree(&s, &t, 12);
+        check_separation_pairs(&s);
+    }
+
+    #[test]
+    fn glued_simple_separation_pairs(seed in any::<u64>(), pieces in 1usize..4) {
+        let mut rng = Rng(seed);
+        let (s, _) = random_glued(&mut rng, pieces).simplified();
+        let s = shuffle(&s, &mut rng);
+        check_separation_pairs(&s);
+    }
+
+    #[test]
+    fn is_triconnected_matches_brute_force(seed in any::<u64>(), n in 1usize..9, extra in 0usize..20) {
+        let mut rng = Rng(seed);
+        let g = random_connected(&mut rng, n, extra, true);
+        prop_assert_eq!(is_triconnected(&g), is_triconnected_bf(&g.simplified().0));
+    }
+}
+
+#[test]
+fn dense_random_graphs() {
+    // Dense simple graphs: mostly one R-node, sometimes with P/S pieces.
+    let mut rng = Rng(7);
+    for _ in 0..300 {
+        let n = 4 + rng.below(8);
+        let g = random_connected(&mut rng, n, 3 * n, false);
+        let (s, _) = g.simplified();
+        if !steinitz_graph::biconnected::is_biconnected(&s) {
+            continue;
+        }
+        let t = spqr_tree(&s).unwrap();
+        validate_tree(&s, &t, 12);
+        check_separation_pairs(&s);
+    }
+}
+
+#[test]
+fn large_graphs_do_not_overflow_the_stack() {
+    // A long cycle with nested chords and a long ladder: deep DFS paths.
+    let n = 200_000;
+    let mut arcs: Vec<(usize, usize)> = (0..n).map(|i| (i, (i + 1) % n)).collect();
+    for i in (0..n - 10).step_by(7) {
+        arcs.push((i, i + 5));
+    }
+    let g = Graph::from_arcs(n, arcs);
+    let t = spqr_tree(&g).unwrap();
+    validate_tree(&g, &t, 0);
+    let k = 100_000;
+    let mut ladder = Vec::new();
+    for i in 0..k {
+        ladder.push((2 * i, 2 * i + 1));
+        if i + 1 < k {
+            ladder.push((2 * i, 2 * i + 2));
+            ladder.push((2 * i + 1, 2 * i + 3));
+        }
+    }
+    let g = Graph::from_arcs(2 * k, ladder);
+    let t = spqr_tree(&g).unwrap();
+    validate_tree(&g, &t, 0);
+    let s = t.summary();
+    assert_eq!(s.r_nodes, 0);
+    assert_eq!(s.s_nodes, k - 1);
+    assert_eq!(s.p_nodes, k - 2);
+}
