@@ -333,49 +333,7 @@ pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
 /// Steinitz' criterion for the graph of a convex polyhedron: simple,
 /// planar and 3-connected (at least 4 nodes).
 pub fn is_polyhedral(g: &Graph) -> bool {
-    g.node_count() >= 4 && g.is_simple() && is_planar(g) && triconnected(g)
-}
-
-/// 3-connectivity (TEMPORARY O(n·m) check until `spqr::is_triconnected` lands):
-/// at least 4 nodes, connected, and no node whose removal leaves a cut node.
-fn triconnected(g: &Graph) -> bool {
-    let n = g.node_count();
-    if n < 4 || !g.is_connected() {
-        return false;
-    }
-    (0..n).all(|x| {
-        let mut map = vec![usize::MAX; n];
-        let mut k = 0;
-        for (v, slot) in map.iter_mut().enumerate() {
-            if v != x {
-                *slot = k;
-                k += 1;
-            }
-        }
-        let h = Graph::from_arcs(
-            n - 1,
-            g.arcs()
-                .iter()
-                .filter(|a| a.ends[0] != x && a.ends[1] != x)
-                .map(|a| (map[a.ends[0]], map[a.ends[1]])),
-        );
-        h.is_connected() && crate::biconnected::articulation_points(&h).is_empty()
-    })
-}
-
-/// Whether the plane embedding of `g` is unique up to mirror image, decided
-/// only where Whitney's theorem decides it: `Some(true)` for polyhedral
-/// graphs (simple, planar, 3-connected), `None` for everything else. For
-/// graphs that are not 3-connected the answer depends on the SPQR tree
-/// (e.g. a subdivided K4 is not 3-connected yet has a unique embedding, a
-/// P-node with three or more branches or an R-node meeting a cut admits
-/// several), which this function does not analyse.
-pub fn embedding_unique_up_to_mirror(g: &Graph) -> Option<bool> {
-    if is_polyhedral(g) {
-        Some(true)
-    } else {
-        None
-    }
+    g.node_count() >= 4 && g.is_simple() && is_planar(g) && crate::spqr::is_triconnected(g)
 }
 
 #[cfg(test)]
