@@ -85,8 +85,8 @@ pub enum ReadErrorKind {
     /// The header of the file is malformed.
     #[error("bad {format} header: {reason}")]
     BadHeader {
-        /// The format whose header is bad.
-        format: Format,
+        /// The format whose header is bad (`"OFF"`, `"PLY"`).
+        format: &'static str,
         /// What is wrong with it.
         reason: String,
     },

@@ -234,7 +234,7 @@ pub fn detect_format(name: &str, bytes: &[u8]) -> Option<Format> {
     if first_word.ends_with(b"OFF") {
         return Some(Format::Off);
     }
-    if first_word.eq_ignore_ascii_case(b"solid") || stl::looks_binary(bytes) && bytes.len() >= 84 {
+    if first_word.eq_ignore_ascii_case(b"solid") || stl::size_matches(bytes) {
         return Some(stl());
     }
     let text = String::from_utf8_lossy(&bytes[..bytes.len().min(65536)]);

@@ -16,7 +16,7 @@ use crate::{Format, MeshOut, Precision, RawMesh};
 
 fn bad_header(reason: String) -> ReadErrorKind {
     ReadErrorKind::BadHeader {
-        format: Format::Off,
+        format: "OFF",
         reason,
     }
 }

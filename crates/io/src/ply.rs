@@ -111,7 +111,7 @@ struct Header {
 
 fn bad(reason: impl Into<String>) -> ReadErrorKind {
     ReadErrorKind::BadHeader {
-        format: Format::PlyAscii,
+        format: "PLY",
         reason: reason.into(),
     }
 }

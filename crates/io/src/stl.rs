@@ -22,16 +22,22 @@ const RECORD: usize = 50;
 /// Whether `bytes` is a binary STL, judged by size first (84 + 50 n bytes
 /// with n in bytes 80..84), then by the ASCII `solid` keyword.
 pub(crate) fn looks_binary(bytes: &[u8]) -> bool {
-    if bytes.len() >= BINARY_PREFIX {
-        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
-        if BINARY_PREFIX as u64 + RECORD as u64 * n == bytes.len() as u64 {
-            return true;
-        }
+    if size_matches(bytes) {
+        return true;
     }
     let start = bytes.trim_ascii_start();
     let is_solid = start.len() >= 5 && start[..5].eq_ignore_ascii_case(b"solid");
     let sample = &bytes[..bytes.len().min(1024)];
     !is_solid || sample.contains(&0)
+}
+
+/// Whether the file size is exactly 84 + 50 n, n being the count in bytes 80..84.
+pub(crate) fn size_matches(bytes: &[u8]) -> bool {
+    if bytes.len() < BINARY_PREFIX {
+        return false;
+    }
+    let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+    BINARY_PREFIX as u64 + RECORD as u64 * n == bytes.len() as u64
 }
 
 /// Welds corners into shared vertices.
