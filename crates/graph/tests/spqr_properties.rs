@@ -120,3 +120,70 @@ fn large_graphs_do_not_overflow_the_stack() {
     assert_eq!(s.s_nodes, k - 1);
     assert_eq!(s.p_nodes, k - 2);
 }
+
+#[test]
+fn generators_produce_all_node_kinds() {
+    // Guards the generators: the random trees above really mix S, P and R.
+    let (mut s, mut p, mut r, mut deep) = (0, 0, 0, 0);
+    for seed in 0..200 {
+        let mut rng = Rng(seed);
+        let g = random_glued(&mut rng, 5);
+        let sum = spqr_tree(&g).unwrap().summary();
+        s += sum.s_nodes;
+        p += sum.p_nodes;
+        r += sum.r_nodes;
+        let g = random_ears(&mut rng, 4, 10, 2);
+        let t = spqr_tree(&g).unwrap();
+        if t.nodes.len() >= 4 {
+            deep += 1;
+        }
+    }
+    assert!(
+        s > 50 && p > 50 && r > 200 && deep > 50,
+        "{s} {p} {r} {deep}"
+    );
+}
+
+#[test]
+fn validator_rejects_broken_trees() {
+    let mut rng = Rng(11);
+    let g = random_glued(&mut rng, 4);
+    let t = spqr_tree(&g).unwrap();
+    assert!(t.edges.len() >= 3);
+    let fails = |t: steinitz_graph::spqr::SpqrTree| {
+        let g = g.clone();
+        std::panic::catch_unwind(move || validate_tree(&g, &t, 12)).is_err()
+    };
+    // Wrong kind.
+    let mut bad = t.clone();
+    let i = bad
+        .nodes
+        .iter()
+        .position(|n| n.kind == SpqrKind::R)
+        .unwrap();
+    bad.nodes[i].kind = SpqrKind::S;
+    assert!(fails(bad));
+    // A real arc moved to other ends.
+    let mut bad = t.clone();
+    let sk = &mut bad.nodes[i].skeleton;
+    let arcs: Vec<(usize, usize)> = sk
+        .graph
+        .arcs()
+        .iter()
+        .enumerate()
+        .map(|(k, a)| {
+            if k == 0 {
+                (a.ends[1], a.ends[1] ^ 1)
+            } else {
+                (a.ends[0], a.ends[1])
+            }
+        })
+        .collect();
+    sk.graph = Graph::from_arcs(sk.graph.node_count(), arcs);
+    assert!(fails(bad));
+    // A wrong node label.
+    let mut bad = t.clone();
+    bad.nodes[i].skeleton.nodes.swap(0, 1);
+    assert!(fails(bad));
+    assert!(!fails(t));
+}
