@@ -1,1 +1,208 @@
-//! steinitz-render
+//! steinitz-render: pictures of polyhedra and of their dual spherical images, as PNG and SVG.
+//!
+//! Input is plain floating-point geometry ([`RenderMesh`], [`DualImage`]); pictures are for display only.
+//! PNG pictures come from a small software rasterizer (ear-clipped faces, supersampled depth buffer, flat
+//! Lambert shading) with depth-tested, anti-aliased edges drawn by tiny-skia and labels in a built-in
+//! stroke font, so no system fonts are needed. SVG pictures draw the faces by the painter's algorithm and
+//! take the visible and hidden edge pieces from the same depth buffer.
+
+mod camera;
+mod dual;
+mod edges;
+mod error;
+mod font;
+mod layout;
+mod model;
+mod painter;
+mod raster;
+pub mod samples;
+mod solid;
+mod triangulate;
+mod vecmath;
+mod view;
+
+pub use error::RenderError;
+pub use model::{DualImage, RenderFace, RenderMesh};
+pub use solid::DEFAULT_FACE_COLOR;
+pub use triangulate::{triangulate_face, triangulate_polygon};
+pub use view::{auto_view, HiddenEdges, View};
+
+use layout::Layout;
+use painter::{PngPainter, SvgPainter};
+use tiny_skia::Pixmap;
+
+/// Supersampling factor per axis for PNG faces: 3 up to ~2 megapixels, then less.
+fn png_supersampling(view: &View) -> usize {
+    let pixels = view.width as u64 * view.height as u64;
+    if pixels <= 2_000_000 {
+        3
+    } else if pixels <= 8_000_000 {
+        2
+    } else {
+        1
+    }
+}
+
+/// Supersampling used for the SVG visibility raster (only edges depend on it).
+const SVG_SUPERSAMPLING: usize = 2;
+
+/// A white pixmap of the view's size.
+fn white_pixmap(view: &View) -> Result<PngPainter, RenderError> {
+    let mut pixmap = Pixmap::new(view.width, view.height).ok_or(RenderError::BadSize {
+        width: view.width,
+        height: view.height,
+    })?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    Ok(PngPainter { pixmap })
+}
+
+/// Encodes the painter's pixmap as PNG bytes.
+fn encode(p: PngPainter) -> Result<Vec<u8>, RenderError> {
+    p.pixmap
+        .encode_png()
+        .map_err(|e| RenderError::Encode(e.to_string()))
+}
+
+/// Opens an SVG document of the view's size on a white background.
+fn svg_open(view: &View) -> SvgPainter {
+    let mut body = String::new();
+    body.push_str(&format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+        w = view.width,
+        h = view.height
+    ));
+    SvgPainter { body }
+}
+
+/// Closes an SVG document.
+fn svg_close(mut p: SvgPainter) -> String {
+    p.body.push_str("</svg>\n");
+    p.body
+}
+
+/// Draws `mesh` as seen by `view` and returns PNG bytes (RGBA, `view.width × view.height`).
+pub fn render_png(mesh: &RenderMesh, view: &View) -> Result<Vec<u8>, RenderError> {
+    view::check_view(view)?;
+    let checked = model::check_mesh(mesh)?;
+    let layout = Layout::new(view);
+    let scene = solid::build(
+        &checked,
+        view,
+        layout.content,
+        png_supersampling(view),
+        layout.unit,
+        layout.label_size,
+    );
+    let mut p = white_pixmap(view)?;
+    scene.draw_png(&mut p, view);
+    layout.draw_title(&mut p);
+    encode(p)
+}
+
+/// Draws `mesh` as seen by `view` and returns an SVG document. Faces are `<path class="face">` elements
+/// (only faces with a visible part), edges are grouped in paths of class `visible-edges` and `hidden-edges`.
+pub fn render_svg(mesh: &RenderMesh, view: &View) -> Result<String, RenderError> {
+    view::check_view(view)?;
+    let checked = model::check_mesh(mesh)?;
+    let layout = Layout::new(view);
+    let scene = solid::build(
+        &checked,
+        view,
+        layout.content,
+        SVG_SUPERSAMPLING,
+        layout.unit,
+        layout.label_size,
+    );
+    let mut p = svg_open(view);
+    scene.draw_svg(&mut p, view, mesh);
+    layout.draw_title(&mut p);
+    Ok(svg_close(p))
+}
+
+/// Draws the dual spherical image (orthographic, with the view's rotation) as PNG bytes.
+pub fn render_dual_png(dual: &DualImage, view: &View) -> Result<Vec<u8>, RenderError> {
+    view::check_view(view)?;
+    model::check_dual(dual)?;
+    let layout = Layout::new(view);
+    let mut p = white_pixmap(view)?;
+    dual::draw_dual(
+        &mut p,
+        dual,
+        view,
+        layout.content,
+        layout.unit,
+        layout.label_size,
+    );
+    layout.draw_title(&mut p);
+    encode(p)
+}
+
+/// Draws the dual spherical image as an SVG document (dots are `<circle>`, chords paths of class `dual-arc`).
+pub fn render_dual_svg(dual: &DualImage, view: &View) -> Result<String, RenderError> {
+    view::check_view(view)?;
+    model::check_dual(dual)?;
+    let layout = Layout::new(view);
+    let mut p = svg_open(view);
+    dual::draw_dual(
+        &mut p,
+        dual,
+        view,
+        layout.content,
+        layout.unit,
+        layout.label_size,
+    );
+    layout.draw_title(&mut p);
+    Ok(svg_close(p))
+}
+
+/// Draws the solid (left half) and its dual image (right half) with the same rotation, as PNG bytes.
+pub fn render_pair_png(
+    mesh: &RenderMesh,
+    dual: &DualImage,
+    view: &View,
+) -> Result<Vec<u8>, RenderError> {
+    view::check_view(view)?;
+    let checked = model::check_mesh(mesh)?;
+    model::check_dual(dual)?;
+    let layout = Layout::new(view);
+    let (left, right) = layout.halves();
+    let scene = solid::build(
+        &checked,
+        view,
+        left,
+        png_supersampling(view),
+        layout.unit,
+        layout.label_size,
+    );
+    let mut p = white_pixmap(view)?;
+    scene.draw_png(&mut p, view);
+    dual::draw_dual(&mut p, dual, view, right, layout.unit, layout.label_size);
+    layout.draw_title(&mut p);
+    encode(p)
+}
+
+/// Draws the solid (left half) and its dual image (right half) with the same rotation, as SVG.
+pub fn render_pair_svg(
+    mesh: &RenderMesh,
+    dual: &DualImage,
+    view: &View,
+) -> Result<String, RenderError> {
+    view::check_view(view)?;
+    let checked = model::check_mesh(mesh)?;
+    model::check_dual(dual)?;
+    let layout = Layout::new(view);
+    let (left, right) = layout.halves();
+    let scene = solid::build(
+        &checked,
+        view,
+        left,
+        SVG_SUPERSAMPLING,
+        layout.unit,
+        layout.label_size,
+    );
+    let mut p = svg_open(view);
+    scene.draw_svg(&mut p, view, mesh);
+    dual::draw_dual(&mut p, dual, view, right, layout.unit, layout.label_size);
+    layout.draw_title(&mut p);
+    Ok(svg_close(p))
+}

@@ -1,0 +1,121 @@
+//! Drawing the dual spherical image: unit sphere outline, chords between dual points (depth-cued),
+//! dots with labels.
+
+use crate::camera::{Camera, Rect};
+use crate::font::Align;
+use crate::layout::inset;
+use crate::model::DualImage;
+use crate::painter::{mix, Painter, Rgb, Stroke};
+use crate::View;
+
+/// Fill of the sphere's disc.
+const SPHERE_FILL: Rgb = [244, 247, 251];
+/// Outline of the sphere's disc.
+const SPHERE_OUTLINE: Rgb = [170, 182, 200];
+/// Chord colour far from the eye.
+const ARC_FAR: Rgb = [206, 211, 222];
+/// Chord colour near the eye.
+const ARC_NEAR: Rgb = [36, 48, 84];
+/// Dot colour far from the eye.
+const DOT_FAR: Rgb = [236, 186, 176];
+/// Dot colour near the eye.
+const DOT_NEAR: Rgb = [196, 48, 36];
+/// Label colour far from the eye.
+const LABEL_FAR: Rgb = [150, 156, 168];
+/// Label colour near the eye.
+const LABEL_NEAR: Rgb = [20, 24, 36];
+
+/// Draws a checked dual image fitted into `frame`, orthographic, with the view's rotation.
+pub(crate) fn draw_dual(
+    painter: &mut dyn Painter,
+    dual: &DualImage,
+    view: &View,
+    frame: Rect,
+    unit: f64,
+    label_size: f64,
+) {
+    let mut camera = Camera::new(view.azimuth_deg, view.elevation_deg, [0.0; 3]);
+    let eye: Vec<[f64; 3]> = dual.points.iter().map(|&p| camera.eye_coords(p)).collect();
+    let mx = eye.iter().map(|p| p[0].abs()).fold(1.0, f64::max);
+    let my = eye.iter().map(|p| p[1].abs()).fold(1.0, f64::max);
+    let has_labels = !dual.labels.is_empty();
+    let pad = if has_labels {
+        label_size * 1.6
+    } else {
+        6.0 * unit
+    };
+    camera.fit([-mx, -my, mx, my], inset(frame, pad));
+    let origin = camera.project([0.0; 3]);
+    let radius = camera.scale();
+    painter.circle(
+        [origin.x, origin.y],
+        radius,
+        Some(SPHERE_FILL),
+        Some(&Stroke {
+            color: SPHERE_OUTLINE,
+            opacity: 1.0,
+            width: 1.2 * unit,
+            dash: None,
+        }),
+    );
+    // Depth cue: 0 at the farthest possible point, 1 at the nearest.
+    let reach = eye.iter().map(|p| p[2].abs()).fold(1.0, f64::max);
+    let nearness = |z: f64| 0.5 + 0.5 * z / reach;
+    let screen: Vec<[f64; 2]> = dual
+        .points
+        .iter()
+        .map(|&p| {
+            let q = camera.project(p);
+            [q.x, q.y]
+        })
+        .collect();
+    let mut arcs: Vec<(f64, [usize; 2])> = dual
+        .arcs
+        .iter()
+        .map(|&[a, b]| (nearness(0.5 * (eye[a][2] + eye[b][2])), [a, b]))
+        .collect();
+    arcs.sort_by(|x, y| x.0.total_cmp(&y.0));
+    for (t, [a, b]) in arcs {
+        let stroke = Stroke {
+            color: mix(ARC_FAR, ARC_NEAR, t),
+            opacity: 1.0,
+            width: (0.7 + 1.1 * t) * unit,
+            dash: None,
+        };
+        painter.lines("dual-arc", &[(screen[a], screen[b])], &stroke);
+    }
+    let mut order: Vec<(f64, usize)> = eye
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (nearness(p[2]), i))
+        .collect();
+    order.sort_by(|x, y| x.0.total_cmp(&y.0));
+    for (t, i) in order {
+        let r = (2.6 + 2.4 * t) * unit;
+        let outline = Stroke {
+            color: [255, 255, 255],
+            opacity: 1.0,
+            width: 0.9 * unit,
+            dash: None,
+        };
+        painter.circle(
+            screen[i],
+            r,
+            Some(mix(DOT_FAR, DOT_NEAR, t)),
+            Some(&outline),
+        );
+        if let Some(text) = dual.labels.get(i).filter(|s| !s.is_empty()) {
+            let size = label_size * (0.75 + 0.2 * t);
+            let at = [screen[i][0] + r + 1.5 * unit, screen[i][1] - r - size * 0.4];
+            painter.text(
+                "dual-label",
+                text,
+                at,
+                size,
+                mix(LABEL_FAR, LABEL_NEAR, t),
+                Align::Left,
+                true,
+            );
+        }
+    }
+}

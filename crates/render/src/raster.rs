@@ -1,0 +1,222 @@
+//! A supersampled depth buffer with a face-id buffer: the software rasterizer for filled faces.
+
+use crate::camera::{Projected, Rect};
+
+/// Face id of samples that no face covers.
+pub(crate) const BACKGROUND: u32 = u32::MAX;
+
+/// Depth and face id per sample over a rectangle of the picture, `ss × ss` samples per pixel.
+pub(crate) struct Raster {
+    /// Samples per pixel along each axis.
+    pub ss: usize,
+    /// Picture pixel of the raster's top-left corner.
+    pub origin: [usize; 2],
+    /// Width in samples.
+    pub w: usize,
+    /// Height in samples.
+    pub h: usize,
+    depth: Vec<f32>,
+    face: Vec<u32>,
+}
+
+impl Raster {
+    /// An empty raster covering the whole pixels of `frame` (rounded outwards, clipped at 0).
+    pub fn new(frame: Rect, ss: usize) -> Raster {
+        let x0 = frame.x.floor().max(0.0) as usize;
+        let y0 = frame.y.floor().max(0.0) as usize;
+        let x1 = (frame.x + frame.w).ceil().max(0.0) as usize;
+        let y1 = (frame.y + frame.h).ceil().max(0.0) as usize;
+        let (w, h) = ((x1.saturating_sub(x0)) * ss, (y1.saturating_sub(y0)) * ss);
+        Raster {
+            ss,
+            origin: [x0, y0],
+            w,
+            h,
+            depth: vec![f32::INFINITY; w * h],
+            face: vec![BACKGROUND; w * h],
+        }
+    }
+
+    /// Sample-space coordinates of a picture point.
+    pub fn to_samples(&self, x: f64, y: f64) -> [f64; 2] {
+        [
+            (x - self.origin[0] as f64) * self.ss as f64,
+            (y - self.origin[1] as f64) * self.ss as f64,
+        ]
+    }
+
+    /// Depth and face id of sample `(sx, sy)`, or `None` outside the raster.
+    pub fn sample(&self, sx: i64, sy: i64) -> Option<(f32, u32)> {
+        if sx < 0 || sy < 0 || sx as usize >= self.w || sy as usize >= self.h {
+            return None;
+        }
+        let i = sy as usize * self.w + sx as usize;
+        Some((self.depth[i], self.face[i]))
+    }
+
+    /// Fills a projected triangle with face id `face`, keeping the nearest depth per sample.
+    pub fn fill_triangle(&mut self, a: Projected, b: Projected, c: Projected, face: u32) {
+        let pa = self.to_samples(a.x, a.y);
+        let mut pb = self.to_samples(b.x, b.y);
+        let mut pc = self.to_samples(c.x, c.y);
+        let (da, mut db, mut dc) = (a.depth, b.depth, c.depth);
+        let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+            (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+        };
+        let mut area = orient(pa, pb, pc);
+        if !area.is_finite() || area.abs() < 1e-9 {
+            return;
+        }
+        if area < 0.0 {
+            std::mem::swap(&mut pb, &mut pc);
+            std::mem::swap(&mut db, &mut dc);
+            area = -area;
+        }
+        let min_x = pa[0].min(pb[0]).min(pc[0]).floor().max(0.0) as usize;
+        let min_y = pa[1].min(pb[1]).min(pc[1]).floor().max(0.0) as usize;
+        let max_x = (pa[0].max(pb[0]).max(pc[0]).ceil().max(0.0) as usize).min(self.w);
+        let max_y = (pa[1].max(pb[1]).max(pc[1]).ceil().max(0.0) as usize).min(self.h);
+        for sy in min_y..max_y {
+            let py = sy as f64 + 0.5;
+            for sx in min_x..max_x {
+                let p = [sx as f64 + 0.5, py];
+                let w0 = orient(pb, pc, p);
+                let w1 = orient(pc, pa, p);
+                let w2 = orient(pa, pb, p);
+                if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
+                    continue;
+                }
+                let d = ((w0 * da + w1 * db + w2 * dc) / area) as f32;
+                let i = sy * self.w + sx;
+                if d < self.depth[i] {
+                    self.depth[i] = d;
+                    self.face[i] = face;
+                }
+            }
+        }
+    }
+
+    /// How many samples each face won (index = face id), for `faces` faces.
+    pub fn face_sample_counts(&self, faces: usize) -> Vec<usize> {
+        let mut counts = vec![0; faces];
+        for &f in &self.face {
+            if let Some(c) = counts.get_mut(f as usize) {
+                *c += 1;
+            }
+        }
+        counts
+    }
+
+    /// For each face, the visible sample farthest from any other face or the background (a good place for
+    /// its label), in picture pixels, with that clearance in pixels; `None` for faces not seen at all.
+    /// Uses a two-pass chamfer distance transform over the whole raster.
+    pub fn label_anchors(&self, faces: usize) -> Vec<Option<([f64; 2], f64)>> {
+        let (w, h) = (self.w, self.h);
+        let mut dist = vec![0u32; w * h];
+        let id = |x: usize, y: usize| self.face[y * w + x];
+        for y in 0..h {
+            for x in 0..w {
+                let f = id(x, y);
+                let border = x == 0
+                    || y == 0
+                    || x + 1 == w
+                    || y + 1 == h
+                    || id(x - 1, y) != f
+                    || id(x + 1, y) != f
+                    || id(x, y - 1) != f
+                    || id(x, y + 1) != f;
+                dist[y * w + x] = if border { 3 } else { u32::MAX / 2 };
+            }
+        }
+        for y in 1..h {
+            for x in 1..w {
+                let mut d = dist[y * w + x];
+                d = d
+                    .min(dist[y * w + x - 1] + 3)
+                    .min(dist[(y - 1) * w + x] + 3);
+                d = d.min(dist[(y - 1) * w + x - 1] + 4);
+                if x + 1 < w {
+                    d = d.min(dist[(y - 1) * w + x + 1] + 4);
+                }
+                dist[y * w + x] = d;
+            }
+        }
+        for y in (0..h.saturating_sub(1)).rev() {
+            for x in (0..w.saturating_sub(1)).rev() {
+                let mut d = dist[y * w + x];
+                d = d
+                    .min(dist[y * w + x + 1] + 3)
+                    .min(dist[(y + 1) * w + x] + 3);
+                d = d.min(dist[(y + 1) * w + x + 1] + 4);
+                if x > 0 {
+                    d = d.min(dist[(y + 1) * w + x - 1] + 4);
+                }
+                dist[y * w + x] = d;
+            }
+        }
+        let mut best: Vec<Option<(u32, usize, usize)>> = vec![None; faces];
+        for y in 0..h {
+            for x in 0..w {
+                if let Some(b) = best.get_mut(id(x, y) as usize) {
+                    let d = dist[y * w + x];
+                    if b.is_none_or(|(bd, _, _)| d > bd) {
+                        *b = Some((d, x, y));
+                    }
+                }
+            }
+        }
+        best.into_iter()
+            .map(|b| {
+                b.map(|(d, x, y)| {
+                    let clearance = d as f64 / 3.0 / self.ss as f64;
+                    (self.to_picture(x as f64 + 0.5, y as f64 + 0.5), clearance)
+                })
+            })
+            .collect()
+    }
+
+    /// Picture coordinates of a sample-space point.
+    pub fn to_picture(&self, sx: f64, sy: f64) -> [f64; 2] {
+        [
+            self.origin[0] as f64 + sx / self.ss as f64,
+            self.origin[1] as f64 + sy / self.ss as f64,
+        ]
+    }
+
+    /// Averages the samples of each pixel into RGBA bytes (`width` pixels per row), face colours
+    /// taken from `colors` by face id, white background.
+    pub fn resolve_into(&self, rgba: &mut [u8], width: usize, colors: &[[u8; 3]]) {
+        let ss = self.ss;
+        let (pw, ph) = (self.w / ss, self.h / ss);
+        let n = (ss * ss) as u32;
+        for py in 0..ph {
+            let row = self.origin[1] + py;
+            if (row + 1) * width * 4 > rgba.len() {
+                break;
+            }
+            for px in 0..pw {
+                let col = self.origin[0] + px;
+                if col >= width {
+                    break;
+                }
+                let mut acc = [0u32; 3];
+                for sy in py * ss..(py + 1) * ss {
+                    for sx in px * ss..(px + 1) * ss {
+                        let c = colors
+                            .get(self.face[sy * self.w + sx] as usize)
+                            .copied()
+                            .unwrap_or([255, 255, 255]);
+                        for k in 0..3 {
+                            acc[k] += c[k] as u32;
+                        }
+                    }
+                }
+                let o = (row * width + col) * 4;
+                for k in 0..3 {
+                    rgba[o + k] = ((acc[k] + n / 2) / n) as u8;
+                }
+                rgba[o + 3] = 255;
+            }
+        }
+    }
+}

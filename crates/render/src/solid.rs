@@ -1,0 +1,220 @@
+//! Drawing the solid: raster faces with flat Lambert shading, depth-tested edges, face labels.
+
+use crate::camera::{Camera, Projected, Rect};
+use crate::edges::{edge_spans, faces_by_side, EdgeSpans};
+use crate::font::Align;
+use crate::model::CheckedMesh;
+use crate::painter::{mix, Painter, PngPainter, Rgb, Stroke, SvgPainter};
+use crate::raster::Raster;
+use crate::triangulate::triangulate_in_plane;
+use crate::vecmath::{dot, normalize};
+use crate::{HiddenEdges, View};
+
+/// The default face colour: a soft blue-grey.
+pub const DEFAULT_FACE_COLOR: [u8; 3] = [178, 200, 230];
+/// Colour of visible edges.
+const VISIBLE_EDGE: Rgb = [28, 32, 44];
+/// Colour of hidden (dashed) edges.
+const HIDDEN_EDGE: Rgb = [40, 48, 70];
+/// Colour of face labels.
+const LABEL_COLOR: Rgb = [20, 24, 36];
+
+/// Everything needed to draw a solid, computed once for either back end.
+pub(crate) struct SolidScene {
+    /// Depth and face-id buffer.
+    pub raster: Raster,
+    /// Shaded colour per face.
+    pub colors: Vec<Rgb>,
+    /// Projected vertices.
+    pub projected: Vec<Projected>,
+    /// Visible and hidden edge pieces.
+    pub spans: EdgeSpans,
+    /// Labels to draw: text, position, cap height.
+    pub labels: Vec<(String, [f64; 2], f64)>,
+    /// Samples won by each face in the raster.
+    pub seen: Vec<usize>,
+    /// Line-width unit.
+    pub unit: f64,
+}
+
+/// Flat Lambert shade of a face with unit normal `n` (eye coordinates), key light from upper left front
+/// plus a weak fill light from the right and ambient light. Faces seen from their back get the back's shade.
+fn shade(base: Rgb, n_eye: [f64; 3]) -> Rgb {
+    let n = if n_eye[2] < 0.0 {
+        n_eye.map(|c| -c)
+    } else {
+        n_eye
+    };
+    let key = normalize([-0.62, 0.58, 0.55]).unwrap_or([0.0, 0.0, 1.0]);
+    let fill = normalize([0.8, -0.2, 0.55]).unwrap_or([0.0, 0.0, 1.0]);
+    let light = 0.52 + 0.5 * dot(n, key).max(0.0) + 0.16 * dot(n, fill).max(0.0);
+    let lit = base.map(|c| (c as f64 * light.min(1.1)).min(255.0).round() as u8);
+    // Lift all shades slightly towards white: softer look, still distinct.
+    mix(lit, [255, 255, 255], 0.1)
+}
+
+/// Builds the scene of a checked mesh fitted into `frame` with `ss × ss` supersampling.
+pub(crate) fn build(
+    checked: &CheckedMesh<'_>,
+    view: &View,
+    frame: Rect,
+    ss: usize,
+    unit: f64,
+    label_size: f64,
+) -> SolidScene {
+    let mesh = checked.mesh;
+    let camera = Camera::looking_at(
+        view.azimuth_deg,
+        view.elevation_deg,
+        view.perspective,
+        &mesh.positions,
+        frame,
+    );
+    let projected: Vec<Projected> = mesh.positions.iter().map(|&p| camera.project(p)).collect();
+    let mut raster = Raster::new(
+        Rect {
+            x: frame.x - 2.0,
+            y: frame.y - 2.0,
+            w: frame.w + 4.0,
+            h: frame.h + 4.0,
+        },
+        ss,
+    );
+    let mut colors = Vec::with_capacity(mesh.faces.len());
+    for (fi, f) in mesh.faces.iter().enumerate() {
+        let n = checked.normals[fi];
+        for t in triangulate_in_plane(mesh, f, n) {
+            raster.fill_triangle(projected[t[0]], projected[t[1]], projected[t[2]], fi as u32);
+        }
+        colors.push(shade(
+            f.color.unwrap_or(DEFAULT_FACE_COLOR),
+            camera.rotate(n),
+        ));
+    }
+    let (lo, hi) = projected
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.depth), hi.max(p.depth))
+        });
+    let bias = 0.004 * (hi - lo).max(1e-12);
+    let sides = faces_by_side(mesh);
+    let no_faces: Vec<u32> = Vec::new();
+    let edges: Vec<(Projected, Projected, &[u32])> = mesh
+        .edges
+        .iter()
+        .map(|&[a, b]| {
+            let own = sides.get(&(a.min(b), a.max(b))).unwrap_or(&no_faces);
+            (projected[a], projected[b], own.as_slice())
+        })
+        .collect();
+    let spans = edge_spans(&raster, &edges, bias);
+    let seen = raster.face_sample_counts(mesh.faces.len());
+    let mut labels = Vec::new();
+    if view.show_face_labels {
+        let anchors = raster.label_anchors(mesh.faces.len());
+        for (fi, f) in mesh.faces.iter().enumerate() {
+            let (Some(text), Some((at, clearance))) = (&f.label, anchors[fi]) else {
+                continue;
+            };
+            if text.is_empty() {
+                continue;
+            }
+            let width_units = crate::font::text_width(text, 6.0) / 6.0;
+            // Fit the label inside the clear disc around the anchor.
+            let fit = clearance * 1.6 / (width_units.max(1.0) * 0.6 + 0.6);
+            let size = label_size.min(fit);
+            if size >= 6.0 {
+                labels.push((text.clone(), at, size));
+            }
+        }
+    }
+    SolidScene {
+        raster,
+        colors,
+        projected,
+        spans,
+        labels,
+        seen,
+        unit,
+    }
+}
+
+impl SolidScene {
+    /// Draws edges (hidden ones first, if dashed) and labels.
+    fn draw_lines_and_labels(&self, painter: &mut dyn Painter, view: &View) {
+        let u = self.unit;
+        if view.hidden_edges == HiddenEdges::Dashed {
+            let hidden = Stroke {
+                color: HIDDEN_EDGE,
+                opacity: 0.45,
+                width: 1.0 * u,
+                dash: Some([5.0 * u, 4.0 * u]),
+            };
+            painter.lines("hidden-edges", &self.spans.hidden, &hidden);
+        }
+        let visible = Stroke {
+            color: VISIBLE_EDGE,
+            opacity: 1.0,
+            width: 1.7 * u,
+            dash: None,
+        };
+        painter.lines("visible-edges", &self.spans.visible, &visible);
+        for (text, at, size) in &self.labels {
+            painter.text(
+                "face-label",
+                text,
+                *at,
+                *size,
+                LABEL_COLOR,
+                Align::Center,
+                true,
+            );
+        }
+    }
+
+    /// Draws the scene into a PNG painter: resolved raster, then lines and labels.
+    pub fn draw_png(&self, painter: &mut PngPainter, view: &View) {
+        let width = painter.pixmap.width() as usize;
+        self.raster
+            .resolve_into(painter.pixmap.data_mut(), width, &self.colors);
+        self.draw_lines_and_labels(painter, view);
+    }
+
+    /// Draws the scene into an SVG painter: faces that won samples in the raster, far to near (painter's
+    /// algorithm), then lines and labels.
+    pub fn draw_svg(&self, painter: &mut SvgPainter, view: &View, mesh: &crate::RenderMesh) {
+        let mut order: Vec<(f64, usize)> = mesh
+            .faces
+            .iter()
+            .enumerate()
+            .filter(|(fi, _)| self.seen[*fi] > 0)
+            .map(|(fi, f)| {
+                let d = f.loops[0]
+                    .iter()
+                    .map(|&i| self.projected[i].depth)
+                    .sum::<f64>()
+                    / f.loops[0].len() as f64;
+                (d, fi)
+            })
+            .collect();
+        order.sort_by(|a, b| b.0.total_cmp(&a.0));
+        for (_, fi) in order {
+            let loops: Vec<Vec<[f64; 2]>> = mesh.faces[fi]
+                .loops
+                .iter()
+                .map(|l| {
+                    l.iter()
+                        .map(|&i| [self.projected[i].x, self.projected[i].y])
+                        .collect()
+                })
+                .collect();
+            painter.polygon(
+                "face",
+                &loops,
+                self.colors[fi],
+                &format!(r#"data-face="{fi}""#),
+            );
+        }
+        self.draw_lines_and_labels(painter, view);
+    }
+}
