@@ -67,8 +67,10 @@ pub fn write_atomically_with(
 mod tests {
     use super::*;
 
+    /// A file in a folder of its own (tests run in parallel).
     fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("steinitz-io-atomic-{}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("steinitz-io-atomic-{}-{name}", std::process::id()));
         fs::create_dir_all(&dir).unwrap();
         dir.join(name)
     }

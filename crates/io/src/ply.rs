@@ -530,7 +530,14 @@ fn read_body<S: Source>(
                 what: element.plural(),
             })
         };
-        for i in 0..element.count {
+        // An element without properties holds no data (and a huge count
+        // of them must not make the reader spin).
+        let count = if element.props.is_empty() {
+            0
+        } else {
+            element.count
+        };
+        for i in 0..count {
             // Only the first index list of a face is read; others are skipped.
             let mut have_indices = false;
             if !src.begin().map_err(|e| ctx.line_err(e))? {
