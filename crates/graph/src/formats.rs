@@ -123,21 +123,19 @@ pub fn detect_format(text: &str) -> Result<Format, String> {
                 .lines()
                 .filter(|l| is_content(l))
                 .all(|l| l.split_whitespace().count() == 2);
-            // "n 0" (an edgeless graph per line) is read as a pair only if
-            // every line has two tokens, which an edge-list file of
-            // edgeless graphs would also have; pairs are by far the likelier.
-            if pairs {
+            // `n 0` (an edgeless graph) starting an edge-list file is the
+            // only other reading of a two-integer first line
+            if pairs || tokens[1] != "0" {
                 return Ok(Format::EdgePairs);
             }
+            return Ok(Format::EdgeListLines);
         }
-        if tokens.len() >= 2 {
-            let m: usize = tokens[1].parse().unwrap_or(usize::MAX);
-            if m.checked_mul(2).and_then(|x| x.checked_add(2)) == Some(tokens.len()) {
-                return Ok(Format::EdgeListLines);
-            }
+        if tokens.len() >= 3 {
+            // `n m u1 v1 ...`; a wrong count is reported with its line by the parser
+            return Ok(Format::EdgeListLines);
         }
         return Err(format!(
-            "first line has {} integers, which fits neither `n m u1 v1 ...` nor `u v`",
+            "first line has {} integer(s), which fits neither `n m u1 v1 ...` nor `u v`",
             tokens.len()
         ));
     }

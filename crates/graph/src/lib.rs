@@ -17,3 +17,12 @@ pub mod report;
 pub mod spqr;
 
 pub use graph::{Arc, ArcId, Graph, NodeId};
+
+// Planarity, embeddings, canonical forms, file formats and the report.
+pub use canonical::{canonical_code, map_canonical_code, MapCanon};
+pub use embedding::{DartId, Embedding};
+pub use formats::{read_graphs, GraphRecord};
+pub use planarity::{
+    is_planar, is_polyhedral, planarity, verify_kuratowski, Kuratowski, KuratowskiKind, Planarity,
+};
+pub use report::{report, GraphReport};

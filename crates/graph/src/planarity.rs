@@ -251,8 +251,8 @@ pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
         inc[v].push(a);
     }
     let mut branch = Vec::new();
-    for v in 0..n {
-        match inc[v].len() {
+    for (v, list) in inc.iter().enumerate() {
+        match list.len() {
             0 | 2 => {}
             d if d == want_deg => branch.push(v),
             _ => return false,
@@ -268,7 +268,7 @@ pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
     }
     let index_of = |v: NodeId| branch.iter().position(|&b| b == v);
     let mut covered = vec![false; g.arc_count()];
-    let mut joined = vec![[false; 6]; 6];
+    let mut joined = [[false; 6]; 6];
     let mut path_count = 0;
     for (bi, &b) in branch.iter().enumerate() {
         for &first in &inc[b] {

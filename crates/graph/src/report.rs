@@ -1,1 +1,330 @@
-//! (to be written)
+//! The graph report: connectivity, planarity, polyhedrality, decomposition
+//! counts and a canonical form of one graph, as a serialisable struct with
+//! a readable multi-line `Display`.
+
+use crate::biconnected::{articulation_points, biconnected_components};
+use crate::canonical::{graph_canonical_form, polyhedral_canon, GRAPH_CANON_BUDGET};
+use crate::graph::{Graph, NodeId};
+use crate::planarity::{planarity, Planarity};
+use crate::spqr::{is_triconnected, triconnected_components, SpqrKind};
+use serde::Serialize;
+use std::collections::HashSet;
+use std::fmt;
+
+/// Largest arc count for which the report computes a polyhedral map code
+/// (the search is O(m²) in the worst case).
+pub const MAP_CANON_ARC_LIMIT: usize = 100_000;
+/// Largest node count for which the report tries the general canonical form.
+pub const GRAPH_CANON_NODE_LIMIT: usize = 2_000;
+/// Largest arc count for which a Kuratowski subgraph is extracted
+/// (O(k log m) planarity tests).
+pub const KURATOWSKI_ARC_LIMIT: usize = 200_000;
+
+/// Counts of the SPQR trees of all blocks together.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct SpqrCounts {
+    /// Blocks (biconnected components; a bridge is one).
+    pub blocks: usize,
+    /// S-nodes (cycles) over all blocks.
+    pub s_nodes: usize,
+    /// P-nodes (bonds) over all blocks; a bridge or a 2-node block is one.
+    pub p_nodes: usize,
+    /// R-nodes (triconnected skeletons) over all blocks.
+    pub r_nodes: usize,
+    /// Tree edges (pairs of twin virtual arcs) over all blocks.
+    pub virtual_edges: usize,
+}
+
+/// Everything the report says about one graph.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct GraphReport {
+    /// Number of nodes.
+    pub vertices: usize,
+    /// Number of arcs (parallel arcs and loops counted).
+    pub edges: usize,
+    /// No loops, no parallel arcs.
+    pub simple: bool,
+    /// One connected component (the empty graph counts as connected).
+    pub connected: bool,
+    /// Has a plane embedding.
+    pub planar: bool,
+    /// Connected, ≥ 2 nodes, no articulation point.
+    pub biconnected: bool,
+    /// 3-vertex-connected (≥ 4 nodes; underlying simple graph).
+    pub triconnected: bool,
+    /// Simple, planar and 3-connected: the graph of a convex polyhedron (Steinitz).
+    pub polyhedral: bool,
+    /// Number of articulation points.
+    pub articulation_points: usize,
+    /// Number of biconnected components (a bridge counts as one).
+    pub biconnected_components: usize,
+    /// Number of distinct separation pairs that are poles of virtual arcs of
+    /// the blocks' SPQR trees (non-adjacent pairs of one cycle not counted).
+    pub separation_pairs: usize,
+    /// SPQR tree counts summed over the blocks.
+    pub spqr: SpqrCounts,
+    /// Node counts of the R-node skeletons — the 3-connected parts — largest first.
+    pub rigid_part_sizes: Vec<usize>,
+    /// Faces of the plane embedding (connected planar graphs only).
+    pub faces: Option<usize>,
+    /// `"K5"` or `"K33"` for non-planar graphs (when extracted).
+    pub kuratowski: Option<String>,
+    /// Number of arcs of that Kuratowski subgraph.
+    pub kuratowski_arcs: Option<usize>,
+    /// Order of the automorphism group (polyhedral graphs only).
+    pub automorphisms: Option<u64>,
+    /// What `canonical` is: `"polyhedral-map"` (map code of the unique
+    /// embedding, mirrors allowed) or `"graph"` (individualisation–refinement
+    /// canonical arc list).
+    pub canonical_kind: Option<String>,
+    /// A canonical form, equal exactly for isomorphic graphs.
+    pub canonical: Option<String>,
+    /// Why `canonical` or `kuratowski` is missing, when it is.
+    pub notes: Vec<String>,
+}
+
+/// The original nodes of each R-node skeleton (3-connected part) over all
+/// blocks, each sorted; largest parts first.
+pub fn rigid_parts(g: &Graph) -> Vec<Vec<NodeId>> {
+    let mut parts: Vec<Vec<NodeId>> = triconnected_components(g)
+        .iter()
+        .flat_map(|b| b.tree.nodes.iter())
+        .filter(|t| t.kind == SpqrKind::R)
+        .map(|t| {
+            let mut v = t.skeleton.nodes.clone();
+            v.sort_unstable();
+            v
+        })
+        .collect();
+    parts.sort_by(|a, b| b.len().cmp(&a.len()).then(a.cmp(b)));
+    parts
+}
+
+/// Builds the report of `g`.
+pub fn report(g: &Graph) -> GraphReport {
+    let mut notes = Vec::new();
+    let n = g.node_count();
+    let m = g.arc_count();
+    let simple = g.is_simple();
+    let connected = g.is_connected();
+    let cuts = articulation_points(g);
+    let blocks = biconnected_components(g);
+    let biconnected = n >= 2 && connected && cuts.is_empty();
+    let triconnected = is_triconnected(g);
+    let mut spqr = SpqrCounts::default();
+    let mut pairs: HashSet<(NodeId, NodeId)> = HashSet::new();
+    let mut rigid_part_sizes = Vec::new();
+    for b in triconnected_components(g) {
+        let s = b.tree.summary();
+        spqr.blocks += 1;
+        spqr.s_nodes += s.s_nodes;
+        spqr.p_nodes += s.p_nodes;
+        spqr.r_nodes += s.r_nodes;
+        spqr.virtual_edges += s.virtual_edges;
+        for (u, v) in b.tree.virtual_pairs() {
+            pairs.insert((u.min(v), u.max(v)));
+        }
+        for t in &b.tree.nodes {
+            if t.kind == SpqrKind::R {
+                rigid_part_sizes.push(t.skeleton.nodes.len());
+            }
+        }
+    }
+    rigid_part_sizes.sort_unstable_by(|a, b| b.cmp(a));
+    let mut faces = None;
+    let mut kuratowski = None;
+    let mut kuratowski_arcs = None;
+    let planar = if m <= KURATOWSKI_ARC_LIMIT {
+        match planarity(g) {
+            Planarity::Planar(e) => {
+                if connected {
+                    faces = Some(e.face_index().1.max(1));
+                }
+                true
+            }
+            Planarity::NonPlanar(k) => {
+                kuratowski = Some(k.kind.to_string());
+                kuratowski_arcs = Some(k.arcs.len());
+                false
+            }
+        }
+    } else {
+        match crate::planarity::planar_embedding(g) {
+            Some(e) => {
+                if connected {
+                    faces = Some(e.face_index().1.max(1));
+                }
+                true
+            }
+            None => {
+                notes.push(format!(
+                    "Kuratowski subgraph not extracted: more than {KURATOWSKI_ARC_LIMIT} arcs"
+                ));
+                false
+            }
+        }
+    };
+    let polyhedral = simple && planar && triconnected;
+    let mut automorphisms = None;
+    let mut canonical = None;
+    let mut canonical_kind = None;
+    if polyhedral {
+        if m <= MAP_CANON_ARC_LIMIT {
+            if let Some(c) = polyhedral_canon(g) {
+                automorphisms = Some(u64::try_from(c.automorphisms).unwrap_or(u64::MAX));
+                canonical = Some(c.code);
+                canonical_kind = Some("polyhedral-map".to_string());
+            }
+        } else {
+            notes.push(format!(
+                "canonical form skipped: more than {MAP_CANON_ARC_LIMIT} arcs"
+            ));
+        }
+    } else if n <= GRAPH_CANON_NODE_LIMIT {
+        match graph_canonical_form(g, GRAPH_CANON_BUDGET) {
+            Ok(c) => {
+                canonical = Some(c);
+                canonical_kind = Some("graph".to_string());
+            }
+            Err(e) => notes.push(format!("canonical form not computed: {e}")),
+        }
+    } else {
+        notes.push(format!(
+            "canonical form skipped: more than {GRAPH_CANON_NODE_LIMIT} nodes and not polyhedral"
+        ));
+    }
+    GraphReport {
+        vertices: n,
+        edges: m,
+        simple,
+        connected,
+        planar,
+        biconnected,
+        triconnected,
+        polyhedral,
+        articulation_points: cuts.len(),
+        biconnected_components: blocks.len(),
+        separation_pairs: pairs.len(),
+        spqr,
+        rigid_part_sizes,
+        faces,
+        kuratowski,
+        kuratowski_arcs,
+        automorphisms,
+        canonical_kind,
+        canonical,
+        notes,
+    }
+}
+
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
+
+impl fmt::Display for GraphReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "vertices                {}", self.vertices)?;
+        writeln!(f, "edges                   {}", self.edges)?;
+        writeln!(f, "simple                  {}", yes(self.simple))?;
+        writeln!(f, "connected               {}", yes(self.connected))?;
+        write!(f, "planar                  {}", yes(self.planar))?;
+        match (&self.kuratowski, self.kuratowski_arcs) {
+            (Some(k), Some(a)) => writeln!(f, " (Kuratowski subgraph: subdivided {k}, {a} arcs)")?,
+            _ => match self.faces {
+                Some(fc) => writeln!(f, " ({fc} faces)")?,
+                None => writeln!(f)?,
+            },
+        }
+        writeln!(f, "biconnected             {}", yes(self.biconnected))?;
+        writeln!(f, "triconnected            {}", yes(self.triconnected))?;
+        writeln!(f, "polyhedral              {}", yes(self.polyhedral))?;
+        writeln!(f, "articulation points     {}", self.articulation_points)?;
+        writeln!(f, "biconnected components  {}", self.biconnected_components)?;
+        writeln!(f, "separation pairs        {}", self.separation_pairs)?;
+        writeln!(
+            f,
+            "SPQR trees              {} block(s): {} S, {} P, {} R, {} virtual edge pair(s)",
+            self.spqr.blocks,
+            self.spqr.s_nodes,
+            self.spqr.p_nodes,
+            self.spqr.r_nodes,
+            self.spqr.virtual_edges
+        )?;
+        if !self.rigid_part_sizes.is_empty() {
+            let s: Vec<String> = self
+                .rigid_part_sizes
+                .iter()
+                .map(|x| x.to_string())
+                .collect();
+            writeln!(f, "3-connected parts       sizes {}", s.join(", "))?;
+        }
+        if let Some(a) = self.automorphisms {
+            writeln!(f, "automorphisms           {a}")?;
+        }
+        match (&self.canonical_kind, &self.canonical) {
+            (Some(k), Some(c)) => {
+                let shown: String = c.chars().take(120).collect();
+                let more = if c.len() > shown.len() { " …" } else { "" };
+                writeln!(f, "canonical ({k}) {shown}{more}")?;
+            }
+            _ => writeln!(f, "canonical               (none)")?,
+        }
+        for note in &self.notes {
+            writeln!(f, "note: {note}")?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cube_report() {
+        let cube = Graph::from_arcs(
+            8,
+            [
+                (0, 1),
+                (1, 2),
+                (2, 3),
+                (3, 0),
+                (4, 5),
+                (5, 6),
+                (6, 7),
+                (7, 4),
+                (0, 4),
+                (1, 5),
+                (2, 6),
+                (3, 7),
+            ],
+        );
+        let r = report(&cube);
+        assert!(r.planar && r.polyhedral && r.triconnected && r.biconnected);
+        assert_eq!(r.faces, Some(6));
+        assert_eq!(r.automorphisms, Some(48));
+        assert_eq!(r.canonical_kind.as_deref(), Some("polyhedral-map"));
+        assert_eq!(r.spqr.r_nodes, 1);
+        let text = r.to_string();
+        assert!(text.contains("polyhedral              yes"), "{text}");
+    }
+
+    #[test]
+    fn k33_and_a_path() {
+        let k33 = Graph::from_arcs(6, (0..3).flat_map(|u| (3..6).map(move |v| (u, v))));
+        let r = report(&k33);
+        assert!(!r.planar && !r.polyhedral && r.triconnected);
+        assert_eq!(r.kuratowski.as_deref(), Some("K33"));
+        assert_eq!(r.canonical_kind.as_deref(), Some("graph"));
+        let path = Graph::from_arcs(4, [(0, 1), (1, 2), (2, 3)]);
+        let r = report(&path);
+        assert!(r.planar && !r.biconnected);
+        assert_eq!(r.articulation_points, 2);
+        assert_eq!(r.biconnected_components, 3);
+        assert_eq!(r.faces, Some(1));
+    }
+}

@@ -139,7 +139,7 @@ fn brute_force_automorphisms(g: &Graph) -> u128 {
         }
         for i in 0..k {
             rec(k - 1, perm, adj, count);
-            if k % 2 == 0 {
+            if k.is_multiple_of(2) {
                 perm.swap(i, k - 1);
             } else {
                 perm.swap(0, k - 1);

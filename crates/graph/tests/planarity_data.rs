@@ -96,3 +96,38 @@ fn planar_not3conn_random_graphs_are_planar_not_polyhedral() {
         );
     }
 }
+
+#[test]
+fn reports_match_networkx_facts_for_not_3_connected_graphs() {
+    use steinitz_graph::report::report;
+    let recs = read("planar_not3conn_random.txt");
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(format!("{DATA}/planar_not3conn_random.json")).unwrap(),
+    )
+    .unwrap();
+    for (r, entry) in recs.iter().zip(json["graphs"].as_array().unwrap()) {
+        let rep = report(&r.graph);
+        let what = format!("planar_not3conn_random.txt:{}", r.line);
+        assert!(rep.planar && !rep.polyhedral && !rep.triconnected, "{what}");
+        assert_eq!(
+            rep.articulation_points as u64,
+            entry["articulation_points"].as_u64().unwrap(),
+            "{what}"
+        );
+        assert_eq!(
+            rep.biconnected_components as u64,
+            entry["biconnected_components"].as_u64().unwrap(),
+            "{what}"
+        );
+        let conn = entry["node_connectivity"].as_u64().unwrap();
+        assert_eq!(rep.biconnected, conn == 2, "{what}");
+        if conn == 2 {
+            assert!(rep.separation_pairs >= 1 || rep.spqr.s_nodes >= 1, "{what}");
+        }
+        assert!(rep.canonical.is_some(), "{what}: {:?}", rep.notes);
+        assert_eq!(
+            rep.faces,
+            Some(r.graph.arc_count() + 2 - r.graph.node_count())
+        );
+    }
+}

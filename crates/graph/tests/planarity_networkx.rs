@@ -86,7 +86,7 @@ for line in open(sys.argv[1]):
     }
     // the mix must really exercise both verdicts
     assert!(
-        nonplanar >= 30 && nonplanar <= 170,
+        (30..=170).contains(&nonplanar),
         "only {nonplanar} non-planar graphs"
     );
 }

@@ -447,14 +447,14 @@ impl Lr {
             ccw[after as usize] = d;
             ccw[d as usize] = reference;
         }
-        for v in 0..self.n {
+        for (v, first_v) in first.iter_mut().enumerate() {
             let mut prev = NONE;
             for k in self.out_start[v]..self.out_start[v + 1] {
                 let d = 2 * self.out[k as usize];
                 if prev == NONE {
                     cw[d as usize] = d;
                     ccw[d as usize] = d;
-                    first[v] = d;
+                    *first_v = d;
                 } else {
                     insert_cw_after(&mut cw, &mut ccw, prev, d);
                 }
@@ -507,14 +507,13 @@ impl Lr {
         // read the lists counter-clockwise (the order in which faces are traced
         // by "next after the twin")
         let mut rotation = vec![Vec::new(); self.n];
-        for v in 0..self.n {
-            let f = first[v];
+        for (list, &f) in rotation.iter_mut().zip(&first) {
             if f == NONE {
                 continue;
             }
             let mut d = f;
             loop {
-                rotation[v].push(d);
+                list.push(d);
                 d = ccw[d as usize];
                 if d == f {
                     break;
