@@ -103,6 +103,17 @@ impl Camera {
         [dot(v, self.right), dot(v, self.up), dot(v, self.eye)]
     }
 
+    /// Whether a face with outward unit normal `n` through the world point `p` turns its front to the eye.
+    pub fn faces_eye(&self, n: [f64; 3], p: [f64; 3]) -> bool {
+        match self.eye_distance {
+            None => dot(n, self.eye) > 0.0,
+            Some(d) => {
+                let eye_at = [0, 1, 2].map(|k| self.center[k] + d * self.eye[k]);
+                dot(n, sub(eye_at, p)) > 0.0
+            }
+        }
+    }
+
     /// Screen-plane coordinates before scaling (`y` up) and the depth of a world point.
     fn unscaled(&self, p: [f64; 3]) -> ([f64; 2], f64) {
         let [x, y, z] = self.eye_coords(p);

@@ -70,7 +70,7 @@ pub(crate) fn edge_spans(
                 })
             })
             .collect();
-        remove_short_runs(&mut vis, 3);
+        remove_short_runs(&mut vis, 2 * raster.ss + 1);
         let point = |t: f64| [a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)];
         let mut start = 0;
         for k in 1..=vis.len() {
@@ -98,7 +98,8 @@ pub(crate) fn edge_spans(
     out
 }
 
-/// Flips runs shorter than `min_len` samples to the value of their neighbours (speckle from sampling).
+/// Flips runs shorter than `min_len` samples to the value of their neighbours (speckle from sampling,
+/// stubs where an edge dives under a silhouette), unless the whole edge is one run.
 fn remove_short_runs(vis: &mut [bool], min_len: usize) {
     if vis.len() <= min_len {
         return;
@@ -111,9 +112,11 @@ fn remove_short_runs(vis: &mut [bool], min_len: usize) {
             start = k;
         }
     }
-    for (i, &(s, e)) in runs.iter().enumerate() {
-        let interior = i > 0 && i + 1 < runs.len();
-        if interior && e - s < min_len {
+    if runs.len() < 2 {
+        return;
+    }
+    for &(s, e) in &runs {
+        if e - s < min_len {
             let v = !vis[s];
             vis[s..e].iter_mut().for_each(|x| *x = v);
         }
@@ -125,9 +128,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn short_interior_runs_are_flipped_but_ends_kept() {
+    fn short_runs_are_flipped_but_a_single_run_is_kept() {
         let mut v = vec![true, true, true, false, true, true, true, false];
         remove_short_runs(&mut v, 3);
-        assert_eq!(v, vec![true, true, true, true, true, true, true, false]);
+        assert_eq!(v, vec![true; 8]);
+        let mut w = vec![false, false, true, true, true, true];
+        remove_short_runs(&mut w, 3);
+        assert_eq!(w, vec![true; 6]);
+        let mut one = vec![false; 2];
+        remove_short_runs(&mut one, 3);
+        assert_eq!(one, vec![false; 2]);
     }
 }

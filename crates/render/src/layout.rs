@@ -27,7 +27,7 @@ impl Layout {
         let (w, h) = (view.width as f64, view.height as f64);
         let short = w.min(h);
         let margin = (short * 0.05).max(4.0);
-        let unit = (short / 500.0).clamp(0.6, 4.0);
+        let unit = (short / 500.0).clamp(0.8, 4.0);
         let label_size = (short * 0.028).clamp(8.0, 40.0);
         let mut content = Rect {
             x: margin,

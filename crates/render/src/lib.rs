@@ -119,6 +119,27 @@ pub fn render_svg(mesh: &RenderMesh, view: &View) -> Result<String, RenderError>
     Ok(svg_close(p))
 }
 
+/// Where the world point `p` lands (picture pixels, `y` down) in the picture [`render_png`] or
+/// [`render_svg`] draws of `mesh` with `view` (for overlays and tests).
+pub fn picture_position(
+    mesh: &RenderMesh,
+    view: &View,
+    p: [f64; 3],
+) -> Result<[f64; 2], RenderError> {
+    view::check_view(view)?;
+    model::check_mesh(mesh)?;
+    let layout = Layout::new(view);
+    let cam = camera::Camera::looking_at(
+        view.azimuth_deg,
+        view.elevation_deg,
+        view.perspective,
+        &mesh.positions,
+        layout.content,
+    );
+    let q = cam.project(p);
+    Ok([q.x, q.y])
+}
+
 /// Draws the dual spherical image (orthographic, with the view's rotation) as PNG bytes.
 pub fn render_dual_png(dual: &DualImage, view: &View) -> Result<Vec<u8>, RenderError> {
     view::check_view(view)?;

@@ -54,8 +54,16 @@ impl Raster {
         Some((self.depth[i], self.face[i]))
     }
 
-    /// Fills a projected triangle with face id `face`, keeping the nearest depth per sample.
-    pub fn fill_triangle(&mut self, a: Projected, b: Projected, c: Projected, face: u32) {
+    /// Fills a projected triangle with face id `face`, keeping the nearest depth per sample; `push` is added
+    /// to the depth (a small positive push for back faces lets front faces win ties along silhouettes).
+    pub fn fill_triangle(
+        &mut self,
+        a: Projected,
+        b: Projected,
+        c: Projected,
+        face: u32,
+        push: f64,
+    ) {
         let pa = self.to_samples(a.x, a.y);
         let mut pb = self.to_samples(b.x, b.y);
         let mut pc = self.to_samples(c.x, c.y);
@@ -86,7 +94,7 @@ impl Raster {
                 if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
                     continue;
                 }
-                let d = ((w0 * da + w1 * db + w2 * dc) / area) as f32;
+                let d = ((w0 * da + w1 * db + w2 * dc) / area + push) as f32;
                 let i = sy * self.w + sx;
                 if d < self.depth[i] {
                     self.depth[i] = d;
@@ -154,20 +162,43 @@ impl Raster {
                 dist[y * w + x] = d;
             }
         }
-        let mut best: Vec<Option<(u32, usize, usize)>> = vec![None; faces];
+        // The deepest clearance per face and the centroid of its visible samples.
+        let mut deepest = vec![0u32; faces];
+        let mut sums = vec![(0.0f64, 0.0f64, 0usize); faces];
         for y in 0..h {
             for x in 0..w {
-                if let Some(b) = best.get_mut(id(x, y) as usize) {
-                    let d = dist[y * w + x];
-                    if b.is_none_or(|(bd, _, _)| d > bd) {
-                        *b = Some((d, x, y));
-                    }
+                let f = id(x, y) as usize;
+                if f < faces {
+                    deepest[f] = deepest[f].max(dist[y * w + x]);
+                    sums[f].0 += x as f64;
+                    sums[f].1 += y as f64;
+                    sums[f].2 += 1;
+                }
+            }
+        }
+        // Among samples with nearly the deepest clearance, the one nearest the centroid: a label in the
+        // middle of a parallelogram rather than at one end of its medial segment.
+        let mut best: Vec<Option<(f64, u32, usize, usize)>> = vec![None; faces];
+        for y in 0..h {
+            for x in 0..w {
+                let f = id(x, y) as usize;
+                if f >= faces {
+                    continue;
+                }
+                let d = dist[y * w + x];
+                if (d as f64) < 0.85 * deepest[f] as f64 {
+                    continue;
+                }
+                let (sx, sy, n) = sums[f];
+                let off = (x as f64 - sx / n as f64).powi(2) + (y as f64 - sy / n as f64).powi(2);
+                if best[f].is_none_or(|(bo, _, _, _)| off < bo) {
+                    best[f] = Some((off, d, x, y));
                 }
             }
         }
         best.into_iter()
             .map(|b| {
-                b.map(|(d, x, y)| {
+                b.map(|(_, d, x, y)| {
                     let clearance = d as f64 / 3.0 / self.ss as f64;
                     (self.to_picture(x as f64 + 0.5, y as f64 + 0.5), clearance)
                 })

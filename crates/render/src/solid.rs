@@ -80,23 +80,27 @@ pub(crate) fn build(
         },
         ss,
     );
+    let (lo, hi) = projected
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.depth), hi.max(p.depth))
+        });
+    let range = (hi - lo).max(1e-12);
     let mut colors = Vec::with_capacity(mesh.faces.len());
     for (fi, f) in mesh.faces.iter().enumerate() {
         let n = checked.normals[fi];
+        let front = camera.faces_eye(n, mesh.positions[f.loops[0][0]]);
+        let push = if front { 0.0 } else { 1e-5 * range };
         for t in triangulate_in_plane(mesh, f, n) {
-            raster.fill_triangle(projected[t[0]], projected[t[1]], projected[t[2]], fi as u32);
+            let [a, b, c] = t.map(|i| projected[i]);
+            raster.fill_triangle(a, b, c, fi as u32, push);
         }
         colors.push(shade(
             f.color.unwrap_or(DEFAULT_FACE_COLOR),
             camera.rotate(n),
         ));
     }
-    let (lo, hi) = projected
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-            (lo.min(p.depth), hi.max(p.depth))
-        });
-    let bias = 0.004 * (hi - lo).max(1e-12);
+    let bias = 0.004 * range;
     let sides = faces_by_side(mesh);
     let no_faces: Vec<u32> = Vec::new();
     let edges: Vec<(Projected, Projected, &[u32])> = mesh
