@@ -1,0 +1,347 @@
+//! Speed of the planar toolkit on random planar graphs (10k, 100k, 1M
+//! edges) and on the plantri sets, next to networkx (same graphs, timed
+//! inside Python) and nauty's `planarg`.
+//!
+//! Run: `CARGO_TARGET_DIR=/work/target-planar cargo bench -p steinitz-graph --bench graph_bench`
+//! (`GRAPH_BENCH_QUICK=1` skips the 1M-edge graph; networkx runs on it only
+//! with `GRAPH_BENCH_NX_1M=1`, as it takes minutes there).
+
+#[path = "../tests/planarity_common/mod.rs"]
+mod planarity_common;
+
+use planarity_common::{edge_line, random_triangulation, Rng};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+use steinitz_graph::biconnected::biconnected_components;
+use steinitz_graph::canonical::canonical_code;
+use steinitz_graph::formats::{read_graphs, to_graph6};
+use steinitz_graph::planarity::{is_planar, planar_embedding};
+use steinitz_graph::spqr::triconnected_components;
+use steinitz_graph::Graph;
+
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
+
+/// Best wall time of `reps` runs of `f`.
+fn best_of<T>(reps: usize, mut f: impl FnMut() -> T) -> (Duration, T) {
+    let mut best = Duration::MAX;
+    let mut out = None;
+    for _ in 0..reps {
+        let t = Instant::now();
+        let r = f();
+        best = best.min(t.elapsed());
+        out = Some(r);
+    }
+    (best, out.expect("reps >= 1"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("steinitz_bench_{}_{name}", std::process::id()))
+}
+
+/// sparse6 encoding of a simple graph (edges `u < v`), for nauty's tools.
+fn to_sparse6(n: usize, edges: &[(usize, usize)]) -> String {
+    let mut out: Vec<u8> = vec![b':'];
+    if n < 63 {
+        out.push(n as u8 + 63);
+    } else if n < 258048 {
+        out.push(126);
+        for s in [12, 6, 0] {
+            out.push(((n >> s) & 63) as u8 + 63);
+        }
+    } else {
+        out.extend([126, 126]);
+        for s in [30, 24, 18, 12, 6, 0] {
+            out.push(((n >> s) & 63) as u8 + 63);
+        }
+    }
+    let mut k = 0;
+    while (1usize << k) < n {
+        k += 1;
+    }
+    let k = k.max(1);
+    let mut sorted: Vec<(usize, usize)> =
+        edges.iter().map(|&(u, v)| (v.max(u), u.min(v))).collect();
+    sorted.sort_unstable();
+    let mut bits: Vec<bool> = Vec::with_capacity(sorted.len() * (k + 1) * 2);
+    let push = |bits: &mut Vec<bool>, b: bool, x: usize| {
+        bits.push(b);
+        for i in (0..k).rev() {
+            bits.push((x >> i) & 1 == 1);
+        }
+    };
+    let mut cur = 0usize;
+    for &(v, u) in &sorted {
+        if v == cur {
+            push(&mut bits, false, u);
+        } else if v == cur + 1 {
+            push(&mut bits, true, u);
+            cur = v;
+        } else {
+            push(&mut bits, true, v);
+            push(&mut bits, false, u);
+            cur = v;
+        }
+    }
+    assert!(
+        k >= 6 || bits.len() % 6 == 0,
+        "padding rule not implemented for small n"
+    );
+    while bits.len() % 6 != 0 {
+        bits.push(true);
+    }
+    for chunk in bits.chunks(6) {
+        let mut x = 0u8;
+        for &b in chunk {
+            x = (x << 1) | u8::from(b);
+        }
+        out.push(x + 63);
+    }
+    String::from_utf8(out).expect("ASCII")
+}
+
+/// A random planar graph with about `m` edges: random triangulation (point
+/// insertion into faces plus random flips) with 10 % of its edges dropped.
+fn planar_with_edges(m: usize, rng: &mut Rng) -> (usize, Vec<(usize, usize)>) {
+    let n = (m as f64 / 0.9 / 3.0) as usize + 2;
+    let tri = random_triangulation(n, n, rng);
+    let edges: Vec<(usize, usize)> = tri.into_iter().filter(|_| !rng.chance(0.1)).collect();
+    (n, edges)
+}
+
+const NX_SCRIPT: &str = r#"
+import sys, time
+try:
+    import networkx as nx
+except ImportError:
+    print("MISSING"); sys.exit(0)
+tp = tb = 0.0
+for line in open(sys.argv[1]):
+    t = list(map(int, line.split()))
+    g = nx.Graph(); g.add_nodes_from(range(t[0])); g.add_edges_from(zip(t[2::2], t[3::2]))
+    t0 = time.perf_counter(); nx.check_planarity(g); t1 = time.perf_counter()
+    list(nx.biconnected_components(g)); t2 = time.perf_counter()
+    tp += t1 - t0; tb += t2 - t1
+print(tp, tb)
+"#;
+
+/// networkx (check_planarity, biconnected_components) seconds summed over the file's graphs.
+fn networkx_times(path: &Path) -> Option<(f64, f64)> {
+    let out = Command::new("python3")
+        .arg("-c")
+        .arg(NX_SCRIPT)
+        .arg(path)
+        .output()
+        .ok()?;
+    let s = String::from_utf8_lossy(&out.stdout);
+    let t: Vec<f64> = s
+        .split_whitespace()
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    (t.len() == 2).then(|| (t[0], t[1]))
+}
+
+fn planarg_bin() -> Option<&'static str> {
+    ["nauty-planarg", "planarg"]
+        .into_iter()
+        .find(|b| Command::new(b).arg("--help").output().is_ok())
+}
+
+/// Wall seconds of `planarg -u -q -n FILE` (count only, no result check), and
+/// of `countg -q FILE` (just reading the same file) as the parse baseline.
+fn planarg_times(bin: &str, path: &Path) -> Option<(f64, f64)> {
+    let run = |cmd: &str, args: &[&str]| -> Option<f64> {
+        let t = Instant::now();
+        let st = Command::new(cmd).args(args).arg(path).output().ok()?;
+        st.status.success().then(|| t.elapsed().as_secs_f64())
+    };
+    let countg = if bin.starts_with("nauty-") {
+        "nauty-countg"
+    } else {
+        "countg"
+    };
+    let best = |cmd: &str, args: &[&str]| (0..3).filter_map(|_| run(cmd, args)).reduce(f64::min);
+    Some((
+        best(bin, &["-u", "-q", "-n"])?,
+        best(countg, &["-q"]).unwrap_or(0.0),
+    ))
+}
+
+fn ms(d: f64) -> String {
+    format!("{:9.2} ms", d * 1e3)
+}
+
+fn main() {
+    let quick = std::env::var("GRAPH_BENCH_QUICK").is_ok();
+    let planarg = planarg_bin();
+    let have_nx = Command::new("python3")
+        .args(["-c", "import networkx"])
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false);
+    println!(
+        "graph_bench: planar toolkit speed (best of several runs; peers timed on the same graphs)"
+    );
+    if !have_nx {
+        println!("networkx: NOT INSTALLED (pip install networkx) — networkx columns skipped");
+    }
+    match planarg {
+        Some(b) => println!("planarg: {b} (nauty), run as `{b} -u -q -n` on sparse6; minus `countg -q` = parse-free estimate"),
+        None => println!("planarg: NOT INSTALLED (apt-get install nauty) — planarg columns skipped"),
+    }
+    println!();
+    println!(
+        "{:>9} {:>8} | {:>12} {:>12} {:>12} {:>12} | {:>8} {:>8} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
+        "edges", "nodes", "planar?", "embed", "bicon", "spqr", "ns/e emb", "ns/e spq", "nx planar", "nx/ours", "planarg", "pg-parse", "ours/pg"
+    );
+    let mut rng = Rng(0xb0b5_eed5_1234_5678);
+    let mut sizes = vec![10_000usize, 100_000];
+    if !quick {
+        sizes.push(1_000_000);
+    }
+    for &m_target in &sizes {
+        let (n, edges) = planar_with_edges(m_target, &mut rng);
+        let g = Graph::from_arcs(n, edges.iter().copied());
+        let m = g.arc_count();
+        let reps = if m <= 20_000 {
+            10
+        } else if m <= 200_000 {
+            5
+        } else {
+            2
+        };
+        let (t_test, planar) = best_of(reps, || is_planar(&g));
+        assert!(planar);
+        let (t_emb, emb) = best_of(reps, || planar_embedding(&g));
+        assert_eq!(emb.expect("planar").euler_genus(), 0);
+        let (t_bic, blocks) = best_of(reps, || biconnected_components(&g));
+        let (t_spqr, _) = best_of(reps, || triconnected_components(&g));
+        let per = |t: Duration| t.as_secs_f64() * 1e9 / m as f64;
+        let nx_here = have_nx && (m <= 200_000 || std::env::var("GRAPH_BENCH_NX_1M").is_ok());
+        if have_nx && !nx_here {
+            println!("{:>9}   networkx skipped at this size (takes minutes; set GRAPH_BENCH_NX_1M=1 to run it)", "");
+        }
+        let nx = if nx_here {
+            let path = tmp("nx.txt");
+            std::fs::write(&path, edge_line(n, &edges) + "\n").expect("temp file");
+            let r = networkx_times(&path);
+            let _ = std::fs::remove_file(&path);
+            r
+        } else {
+            None
+        };
+        let pg = planarg.and_then(|bin| {
+            let path = tmp("pg.s6");
+            std::fs::write(&path, to_sparse6(n, &edges) + "\n").expect("temp file");
+            let r = planarg_times(bin, &path);
+            let _ = std::fs::remove_file(&path);
+            r
+        });
+        let (nx_s, nx_ratio) = match nx {
+            Some((p, _)) => (ms(p), format!("{:7.0}x", p / t_emb.as_secs_f64())),
+            None => ("n/a".into(), "n/a".into()),
+        };
+        let (pg_s, pgp_s, pg_ratio) = match pg {
+            Some((p, c)) => (
+                ms(p),
+                ms((p - c).max(0.0)),
+                format!("{:7.2}", t_emb.as_secs_f64() / (p - c).max(1e-9)),
+            ),
+            None => ("n/a".into(), "n/a".into(), "n/a".into()),
+        };
+        println!(
+            "{:>9} {:>8} | {} {} {} {} | {:8.1} {:8.1} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
+            m,
+            n,
+            ms(t_test.as_secs_f64()),
+            ms(t_emb.as_secs_f64()),
+            ms(t_bic.as_secs_f64()),
+            ms(t_spqr.as_secs_f64()),
+            per(t_emb),
+            per(t_spqr),
+            nx_s,
+            nx_ratio,
+            pg_s,
+            pgp_s,
+            pg_ratio
+        );
+        if let Some((_, b)) = nx {
+            println!(
+                "{:>9}   networkx biconnected_components {} vs ours {} ({:.0}x); {} blocks",
+                "",
+                ms(b),
+                ms(t_bic.as_secs_f64()),
+                b / t_bic.as_secs_f64(),
+                blocks.len()
+            );
+        }
+    }
+    println!();
+    println!("plantri sets (all graphs of the file; times summed):");
+    println!(
+        "{:>24} {:>6} | {:>12} {:>12} {:>12} | {:>12} {:>8} | {:>12}",
+        "file", "graphs", "embed", "spqr", "canonical", "nx planar", "nx/ours", "planarg"
+    );
+    for name in ["polyhedral_n09.txt", "triangulations_n11.txt"] {
+        let path = PathBuf::from(format!("{DATA}/{name}"));
+        let recs = match read_graphs(&path) {
+            Ok(r) => r,
+            Err(e) => {
+                println!("{name}: cannot read: {e}");
+                continue;
+            }
+        };
+        let graphs: Vec<&Graph> = recs.iter().map(|r| &r.graph).collect();
+        let (t_emb, ok) = best_of(5, || graphs.iter().all(|g| planar_embedding(g).is_some()));
+        assert!(ok);
+        let (t_spqr, _) = best_of(5, || {
+            graphs
+                .iter()
+                .map(|g| triconnected_components(g).len())
+                .sum::<usize>()
+        });
+        let (t_can, _) = best_of(3, || {
+            graphs
+                .iter()
+                .filter(|g| canonical_code(g).is_some())
+                .count()
+        });
+        let nx = if have_nx {
+            let p = tmp("set.txt");
+            let mut f = std::fs::File::create(&p).expect("temp file");
+            for g in &graphs {
+                let e: Vec<(usize, usize)> =
+                    g.arcs().iter().map(|a| (a.ends[0], a.ends[1])).collect();
+                writeln!(f, "{}", edge_line(g.node_count(), &e)).expect("write");
+            }
+            drop(f);
+            let r = networkx_times(&p);
+            let _ = std::fs::remove_file(&p);
+            r
+        } else {
+            None
+        };
+        let pg = planarg.and_then(|bin| {
+            let p = tmp("set.g6");
+            let text: String = graphs.iter().map(|g| to_graph6(g) + "\n").collect();
+            std::fs::write(&p, text).expect("temp file");
+            let r = planarg_times(bin, &p);
+            let _ = std::fs::remove_file(&p);
+            r
+        });
+        println!(
+            "{:>24} {:>6} | {} {} {} | {:>12} {:>8} | {:>12}",
+            name,
+            graphs.len(),
+            ms(t_emb.as_secs_f64()),
+            ms(t_spqr.as_secs_f64()),
+            ms(t_can.as_secs_f64()),
+            nx.map(|x| ms(x.0)).unwrap_or("n/a".into()),
+            nx.map(|x| format!("{:7.0}x", x.0 / t_emb.as_secs_f64()))
+                .unwrap_or("n/a".into()),
+            pg.map(|x| format!("{} (parse {})", ms(x.0), ms(x.1)))
+                .unwrap_or("n/a".into()),
+        );
+    }
+}
