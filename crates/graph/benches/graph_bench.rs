@@ -85,10 +85,10 @@ fn to_sparse6(n: usize, edges: &[(usize, usize)]) -> String {
         }
     }
     assert!(
-        k >= 6 || bits.len() % 6 == 0,
+        k >= 6 || bits.len().is_multiple_of(6),
         "padding rule not implemented for small n"
     );
-    while bits.len() % 6 != 0 {
+    while !bits.len().is_multiple_of(6) {
         bits.push(true);
     }
     for chunk in bits.chunks(6) {
