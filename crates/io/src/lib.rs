@@ -25,6 +25,8 @@
 //! f32 values), `F64` otherwise. With `F32`, every coordinate `x` satisfies
 //! `x as f32 as f64 == x`.
 
+#![warn(missing_docs)]
+
 mod atomic;
 mod error;
 mod glb;

@@ -9,9 +9,10 @@
 //! writing.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::error::{Ctx, ReadError, ReadErrorKind};
-use crate::text::{capped_capacity, parse_coordinate, push_f64};
+use crate::text::{parse_coordinate, push_f64};
 use crate::{Format, MeshOut, Precision, RawMesh};
 
 /// Size of the binary STL header plus the triangle count.
@@ -40,9 +41,38 @@ pub(crate) fn size_matches(bytes: &[u8]) -> bool {
     BINARY_PREFIX as u64 + RECORD as u64 * n == bytes.len() as u64
 }
 
+/// A fast hasher for coordinate bit patterns (welding hashes millions of
+/// keys; the default SipHash is several times slower). Each word is mixed
+/// in with a multiply, and `finish` applies a 64-bit avalanche finaliser.
+#[derive(Default)]
+struct CoordHasher(u64);
+
+impl Hasher for CoordHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, word: u64) {
+        self.0 = (self.0.rotate_left(23) ^ word).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+
+    fn finish(&self) -> u64 {
+        let mut h = self.0;
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
+        h ^ (h >> 33)
+    }
+}
+
 /// Welds corners into shared vertices.
 struct Welder {
-    map: HashMap<[u64; 3], u32>,
+    map: HashMap<[u64; 3], u32, BuildHasherDefault<CoordHasher>>,
     positions: Vec<[f64; 3]>,
     vertex_lines: Vec<usize>,
 }
@@ -50,7 +80,7 @@ struct Welder {
 impl Welder {
     fn new(capacity: usize) -> Self {
         Welder {
-            map: HashMap::with_capacity(capacity),
+            map: HashMap::with_capacity_and_hasher(capacity, BuildHasherDefault::default()),
             positions: Vec::with_capacity(capacity),
             vertex_lines: Vec::with_capacity(capacity),
         }
@@ -89,7 +119,8 @@ pub(crate) fn read_binary(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadErr
         }));
     }
     let n = declared as usize;
-    let mut welder = Welder::new(capped_capacity(n, bytes.len(), RECORD));
+    // A closed triangle mesh has about half as many vertices as triangles.
+    let mut welder = Welder::new(n / 2 + 16);
     let mut faces = Vec::with_capacity(n);
     for (t, rec) in bytes[BINARY_PREFIX..].chunks_exact(RECORD).enumerate() {
         let mut face = Vec::with_capacity(3);
@@ -201,7 +232,7 @@ pub(crate) fn read_ascii(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadErro
         last: 1,
         ctx,
     };
-    let mut welder = Welder::new(bytes.len() / 100);
+    let mut welder = Welder::new(bytes.len() / 500 + 16);
     let mut faces = Vec::new();
     let mut face_lines = Vec::new();
     let mut solids = 0usize;
