@@ -9,7 +9,14 @@ use std::time::Instant;
 
 use steinitz_io::{mesh_bytes, read_mesh, read_mesh_from, Format, MeshOut};
 
-fn grid(n: usize) -> (Vec<[f64; 3]>, Vec<Vec<u32>>, Vec<Vec<u32>>) {
+/// Vertices, quads, and the same quads split into triangles.
+struct Grid {
+    positions: Vec<[f64; 3]>,
+    quads: Vec<Vec<u32>>,
+    tris: Vec<Vec<u32>>,
+}
+
+fn grid(n: usize) -> Grid {
     let mut positions = Vec::with_capacity(n * n);
     for i in 0..n {
         for j in 0..n {
@@ -28,7 +35,11 @@ fn grid(n: usize) -> (Vec<[f64; 3]>, Vec<Vec<u32>>, Vec<Vec<u32>>) {
             tris.push(vec![q[0], q[2], q[3]]);
         }
     }
-    (positions, quads, tris)
+    Grid {
+        positions,
+        quads,
+        tris,
+    }
 }
 
 fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> f64 {
@@ -46,7 +57,11 @@ fn main() {
         .skip(1)
         .find_map(|a| a.parse().ok())
         .unwrap_or(700);
-    let (positions, quads, tris) = grid(n);
+    let Grid {
+        positions,
+        quads,
+        tris,
+    } = grid(n);
     println!(
         "grid {n}x{n}: {} vertices, {} quads / {} triangles (best of 3)",
         positions.len(),
