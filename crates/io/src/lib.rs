@@ -189,7 +189,7 @@ pub struct MeshOut<'a> {
     /// Faces as 0-based indices into `positions`, at least 3 each.
     pub faces: &'a [Vec<u32>],
     /// Optional comment (OFF/OBJ `#` lines, PLY `comment` lines, STL solid
-    /// name / binary header, GLB `asset.extras.comment`).
+    /// name / binary header; not stored in GLB).
     pub comment: Option<&'a str>,
 }
 
@@ -266,16 +266,21 @@ pub fn read_mesh(path: &Path) -> Result<RawMesh, ReadError> {
 }
 
 /// Reads a mesh from bytes in the given format; `name` is the file name
-/// shown in errors. STL is read strictly as the given kind (ASCII or
-/// binary); for PLY either `PlyAscii` or `PlyBinary` reads any PLY, the
-/// header deciding. [`Format::Glb`] gives [`ReadErrorKind::Unsupported`].
+/// shown in errors. Within STL and PLY the content decides between ASCII
+/// and binary (STL: a size of exactly 84 + 50 n bytes means binary, else a
+/// leading `solid` without NUL bytes means ASCII; PLY: the `format` line),
+/// so `StlAscii`/`StlBinary` and `PlyAscii`/`PlyBinary` read the same
+/// files; [`RawMesh::format`] tells what was found. [`Format::Glb`] gives
+/// [`ReadErrorKind::Unsupported`].
 pub fn read_mesh_from(bytes: &[u8], format: Format, name: &str) -> Result<RawMesh, ReadError> {
     let ctx = Ctx { file: name };
     match format {
         Format::Off => off::read(bytes, ctx),
         Format::Obj => obj::read(bytes, ctx),
-        Format::StlAscii => stl::read_ascii(bytes, ctx),
-        Format::StlBinary => stl::read_binary(bytes, ctx),
+        Format::StlAscii | Format::StlBinary if stl::looks_binary(bytes) => {
+            stl::read_binary(bytes, ctx)
+        }
+        Format::StlAscii | Format::StlBinary => stl::read_ascii(bytes, ctx),
         Format::PlyAscii | Format::PlyBinary => ply::read(bytes, ctx),
         Format::Glb => Err(ctx.whole(ReadErrorKind::Unsupported(Format::Glb))),
     }

@@ -27,6 +27,9 @@ pub(crate) fn looks_binary(bytes: &[u8]) -> bool {
         return true;
     }
     let start = bytes.trim_ascii_start();
+    if start.is_empty() {
+        return false; // the ASCII reader reports an empty file
+    }
     let is_solid = start.len() >= 5 && start[..5].eq_ignore_ascii_case(b"solid");
     let sample = &bytes[..bytes.len().min(1024)];
     !is_solid || sample.contains(&0)

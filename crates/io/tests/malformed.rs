@@ -271,7 +271,21 @@ fn ascii_stl_errors() {
         stl("solid x\nfacet normal 0 0 1\n"),
         "x.stl:2: file ends inside a solid (no \"endsolid\")"
     );
-    assert_eq!(stl("hello"), "x.stl:1: expected \"solid\", found \"hello\"");
+    // Neither "solid" nor 84 + 50 n bytes: judged binary, and too short for that.
+    assert_eq!(
+        stl("hello"),
+        "x.stl: binary STL needs at least 84 bytes (header and triangle count), file has 5"
+    );
+    let long_junk = "hello ".repeat(30);
+    let declared = u32::from_le_bytes(long_junk.as_bytes()[80..84].try_into().unwrap());
+    assert_eq!(
+        stl(&long_junk),
+        format!("x.stl: binary STL declares {declared} triangles but holds 1 and 46 stray bytes")
+    );
+    assert_eq!(
+        stl("solid x\nhello\n"),
+        "x.stl:2: expected \"facet\" or \"endsolid\", found \"hello\""
+    );
     assert_eq!(stl(""), "x.stl: file is empty");
 }
 
