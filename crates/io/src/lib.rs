@@ -24,6 +24,18 @@
 //! property is `float` or an integer type of at most 16 bits (all exact
 //! f32 values), `F64` otherwise. With `F32`, every coordinate `x` satisfies
 //! `x as f32 as f64 == x`.
+//!
+//! Numbers are written in the shortest decimal that parses back to the same
+//! f64 (`{}`; `{:e}` below 1e-5 and from 1e16 on, so `1e-300` stays short),
+//! so OFF, OBJ, ASCII STL and PLY files written here read back bitwise equal.
+//!
+//! Lost on reading, in every format: comments, names, normals, colours,
+//! texture coordinates, materials, groups. STL welding merges corners with
+//! equal coordinates (`-0` equals `0`). Not supported: OBJ line
+//! continuations (`\`), OBJ free-form geometry, OFF files with edge lines
+//! or dimensions other than 3, GLB/glTF reading. Trailing bytes after the
+//! last element of a binary PLY are ignored; trailing data in OFF and ASCII
+//! PLY is an error (it usually means wrong counts).
 
 #![warn(missing_docs)]
 
