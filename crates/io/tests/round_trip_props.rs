@@ -12,7 +12,7 @@ fn finite() -> impl Strategy<Value = f64> {
             0.0,
             -0.0,
             1e-5,
-            9.999999999999999e15,
+            1e16 - 2.0,
             1e16,
             f64::MIN_POSITIVE,
             5e-324,
