@@ -3,7 +3,8 @@
 //! inside Python) and nauty's `planarg`.
 //!
 //! Run: `CARGO_TARGET_DIR=/work/target-planar cargo bench -p steinitz-graph --bench graph_bench`
-//! (`GRAPH_BENCH_QUICK=1` skips the 1M-edge graph; networkx runs on it only
+//! (`GRAPH_BENCH_SCALING=1` prints only our time per edge from 5k to 1.3M
+//! edges; `GRAPH_BENCH_QUICK=1` skips the 1M-edge graph; networkx runs on it only
 //! with `GRAPH_BENCH_NX_1M=1`, as it takes minutes there).
 
 #[path = "../tests/planarity_common/mod.rs"]
@@ -148,24 +149,21 @@ fn planarg_bin() -> Option<&'static str> {
         .find(|b| Command::new(b).arg("--help").output().is_ok())
 }
 
-/// Wall seconds of `planarg -u -q -n FILE` (count only, no result check), and
-/// of `countg -q FILE` (just reading the same file) as the parse baseline.
-fn planarg_times(bin: &str, path: &Path) -> Option<(f64, f64)> {
-    let run = |cmd: &str, args: &[&str]| -> Option<f64> {
-        let t = Instant::now();
-        let st = Command::new(cmd).args(args).arg(path).output().ok()?;
-        st.status.success().then(|| t.elapsed().as_secs_f64())
-    };
-    let countg = if bin.starts_with("nauty-") {
-        "nauty-countg"
-    } else {
-        "countg"
-    };
-    let best = |cmd: &str, args: &[&str]| (0..3).filter_map(|_| run(cmd, args)).reduce(f64::min);
-    Some((
-        best(bin, &["-u", "-q", "-n"])?,
-        best(countg, &["-q"]).unwrap_or(0.0),
-    ))
+/// Best wall seconds of `planarg -u -q -n FILE` (count only, no result
+/// check) over `reps` runs: process start, parsing and the test. (nauty's
+/// `countg` is no parse baseline here: it goes dense and needs n²/8 bytes.)
+fn planarg_time(bin: &str, path: &Path, reps: usize) -> Option<f64> {
+    (0..reps)
+        .filter_map(|_| {
+            let t = Instant::now();
+            let st = Command::new(bin)
+                .args(["-u", "-q", "-n"])
+                .arg(path)
+                .output()
+                .ok()?;
+            st.status.success().then(|| t.elapsed().as_secs_f64())
+        })
+        .reduce(f64::min)
 }
 
 fn ms(d: f64) -> String {
@@ -174,6 +172,33 @@ fn ms(d: f64) -> String {
 
 fn main() {
     let quick = std::env::var("GRAPH_BENCH_QUICK").is_ok();
+    if std::env::var("GRAPH_BENCH_SCALING").is_ok() {
+        // ours only: time per edge over a range of sizes
+        let mut rng = Rng(7);
+        println!(
+            "{:>9} {:>12} {:>12} {:>10} {:>10}",
+            "edges", "planar?", "embed", "ns/e test", "ns/e emb"
+        );
+        let mut m = 5_000;
+        while m <= 1_280_000 {
+            let (n, edges) = planar_with_edges(m, &mut rng);
+            let g = Graph::from_arcs(n, edges.iter().copied());
+            let reps = (2_000_000 / m).clamp(1, 20);
+            let (t1, _) = best_of(reps, || is_planar(&g));
+            let (t2, _) = best_of(reps, || planar_embedding(&g).is_some());
+            let e = g.arc_count() as f64;
+            println!(
+                "{:>9} {} {} {:10.1} {:10.1}",
+                g.arc_count(),
+                ms(t1.as_secs_f64()),
+                ms(t2.as_secs_f64()),
+                t1.as_secs_f64() * 1e9 / e,
+                t2.as_secs_f64() * 1e9 / e
+            );
+            m *= 4;
+        }
+        return;
+    }
     let planarg = planarg_bin();
     let have_nx = Command::new("python3")
         .args(["-c", "import networkx"])
@@ -187,13 +212,16 @@ fn main() {
         println!("networkx: NOT INSTALLED (pip install networkx) — networkx columns skipped");
     }
     match planarg {
-        Some(b) => println!("planarg: {b} (nauty), run as `{b} -u -q -n` on sparse6; minus `countg -q` = parse-free estimate"),
+        Some(b) => println!(
+            "planarg: {b} (nauty), `{b} -u -q -n` on a sparse6 file, wall time incl. process start and parsing;\n\
+             `ours e2e` = our edge-list reader on the same graph's text file + planarity with embedding"
+        ),
         None => println!("planarg: NOT INSTALLED (apt-get install nauty) — planarg columns skipped"),
     }
     println!();
     println!(
         "{:>9} {:>8} | {:>12} {:>12} {:>12} {:>12} | {:>8} {:>8} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
-        "edges", "nodes", "planar?", "embed", "bicon", "spqr", "ns/e emb", "ns/e spq", "nx planar", "nx/ours", "planarg", "pg-parse", "ours/pg"
+        "edges", "nodes", "planar?", "embed", "bicon", "spqr", "ns/e emb", "ns/e spq", "nx planar", "nx/ours", "planarg", "ours e2e", "e2e/pg"
     );
     let mut rng = Rng(0xb0b5_eed5_1234_5678);
     let mut sizes = vec![10_000usize, 100_000];
@@ -209,7 +237,7 @@ fn main() {
         } else if m <= 200_000 {
             5
         } else {
-            2
+            1
         };
         let (t_test, planar) = best_of(reps, || is_planar(&g));
         assert!(planar);
@@ -234,22 +262,30 @@ fn main() {
         let pg = planarg.and_then(|bin| {
             let path = tmp("pg.s6");
             std::fs::write(&path, to_sparse6(n, &edges) + "\n").expect("temp file");
-            let r = planarg_times(bin, &path);
+            let r = planarg_time(bin, &path, reps.min(3));
             let _ = std::fs::remove_file(&path);
             r
         });
+        let e2e = {
+            let path = tmp("e2e.txt");
+            std::fs::write(&path, edge_line(n, &edges) + "\n").expect("temp file");
+            let (t, ok) = best_of(reps.min(3), || {
+                let recs = read_graphs(&path).expect("own edge list");
+                planar_embedding(&recs[0].graph).is_some()
+            });
+            assert!(ok);
+            let _ = std::fs::remove_file(&path);
+            t.as_secs_f64()
+        };
         let (nx_s, nx_ratio) = match nx {
             Some((p, _)) => (ms(p), format!("{:7.0}x", p / t_emb.as_secs_f64())),
             None => ("n/a".into(), "n/a".into()),
         };
-        let (pg_s, pgp_s, pg_ratio) = match pg {
-            Some((p, c)) => (
-                ms(p),
-                ms((p - c).max(0.0)),
-                format!("{:7.2}", t_emb.as_secs_f64() / (p - c).max(1e-9)),
-            ),
-            None => ("n/a".into(), "n/a".into(), "n/a".into()),
+        let (pg_s, pg_ratio) = match pg {
+            Some(p) => (ms(p), format!("{:7.2}", e2e / p)),
+            None => ("n/a".into(), "n/a".into()),
         };
+        let pgp_s = ms(e2e);
         println!(
             "{:>9} {:>8} | {} {} {} {} | {:8.1} {:8.1} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
             m,
@@ -326,7 +362,7 @@ fn main() {
             let p = tmp("set.g6");
             let text: String = graphs.iter().map(|g| to_graph6(g) + "\n").collect();
             std::fs::write(&p, text).expect("temp file");
-            let r = planarg_times(bin, &p);
+            let r = planarg_time(bin, &p, 3);
             let _ = std::fs::remove_file(&p);
             r
         });
@@ -340,8 +376,7 @@ fn main() {
             nx.map(|x| ms(x.0)).unwrap_or("n/a".into()),
             nx.map(|x| format!("{:7.0}x", x.0 / t_emb.as_secs_f64()))
                 .unwrap_or("n/a".into()),
-            pg.map(|x| format!("{} (parse {})", ms(x.0), ms(x.1)))
-                .unwrap_or("n/a".into()),
+            pg.map(ms).unwrap_or("n/a".into()),
         );
     }
 }

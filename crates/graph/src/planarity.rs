@@ -65,21 +65,36 @@ impl Planarity {
 }
 
 /// The simple graph under a multigraph: `edges[e] = (u, v)` with `u < v`,
-/// `arcs_of[e]` the arcs it stands for (first is the representative), and the
-/// self-loops.
+/// `rep[e]` the first arc it stands for, the further parallel arcs of edge
+/// `e` in `multi[multi_start[e]..multi_start[e + 1]]` (both empty when the
+/// graph has no parallel arcs), and the self-loops.
 struct Simple {
     edges: Vec<(u32, u32)>,
-    arcs_of: Vec<Vec<ArcId>>,
+    rep: Vec<ArcId>,
+    multi_start: Vec<u32>,
+    multi: Vec<ArcId>,
     loops: Vec<ArcId>,
+}
+
+impl Simple {
+    /// The parallel arcs of edge `e` other than its representative.
+    fn parallels(&self, e: usize) -> &[ArcId] {
+        if self.multi_start.is_empty() {
+            &[]
+        } else {
+            &self.multi[self.multi_start[e] as usize..self.multi_start[e + 1] as usize]
+        }
+    }
 }
 
 fn simple_of(g: &Graph) -> Simple {
     let n = g.node_count();
-    // last_edge[v] = simple edge from the node being scanned to v, stamped by that node
+    // stamp[v] == u: the edge u-v was already created (as edge_to[v]) while scanning u
     let mut stamp = vec![usize::MAX; n];
     let mut edge_to = vec![0u32; n];
-    let mut edges = Vec::new();
-    let mut arcs_of: Vec<Vec<ArcId>> = Vec::new();
+    let mut edges = Vec::with_capacity(g.arc_count());
+    let mut rep = Vec::with_capacity(g.arc_count());
+    let mut extra: Vec<(u32, ArcId)> = Vec::new();
     let mut loops = Vec::new();
     for u in 0..n {
         for &a in g.incident(u) {
@@ -92,20 +107,38 @@ fn simple_of(g: &Graph) -> Simple {
                 continue;
             }
             if stamp[v] == u {
-                arcs_of[edge_to[v] as usize].push(a);
+                extra.push((edge_to[v], a));
             } else {
                 stamp[v] = u;
                 edge_to[v] = edges.len() as u32;
                 edges.push((u as u32, v as u32));
-                arcs_of.push(vec![a]);
+                rep.push(a);
             }
         }
     }
     loops.sort_unstable();
     loops.dedup();
+    let (mut multi_start, mut multi) = (Vec::new(), Vec::new());
+    if !extra.is_empty() {
+        multi_start = vec![0u32; edges.len() + 1];
+        for &(e, _) in &extra {
+            multi_start[e as usize + 1] += 1;
+        }
+        for e in 0..edges.len() {
+            multi_start[e + 1] += multi_start[e];
+        }
+        let mut fill = multi_start.clone();
+        multi = vec![0; extra.len()];
+        for &(e, a) in &extra {
+            multi[fill[e as usize] as usize] = a;
+            fill[e as usize] += 1;
+        }
+    }
     Simple {
         edges,
-        arcs_of,
+        rep,
+        multi_start,
+        multi,
         loops,
     }
 }
@@ -151,7 +184,7 @@ fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
         for &sd in list {
             let e = (sd / 2) as usize;
             let at_src = sd % 2 == 0;
-            let arcs = &s.arcs_of[e];
+            let (rep, more) = (s.rep[e], s.parallels(e));
             let (src, _) = ends[e];
             debug_assert_eq!(at_src, src as usize == v);
             // at the DFS tail the parallel arcs go in order, at the head reversed,
@@ -161,9 +194,11 @@ fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
                 rotation[v].push(dart(a, side));
             };
             if at_src {
-                arcs.iter().for_each(|&a| push(a));
+                push(rep);
+                more.iter().for_each(|&a| push(a));
             } else {
-                arcs.iter().rev().for_each(|&a| push(a));
+                more.iter().rev().for_each(|&a| push(a));
+                push(rep);
             }
         }
     }
@@ -215,7 +250,7 @@ fn extract_kuratowski(g: &Graph, s: &Simple) -> Kuratowski {
     } else {
         KuratowskiKind::K33
     };
-    let mut arcs: Vec<ArcId> = essential_ids.iter().map(|&e| s.arcs_of[e][0]).collect();
+    let mut arcs: Vec<ArcId> = essential_ids.iter().map(|&e| s.rep[e]).collect();
     arcs.sort_unstable();
     Kuratowski {
         kind,

@@ -208,3 +208,36 @@ fn general_canonical_form_on_not_3_connected_graphs() {
         }
     }
 }
+
+#[test]
+fn dual_of_dual_is_the_same_map() {
+    for file in ["polyhedral_n08.txt", "triangulations_n10.txt"] {
+        for r in read(file) {
+            let e = r.embedding.as_ref().unwrap();
+            let d = e.dual();
+            let faces = e.faces().len();
+            assert_eq!(d.graph.node_count(), faces);
+            assert_eq!(d.graph.arc_count(), r.graph.arc_count());
+            assert_eq!(d.embedding.euler_genus(), 0);
+            assert_eq!(d.embedding.faces().len(), r.graph.node_count());
+            // primal arc a crosses dual arc a, between the faces of its two darts
+            for a in 0..r.graph.arc_count() {
+                let da = d.arc_of_primal[a];
+                let ends = d.graph.arc(da).ends;
+                assert_eq!(ends, [d.face_of_dart[2 * a], d.face_of_dart[2 * a + 1]]);
+            }
+            // the dual of a polyhedral graph is polyhedral; a triangulation's is cubic
+            assert!(canonical_code(&d.graph).is_some(), "{file}:{}", r.line);
+            if file.starts_with("triangulations") {
+                assert!((0..faces).all(|f| d.graph.degree(f) == 3));
+            }
+            let dd = d.embedding.dual();
+            assert_eq!(
+                map_canonical_code(&dd.embedding, false),
+                map_canonical_code(e, false),
+                "{file}:{}",
+                r.line
+            );
+        }
+    }
+}
