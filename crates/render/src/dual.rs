@@ -2,7 +2,7 @@
 //! dots with labels.
 
 use crate::camera::{Camera, Rect};
-use crate::font::Align;
+use crate::font::{text_width, Align};
 use crate::layout::inset;
 use crate::model::DualImage;
 use crate::painter::{mix, Painter, Rgb, Stroke};
@@ -90,7 +90,7 @@ pub(crate) fn draw_dual(
         .map(|(i, p)| (nearness(p[2]), i))
         .collect();
     order.sort_by(|x, y| x.0.total_cmp(&y.0));
-    for (t, i) in order {
+    for &(t, i) in &order {
         let r = (2.6 + 2.4 * t) * unit;
         let outline = Stroke {
             color: [255, 255, 255],
@@ -104,18 +104,54 @@ pub(crate) fn draw_dual(
             Some(mix(DOT_FAR, DOT_NEAR, t)),
             Some(&outline),
         );
-        if let Some(text) = dual.labels.get(i).filter(|s| !s.is_empty()) {
-            let size = label_size * (0.75 + 0.2 * t);
-            let at = [screen[i][0] + r + 1.5 * unit, screen[i][1] - r - size * 0.4];
-            painter.text(
-                "dual-label",
-                text,
-                at,
-                size,
-                mix(LABEL_FAR, LABEL_NEAR, t),
-                Align::Left,
-                true,
-            );
+    }
+    // Labels: nearest points first claim their place, at one of the four corners around the dot; a label
+    // that would overlap one already placed everywhere is left out (crowded clusters stay readable).
+    // Drawn far to near like the dots.
+    let mut placed: Vec<[f64; 4]> = Vec::new();
+    let mut chosen = Vec::new();
+    for &(t, i) in order.iter().rev() {
+        let Some(text) = dual.labels.get(i).filter(|s| !s.is_empty()) else {
+            continue;
+        };
+        let r = (2.6 + 2.4 * t) * unit;
+        let size = label_size * (0.75 + 0.2 * t);
+        let w = text_width(text, size);
+        let (x, y) = (screen[i][0], screen[i][1]);
+        let (dx, dy) = (r + 1.5 * unit, r + size * 0.4);
+        // Upper right first, then the other three corners around the dot.
+        let candidates = [
+            [x + dx, y - dy],
+            [x + dx, y + dy],
+            [x - dx - w, y - dy],
+            [x - dx - w, y + dy],
+        ];
+        let free = |at: &[f64; 2]| {
+            let rect = [
+                at[0] - 1.0,
+                at[1] - size * 0.6,
+                at[0] + w + 1.0,
+                at[1] + size * 0.6,
+            ];
+            let clear = placed
+                .iter()
+                .all(|q| rect[0] >= q[2] || q[0] >= rect[2] || rect[1] >= q[3] || q[1] >= rect[3]);
+            clear.then_some(rect)
+        };
+        if let Some((at, rect)) = candidates.iter().find_map(|at| free(at).map(|r| (*at, r))) {
+            placed.push(rect);
+            chosen.push((t, text, at, size));
         }
+    }
+    for (t, text, at, size) in chosen.into_iter().rev() {
+        painter.text(
+            "dual-label",
+            text,
+            at,
+            size,
+            mix(LABEL_FAR, LABEL_NEAR, t),
+            Align::Left,
+            true,
+        );
     }
 }

@@ -56,11 +56,25 @@ fn white_pixmap(view: &View) -> Result<PngPainter, RenderError> {
     Ok(PngPainter { pixmap })
 }
 
-/// Encodes the painter's pixmap as PNG bytes.
+/// Encodes the painter's (opaque) pixmap as 8-bit RGB PNG bytes with fast compression.
 fn encode(p: PngPainter) -> Result<Vec<u8>, RenderError> {
-    p.pixmap
-        .encode_png()
-        .map_err(|e| RenderError::Encode(e.to_string()))
+    let (w, h) = (p.pixmap.width(), p.pixmap.height());
+    let rgb: Vec<u8> = p
+        .pixmap
+        .data()
+        .chunks_exact(4)
+        .flat_map(|c| [c[0], c[1], c[2]])
+        .collect();
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, w, h);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_compression(png::Compression::Fast);
+    let err = |e: png::EncodingError| RenderError::Encode(e.to_string());
+    let mut writer = enc.write_header().map_err(err)?;
+    writer.write_image_data(&rgb).map_err(err)?;
+    writer.finish().map_err(err)?;
+    Ok(out)
 }
 
 /// Opens an SVG document of the view's size on a white background.

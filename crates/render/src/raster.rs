@@ -80,22 +80,55 @@ impl Raster {
             std::mem::swap(&mut db, &mut dc);
             area = -area;
         }
-        let min_x = pa[0].min(pb[0]).min(pc[0]).floor().max(0.0) as usize;
         let min_y = pa[1].min(pb[1]).min(pc[1]).floor().max(0.0) as usize;
-        let max_x = (pa[0].max(pb[0]).max(pc[0]).ceil().max(0.0) as usize).min(self.w);
         let max_y = (pa[1].max(pb[1]).max(pc[1]).ceil().max(0.0) as usize).min(self.h);
+        let min_x = pa[0].min(pb[0]).min(pc[0]).floor().max(0.0);
+        let max_x = pa[0]
+            .max(pb[0])
+            .max(pc[0])
+            .ceil()
+            .max(0.0)
+            .min(self.w as f64);
+        // Edge function of side (p, q) at sample point (x, y): A x + B y + C, non-negative inside.
+        let side = |p: [f64; 2], q: [f64; 2]| {
+            let a = -(q[1] - p[1]);
+            let b = q[0] - p[0];
+            (a, b, -(a * p[0] + b * p[1]))
+        };
+        let sides = [side(pb, pc), side(pc, pa), side(pa, pb)];
+        // Depth is affine in screen space: d = dx * x + dy * y + d0.
+        let ddx = (sides[0].0 * da + sides[1].0 * db + sides[2].0 * dc) / area;
+        let ddy = (sides[0].1 * da + sides[1].1 * db + sides[2].1 * dc) / area;
+        let d0 = (sides[0].2 * da + sides[1].2 * db + sides[2].2 * dc) / area + push;
         for sy in min_y..max_y {
             let py = sy as f64 + 0.5;
-            for sx in min_x..max_x {
-                let p = [sx as f64 + 0.5, py];
-                let w0 = orient(pb, pc, p);
-                let w1 = orient(pc, pa, p);
-                let w2 = orient(pa, pb, p);
-                if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
+            // The span of sample centres x + 0.5 where all three edge functions are non-negative.
+            let (mut lo, mut hi) = (min_x, max_x);
+            for &(a, b, c) in &sides {
+                let rest = b * py + c;
+                if a > 0.0 {
+                    lo = lo.max(-rest / a);
+                } else if a < 0.0 {
+                    hi = hi.min(-rest / a);
+                } else if rest < 0.0 {
+                    hi = lo - 1.0;
+                }
+            }
+            if hi < lo {
+                continue;
+            }
+            let x0 = (lo - 0.5).ceil().max(0.0) as usize;
+            let x1 = ((hi - 0.5).floor() + 1.0).clamp(0.0, self.w as f64) as usize;
+            let row = sy * self.w;
+            for sx in x0..x1 {
+                let px = sx as f64 + 0.5;
+                // Rounding can only misplace the span's ends: check those exactly.
+                let end = sx == x0 || sx + 1 == x1;
+                if end && sides.iter().any(|&(a, b, c)| a * px + b * py + c < 0.0) {
                     continue;
                 }
-                let d = ((w0 * da + w1 * db + w2 * dc) / area + push) as f32;
-                let i = sy * self.w + sx;
+                let d = (ddx * px + ddy * py + d0) as f32;
+                let i = row + sx;
                 if d < self.depth[i] {
                     self.depth[i] = d;
                     self.face[i] = face;
@@ -119,9 +152,15 @@ impl Raster {
     /// its label), in picture pixels, with that clearance in pixels; `None` for faces not seen at all.
     /// Uses a two-pass chamfer distance transform over the whole raster.
     pub fn label_anchors(&self, faces: usize) -> Vec<Option<([f64; 2], f64)>> {
-        let (w, h) = (self.w, self.h);
+        // Work at pixel resolution (the centre sample of each pixel): plenty for placing labels.
+        let ss = self.ss;
+        let (w, h) = (self.w / ss, self.h / ss);
+        let ids: Vec<u32> = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|(x, y)| self.face[(y * ss + ss / 2) * self.w + x * ss + ss / 2])
+            .collect();
+        let id = |x: usize, y: usize| ids[y * w + x];
         let mut dist = vec![0u32; w * h];
-        let id = |x: usize, y: usize| self.face[y * w + x];
         for y in 0..h {
             for x in 0..w {
                 let f = id(x, y);
@@ -199,19 +238,15 @@ impl Raster {
         best.into_iter()
             .map(|b| {
                 b.map(|(_, d, x, y)| {
-                    let clearance = d as f64 / 3.0 / self.ss as f64;
-                    (self.to_picture(x as f64 + 0.5, y as f64 + 0.5), clearance)
+                    let clearance = d as f64 / 3.0;
+                    let at = [
+                        self.origin[0] as f64 + x as f64 + 0.5,
+                        self.origin[1] as f64 + y as f64 + 0.5,
+                    ];
+                    (at, clearance)
                 })
             })
             .collect()
-    }
-
-    /// Picture coordinates of a sample-space point.
-    pub fn to_picture(&self, sx: f64, sy: f64) -> [f64; 2] {
-        [
-            self.origin[0] as f64 + sx / self.ss as f64,
-            self.origin[1] as f64 + sy / self.ss as f64,
-        ]
     }
 
     /// Averages the samples of each pixel into RGBA bytes (`width` pixels per row), face colours

@@ -86,22 +86,27 @@ pub(crate) fn build(
             (lo.min(p.depth), hi.max(p.depth))
         });
     let range = (hi - lo).max(1e-12);
+    let sides = faces_by_side(mesh);
+    // On a closed surface (every side shared by exactly two faces) back faces are never seen: skip them.
+    let closed = sides.values().all(|f| f.len() == 2);
     let mut colors = Vec::with_capacity(mesh.faces.len());
     for (fi, f) in mesh.faces.iter().enumerate() {
         let n = checked.normals[fi];
         let front = camera.faces_eye(n, mesh.positions[f.loops[0][0]]);
+        colors.push(shade(
+            f.color.unwrap_or(DEFAULT_FACE_COLOR),
+            camera.rotate(n),
+        ));
+        if closed && !front {
+            continue;
+        }
         let push = if front { 0.0 } else { 1e-5 * range };
         for t in triangulate_in_plane(mesh, f, n) {
             let [a, b, c] = t.map(|i| projected[i]);
             raster.fill_triangle(a, b, c, fi as u32, push);
         }
-        colors.push(shade(
-            f.color.unwrap_or(DEFAULT_FACE_COLOR),
-            camera.rotate(n),
-        ));
     }
     let bias = 0.004 * range;
-    let sides = faces_by_side(mesh);
     let no_faces: Vec<u32> = Vec::new();
     let edges: Vec<(Projected, Projected, &[u32])> = mesh
         .edges
@@ -132,6 +137,18 @@ pub(crate) fn build(
             }
         }
     }
+    // Dense meshes (short edges on screen) get thinner lines so the faces still show.
+    let lengths: Vec<f64> = mesh
+        .edges
+        .iter()
+        .map(|&[a, b]| (projected[a].x - projected[b].x).hypot(projected[a].y - projected[b].y))
+        .collect();
+    let mean_length = lengths.iter().sum::<f64>() / lengths.len().max(1) as f64;
+    let unit = if lengths.is_empty() {
+        unit
+    } else {
+        unit * (mean_length / (25.0 * unit)).clamp(0.4, 1.0)
+    };
     SolidScene {
         raster,
         colors,

@@ -84,8 +84,9 @@ pub(crate) fn check_view(view: &View) -> Result<(), RenderError> {
 ///
 /// Every other field is the [`View::default`] one. Each candidate direction (5° steps, elevation
 /// 10°–60°) is scored: a face seen well (normal at less than ~75° from the eye) earns a point plus a bonus
-/// for its share of the surface area; a face seen nearly edge-on costs more than a point; moderate
-/// elevation and an asymmetric turn (so that faces differ in size) break ties. Invalid meshes get the default view.
+/// for its share of the surface area; a face seen nearly edge-on costs more than a point; two large faces
+/// seen at nearly the same angle (same size, similar shade) cost a little; moderate elevation and
+/// turns near the default front-right view break ties. Invalid meshes get the default view.
 pub fn auto_view(mesh: &RenderMesh) -> View {
     let mut view = View::default();
     let Ok(checked) = check_mesh(mesh) else {
@@ -116,12 +117,15 @@ pub fn auto_view(mesh: &RenderMesh) -> View {
                 let c = dot(*n, d);
                 if c > 0.25 {
                     score += 1.0 + 2.0 * (a / total) * c;
-                    facing_cosines.push(c);
+                    if a / total >= 0.02 {
+                        facing_cosines.push(c);
+                    }
                 } else if c.abs() < 0.12 {
                     score -= 1.5;
                 }
             }
-            // Faces seen at the same angle get the same size and similar shade: harder to tell apart.
+            // Large faces seen at the same angle get the same size and similar shade: harder to tell apart.
+            // (Only faces with at least 2 % of the area take part, so at most 50.)
             for (i, a) in facing_cosines.iter().enumerate() {
                 for b in &facing_cosines[i + 1..] {
                     if (a - b).abs() < 0.04 {

@@ -361,7 +361,7 @@ fn dual_image_svg_has_a_dot_per_point_and_a_chord_per_arc() {
     let dual = samples::dual_image(&samples::icosahedron());
     let view = View {
         title: Some("dual".into()),
-        ..small_view()
+        ..View::default()
     };
     let svg = render_dual_svg(&dual, &view).unwrap();
     let doc = roxmltree::Document::parse(&svg).unwrap();
@@ -375,7 +375,15 @@ fn dual_image_svg_has_a_dot_per_point_and_a_chord_per_arc() {
         .descendants()
         .filter(|n| n.attribute("class") == Some("dual-label"))
         .count();
-    assert_eq!(labels, 20);
+    assert_eq!(labels, 20, "at 800x600 every label finds room");
+    // Small pictures drop labels that would collide, but keep most.
+    let small = render_dual_svg(&dual, &small_view()).unwrap();
+    let doc_small = roxmltree::Document::parse(&small).unwrap();
+    let kept = doc_small
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("dual-label"))
+        .count();
+    assert!((10..=20).contains(&kept), "{kept} labels kept");
     // A point far outside the sphere is still fitted into the picture.
     let far = DualImage {
         points: vec![[0.2, 0.0, 0.0], [40.0, 0.0, 0.0], [0.0, 0.0, 0.5]],
@@ -388,7 +396,7 @@ fn dual_image_svg_has_a_dot_per_point_and_a_chord_per_arc() {
         let x: f64 = c.attribute("cx").unwrap().parse().unwrap();
         let r: f64 = c.attribute("r").unwrap().parse().unwrap();
         assert!(
-            x - r >= -0.5 && x + r <= 400.5,
+            x - r >= -0.5 && x + r <= 800.5,
             "circle at {x} radius {r} leaves the picture"
         );
     }
