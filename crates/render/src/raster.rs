@@ -64,77 +64,34 @@ impl Raster {
         face: u32,
         push: f64,
     ) {
-        let pa = self.to_samples(a.x, a.y);
-        let mut pb = self.to_samples(b.x, b.y);
-        let mut pc = self.to_samples(c.x, c.y);
-        let (da, mut db, mut dc) = (a.depth, b.depth, c.depth);
-        let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
-            (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
-        };
-        let mut area = orient(pa, pb, pc);
-        if !area.is_finite() || area.abs() < 1e-9 {
-            return;
-        }
-        if area < 0.0 {
-            std::mem::swap(&mut pb, &mut pc);
-            std::mem::swap(&mut db, &mut dc);
-            area = -area;
-        }
-        let min_y = pa[1].min(pb[1]).min(pc[1]).floor().max(0.0) as usize;
-        let max_y = (pa[1].max(pb[1]).max(pc[1]).ceil().max(0.0) as usize).min(self.h);
-        let min_x = pa[0].min(pb[0]).min(pc[0]).floor().max(0.0);
-        let max_x = pa[0]
-            .max(pb[0])
-            .max(pc[0])
-            .ceil()
-            .max(0.0)
-            .min(self.w as f64);
-        // Edge function of side (p, q) at sample point (x, y): A x + B y + C, non-negative inside.
-        let side = |p: [f64; 2], q: [f64; 2]| {
-            let a = -(q[1] - p[1]);
-            let b = q[0] - p[0];
-            (a, b, -(a * p[0] + b * p[1]))
-        };
-        let sides = [side(pb, pc), side(pc, pa), side(pa, pb)];
-        // Depth is affine in screen space: d = dx * x + dy * y + d0.
-        let ddx = (sides[0].0 * da + sides[1].0 * db + sides[2].0 * dc) / area;
-        let ddy = (sides[0].1 * da + sides[1].1 * db + sides[2].1 * dc) / area;
-        let d0 = (sides[0].2 * da + sides[1].2 * db + sides[2].2 * dc) / area + push;
-        for sy in min_y..max_y {
-            let py = sy as f64 + 0.5;
-            // The span of sample centres x + 0.5 where all three edge functions are non-negative.
-            let (mut lo, mut hi) = (min_x, max_x);
-            for &(a, b, c) in &sides {
-                let rest = b * py + c;
-                if a > 0.0 {
-                    lo = lo.max(-rest / a);
-                } else if a < 0.0 {
-                    hi = hi.min(-rest / a);
-                } else if rest < 0.0 {
-                    hi = lo - 1.0;
-                }
+        let corners = [a, b, c].map(|p| (self.to_samples(p.x, p.y), p.depth + push));
+        let (depth, ids) = (&mut self.depth, &mut self.face);
+        scan_triangle(self.w, self.h, corners, |i, d| {
+            if d < depth[i] {
+                depth[i] = d;
+                ids[i] = face;
             }
-            if hi < lo {
-                continue;
+        });
+    }
+
+    /// The faces that hide part of the projected triangle (depth pushed by `push`) somewhere: winners of
+    /// samples it covers at a greater depth. Used to order SVG faces back to front.
+    pub fn faces_in_front_of(
+        &self,
+        a: Projected,
+        b: Projected,
+        c: Projected,
+        push: f64,
+    ) -> Vec<u32> {
+        let corners = [a, b, c].map(|p| (self.to_samples(p.x, p.y), p.depth + push));
+        let mut out: Vec<u32> = Vec::new();
+        scan_triangle(self.w, self.h, corners, |i, d| {
+            let f = self.face[i];
+            if f != BACKGROUND && d > self.depth[i] && !out.contains(&f) {
+                out.push(f);
             }
-            let x0 = (lo - 0.5).ceil().max(0.0) as usize;
-            let x1 = ((hi - 0.5).floor() + 1.0).clamp(0.0, self.w as f64) as usize;
-            let row = sy * self.w;
-            for sx in x0..x1 {
-                let px = sx as f64 + 0.5;
-                // Rounding can only misplace the span's ends: check those exactly.
-                let end = sx == x0 || sx + 1 == x1;
-                if end && sides.iter().any(|&(a, b, c)| a * px + b * py + c < 0.0) {
-                    continue;
-                }
-                let d = (ddx * px + ddy * py + d0) as f32;
-                let i = row + sx;
-                if d < self.depth[i] {
-                    self.depth[i] = d;
-                    self.face[i] = face;
-                }
-            }
-        }
+        });
+        out
     }
 
     /// How many samples each face won (index = face id), for `faces` faces.
@@ -283,6 +240,74 @@ impl Raster {
                 }
                 rgba[o + 3] = 255;
             }
+        }
+    }
+}
+
+/// Calls `visit(index, depth)` for every sample (of a `w × h` grid) whose centre lies in the triangle with
+/// the given sample-space corners and depths (depth interpolated affinely).
+fn scan_triangle(
+    w: usize,
+    h: usize,
+    corners: [([f64; 2], f64); 3],
+    mut visit: impl FnMut(usize, f32),
+) {
+    let [(pa, da), (mut pb, mut db), (mut pc, mut dc)] = corners;
+    let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+    };
+    let mut area = orient(pa, pb, pc);
+    if !area.is_finite() || area.abs() < 1e-9 {
+        return;
+    }
+    if area < 0.0 {
+        std::mem::swap(&mut pb, &mut pc);
+        std::mem::swap(&mut db, &mut dc);
+        area = -area;
+    }
+    let min_y = pa[1].min(pb[1]).min(pc[1]).floor().max(0.0) as usize;
+    let max_y = (pa[1].max(pb[1]).max(pc[1]).ceil().max(0.0) as usize).min(h);
+    let min_x = pa[0].min(pb[0]).min(pc[0]).floor().max(0.0);
+    let max_x = pa[0].max(pb[0]).max(pc[0]).ceil().max(0.0).min(w as f64);
+    // Edge function of side (p, q) at sample point (x, y): A x + B y + C, non-negative inside.
+    let side = |p: [f64; 2], q: [f64; 2]| {
+        let a = -(q[1] - p[1]);
+        let b = q[0] - p[0];
+        (a, b, -(a * p[0] + b * p[1]))
+    };
+    let sides = [side(pb, pc), side(pc, pa), side(pa, pb)];
+    // Depth is affine in screen space: d = ddx * x + ddy * y + d0.
+    let ddx = (sides[0].0 * da + sides[1].0 * db + sides[2].0 * dc) / area;
+    let ddy = (sides[0].1 * da + sides[1].1 * db + sides[2].1 * dc) / area;
+    let d0 = (sides[0].2 * da + sides[1].2 * db + sides[2].2 * dc) / area;
+    for sy in min_y..max_y {
+        let py = sy as f64 + 0.5;
+        // The span of sample centres where all three edge functions are non-negative.
+        let (mut lo, mut hi) = (min_x, max_x);
+        for &(a, b, c) in &sides {
+            let rest = b * py + c;
+            if a > 0.0 {
+                lo = lo.max(-rest / a);
+            } else if a < 0.0 {
+                hi = hi.min(-rest / a);
+            } else if rest < 0.0 {
+                hi = lo - 1.0;
+            }
+        }
+        if hi < lo {
+            continue;
+        }
+        let x0 = (lo - 0.5).ceil().max(0.0) as usize;
+        let x1 = ((hi - 0.5).floor() + 1.0).clamp(0.0, w as f64) as usize;
+        let row = sy * w;
+        for sx in x0..x1 {
+            let px = sx as f64 + 0.5;
+            // Rounding can only misplace the span's ends: check those exactly.
+            let end = sx == x0 || sx + 1 == x1;
+            if end && sides.iter().any(|&(a, b, c)| a * px + b * py + c < 0.0) {
+                continue;
+            }
+            visit(row + sx, (ddx * px + ddy * py + d0) as f32);
         }
     }
 }

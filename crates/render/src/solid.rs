@@ -35,6 +35,8 @@ pub(crate) struct SolidScene {
     pub seen: Vec<usize>,
     /// Line-width unit.
     pub unit: f64,
+    /// Triangles rasterized per face (empty for skipped back faces) and the depth push they got.
+    pub triangles: Vec<(Vec<[usize; 3]>, f64)>,
 }
 
 /// Flat Lambert shade of a face with unit normal `n` (eye coordinates), key light from upper left front
@@ -90,6 +92,7 @@ pub(crate) fn build(
     // On a closed surface (every side shared by exactly two faces) back faces are never seen: skip them.
     let closed = sides.values().all(|f| f.len() == 2);
     let mut colors = Vec::with_capacity(mesh.faces.len());
+    let mut triangles = vec![(Vec::new(), 0.0); mesh.faces.len()];
     for (fi, f) in mesh.faces.iter().enumerate() {
         let n = checked.normals[fi];
         let front = camera.faces_eye(n, mesh.positions[f.loops[0][0]]);
@@ -101,10 +104,12 @@ pub(crate) fn build(
             continue;
         }
         let push = if front { 0.0 } else { 1e-5 * range };
-        for t in triangulate_in_plane(mesh, f, n) {
+        let tris = triangulate_in_plane(mesh, f, n);
+        for t in &tris {
             let [a, b, c] = t.map(|i| projected[i]);
             raster.fill_triangle(a, b, c, fi as u32, push);
         }
+        triangles[fi] = (tris, push);
     }
     let bias = 0.004 * range;
     let no_faces: Vec<u32> = Vec::new();
@@ -157,6 +162,7 @@ pub(crate) fn build(
         labels,
         seen,
         unit,
+        triangles,
     }
 }
 
@@ -201,25 +207,67 @@ impl SolidScene {
         self.draw_lines_and_labels(painter, view);
     }
 
-    /// Draws the scene into an SVG painter: faces that won samples in the raster, far to near (painter's
-    /// algorithm), then lines and labels.
-    pub fn draw_svg(&self, painter: &mut SvgPainter, view: &View, mesh: &crate::RenderMesh) {
-        let mut order: Vec<(f64, usize)> = mesh
+    /// Back-to-front drawing order of the faces that won samples: a face partly hidden by another is drawn
+    /// before it (from the depth buffer), otherwise farther mean depth first; cycles are broken by depth.
+    fn svg_order(&self, mesh: &crate::RenderMesh) -> Vec<usize> {
+        let n = mesh.faces.len();
+        let depth: Vec<f64> = mesh
             .faces
             .iter()
-            .enumerate()
-            .filter(|(fi, _)| self.seen[*fi] > 0)
-            .map(|(fi, f)| {
-                let d = f.loops[0]
+            .map(|f| {
+                f.loops[0]
                     .iter()
                     .map(|&i| self.projected[i].depth)
                     .sum::<f64>()
-                    / f.loops[0].len() as f64;
-                (d, fi)
+                    / f.loops[0].len() as f64
             })
             .collect();
-        order.sort_by(|a, b| b.0.total_cmp(&a.0));
-        for (_, fi) in order {
+        let visible: Vec<usize> = (0..n).filter(|&f| self.seen[f] > 0).collect();
+        let mut after: Vec<Vec<usize>> = vec![Vec::new(); n];
+        let mut pending = vec![0usize; n];
+        for &f in &visible {
+            let (tris, push) = &self.triangles[f];
+            let mut fronts: Vec<usize> = Vec::new();
+            for t in tris {
+                let [a, b, c] = t.map(|i| self.projected[i]);
+                for w in self.raster.faces_in_front_of(a, b, c, *push) {
+                    let w = w as usize;
+                    if w != f && !fronts.contains(&w) {
+                        fronts.push(w);
+                    }
+                }
+            }
+            for w in fronts {
+                after[f].push(w);
+                pending[w] += 1;
+            }
+        }
+        let mut done = vec![false; n];
+        let mut order = Vec::with_capacity(visible.len());
+        while order.len() < visible.len() {
+            let farthest = |ready: bool| {
+                visible
+                    .iter()
+                    .copied()
+                    .filter(|&f| !done[f] && (!ready || pending[f] == 0))
+                    .max_by(|&a, &b| depth[a].total_cmp(&depth[b]))
+            };
+            let Some(f) = farthest(true).or_else(|| farthest(false)) else {
+                break;
+            };
+            done[f] = true;
+            order.push(f);
+            for &w in &after[f] {
+                pending[w] = pending[w].saturating_sub(1);
+            }
+        }
+        order
+    }
+
+    /// Draws the scene into an SVG painter: the faces that won samples in the raster, back to front
+    /// (see [`SolidScene::svg_order`]), then lines and labels.
+    pub fn draw_svg(&self, painter: &mut SvgPainter, view: &View, mesh: &crate::RenderMesh) {
+        for fi in self.svg_order(mesh) {
             let loops: Vec<Vec<[f64; 2]>> = mesh.faces[fi]
                 .loops
                 .iter()

@@ -567,3 +567,64 @@ fn awkward_but_valid_faces_still_render() {
     let c = pic.at(picture_position(&cube, &small_view(), [0.0, 0.0, 1.0]).unwrap());
     assert!(lum(c) < 250.0, "top face not filled");
 }
+
+#[test]
+fn svg_draws_an_occluding_face_after_the_face_it_hides_even_against_mean_depth() {
+    // A long floor reaching towards the eye and a small upright wall standing on its far part:
+    // the floor's mean depth is nearer, yet the wall hides part of it, so the wall must come later.
+    let positions = vec![
+        [-2.0, -10.0, 0.0],
+        [2.0, -10.0, 0.0],
+        [2.0, 2.0, 0.0],
+        [-2.0, 2.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 0.0, 1.5],
+        [-1.0, 0.0, 1.5],
+    ];
+    let face = |l: Vec<usize>, normal: [f64; 3]| RenderFace {
+        loops: vec![l],
+        normal,
+        label: None,
+        color: None,
+    };
+    let mesh = RenderMesh {
+        positions,
+        faces: vec![
+            face(vec![4, 5, 6, 7], [0.0, -1.0, 0.0]),
+            face(vec![0, 1, 2, 3], [0.0, 0.0, 1.0]),
+        ],
+        edges: vec![
+            [0, 1],
+            [1, 2],
+            [2, 3],
+            [3, 0],
+            [4, 5],
+            [5, 6],
+            [6, 7],
+            [7, 4],
+        ],
+    };
+    let view = View {
+        azimuth_deg: -90.0,
+        elevation_deg: 20.0,
+        ..small_view()
+    };
+    let svg = render_svg(&mesh, &view).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let order: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("face"))
+        .filter_map(|n| n.attribute("data-face"))
+        .collect();
+    assert_eq!(
+        order,
+        vec!["1", "0"],
+        "floor first, then the wall standing on it"
+    );
+    // The PNG agrees: the wall's middle shows the wall's shade, not the floor's.
+    let pic = decode(&render_png(&mesh, &view).unwrap());
+    let wall = pic.at(picture_position(&mesh, &view, [0.0, 0.0, 0.75]).unwrap());
+    let floor = pic.at(picture_position(&mesh, &view, [0.0, -5.0, 0.0]).unwrap());
+    assert_ne!(wall, floor);
+}
