@@ -49,11 +49,16 @@ pub(crate) struct Lr {
     parent_edge: Vec<u32>,
     lowpt: Vec<u32>,
     lowpt2: Vec<u32>,
-    nesting: Vec<i64>,
+    nesting: Vec<i32>,
     /// Outgoing (oriented) edges of every node sorted by nesting depth, CSR.
     out_start: Vec<u32>,
     out: Vec<u32>,
     roots: Vec<u32>,
+    /// Nodes in DFS preorder (filled by the orientation).
+    preorder: Vec<u32>,
+    /// After [`Lr::renumber`]: original id of each node and edge.
+    old_vertex: Vec<u32>,
+    old_edge: Vec<u32>,
     // testing phase
     stack: Vec<ConflictPair>,
     stack_bottom: Vec<u32>,
@@ -98,6 +103,9 @@ impl Lr {
             out_start: Vec::new(),
             out: Vec::new(),
             roots: Vec::new(),
+            preorder: Vec::with_capacity(n),
+            old_vertex: Vec::new(),
+            old_edge: Vec::new(),
             stack: Vec::new(),
             stack_bottom: vec![0; m],
             lowpt_edge: vec![NONE; m],
@@ -113,7 +121,7 @@ impl Lr {
             return false;
         }
         self.orient();
-        self.sort_out_edges(false);
+        self.renumber();
         self.test()
     }
 
@@ -128,6 +136,7 @@ impl Lr {
             }
             self.height[s] = 0;
             self.roots.push(s as u32);
+            self.preorder.push(s as u32);
             frames.push((s as u32, self.adj_start[s]));
             while let Some(&(v, i)) = frames.last() {
                 let vu = v as usize;
@@ -152,6 +161,7 @@ impl Lr {
                     if self.height[wu] == NONE {
                         self.parent_edge[wu] = e as u32;
                         self.height[wu] = self.height[vu] + 1;
+                        self.preorder.push(w);
                         frames.push((w, self.adj_start[wu]));
                     } else {
                         self.lowpt[e] = self.height[wu];
@@ -171,7 +181,7 @@ impl Lr {
     /// Nesting depth of `e = (v, w)` and the lowpoint update of v's parent edge.
     fn finish_orient_edge(&mut self, e: usize) {
         let v = self.src[e] as usize;
-        let mut nd = 2 * self.lowpt[e] as i64;
+        let mut nd = 2 * self.lowpt[e] as i32;
         if self.lowpt2[e] < self.height[v] {
             nd += 1; // chordal
         }
@@ -192,11 +202,80 @@ impl Lr {
         }
     }
 
+    /// Renumbers nodes in DFS preorder and edges in the order of the sorted
+    /// outgoing lists, so that the testing and embedding DFS walk memory
+    /// mostly sequentially (a large win on big graphs). Keeps the maps back.
+    fn renumber(&mut self) {
+        self.sort_out_edges(false);
+        let n = self.n;
+        let m = self.src.len();
+        let mut new_v = vec![0u32; n];
+        for (i, &v) in self.preorder.iter().enumerate() {
+            new_v[v as usize] = i as u32;
+        }
+        // edges sorted by (new src, nesting): stable distribution of the
+        // nesting order (self.out, grouped by old src) by new src
+        let mut out_start = vec![0u32; n + 1];
+        for e in 0..m {
+            out_start[new_v[self.src[e] as usize] as usize + 1] += 1;
+        }
+        for v in 0..n {
+            out_start[v + 1] += out_start[v];
+        }
+        let mut old_edge = vec![0u32; m];
+        let mut new_e = vec![0u32; m];
+        for (i, &old) in self.preorder.iter().enumerate() {
+            let (a, b) = (
+                self.out_start[old as usize] as usize,
+                self.out_start[old as usize + 1] as usize,
+            );
+            let base = out_start[i] as usize;
+            for (k, &e) in self.out[a..b].iter().enumerate() {
+                old_edge[base + k] = e;
+                new_e[e as usize] = (base + k) as u32;
+            }
+        }
+        let permute = |a: &[u32]| -> Vec<u32> { old_edge.iter().map(|&e| a[e as usize]).collect() };
+        let src: Vec<u32> = old_edge
+            .iter()
+            .map(|&e| new_v[self.src[e as usize] as usize])
+            .collect();
+        let dst: Vec<u32> = old_edge
+            .iter()
+            .map(|&e| new_v[self.dst[e as usize] as usize])
+            .collect();
+        self.lowpt = permute(&self.lowpt);
+        self.lowpt2 = permute(&self.lowpt2);
+        self.nesting = old_edge.iter().map(|&e| self.nesting[e as usize]).collect();
+        self.src = src;
+        self.dst = dst;
+        let mut height = vec![0u32; n];
+        let mut parent_edge = vec![NONE; n];
+        for (i, &old) in self.preorder.iter().enumerate() {
+            height[i] = self.height[old as usize];
+            let pe = self.parent_edge[old as usize];
+            if pe != NONE {
+                parent_edge[i] = new_e[pe as usize];
+            }
+        }
+        self.height = height;
+        self.parent_edge = parent_edge;
+        for r in &mut self.roots {
+            *r = new_v[*r as usize];
+        }
+        self.out_start = out_start;
+        self.out = (0..m as u32).collect();
+        self.old_vertex = std::mem::take(&mut self.preorder);
+        self.old_edge = old_edge;
+        self.adj = Vec::new();
+        self.adj_start = Vec::new();
+    }
+
     /// Bucket-sorts the outgoing edges of every node by (signed) nesting depth.
     fn sort_out_edges(&mut self, signed: bool) {
         let m = self.src.len();
-        let offset = if signed { 2 * self.n as i64 + 2 } else { 0 };
-        let buckets = (2 * offset + 2 * self.n as i64 + 4) as usize;
+        let offset = if signed { 2 * self.n as i32 + 2 } else { 0 };
+        let buckets = (2 * offset + 2 * self.n as i32 + 4) as usize;
         let mut count = vec![0u32; buckets + 1];
         for e in 0..m {
             count[(self.nesting[e] + offset) as usize + 1] += 1;
@@ -432,7 +511,7 @@ impl Lr {
         let m = self.src.len();
         let mut chain = Vec::new();
         for e in 0..m {
-            let s = self.sign(e, &mut chain) as i64;
+            let s = self.sign(e, &mut chain) as i32;
             self.nesting[e] *= s;
         }
         self.sort_out_edges(true);
@@ -507,20 +586,27 @@ impl Lr {
         // read the lists counter-clockwise (the order in which faces are traced
         // by "next after the twin")
         let mut rotation = vec![Vec::new(); self.n];
-        for (list, &f) in rotation.iter_mut().zip(&first) {
+        for (v, &f) in first.iter().enumerate() {
             if f == NONE {
                 continue;
             }
+            let list = &mut rotation[self.old_vertex[v] as usize];
             let mut d = f;
             loop {
-                list.push(d);
+                list.push(2 * self.old_edge[(d / 2) as usize] + (d & 1));
                 d = ccw[d as usize];
                 if d == f {
                     break;
                 }
             }
         }
-        let ends = (0..m).map(|e| (self.src[e], self.dst[e])).collect();
+        let mut ends = vec![(0u32, 0u32); m];
+        for e in 0..m {
+            ends[self.old_edge[e] as usize] = (
+                self.old_vertex[self.src[e] as usize],
+                self.old_vertex[self.dst[e] as usize],
+            );
+        }
         (rotation, ends)
     }
 }
