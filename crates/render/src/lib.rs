@@ -3,8 +3,37 @@
 //! Input is plain floating-point geometry ([`RenderMesh`], [`DualImage`]); pictures are for display only.
 //! PNG pictures come from a small software rasterizer (ear-clipped faces, supersampled depth buffer, flat
 //! Lambert shading) with depth-tested, anti-aliased edges drawn by tiny-skia and labels in a built-in
-//! stroke font, so no system fonts are needed. SVG pictures draw the faces by the painter's algorithm and
-//! take the visible and hidden edge pieces from the same depth buffer.
+//! stroke font, so no system fonts are needed. SVG pictures draw the faces back to front in an order
+//! taken from the same depth buffer, and take the visible and hidden edge pieces from it too.
+//!
+//! ```
+//! use steinitz_render::{auto_view, render_png, render_svg, RenderFace, RenderMesh, View};
+//!
+//! // A tetrahedron: four vertices, four triangles (counter-clockwise seen from outside), six edges.
+//! let positions = vec![[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+//! let tri = |l: [usize; 3], normal: [f64; 3]| RenderFace {
+//!     loops: vec![l.to_vec()],
+//!     normal,
+//!     label: None,
+//!     color: None,
+//! };
+//! let mesh = RenderMesh {
+//!     positions,
+//!     faces: vec![
+//!         tri([0, 1, 2], [1.0, 1.0, -1.0]),
+//!         tri([0, 3, 1], [1.0, -1.0, 1.0]),
+//!         tri([0, 2, 3], [-1.0, 1.0, 1.0]),
+//!         tri([1, 3, 2], [-1.0, -1.0, -1.0]),
+//!     ],
+//!     edges: vec![[0, 1], [0, 2], [0, 3], [1, 2], [1, 3], [2, 3]],
+//! };
+//! let view = View { title: Some("Tetrahedron".into()), ..auto_view(&mesh) };
+//! let png: Vec<u8> = render_png(&mesh, &view)?;
+//! assert_eq!(&png[1..4], b"PNG");
+//! let svg: String = render_svg(&mesh, &view)?;
+//! assert!(svg.contains("class=\"face\""));
+//! # Ok::<(), steinitz_render::RenderError>(())
+//! ```
 
 mod camera;
 mod dual;

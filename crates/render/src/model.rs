@@ -19,7 +19,8 @@ pub struct RenderMesh {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct RenderFace {
     /// `loops[0]` is the outer boundary, counter-clockwise seen from outside; the rest are holes (clockwise).
-    /// Entries are indices into [`RenderMesh::positions`].
+    /// Entries are indices into [`RenderMesh::positions`]. For filling, either orientation is accepted
+    /// (the triangulation fixes it); the normal alone decides shading and front/back.
     pub loops: Vec<Vec<usize>>,
     /// Outward normal (need not be unit length). A zero normal is replaced by the loop's own normal.
     pub normal: [f64; 3],

@@ -628,3 +628,96 @@ fn svg_draws_an_occluding_face_after_the_face_it_hides_even_against_mean_depth()
     let floor = pic.at(picture_position(&mesh, &view, [0.0, -5.0, 0.0]).unwrap());
     assert_ne!(wall, floor);
 }
+
+#[test]
+fn odd_but_finite_input_never_panics() {
+    let view = View {
+        show_face_labels: true,
+        title: Some("   ".into()),
+        ..small_view()
+    };
+    let quad = |l: Vec<usize>| RenderFace {
+        loops: vec![l],
+        normal: [0.0, 0.0, 1.0],
+        label: Some("ü∑😀".into()),
+        color: Some([0, 0, 0]),
+    };
+    let square = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 0.0],
+    ];
+    let mut cases: Vec<RenderMesh> = Vec::new();
+    // All vertices in one point (given normal, no area).
+    cases.push(RenderMesh {
+        positions: vec![[1.0, 2.0, 3.0]; 4],
+        faces: vec![quad(vec![0, 1, 2, 3])],
+        edges: vec![[0, 1]],
+    });
+    // Huge and tiny coordinates.
+    for s in [1e150, 1e-150] {
+        cases.push(RenderMesh {
+            positions: square.iter().map(|p| p.map(|c| c * s)).collect(),
+            faces: vec![quad(vec![0, 1, 2, 3])],
+            edges: vec![[0, 1], [1, 2]],
+        });
+    }
+    // A bow-tie loop, a hole outside its face, a hole touching the boundary, a face drawn twice.
+    let mut pts = square.clone();
+    pts.extend([
+        [2.0, 2.0, 0.0],
+        [3.0, 2.0, 0.0],
+        [3.0, 3.0, 0.0],
+        [0.5, 0.0, 0.0],
+        [0.7, 0.5, 0.0],
+        [0.3, 0.5, 0.0],
+    ]);
+    cases.push(RenderMesh {
+        positions: pts.clone(),
+        faces: vec![
+            quad(vec![0, 2, 1, 3]),
+            RenderFace {
+                loops: vec![vec![0, 1, 2, 3], vec![4, 5, 6]],
+                ..quad(vec![])
+            },
+            RenderFace {
+                loops: vec![vec![0, 1, 2, 3], vec![7, 8, 9]],
+                ..quad(vec![])
+            },
+            quad(vec![0, 1, 2, 3]),
+        ],
+        edges: vec![[0, 0], [0, 1], [7, 8]],
+    });
+    for (k, mesh) in cases.iter().enumerate() {
+        for v in [
+            view.clone(),
+            View {
+                perspective: true,
+                ..view.clone()
+            },
+            auto_view(mesh),
+        ] {
+            let v = View {
+                width: 200,
+                height: 150,
+                ..v
+            };
+            if let Ok(png) = render_png(mesh, &v) {
+                assert_eq!(decode(&png).width, 200, "case {k}");
+            }
+            if let Ok(svg) = render_svg(mesh, &v) {
+                assert!(roxmltree::Document::parse(&svg).is_ok(), "case {k}");
+            }
+        }
+    }
+    // Extreme but valid angles.
+    for (az, el) in [(0.0, 90.0), (720.0, -90.0), (-1e6, 45.0), (33.3, -30.0)] {
+        let v = View {
+            azimuth_deg: az,
+            elevation_deg: el,
+            ..small_view()
+        };
+        assert!(render_png(&samples::l_solid(), &v).is_ok());
+    }
+}
