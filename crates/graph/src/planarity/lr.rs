@@ -45,6 +45,8 @@ pub(crate) struct Lr {
     /// CSR adjacency (undirected): edges of node `v` are `adj[adj_start[v]..adj_start[v+1]]`.
     adj_start: Vec<u32>,
     adj: Vec<u32>,
+    /// The neighbour at each adjacency entry.
+    adj_nbr: Vec<u32>,
     height: Vec<u32>,
     parent_edge: Vec<u32>,
     lowpt: Vec<u32>,
@@ -83,10 +85,15 @@ impl Lr {
         }
         let mut fill: Vec<u32> = adj_start[..n].to_vec();
         let mut adj = vec![0u32; 2 * m];
+        let mut adj_nbr = vec![0u32; 2 * m];
         for (e, &(u, v)) in edges.iter().enumerate() {
-            adj[fill[u as usize] as usize] = e as u32;
+            let i = fill[u as usize] as usize;
+            adj[i] = e as u32;
+            adj_nbr[i] = v;
             fill[u as usize] += 1;
-            adj[fill[v as usize] as usize] = e as u32;
+            let j = fill[v as usize] as usize;
+            adj[j] = e as u32;
+            adj_nbr[j] = u;
             fill[v as usize] += 1;
         }
         Lr {
@@ -95,6 +102,7 @@ impl Lr {
             dst: edges.iter().map(|e| e.1).collect(),
             adj_start,
             adj,
+            adj_nbr,
             height: vec![NONE; n],
             parent_edge: vec![NONE; n],
             lowpt: vec![0; m],
@@ -127,9 +135,8 @@ impl Lr {
 
     /// Phase 1: DFS orientation, heights, lowpoints and nesting depths.
     fn orient(&mut self) {
-        let m = self.src.len();
-        let mut oriented = vec![false; m];
-        let mut frames: Vec<(u32, u32)> = Vec::new();
+        // frame: node, next adjacency index, its height, its parent edge
+        let mut frames: Vec<(u32, u32, u32, u32)> = Vec::new();
         for s in 0..self.n {
             if self.height[s] != NONE {
                 continue;
@@ -137,39 +144,43 @@ impl Lr {
             self.height[s] = 0;
             self.roots.push(s as u32);
             self.preorder.push(s as u32);
-            frames.push((s as u32, self.adj_start[s]));
-            while let Some(&(v, i)) = frames.last() {
+            frames.push((s as u32, self.adj_start[s], 0, NONE));
+            while let Some(&(v, i, hv, pe)) = frames.last() {
                 let vu = v as usize;
                 if i < self.adj_start[vu + 1] {
                     let top = frames.len() - 1;
                     frames[top].1 = i + 1;
-                    let e = self.adj[i as usize] as usize;
-                    if oriented[e] {
+                    let e = self.adj[i as usize];
+                    if e == pe {
                         continue;
                     }
-                    oriented[e] = true;
-                    let w = if self.src[e] == v {
-                        self.dst[e]
-                    } else {
-                        self.src[e]
-                    };
-                    self.src[e] = v;
-                    self.dst[e] = w;
-                    self.lowpt[e] = self.height[vu];
-                    self.lowpt2[e] = self.height[vu];
+                    let w = self.adj_nbr[i as usize];
                     let wu = w as usize;
-                    if self.height[wu] == NONE {
-                        self.parent_edge[wu] = e as u32;
-                        self.height[wu] = self.height[vu] + 1;
+                    let hw = self.height[wu];
+                    let eu = e as usize;
+                    if hw == NONE {
+                        // tree edge; finished when w is
+                        self.src[eu] = v;
+                        self.dst[eu] = w;
+                        self.lowpt[eu] = hv;
+                        self.lowpt2[eu] = hv;
+                        self.parent_edge[wu] = e;
+                        self.height[wu] = hv + 1;
                         self.preorder.push(w);
-                        frames.push((w, self.adj_start[wu]));
-                    } else {
-                        self.lowpt[e] = self.height[wu];
-                        self.finish_orient_edge(e);
+                        frames.push((w, self.adj_start[wu], hv + 1, e));
+                    } else if hw < hv {
+                        // back edge to an ancestor (in a DFS of a simple
+                        // graph every non-tree edge joins ancestor and
+                        // descendant; hw > hv means the descendant w
+                        // already oriented it towards v)
+                        self.src[eu] = v;
+                        self.dst[eu] = w;
+                        self.lowpt[eu] = hw;
+                        self.lowpt2[eu] = hv;
+                        self.finish_orient_edge(eu);
                     }
                 } else {
                     frames.pop();
-                    let pe = self.parent_edge[vu];
                     if pe != NONE {
                         self.finish_orient_edge(pe as usize);
                     }
@@ -268,6 +279,7 @@ impl Lr {
         self.old_vertex = std::mem::take(&mut self.preorder);
         self.old_edge = old_edge;
         self.adj = Vec::new();
+        self.adj_nbr = Vec::new();
         self.adj_start = Vec::new();
     }
 
