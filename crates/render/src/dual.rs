@@ -109,6 +109,12 @@ pub(crate) fn draw_dual(
     // that would overlap one already placed everywhere is left out (crowded clusters stay readable).
     // Drawn far to near like the dots.
     let mut placed: Vec<[f64; 4]> = Vec::new();
+    let bounds = Rect {
+        x: frame.x - pad,
+        y: frame.y - pad,
+        w: frame.w + 2.0 * pad,
+        h: frame.h + 2.0 * pad,
+    };
     let mut chosen = Vec::new();
     for &(t, i) in order.iter().rev() {
         let Some(text) = dual.labels.get(i).filter(|s| !s.is_empty()) else {
@@ -126,7 +132,7 @@ pub(crate) fn draw_dual(
             [x - dx - w, y - dy],
             [x - dx - w, y + dy],
         ];
-        let free = |at: &[f64; 2]| {
+        let free = |at: &[f64; 2], inside_only: bool| {
             let rect = [
                 at[0] - 1.0,
                 at[1] - size * 0.6,
@@ -136,9 +142,19 @@ pub(crate) fn draw_dual(
             let clear = placed
                 .iter()
                 .all(|q| rect[0] >= q[2] || q[0] >= rect[2] || rect[1] >= q[3] || q[1] >= rect[3]);
-            clear.then_some(rect)
+            let inside = rect[0] >= bounds.x
+                && rect[2] <= bounds.x + bounds.w
+                && rect[1] >= bounds.y
+                && rect[3] <= bounds.y + bounds.h;
+            (clear && (inside || !inside_only)).then_some(rect)
         };
-        if let Some((at, rect)) = candidates.iter().find_map(|at| free(at).map(|r| (*at, r))) {
+        // Prefer a corner that keeps the label inside the frame (with its padding).
+        let spot = [true, false].into_iter().find_map(|inside_only| {
+            candidates
+                .iter()
+                .find_map(|at| free(at, inside_only).map(|r| (*at, r)))
+        });
+        if let Some((at, rect)) = spot {
             placed.push(rect);
             chosen.push((t, text, at, size));
         }

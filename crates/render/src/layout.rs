@@ -40,7 +40,13 @@ impl Layout {
             .as_ref()
             .filter(|t| !t.trim().is_empty())
             .map(|t| {
-                let size = (short * 0.038).clamp(9.0, 48.0);
+                // Shrink long titles to fit the width (down to 6 pixels, then they may overflow).
+                let room = w - 2.0 * margin;
+                let per_pixel = crate::font::text_width(t, 1.0).max(1e-9);
+                let size = (short * 0.038)
+                    .clamp(9.0, 48.0)
+                    .min(room / per_pixel)
+                    .max(6.0);
                 let center = [w / 2.0, margin * 0.6 + size / 2.0];
                 let band = margin * 0.6 + size * 1.9;
                 content.y = band;
