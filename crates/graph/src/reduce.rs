@@ -17,6 +17,8 @@
 use crate::graph::{ArcId, Graph, NodeId};
 use std::collections::HashMap;
 
+const NIL: usize = usize::MAX;
+
 /// Result of a reduction.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Reduction {
@@ -31,7 +33,10 @@ pub struct Reduction {
 /// Working state shared by the reductions.
 struct Work {
     ends: Vec<[NodeId; 2]>,
-    sets: Vec<Vec<ArcId>>,
+    /// Original arcs of each working arc as a linked list `(first, last)`
+    /// over `next_orig`, so that merging is `O(1)`.
+    sets: Vec<(ArcId, ArcId)>,
+    next_orig: Vec<ArcId>,
     alive: Vec<bool>,
     /// Incident arc ids per node (lazily cleaned of dead arcs).
     inc: Vec<Vec<usize>>,
@@ -51,6 +56,7 @@ impl Work {
         let mut w = Work {
             ends: Vec::with_capacity(g.arc_count()),
             sets: Vec::with_capacity(g.arc_count()),
+            next_orig: vec![NIL; g.arc_count()],
             alive: Vec::with_capacity(g.arc_count()),
             inc: vec![Vec::new(); n],
             degree: vec![0; n],
@@ -58,12 +64,12 @@ impl Work {
             removed: Vec::new(),
         };
         for (a, arc) in g.arcs().iter().enumerate() {
-            w.push_arc(arc.ends, vec![a]);
+            w.push_arc(arc.ends, (a, a));
         }
         w
     }
 
-    fn push_arc(&mut self, ends: [NodeId; 2], set: Vec<ArcId>) -> usize {
+    fn push_arc(&mut self, ends: [NodeId; 2], set: (ArcId, ArcId)) -> usize {
         let id = self.ends.len();
         self.ends.push(ends);
         self.sets.push(set);
@@ -91,9 +97,8 @@ impl Work {
         let k = key(self.ends[a]);
         match self.by_pair.get(&k) {
             Some(&b) if b != a && self.alive[b] => {
-                let set = std::mem::take(&mut self.sets[a]);
                 self.kill(a);
-                self.sets[b].extend(set);
+                self.sets[b] = self.concat(self.sets[b], self.sets[a]);
                 queue.extend([k.0, k.1]);
                 b
             }
@@ -127,26 +132,40 @@ impl Work {
     /// Suppresses `x` if it is a series node; returns the new arc.
     fn series_at(&mut self, x: NodeId) -> Option<usize> {
         let (a, b, u, w) = self.series_pair(x)?;
-        let mut set = std::mem::take(&mut self.sets[a]);
-        set.extend(std::mem::take(&mut self.sets[b]));
+        let set = self.concat(self.sets[a], self.sets[b]);
         self.kill(a);
         self.kill(b);
         self.removed.push(x);
         Some(self.push_arc([u, w], set))
     }
 
+    /// Appends list `second` to list `first`.
+    fn concat(&mut self, first: (ArcId, ArcId), second: (ArcId, ArcId)) -> (ArcId, ArcId) {
+        self.next_orig[first.1] = second.0;
+        (first.0, second.1)
+    }
+
     fn finish(mut self, n: usize) -> Reduction {
-        let mut live: Vec<usize> = (0..self.ends.len()).filter(|&a| self.alive[a]).collect();
-        for &a in &live {
-            self.sets[a].sort_unstable();
-        }
-        live.sort_unstable_by_key(|&a| self.sets[a][0]);
+        let live: Vec<usize> = (0..self.ends.len()).filter(|&a| self.alive[a]).collect();
+        let mut sets: Vec<(Vec<ArcId>, [NodeId; 2])> = live
+            .iter()
+            .map(|&a| {
+                let mut set = Vec::new();
+                let mut x = self.sets[a].0;
+                while x != NIL {
+                    set.push(x);
+                    x = self.next_orig[x];
+                }
+                set.sort_unstable();
+                (set, self.ends[a])
+            })
+            .collect();
+        sets.sort_unstable_by_key(|s| s.0[0]);
         let mut graph = Graph::new(n);
-        let mut arc_sets = Vec::with_capacity(live.len());
-        for a in live {
-            let [u, v] = self.ends[a];
+        let mut arc_sets = Vec::with_capacity(sets.len());
+        for (set, [u, v]) in sets {
             graph.add_arc(u, v);
-            arc_sets.push(std::mem::take(&mut self.sets[a]));
+            arc_sets.push(set);
         }
         self.removed.sort_unstable();
         Reduction {

@@ -496,14 +496,26 @@ pub fn separation_pairs(g: &Graph) -> Result<Vec<(NodeId, NodeId)>, SpqrError> {
 /// `K4` is the smallest triconnected graph and graphs with ≤ 3 nodes never
 /// are. `O(n + m)`.
 pub fn is_triconnected(g: &Graph) -> bool {
-    let (s, _) = g.simplified();
-    if s.node_count() < 4 {
+    let n = g.node_count();
+    if n < 4 {
         return false;
     }
-    match spqr_tree(&s) {
-        Ok(t) => t.nodes.len() == 1 && t.nodes[0].kind == SpqrKind::R,
-        Err(_) => false,
+    // Underlying simple graph by sorting the end pairs.
+    let mut pairs: Vec<(NodeId, NodeId)> = g
+        .arcs()
+        .iter()
+        .filter(|a| a.ends[0] != a.ends[1])
+        .map(|a| (a.ends[0].min(a.ends[1]), a.ends[0].max(a.ends[1])))
+        .collect();
+    pairs.sort_unstable();
+    pairs.dedup();
+    let s = Graph::from_arcs(n, pairs.iter().copied());
+    if check_biconnected(&s).is_err() {
+        return false;
     }
+    let arcs: Vec<[usize; 2]> = pairs.iter().map(|&(u, v)| [u, v]).collect();
+    let c = tric::triconnected_components(n, &arcs);
+    c.comps.len() == 1 && c.comps[0].0 == CompKind::Triconnected
 }
 
 /// The triconnected components of an arbitrary graph: one SPQR tree per

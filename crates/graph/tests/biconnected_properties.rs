@@ -33,9 +33,9 @@ proptest! {
                 count[a] += 1;
             }
         }
-        for a in 0..g.arc_count() {
+        for (a, &c) in count.iter().enumerate() {
             let [u, v] = g.arc(a).ends;
-            prop_assert_eq!(count[a], usize::from(u != v));
+            prop_assert_eq!(c, usize::from(u != v));
         }
         // Bridges by definition: removing the arc disconnects its ends.
         let bf: Vec<usize> = (0..g.arc_count())
