@@ -26,3 +26,11 @@ pub use planarity::{
     is_planar, is_polyhedral, planarity, verify_kuratowski, Kuratowski, KuratowskiKind, Planarity,
 };
 pub use report::{report, GraphReport};
+
+// Blocks, triconnected components (SPQR trees) and series-parallel reduction.
+pub use biconnected::{articulation_points, biconnected_components, bridges, BlockCutTree};
+pub use reduce::{parallel_reduce, series_parallel_reduce, series_reduce, Reduction};
+pub use spqr::{
+    is_triconnected, separation_pairs, spqr_tree, triconnected_components, SpqrError, SpqrKind,
+    SpqrSummary, SpqrTree,
+};
