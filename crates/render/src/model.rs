@@ -42,6 +42,23 @@ pub struct DualImage {
     pub labels: Vec<String>,
 }
 
+impl RenderMesh {
+    /// Checks the mesh as the render functions do: at least one face and vertex, finite coordinates and
+    /// normals, every loop with at least three vertices in range, every edge in range, every face with a
+    /// usable plane. The error names the first offending face, loop, vertex or edge.
+    pub fn validate(&self) -> Result<(), RenderError> {
+        check_mesh(self).map(|_| ())
+    }
+}
+
+impl DualImage {
+    /// Checks the dual image as the render functions do: at least one point, finite coordinates, arcs in
+    /// range, labels one per point or none.
+    pub fn validate(&self) -> Result<(), RenderError> {
+        check_dual(self)
+    }
+}
+
 /// A validated mesh: every index in range, every coordinate finite, every face with a unit normal.
 pub(crate) struct CheckedMesh<'a> {
     /// The mesh as given.

@@ -438,8 +438,13 @@ fn bad_input_gives_errors_naming_the_culprit() {
         Err(RenderError::EmptyMesh { .. })
     ));
 
+    assert!(samples::cube().validate().is_ok());
     let mut nan = samples::cube();
     nan.positions[3][1] = f64::NAN;
+    assert!(matches!(
+        nan.validate(),
+        Err(RenderError::BadVertex { vertex: 3, .. })
+    ));
     let e = render_png(&nan, &view).unwrap_err();
     assert!(matches!(e, RenderError::BadVertex { vertex: 3, .. }), "{e}");
     assert!(e.to_string().contains("vertex 3"));
@@ -552,6 +557,11 @@ fn bad_input_gives_errors_naming_the_culprit() {
         render_pair_png(&samples::cube(), &DualImage::default(), &view),
         Err(RenderError::EmptyDual)
     ));
+    assert!(matches!(
+        DualImage::default().validate(),
+        Err(RenderError::EmptyDual)
+    ));
+    assert!(dual.validate().is_ok());
 }
 
 #[test]
