@@ -187,3 +187,66 @@ fn validator_rejects_broken_trees() {
     assert!(fails(bad));
     assert!(!fails(t));
 }
+
+#[test]
+fn known_families_have_known_trees() {
+    use steinitz_graph::spqr::SpqrSummary;
+    let sum = |s, p, r, v| SpqrSummary {
+        s_nodes: s,
+        p_nodes: p,
+        r_nodes: r,
+        virtual_edges: v,
+    };
+    // K_{2,k}: one P-node with k virtual arcs, k triangles (S-nodes).
+    let k = 50_000;
+    let g = Graph::from_arcs(k + 2, (2..k + 2).flat_map(|x| [(0, x), (x, 1)]));
+    let t = spqr_tree(&g).unwrap();
+    assert_eq!(t.summary(), sum(k, 1, 0, k));
+    validate_tree(&g, &t, 0);
+    // K_{2,k} plus the arc (0, 1): the P-node gets one real arc too.
+    let mut arcs: Vec<(usize, usize)> = g.arcs().iter().map(|a| (a.ends[0], a.ends[1])).collect();
+    arcs.push((0, 1));
+    let g = Graph::from_arcs(k + 2, arcs);
+    assert_eq!(spqr_tree(&g).unwrap().summary(), sum(k, 1, 0, k));
+    // 200 000 parallel arcs on two nodes: one P-node, no virtual arcs.
+    let g = Graph::from_arcs(2, (0..200_000).map(|_| (0, 1)));
+    assert_eq!(spqr_tree(&g).unwrap().summary(), sum(0, 1, 0, 0));
+    // A big wheel and K_40 are rigid.
+    let w = 100_000;
+    let g = Graph::from_arcs(w + 1, (0..w).flat_map(|i| [(i, (i + 1) % w), (i, w)]));
+    let t = spqr_tree(&g).unwrap();
+    assert_eq!(t.summary(), sum(0, 0, 1, 0));
+    validate_tree(&g, &t, 0);
+    let g = Graph::from_arcs(40, (0..40).flat_map(|i| (i + 1..40).map(move |j| (i, j))));
+    assert_eq!(spqr_tree(&g).unwrap().summary(), sum(0, 0, 1, 0));
+    // A wheel with every spoke doubled: R plus one P-node per spoke.
+    let w = 1000;
+    let g = Graph::from_arcs(
+        w + 1,
+        (0..w).flat_map(|i| [(i, (i + 1) % w), (i, w), (w, i)]),
+    );
+    let t = spqr_tree(&g).unwrap();
+    assert_eq!(t.summary(), sum(0, w, 1, w));
+    validate_tree(&g, &t, 0);
+    // A theta graph with subdivided paths: P-node with three S-nodes.
+    let mut arcs = vec![
+        (0, 2),
+        (2, 3),
+        (3, 1),
+        (0, 4),
+        (4, 1),
+        (0, 5),
+        (5, 6),
+        (6, 7),
+        (7, 1),
+    ];
+    let g = Graph::from_arcs(8, arcs.clone());
+    assert_eq!(spqr_tree(&g).unwrap().summary(), sum(3, 1, 0, 3));
+    // Plus the arc (0, 1) and a second one: still one P-node.
+    arcs.push((0, 1));
+    arcs.push((1, 0));
+    let g = Graph::from_arcs(8, arcs);
+    let t = spqr_tree(&g).unwrap();
+    assert_eq!(t.summary(), sum(3, 1, 0, 3));
+    validate_tree(&g, &t, 12);
+}
