@@ -474,20 +474,29 @@ impl SpqrTree {
     }
 }
 
-/// The separation pairs found by the decomposition of a biconnected graph:
-/// the poles of the SPQR tree's virtual edges, as `(min, max)`, sorted and
-/// deduplicated.
+/// The separation pairs found by the decomposition: the poles of the
+/// virtual edges of the SPQR trees of all blocks of `g` (for a biconnected
+/// graph: of its one SPQR tree, i.e. [`SpqrTree::virtual_pairs`]), as
+/// `(min, max)`, sorted and deduplicated. Self-loops are ignored. `O(n + m)`
+/// plus sorting.
 ///
-/// For a simple graph every returned pair is a vertex separator (removing
-/// both nodes disconnects the graph), and a simple biconnected graph has a
+/// For a simple biconnected graph every returned pair is a vertex separator
+/// (removing both nodes disconnects the graph), and the graph has a
 /// separation pair iff this list is non-empty or its tree is a single
 /// S-node with ≥ 4 nodes. Not listed: pairs of non-adjacent nodes of one
 /// S-node skeleton (a cycle of length `k` has `k(k-3)/2` of them). For a
 /// multigraph a returned pair may be two nodes joined by parallel arcs
-/// (a separation pair in the Hopcroft–Tarjan multigraph sense only).
-/// Graphs that are not biconnected give the error of [`spqr_tree`].
-pub fn separation_pairs(g: &Graph) -> Result<Vec<(NodeId, NodeId)>, SpqrError> {
-    Ok(spqr_tree(g)?.virtual_pairs())
+/// (a separation pair in the Hopcroft–Tarjan multigraph sense only). For a
+/// graph that is not biconnected the pairs are those inside its blocks
+/// (articulation points are not pairs and are not reported here).
+pub fn separation_pairs(g: &Graph) -> Vec<(NodeId, NodeId)> {
+    let mut out: Vec<(NodeId, NodeId)> = triconnected_components(g)
+        .iter()
+        .flat_map(|b| b.tree.virtual_pairs())
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
 }
 
 /// True when `g` is 3-vertex-connected: at least 4 nodes, connected, and

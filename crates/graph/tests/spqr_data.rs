@@ -49,6 +49,9 @@ fn planar_not_3connected() {
                     let rebuilt = b.tree.rebuild();
                     assert_eq!(rebuilt, sub, "line {line}: block rebuild");
                 }
+                for (x, y) in separation_pairs(&g) {
+                    assert!(separates(&g, x, y), "line {line}: ({x}, {y}) separates");
+                }
             }
             2 => {
                 two_connected += 1;
@@ -60,7 +63,7 @@ fn planar_not_3connected() {
                 assert!(separates(&g, a, b), "line {line}: example pair separates");
                 let t = spqr_tree(&g).expect("2-connected");
                 validate_tree(&g, &t, 12);
-                let pairs = separation_pairs(&g).unwrap();
+                let pairs = separation_pairs(&g);
                 let long_cycle =
                     t.nodes.len() == 1 && t.nodes[0].kind == SpqrKind::S && g.node_count() >= 4;
                 assert!(
@@ -98,7 +101,7 @@ fn check_plantri(file: &str, expected: usize) {
         assert_eq!(t.nodes.len(), 1, "{file}:{}: one tree node", i + 1);
         assert_eq!(t.nodes[0].kind, SpqrKind::R, "{file}:{}: R-node", i + 1);
         validate_tree(&g, &t, 0);
-        assert!(separation_pairs(&g).unwrap().is_empty());
+        assert!(separation_pairs(&g).is_empty());
         count += 1;
     }
     assert_eq!(count, expected, "{file}: graph count");

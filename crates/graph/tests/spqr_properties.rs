@@ -11,7 +11,7 @@ use steinitz_graph::Graph;
 /// Separation-pair facts of a simple biconnected graph checked by brute force.
 fn check_separation_pairs(g: &Graph) {
     let t = spqr_tree(g).expect("biconnected");
-    let pairs = separation_pairs(g).expect("biconnected");
+    let pairs = separation_pairs(g);
     for &(a, b) in &pairs {
         assert!(
             separates(g, a, b),
