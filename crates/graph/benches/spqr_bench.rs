@@ -71,6 +71,11 @@ fn wheel_chain(k: usize) -> Graph {
     Graph::from_arcs(n, arcs)
 }
 
+/// A wheel with `k` rim nodes: triconnected, one R-node, `2k` arcs.
+fn wheel(k: usize) -> Graph {
+    Graph::from_arcs(k + 1, (0..k).flat_map(|i| [(i, (i + 1) % k), (i, k)]))
+}
+
 fn time<T>(f: impl Fn() -> T) -> (Duration, T) {
     let mut best = Duration::MAX;
     let mut out = None;
@@ -89,6 +94,7 @@ fn main() {
         ("ladder 333k rungs", ladder(333_334)),
         ("cycle 750k + chords", cycle_with_chords(750_000)),
         ("wheel chain 76k", wheel_chain(76_923)),
+        ("wheel 500k", wheel(500_000)),
     ];
     for (name, g) in &graphs {
         println!("{name}: n = {}, m = {}", g.node_count(), g.arc_count());
