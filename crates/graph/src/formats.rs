@@ -234,9 +234,19 @@ pub fn parse_graphs_as(
     Ok(out)
 }
 
+/// Largest node count the readers accept (guards against absurd headers).
+pub const MAX_NODES: usize = 1 << 28;
+
 fn parse_node(t: &str) -> Result<usize, String> {
-    t.parse::<usize>()
-        .map_err(|_| format!("`{t}` is not a node number"))
+    let v = t
+        .parse::<usize>()
+        .map_err(|_| format!("`{t}` is not a node number"))?;
+    if v >= MAX_NODES {
+        return Err(format!(
+            "node number {v} exceeds the limit of {MAX_NODES} nodes"
+        ));
+    }
+    Ok(v)
 }
 
 /// Parses one `n m u1 v1 ... um vm` line.
@@ -332,6 +342,9 @@ pub fn parse_graph6(s: &str) -> Result<Graph, String> {
         [x, ..] => (val(*x), 1),
     };
     let bits = n.saturating_mul(n.saturating_sub(1)) / 2;
+    if n > MAX_NODES {
+        return Err(format!("{n} nodes exceed the limit of {MAX_NODES}"));
+    }
     let need = bits.div_ceil(6);
     if b.len() - i != need {
         return Err(format!(

@@ -113,6 +113,14 @@ fn errors_name_file_line_and_reason() {
             "bad.txt:1: m = 2 needs 4 node numbers after `n m`, found 1",
         ),
         ("7\n", "fits neither"),
+        (
+            "99999999999 0\n",
+            "bad.txt:1: node number 99999999999 exceeds the limit",
+        ),
+        (
+            "~~~~~~~~\n",
+            "bad.txt:1: 68719476735 nodes exceed the limit",
+        ),
     ];
     for (text, want) in cases {
         let e = parse_graphs(text, "bad.txt").unwrap_err().to_string();
