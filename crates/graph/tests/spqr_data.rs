@@ -46,8 +46,7 @@ fn planar_not_3connected() {
                         g.node_count(),
                         b.arcs.iter().map(|&a| (g.arc(a).ends[0], g.arc(a).ends[1])),
                     );
-                    let rebuilt = b.tree.rebuild();
-                    assert_eq!(rebuilt, sub, "line {line}: block rebuild");
+                    validate_tree(&sub, &b.tree, 12);
                 }
                 for (x, y) in separation_pairs(&g) {
                     assert!(separates(&g, x, y), "line {line}: ({x}, {y}) separates");

@@ -68,6 +68,26 @@ proptest! {
     }
 
     #[test]
+    fn block_trees_of_connected_graphs(seed in any::<u64>(), n in 1usize..14, extra in 0usize..16) {
+        let mut rng = Rng(seed);
+        let g = random_connected(&mut rng, n, extra, true);
+        let blocks = steinitz_graph::spqr::triconnected_components(&g);
+        prop_assert_eq!(blocks.len(), steinitz_graph::biconnected::biconnected_components(&g).len());
+        for b in &blocks {
+            let sub = Graph::from_arcs(
+                g.node_count(),
+                b.arcs.iter().map(|&a| (g.arc(a).ends[0], g.arc(a).ends[1])),
+            );
+            validate_tree(&sub, &b.tree, 12);
+        }
+        // Pairs inside blocks separate the whole (simple) graph.
+        let (s, _) = g.simplified();
+        for (x, y) in separation_pairs(&s) {
+            prop_assert!(separates(&s, x, y));
+        }
+    }
+
+    #[test]
     fn is_triconnected_matches_brute_force(seed in any::<u64>(), n in 1usize..9, extra in 0usize..20) {
         let mut rng = Rng(seed);
         let g = random_connected(&mut rng, n, extra, true);

@@ -139,7 +139,8 @@ pub fn has_separation_pair_bf(g: &Graph) -> bool {
     (0..n).any(|a| (a + 1..n).any(|b| separates(g, a, b)))
 }
 
-/// Checks everything an SPQR tree of the biconnected graph `g` must
+/// Checks everything an SPQR tree of the biconnected graph `g` (which may
+/// also have isolated nodes, as a block of a bigger graph does) must
 /// satisfy; `brute` enables the brute-force 3-connectivity check of R-node
 /// skeletons with at most that many nodes. Panics with a message on failure.
 pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
@@ -194,7 +195,9 @@ pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
     assert!(seen.iter().all(|&s| s), "tree is not connected");
     // Gluing gives back the graph, node for node and arc for arc.
     let (glued, labels) = t.rebuild_unlabelled();
-    assert_eq!(glued.node_count(), g.node_count(), "glued node count");
+    // Every non-isolated node of `g` (all of them for a biconnected graph).
+    let touched = (0..g.node_count()).filter(|&v| g.degree(v) > 0).count();
+    assert_eq!(glued.node_count(), touched, "glued node count");
     let mut used = vec![false; g.node_count()];
     for l in &labels {
         assert_eq!(l.len(), 1, "a glued node carries several labels: {l:?}");
