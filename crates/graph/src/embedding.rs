@@ -62,8 +62,10 @@ pub enum EmbeddingError {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Embedding {
     ends: Vec<[NodeId; 2]>,
-    rotation: Vec<Vec<DartId>>,
-    /// `pos[d]` = index of dart `d` in the rotation of its tail.
+    /// The rotation of node `v` is `darts[start[v]..start[v + 1]]`.
+    start: Vec<usize>,
+    darts: Vec<DartId>,
+    /// `pos[d]` = index of dart `d` in `darts`.
     pos: Vec<usize>,
 }
 
@@ -79,22 +81,54 @@ impl Embedding {
         }
         let ends: Vec<[NodeId; 2]> = graph.arcs().iter().map(|a| a.ends).collect();
         let mut pos = vec![usize::MAX; 2 * ends.len()];
+        let mut start = Vec::with_capacity(rotation.len() + 1);
+        let mut darts = Vec::with_capacity(2 * ends.len());
+        start.push(0);
         for (v, list) in rotation.iter().enumerate() {
-            for (i, &d) in list.iter().enumerate() {
+            for &d in list {
                 if d >= pos.len() || ends[d / 2][d & 1] != v || pos[d] != usize::MAX {
                     return Err(EmbeddingError::MisplacedDart { dart: d, node: v });
                 }
-                pos[d] = i;
+                pos[d] = darts.len();
+                darts.push(d);
             }
+            start.push(darts.len());
         }
         if let Some(d) = pos.iter().position(|&p| p == usize::MAX) {
             return Err(EmbeddingError::MissingDart(d));
         }
         Ok(Embedding {
             ends,
-            rotation,
+            start,
+            darts,
             pos,
         })
+    }
+
+    /// Builds an embedding from flat rotation lists without checking them:
+    /// the caller guarantees that `darts[start[v]..start[v + 1]]` lists every
+    /// dart leaving `v` exactly once.
+    pub(crate) fn from_flat_unchecked(
+        graph: &Graph,
+        start: Vec<usize>,
+        darts: Vec<DartId>,
+    ) -> Self {
+        let ends: Vec<[NodeId; 2]> = graph.arcs().iter().map(|a| a.ends).collect();
+        let mut pos = vec![0; darts.len()];
+        for (i, &d) in darts.iter().enumerate() {
+            pos[d] = i;
+        }
+        debug_assert!(
+            (0..graph.node_count()).all(|v| darts[start[v]..start[v + 1]]
+                .iter()
+                .all(|&d| ends[d / 2][d & 1] == v))
+        );
+        Embedding {
+            ends,
+            start,
+            darts,
+            pos,
+        }
     }
 
     /// Builds a simple graph and its embedding from neighbour lists in cyclic
@@ -155,7 +189,7 @@ impl Embedding {
 
     /// Number of nodes.
     pub fn node_count(&self) -> usize {
-        self.rotation.len()
+        self.start.len() - 1
     }
 
     /// Number of arcs.
@@ -180,36 +214,46 @@ impl Embedding {
 
     /// The darts leaving `v`, in cyclic order.
     pub fn rotation(&self, v: NodeId) -> &[DartId] {
-        &self.rotation[v]
+        &self.darts[self.start[v]..self.start[v + 1]]
     }
 
-    /// All rotations, indexed by node.
-    pub fn rotations(&self) -> &[Vec<DartId>] {
-        &self.rotation
+    /// All rotations, indexed by node (a copy).
+    pub fn rotation_lists(&self) -> Vec<Vec<DartId>> {
+        (0..self.node_count())
+            .map(|v| self.rotation(v).to_vec())
+            .collect()
     }
 
     /// The neighbours of `v` in cyclic order (one per dart).
     pub fn neighbour_order(&self, v: NodeId) -> Vec<NodeId> {
-        self.rotation[v].iter().map(|&d| self.head(d)).collect()
+        self.rotation(v).iter().map(|&d| self.head(d)).collect()
     }
 
     /// The dart after `d` in the rotation of its tail.
     pub fn next_around(&self, d: DartId) -> DartId {
-        let r = &self.rotation[self.tail(d)];
+        let t = self.tail(d);
         let i = self.pos[d] + 1;
-        r[if i == r.len() { 0 } else { i }]
+        self.darts[if i == self.start[t + 1] {
+            self.start[t]
+        } else {
+            i
+        }]
     }
 
     /// The dart before `d` in the rotation of its tail.
     pub fn prev_around(&self, d: DartId) -> DartId {
-        let r = &self.rotation[self.tail(d)];
+        let t = self.tail(d);
         let i = self.pos[d];
-        r[if i == 0 { r.len() - 1 } else { i - 1 }]
+        self.darts[if i == self.start[t] {
+            self.start[t + 1] - 1
+        } else {
+            i - 1
+        }]
     }
 
     /// Index of `d` in the rotation of its tail.
     pub fn position(&self, d: DartId) -> usize {
-        self.pos[d]
+        self.pos[d] - self.start[self.tail(d)]
     }
 
     /// The dart following `d` along its face: `(u,v)` is followed by `(v,w)`
@@ -271,7 +315,7 @@ impl Embedding {
             seen[s] = true;
             stack.push(s);
             while let Some(v) = stack.pop() {
-                for &d in &self.rotation[v] {
+                for &d in self.rotation(v) {
                     let w = self.head(d);
                     if !seen[w] {
                         seen[w] = true;
@@ -288,7 +332,9 @@ impl Embedding {
     /// planar embeddings; for an orientable surface it is twice the genus.
     pub fn euler_genus(&self) -> usize {
         let (_, traced) = self.face_index();
-        let isolated = self.rotation.iter().filter(|r| r.is_empty()).count();
+        let isolated = (0..self.node_count())
+            .filter(|&v| self.start[v] == self.start[v + 1])
+            .count();
         let chi = self.node_count() as i64 - self.arc_count() as i64 + (traced + isolated) as i64;
         let c = self.component_count() as i64;
         (2 * c - chi) as usize
@@ -312,20 +358,18 @@ impl Embedding {
 
     /// The mirror image: every rotation reversed (faces are reversed too).
     pub fn mirror(&self) -> Embedding {
-        let rotation: Vec<Vec<DartId>> = self
-            .rotation
-            .iter()
-            .map(|r| r.iter().rev().copied().collect())
-            .collect();
-        let mut pos = vec![0; self.dart_count()];
-        for r in &rotation {
-            for (i, &d) in r.iter().enumerate() {
-                pos[d] = i;
-            }
+        let mut darts = self.darts.clone();
+        for v in 0..self.node_count() {
+            darts[self.start[v]..self.start[v + 1]].reverse();
+        }
+        let mut pos = vec![0; darts.len()];
+        for (i, &d) in darts.iter().enumerate() {
+            pos[d] = i;
         }
         Embedding {
             ends: self.ends.clone(),
-            rotation,
+            start: self.start.clone(),
+            darts,
             pos,
         }
     }
@@ -406,7 +450,7 @@ mod tests {
         let (g, _) = k4();
         // swap two neighbours at one node: genus becomes 1 (Euler genus 2)
         let (_, e) = k4();
-        let mut rot = e.rotations().to_vec();
+        let mut rot = e.rotation_lists();
         rot[0].swap(0, 1);
         let bad = Embedding::new(&g, rot).unwrap();
         assert_eq!(bad.euler_genus(), 2);

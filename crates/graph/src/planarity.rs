@@ -177,23 +177,30 @@ pub fn planarity(g: &Graph) -> Planarity {
 
 /// Turns the rotation system of the simple graph into one of the multigraph.
 fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
-    let (simple_rotation, ends) = lr.embed();
+    let rot = lr.embed();
     let n = g.node_count();
-    let mut rotation: Vec<Vec<usize>> = (0..n).map(|v| Vec::with_capacity(g.degree(v))).collect();
-    for (v, list) in simple_rotation.iter().enumerate() {
-        for &sd in list {
+    let mut start = Vec::with_capacity(n + 1);
+    start.push(0usize);
+    for v in 0..n {
+        start.push(start[v] + g.degree(v));
+    }
+    let mut fill: Vec<usize> = start[..n].to_vec();
+    let mut darts = vec![0usize; start[n]];
+    for (i, &v) in rot.node.iter().enumerate() {
+        let v = v as usize;
+        let mut at = fill[v];
+        for &sd in &rot.darts[rot.start[i] as usize..rot.start[i + 1] as usize] {
             let e = (sd / 2) as usize;
-            let at_src = sd % 2 == 0;
+            let at_tail = sd % 2 == 0;
             let (rep, more) = (s.rep[e], s.parallels(e));
-            let (src, _) = ends[e];
-            debug_assert_eq!(at_src, src as usize == v);
-            // at the DFS tail the parallel arcs go in order, at the head reversed,
-            // so consecutive copies bound digon faces.
+            // at the DFS tail the parallel arcs go in order, at the head
+            // reversed, so consecutive copies bound digon faces.
             let mut push = |a: ArcId| {
                 let side = usize::from(g.arc(a).ends[0] != v);
-                rotation[v].push(dart(a, side));
+                darts[at] = dart(a, side);
+                at += 1;
             };
-            if at_src {
+            if at_tail {
                 push(rep);
                 more.iter().for_each(|&a| push(a));
             } else {
@@ -201,13 +208,16 @@ fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
                 push(rep);
             }
         }
+        fill[v] = at;
     }
     for &a in &s.loops {
         let v = g.arc(a).ends[0];
-        rotation[v].push(dart(a, 0));
-        rotation[v].push(dart(a, 1));
+        darts[fill[v]] = dart(a, 0);
+        darts[fill[v] + 1] = dart(a, 1);
+        fill[v] += 2;
     }
-    Embedding::new(g, rotation).expect("lifted rotation lists every dart once")
+    debug_assert!((0..n).all(|v| fill[v] == start[v + 1]));
+    Embedding::from_flat_unchecked(g, start, darts)
 }
 
 /// Finds a minimal non-planar subgraph of the simple graph by deletion.

@@ -36,6 +36,16 @@ impl ConflictPair {
     }
 }
 
+/// A rotation system of the simple graph, node by node in DFS preorder:
+/// the `i`-th node is `node[i]` (input id) and its darts are
+/// `darts[start[i]..start[i + 1]]` in cyclic order, dart `2e` leaving the
+/// DFS tail of input edge `e` and `2e + 1` its DFS head.
+pub(crate) struct SimpleRotation {
+    pub(crate) node: Vec<u32>,
+    pub(crate) start: Vec<u32>,
+    pub(crate) darts: Vec<u32>,
+}
+
 /// State of one run of the test on a simple graph with `n` nodes.
 pub(crate) struct Lr {
     n: usize,
@@ -515,11 +525,8 @@ impl Lr {
         self.side[e]
     }
 
-    /// Phase 3, after a successful [`Lr::run_test`]: the rotation system as,
-    /// for every node, its incident edges in cyclic order, each given as
-    /// `(edge, true)` when the node is the edge's `src` (in DFS orientation).
-    /// Returns the orientation too: `ends[e] = (src, dst)`.
-    pub(crate) fn embed(mut self) -> (Vec<Vec<u32>>, Vec<(u32, u32)>) {
+    /// Phase 3, after a successful [`Lr::run_test`]: the rotation system.
+    pub(crate) fn embed(mut self) -> SimpleRotation {
         let m = self.src.len();
         let mut chain = Vec::new();
         for e in 0..m {
@@ -597,28 +604,26 @@ impl Lr {
         }
         // read the lists counter-clockwise (the order in which faces are traced
         // by "next after the twin")
-        let mut rotation = vec![Vec::new(); self.n];
-        for (v, &f) in first.iter().enumerate() {
-            if f == NONE {
-                continue;
-            }
-            let list = &mut rotation[self.old_vertex[v] as usize];
-            let mut d = f;
-            loop {
-                list.push(2 * self.old_edge[(d / 2) as usize] + (d & 1));
-                d = ccw[d as usize];
-                if d == f {
-                    break;
+        let mut start = Vec::with_capacity(self.n + 1);
+        let mut darts = Vec::with_capacity(2 * m);
+        start.push(0u32);
+        for &f in &first {
+            if f != NONE {
+                let mut d = f;
+                loop {
+                    darts.push(2 * self.old_edge[(d / 2) as usize] + (d & 1));
+                    d = ccw[d as usize];
+                    if d == f {
+                        break;
+                    }
                 }
             }
+            start.push(darts.len() as u32);
         }
-        let mut ends = vec![(0u32, 0u32); m];
-        for e in 0..m {
-            ends[self.old_edge[e] as usize] = (
-                self.old_vertex[self.src[e] as usize],
-                self.old_vertex[self.dst[e] as usize],
-            );
+        SimpleRotation {
+            node: self.old_vertex,
+            start,
+            darts,
         }
-        (rotation, ends)
     }
 }
