@@ -18,7 +18,7 @@ pub const MAP_CANON_ARC_LIMIT: usize = 100_000;
 pub const GRAPH_CANON_NODE_LIMIT: usize = 2_000;
 /// Largest arc count for which a Kuratowski subgraph is extracted
 /// (O(k log m) planarity tests).
-pub const KURATOWSKI_ARC_LIMIT: usize = 200_000;
+pub const KURATOWSKI_ARC_LIMIT: usize = 20_000;
 
 /// Counts of the SPQR trees of all blocks together.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
