@@ -1,1 +1,26 @@
-//! steinitz-dual
+//! The spherical dual representations of a solid (thesis ch. 2–3).
+//!
+//! A plane `a·x = 1` is the point `a`, its *spherical dual* (polarity about
+//! the unit sphere). In a frame whose origin lies on no face plane:
+//!
+//! - the **face connectivity graph** ([`Fcg`]) has one node per face, with
+//!   its exact plane, dual point and outward side, and one arc per pair of
+//!   faces that share at least one edge (with the number of edges shared);
+//! - the **SDR** ([`Sdr`]) is the FCG with its frame;
+//! - the **ASDR** ([`Asdr`]) adds the vertices as colours: each vertex lists
+//!   its cycle of faces and each arc lists its edges as pairs of vertex
+//!   colours. The ASDR determines the solid, which [`Asdr::rebuild`]
+//!   reconstructs exactly (vertices are intersections of face planes).
+//!
+//! Equality of solids in one frame is decided by [`canonical::canonical_form`].
+
+pub mod asdr;
+pub mod canonical;
+pub mod fcg;
+pub mod format;
+pub mod frame;
+pub mod motion;
+
+pub use asdr::{Asdr, AsdrArc, AsdrVertex};
+pub use fcg::{Fcg, FcgArc, FcgNode, Sdr};
+pub use frame::{choose_origin, DualError};

@@ -29,6 +29,15 @@ pub fn bits(v: &Int) -> usize {
     v.unsigned_abs().bit_len()
 }
 
+/// `|v|`.
+pub fn abs(v: &Int) -> Int {
+    if *v < Int::ZERO {
+        -v.clone()
+    } else {
+        v.clone()
+    }
+}
+
 /// Nearest `f64` to `v` (infinite when out of range).
 pub fn to_f64(v: &Int) -> f64 {
     v.to_f64().value()

@@ -1,0 +1,126 @@
+//! The face connectivity graph and the SDR.
+
+use crate::frame::{plane_in_frame, DualError};
+use std::collections::BTreeMap;
+use steinitz_exact::number::rational_to_string;
+use steinitz_exact::{Plane, Point, Rational};
+use steinitz_solid::Solid;
+
+/// A face as a node of the FCG.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FcgNode {
+    /// The face plane in frame coordinates, oriented outward.
+    pub plane: Plane,
+    /// Its spherical dual point `(A/D, B/D, C/D)` in frame coordinates.
+    pub dual: Point,
+    /// True when the frame's origin is on the inner side of the face plane
+    /// (`D > 0`); the dual point alone does not tell the outward side.
+    pub origin_inside: bool,
+}
+
+impl FcgNode {
+    /// The node of a frame-coordinate plane; `None` for planes through the origin.
+    pub fn from_plane(plane: Plane) -> Option<FcgNode> {
+        let dual = plane.dual_point()?;
+        let origin_inside = *plane.offset() > steinitz_exact::Int::ZERO;
+        Some(FcgNode {
+            plane,
+            dual,
+            origin_inside,
+        })
+    }
+
+    /// The node of a dual point and outward side.
+    pub fn from_dual(dual: Point, origin_inside: bool) -> Option<FcgNode> {
+        let p = Plane::from_dual_point(&dual)?;
+        let plane = if origin_inside { p } else { p.flipped() };
+        Some(FcgNode {
+            plane,
+            dual,
+            origin_inside,
+        })
+    }
+}
+
+/// An arc of the FCG: two faces that share at least one edge.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FcgArc {
+    /// The two faces, smaller index first.
+    pub faces: [usize; 2],
+    /// How many edges they share.
+    pub edges: usize,
+}
+
+/// The face connectivity graph.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Fcg {
+    /// One node per face, indexed like the solid's faces.
+    pub nodes: Vec<FcgNode>,
+    /// One arc per adjacent pair of faces, sorted by `faces`.
+    pub arcs: Vec<FcgArc>,
+}
+
+/// The spherical dual representation: the FCG in a frame.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Sdr {
+    /// The frame's origin in the solid's coordinates.
+    pub origin: [Rational; 3],
+    /// The face connectivity graph with dual points.
+    pub fcg: Fcg,
+}
+
+impl Fcg {
+    /// The FCG of `solid` in the frame with the given origin.
+    pub fn of_solid(solid: &Solid, origin: &[Rational; 3]) -> Result<Fcg, DualError> {
+        let nodes = solid
+            .faces()
+            .iter()
+            .enumerate()
+            .map(|(f, face)| {
+                FcgNode::from_plane(plane_in_frame(&face.plane, origin)).ok_or_else(|| {
+                    DualError::OriginOnFacePlane {
+                        face: f,
+                        origin: format!(
+                            "({}, {}, {})",
+                            rational_to_string(&origin[0]),
+                            rational_to_string(&origin[1]),
+                            rational_to_string(&origin[2])
+                        ),
+                    }
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut count: BTreeMap<[usize; 2], usize> = BTreeMap::new();
+        for e in solid.edges() {
+            let [a, b] = e.faces;
+            *count.entry([a.min(b), a.max(b)]).or_default() += 1;
+        }
+        let arcs = count
+            .into_iter()
+            .map(|(faces, edges)| FcgArc { faces, edges })
+            .collect();
+        Ok(Fcg { nodes, arcs })
+    }
+
+    /// The FCG as a multigraph of the planar toolkit (one arc per shared edge).
+    pub fn to_graph(&self) -> steinitz_graph::Graph {
+        let mut g = steinitz_graph::Graph::new(self.nodes.len());
+        for a in &self.arcs {
+            for _ in 0..a.edges {
+                g.add_arc(a.faces[0], a.faces[1]);
+            }
+        }
+        g
+    }
+}
+
+impl Sdr {
+    /// The SDR of `solid` with the given origin (or [`crate::choose_origin`]'s).
+    pub fn of_solid(solid: &Solid, origin: Option<[Rational; 3]>) -> Result<Sdr, DualError> {
+        let origin = origin.unwrap_or_else(|| crate::frame::choose_origin(solid));
+        Ok(Sdr {
+            fcg: Fcg::of_solid(solid, &origin)?,
+            origin,
+        })
+    }
+}

@@ -1,0 +1,112 @@
+//! Motions of dual representations.
+//!
+//! Convention (MISSION.md §1): moving the frame's origin by `δ` — the same
+//! as moving the solid by `−δ` relative to the frame — sends each dual point
+//! `P` to `P / (1 − P·δ)` (thesis section 2.5). Moving the solid by `+t`
+//! therefore sends `P` to `P / (1 + P·t)`. Rotating the solid by an
+//! orthogonal matrix `R` about the origin rotates the dual points by `R`.
+
+use crate::fcg::{FcgNode, Sdr};
+use crate::frame::DualError;
+use steinitz_exact::number::rational_to_string;
+use steinitz_exact::{Point, Rational};
+use steinitz_solid::motion::Motion;
+
+/// The dual point `P` after the origin moves by `delta`: `P / (1 − P·δ)`;
+/// `None` when the face plane passes through the new origin (`P·δ = 1`).
+pub fn dual_after_origin_move(p: &Point, delta: &[Rational; 3]) -> Option<Point> {
+    let c = p.coords();
+    let dot = &c[0] * &delta[0] + &c[1] * &delta[1] + &c[2] * &delta[2];
+    let den = Rational::ONE - dot;
+    if den == Rational::ZERO {
+        return None;
+    }
+    Some(Point::from_rationals(&c.map(|x| x / &den)))
+}
+
+fn node_moved(n: &FcgNode, delta: &[Rational; 3], face: usize) -> Result<FcgNode, DualError> {
+    let dual =
+        dual_after_origin_move(&n.dual, delta).ok_or_else(|| DualError::OriginOnFacePlane {
+            face,
+            origin: "(moved)".into(),
+        })?;
+    // the new origin is inside iff the old plane offset minus n·δ stays positive
+    let c = n.plane.coefficients();
+    let nd = Rational::from(c[0].clone()) * &delta[0]
+        + Rational::from(c[1].clone()) * &delta[1]
+        + Rational::from(c[2].clone()) * &delta[2];
+    let d_new = Rational::from(c[3].clone()) - nd;
+    FcgNode::from_dual(dual, d_new > Rational::ZERO)
+        .ok_or_else(|| DualError::Inconsistent(format!("face {face}")))
+}
+
+impl Sdr {
+    /// The SDR of the same solid seen from a frame whose origin is moved by `delta`.
+    pub fn with_origin_moved(&self, delta: &[Rational; 3]) -> Result<Sdr, DualError> {
+        let nodes = self
+            .fcg
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(f, n)| node_moved(n, delta, f))
+            .collect::<Result<Vec<_>, _>>()?;
+        let origin = [0, 1, 2].map(|i| &self.origin[i] + &delta[i]);
+        let mut fcg = self.fcg.clone();
+        fcg.nodes = nodes;
+        Ok(Sdr { origin, fcg })
+    }
+
+    /// The SDR of the solid moved by `t`, in the same frame: `P / (1 + P·t)`.
+    pub fn translated(&self, t: &[Rational; 3]) -> Result<Sdr, DualError> {
+        let minus = t.clone().map(|x| -x);
+        let nodes = self
+            .fcg
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(f, n)| node_moved(n, &minus, f))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut fcg = self.fcg.clone();
+        fcg.nodes = nodes;
+        Ok(Sdr {
+            origin: self.origin.clone(),
+            fcg,
+        })
+    }
+
+    /// The SDR of the solid rotated about the frame's origin by the exactly
+    /// orthogonal linear part of `m` (its translation is ignored).
+    pub fn rotated(&self, m: &Motion) -> Result<Sdr, DualError> {
+        if !m.is_orthogonal() {
+            return Err(DualError::Inconsistent(
+                "the rotation matrix is not exactly orthogonal".into(),
+            ));
+        }
+        let zero = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
+        let nodes = self
+            .fcg
+            .nodes
+            .iter()
+            .map(|n| {
+                let dual = n.dual.transformed(&m.matrix, &zero);
+                FcgNode::from_dual(dual, n.origin_inside).expect("rotation keeps the dual nonzero")
+            })
+            .collect();
+        let mut fcg = self.fcg.clone();
+        fcg.nodes = nodes;
+        Ok(Sdr {
+            origin: self.origin.clone(),
+            fcg,
+        })
+    }
+}
+
+/// A rational vector printed exactly.
+pub fn vector_to_string(v: &[Rational; 3]) -> String {
+    format!(
+        "({}, {}, {})",
+        rational_to_string(&v[0]),
+        rational_to_string(&v[1]),
+        rational_to_string(&v[2])
+    )
+}

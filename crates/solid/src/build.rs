@@ -1,0 +1,751 @@
+//! From a polygon soup to a valid [`Solid`]: weld, plane, orient, merge.
+
+use crate::error::SolidError;
+use crate::inside::ray_parity;
+use crate::planarize::{planarize, PlanarizeReport};
+use crate::solid::{Face, FaceId, Solid, VertexId};
+use crate::soup::Soup;
+use std::collections::HashMap;
+use steinitz_exact::{orient2d_in_plane, plane_through, side, Plane, Point, Rational, Side, Sign};
+
+/// Choices the builder makes on the way from soup to solid.
+#[derive(Clone, Debug)]
+pub struct BuildOptions {
+    /// Merge adjacent faces that lie exactly in one plane (default true).
+    pub merge_coplanar: bool,
+    /// Drop vertices that lie on exactly two faces, i.e. inside a straight
+    /// edge (default true). Together with merging this makes the solid
+    /// depend only on the point set it bounds, not on how it was meshed.
+    pub remove_collinear_vertices: bool,
+    /// When faces are planar only to rounding, look for a nearby exactly
+    /// planar realization before falling back to triangulating them
+    /// (default true).
+    pub planarize: bool,
+}
+
+impl Default for BuildOptions {
+    fn default() -> Self {
+        BuildOptions {
+            merge_coplanar: true,
+            remove_collinear_vertices: true,
+            planarize: true,
+        }
+    }
+}
+
+/// What the builder did to the soup.
+#[derive(Clone, Debug, Default)]
+pub struct BuildReport {
+    /// Points in the soup.
+    pub input_points: usize,
+    /// Faces in the soup.
+    pub input_faces: usize,
+    /// Points merged into an equal earlier point.
+    pub welded_points: usize,
+    /// Faces whose orientation was reversed to make the surface consistent and outward.
+    pub flipped_faces: usize,
+    /// Input faces absorbed into a coplanar neighbour.
+    pub merged_faces: usize,
+    /// Vertices dropped because they were interior to a merged face or lay
+    /// inside a straight edge.
+    pub removed_vertices: usize,
+    /// The nearby exact realization used for faces planar only to rounding.
+    pub planarized: Option<PlanarizeReport>,
+    /// Input faces that were not planar and were triangulated instead.
+    pub triangulated_faces: Vec<usize>,
+    /// For each soup point, the solid vertex it became (if it survived).
+    pub vertex_map: Vec<Option<VertexId>>,
+    /// For each soup face, the solid face it became part of.
+    pub face_map: Vec<Vec<FaceId>>,
+}
+
+/// A polygon on its way to becoming (part of) a face.
+struct Poly {
+    verts: Vec<usize>,
+    plane: Plane,
+    input: usize,
+}
+
+/// Builds a valid solid from `soup`, or says exactly why it is not one.
+pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildReport), SolidError> {
+    if soup.faces.is_empty() {
+        return Err(SolidError::Empty);
+    }
+    let mut report = BuildReport {
+        input_points: soup.points.len(),
+        input_faces: soup.faces.len(),
+        ..Default::default()
+    };
+    let count = soup.points.len();
+    for (f, face) in soup.faces.iter().enumerate() {
+        if let Some(&v) = face.iter().find(|&&v| v >= count) {
+            return Err(SolidError::VertexOutOfRange {
+                face: f,
+                line: soup.line(f),
+                vertex: v,
+                count,
+            });
+        }
+    }
+    // weld equal points
+    let mut ids: HashMap<&Point, usize> = HashMap::with_capacity(count);
+    let mut points: Vec<Point> = Vec::with_capacity(count);
+    let mut approx: Vec<[f64; 3]> = Vec::with_capacity(count);
+    let mut first_of: Vec<usize> = Vec::with_capacity(count);
+    let remap: Vec<usize> = soup
+        .points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            *ids.entry(p).or_insert_with(|| {
+                points.push(p.clone());
+                approx.push(match &soup.source_positions {
+                    Some(s) => s[i],
+                    None => p.to_f64(),
+                });
+                first_of.push(i);
+                points.len() - 1
+            })
+        })
+        .collect();
+    drop(ids);
+    report.welded_points = count - points.len();
+    let mut faces: Vec<Vec<usize>> = Vec::with_capacity(soup.faces.len());
+    for (f, face) in soup.faces.iter().enumerate() {
+        let mut vs: Vec<usize> = face.iter().map(|&v| remap[v]).collect();
+        vs.dedup();
+        while vs.len() > 1 && vs.first() == vs.last() {
+            vs.pop();
+        }
+        if vs.len() < 3 {
+            return Err(SolidError::ZeroAreaFace {
+                face: f,
+                line: soup.line(f),
+                reason: format!("only {} distinct consecutive vertices", vs.len()),
+            });
+        }
+        faces.push(vs);
+    }
+    // planes, with a nearby exact realization when faces are planar only to rounding
+    let mut planes = face_planes(&points, &faces, soup)?;
+    let nonplanar: Vec<usize> = (0..faces.len()).filter(|&f| planes[f].is_err()).collect();
+    if !nonplanar.is_empty() && opts.planarize {
+        if let Ok((new_points, pr)) = planarize(&points, &faces, &approx) {
+            let candidate = face_planes(&new_points, &faces, soup)?;
+            if candidate.iter().all(Result::is_ok) && distinct(&new_points) {
+                points = new_points;
+                planes = candidate;
+                report.planarized = Some(pr);
+            }
+        }
+    }
+    let mut polys: Vec<Poly> = Vec::with_capacity(faces.len());
+    for (f, (vs, pl)) in faces.into_iter().zip(planes).enumerate() {
+        match pl {
+            Ok(plane) => polys.push(Poly {
+                verts: vs,
+                plane,
+                input: f,
+            }),
+            Err(_) => {
+                report.triangulated_faces.push(f);
+                for k in 1..vs.len() - 1 {
+                    let t = vec![vs[0], vs[k], vs[k + 1]];
+                    let plane = plane_through(&points[t[0]], &points[t[1]], &points[t[2]])
+                        .ok_or_else(|| SolidError::NonPlanarFace {
+                            face: f,
+                            line: soup.line(f),
+                            vertex: first_of[vs[k + 1]],
+                        })?;
+                    polys.push(Poly {
+                        verts: t,
+                        plane,
+                        input: f,
+                    });
+                }
+            }
+        }
+    }
+    // pair half-edges
+    let adjacency = pair_edges(&polys, soup, &first_of)?;
+    orient(&mut polys, &adjacency, &points, soup, &mut report)?;
+    // merge coplanar neighbours into regions
+    let n = polys.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    if opts.merge_coplanar {
+        for &(he, tw) in &adjacency.pairs {
+            let (p, q) = (adjacency.half[he].2, adjacency.half[tw].2);
+            if p != q && polys[p].plane == polys[q].plane {
+                let (a, b) = (find(&mut parent, p), find(&mut parent, q));
+                if a != b {
+                    parent[a.max(b)] = a.min(b);
+                }
+            }
+        }
+    }
+    let mut region_of_root = vec![usize::MAX; n];
+    let mut regions: Vec<Vec<usize>> = Vec::new();
+    for p in 0..n {
+        let r = find(&mut parent, p);
+        if region_of_root[r] == usize::MAX {
+            region_of_root[r] = regions.len();
+            regions.push(Vec::new());
+        }
+        regions[region_of_root[r]].push(p);
+    }
+    let region_of: Vec<usize> = (0..n)
+        .map(|p| region_of_root[find(&mut parent, p)])
+        .collect();
+    report.merged_faces = n - regions.len();
+    let mut out_faces: Vec<Face> = Vec::with_capacity(regions.len());
+    for (ri, members) in regions.iter().enumerate() {
+        let plane = polys[members[0]].plane.clone();
+        let loops = if members.len() == 1 {
+            vec![polys[members[0]].verts.clone()]
+        } else {
+            trace_region_loops(ri, members, &polys, &adjacency, &region_of, &points)?
+        };
+        out_faces.push(order_loops(ri, plane, loops, &points)?);
+    }
+    report.face_map = vec![Vec::new(); soup.faces.len()];
+    for (p, poly) in polys.iter().enumerate() {
+        let r = region_of[p];
+        let m = &mut report.face_map[poly.input];
+        if !m.contains(&r) {
+            m.push(r);
+        }
+    }
+    if opts.remove_collinear_vertices {
+        remove_two_face_vertices(&mut out_faces, points.len())?;
+    }
+    // compact the vertices that are still used
+    let mut new_id = vec![usize::MAX; points.len()];
+    let mut kept = Vec::new();
+    for face in &out_faces {
+        for l in &face.loops {
+            for &v in l {
+                if new_id[v] == usize::MAX {
+                    new_id[v] = 0;
+                }
+            }
+        }
+    }
+    for (v, id) in new_id.iter_mut().enumerate() {
+        if *id == 0 {
+            *id = kept.len();
+            kept.push(v);
+        }
+    }
+    report.removed_vertices = points.len() - kept.len();
+    for face in &mut out_faces {
+        for l in &mut face.loops {
+            for v in l.iter_mut() {
+                *v = new_id[*v];
+            }
+        }
+    }
+    report.vertex_map = remap
+        .iter()
+        .map(|&w| (new_id[w] != usize::MAX).then_some(new_id[w]))
+        .collect();
+    let mut slots: Vec<Option<Point>> = points.into_iter().map(Some).collect();
+    let vertices: Vec<Point> = kept
+        .iter()
+        .map(|&v| slots[v].take().expect("kept once"))
+        .collect();
+    let solid = Solid::from_faces(vertices, out_faces)?;
+    Ok((solid, report))
+}
+
+fn distinct(points: &[Point]) -> bool {
+    let mut seen = std::collections::HashSet::with_capacity(points.len());
+    points.iter().all(|p| seen.insert(p))
+}
+
+fn find(p: &mut [usize], mut x: usize) -> usize {
+    while p[x] != x {
+        p[x] = p[p[x]];
+        x = p[x];
+    }
+    x
+}
+
+/// The exact plane of each face (oriented by the face's vertex order), or
+/// the first vertex off it. Faces whose vertices are all collinear are errors.
+fn face_planes(
+    points: &[Point],
+    faces: &[Vec<usize>],
+    soup: &Soup,
+) -> Result<Vec<Result<Plane, usize>>, SolidError> {
+    faces
+        .iter()
+        .enumerate()
+        .map(|(f, vs)| {
+            let plane = polygon_plane(points, vs).ok_or_else(|| SolidError::ZeroAreaFace {
+                face: f,
+                line: soup.line(f),
+                reason: "all its vertices lie on one line".into(),
+            })?;
+            Ok(
+                match vs.iter().find(|&&v| side(&plane, &points[v]) != Side::On) {
+                    None => Ok(plane),
+                    Some(&v) => Err(v),
+                },
+            )
+        })
+        .collect()
+}
+
+/// The plane of a planar polygon, oriented so that its vertex order is
+/// counter-clockwise seen from the normal's side; `None` when collinear.
+pub(crate) fn polygon_plane(points: &[Point], vs: &[usize]) -> Option<Plane> {
+    if vs.len() == 3 {
+        return plane_through(&points[vs[0]], &points[vs[1]], &points[vs[2]]);
+    }
+    // A plane through three of the vertices, then orient it by the polygon's
+    // exact signed area (the first three vertices may form a reflex corner).
+    let a = &points[vs[0]];
+    let mut plane = None;
+    'outer: for i in 1..vs.len() {
+        for j in i + 1..vs.len() {
+            if let Some(p) = plane_through(a, &points[vs[i]], &points[vs[j]]) {
+                plane = Some(p);
+                break 'outer;
+            }
+        }
+    }
+    let plane = plane?;
+    match crate::measure::loop_orientation(points, vs, &plane) {
+        Sign::Positive => Some(plane),
+        Sign::Negative => Some(plane.flipped()),
+        Sign::Zero => Some(plane), // non-planar or self-overlapping: caught later
+    }
+}
+
+/// Half-edges of all polygons and their pairing across edges.
+struct Adjacency {
+    /// (from, to, poly)
+    half: Vec<(usize, usize, usize)>,
+    /// Each undirected edge as a pair of half-edge indices.
+    pairs: Vec<(usize, usize)>,
+    /// twin[h]: the other half-edge of h's edge.
+    twin: Vec<usize>,
+}
+
+fn pair_edges(polys: &[Poly], soup: &Soup, first_of: &[usize]) -> Result<Adjacency, SolidError> {
+    let mut half = Vec::new();
+    for (p, poly) in polys.iter().enumerate() {
+        let l = &poly.verts;
+        for i in 0..l.len() {
+            half.push((l[i], l[(i + 1) % l.len()], p));
+        }
+    }
+    let key = |h: &(usize, usize, usize)| ((h.0.min(h.1) as u64) << 32) | h.0.max(h.1) as u64;
+    let mut order: Vec<u32> = (0..half.len() as u32).collect();
+    order.sort_unstable_by_key(|&i| key(&half[i as usize]));
+    let mut twin = vec![usize::MAX; half.len()];
+    let mut pairs = Vec::with_capacity(half.len() / 2);
+    let mut i = 0;
+    while i < order.len() {
+        let k = key(&half[order[i] as usize]);
+        let mut j = i + 1;
+        while j < order.len() && key(&half[order[j] as usize]) == k {
+            j += 1;
+        }
+        let h0 = half[order[i] as usize];
+        match j - i {
+            1 => {
+                let f = polys[h0.2].input;
+                return Err(SolidError::OpenEdge {
+                    a: first_of[h0.0],
+                    b: first_of[h0.1],
+                    face: f,
+                    line: soup.line(f),
+                });
+            }
+            2 => {
+                let (a, b) = (order[i] as usize, order[i + 1] as usize);
+                twin[a] = b;
+                twin[b] = a;
+                pairs.push((a, b));
+            }
+            _ => {
+                let mut faces: Vec<usize> = order[i..j]
+                    .iter()
+                    .map(|&h| polys[half[h as usize].2].input)
+                    .collect();
+                faces.dedup();
+                return Err(SolidError::NonManifoldEdge {
+                    a: first_of[h0.0.min(h0.1)],
+                    b: first_of[h0.0.max(h0.1)],
+                    faces,
+                });
+            }
+        }
+        i = j;
+    }
+    Ok(Adjacency { half, pairs, twin })
+}
+
+/// Orients the polygons consistently (neighbours traverse shared edges in
+/// opposite directions) and outward (each shell encloses positive volume
+/// unless it is nested inside an odd number of others, as a cavity is).
+fn orient(
+    polys: &mut [Poly],
+    adj: &Adjacency,
+    points: &[Point],
+    soup: &Soup,
+    report: &mut BuildReport,
+) -> Result<(), SolidError> {
+    let n = polys.len();
+    let mut nbrs: Vec<Vec<(usize, bool)>> = vec![Vec::new(); n];
+    for &(a, b) in &adj.pairs {
+        let (ha, hb) = (adj.half[a], adj.half[b]);
+        let same_direction = ha.0 == hb.0;
+        if ha.2 == hb.2 {
+            if same_direction {
+                let f = polys[ha.2].input;
+                return Err(SolidError::NotOrientable {
+                    face: f,
+                    line: soup.line(f),
+                });
+            }
+            continue;
+        }
+        nbrs[ha.2].push((hb.2, same_direction));
+        nbrs[hb.2].push((ha.2, same_direction));
+    }
+    let mut flip: Vec<Option<bool>> = vec![None; n];
+    let mut component = vec![usize::MAX; n];
+    let mut components: Vec<Vec<usize>> = Vec::new();
+    for s in 0..n {
+        if flip[s].is_some() {
+            continue;
+        }
+        let c = components.len();
+        components.push(vec![s]);
+        flip[s] = Some(false);
+        component[s] = c;
+        let mut stack = vec![s];
+        while let Some(p) = stack.pop() {
+            let fp = flip[p].expect("visited");
+            for &(q, same) in &nbrs[p] {
+                let want = fp ^ same;
+                match flip[q] {
+                    None => {
+                        flip[q] = Some(want);
+                        component[q] = c;
+                        components[c].push(q);
+                        stack.push(q);
+                    }
+                    Some(fq) if fq != want => {
+                        let f = polys[q].input;
+                        return Err(SolidError::NotOrientable {
+                            face: f,
+                            line: soup.line(f),
+                        });
+                    }
+                    Some(_) => {}
+                }
+            }
+        }
+    }
+    for (p, poly) in polys.iter_mut().enumerate() {
+        if flip[p] == Some(true) {
+            poly.verts.reverse();
+            poly.plane = poly.plane.flipped();
+        }
+    }
+    // outward: signed volume per component and nesting depth
+    let volumes: Vec<Rational> = components
+        .iter()
+        .map(|c| six_volume(c.iter().map(|&p| polys[p].verts.as_slice()), points))
+        .collect();
+    for (c, v) in volumes.iter().enumerate() {
+        if *v == Rational::ZERO {
+            return Err(SolidError::ZeroVolume { shell: c });
+        }
+    }
+    let mut reverse = vec![false; components.len()];
+    for c in 0..components.len() {
+        let depth = if components.len() == 1 {
+            0
+        } else {
+            let probe = &points[polys[components[c][0]].verts[0]];
+            (0..components.len())
+                .filter(|&d| d != c)
+                .filter(|&d| {
+                    let tris = components[d].iter().flat_map(|&p| fan(&polys[p].verts));
+                    ray_parity(probe, tris, points)
+                })
+                .count()
+        };
+        let positive = volumes[c] > Rational::ZERO;
+        reverse[c] = positive != (depth % 2 == 0);
+    }
+    let mut flipped = 0;
+    for (p, poly) in polys.iter_mut().enumerate() {
+        let net = flip[p] == Some(true);
+        if reverse[component[p]] {
+            poly.verts.reverse();
+            poly.plane = poly.plane.flipped();
+            if !net {
+                flipped += 1;
+            }
+        } else if net {
+            flipped += 1;
+        }
+    }
+    report.flipped_faces = flipped;
+    Ok(())
+}
+
+/// The fan triangles of a polygon.
+pub(crate) fn fan(vs: &[usize]) -> impl Iterator<Item = [usize; 3]> + '_ {
+    (1..vs.len() - 1).map(move |k| [vs[0], vs[k], vs[k + 1]])
+}
+
+/// Six times the signed volume enclosed by the polygons (exact).
+fn six_volume<'a>(polys: impl Iterator<Item = &'a [usize]>, points: &[Point]) -> Rational {
+    let mut s = Rational::ZERO;
+    let mut si = steinitz_exact::Int::ZERO;
+    for vs in polys {
+        for [a, b, c] in fan(vs) {
+            let (a, b, c) = (&points[a], &points[b], &points[c]);
+            if a.is_integral() && b.is_integral() && c.is_integral() {
+                let m = [a, b, c].map(|p| {
+                    let h = p.homogeneous();
+                    [h[0].clone(), h[1].clone(), h[2].clone()]
+                });
+                si += steinitz_exact::predicates::det3_exact(&m);
+            } else {
+                let (a, b, c) = (a.coords(), b.coords(), c.coords());
+                s += &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
+                    - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
+                    + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
+            }
+        }
+    }
+    s + Rational::from(si)
+}
+
+/// Traces the boundary loops of a region of coplanar polygons.
+fn trace_region_loops(
+    ri: usize,
+    members: &[usize],
+    polys: &[Poly],
+    adj: &Adjacency,
+    region_of: &[usize],
+    points: &[Point],
+) -> Result<Vec<Vec<usize>>, SolidError> {
+    let mut base = Vec::with_capacity(polys.len());
+    let mut b = 0;
+    for p in polys {
+        base.push(b);
+        b += p.verts.len();
+    }
+    let mut boundary: Vec<(usize, usize)> = Vec::new();
+    for &p in members {
+        for k in 0..polys[p].verts.len() {
+            let h = base[p] + k;
+            let t = adj.twin[h];
+            if region_of[adj.half[t].2] != ri {
+                boundary.push((adj.half[h].0, adj.half[h].1));
+            }
+        }
+    }
+    trace_loops(ri, &polys[members[0]].plane, &boundary, points)
+}
+
+/// Chains the directed boundary edges of one planar face (interior on the
+/// left of each edge, seen from outside) into closed loops. Where the
+/// boundary touches itself at a vertex, the loop turns into the first edge
+/// met clockwise from the edge it arrived by, which keeps loops simple.
+pub fn trace_loops(
+    face: usize,
+    plane: &Plane,
+    edges: &[(usize, usize)],
+    points: &[Point],
+) -> Result<Vec<Vec<usize>>, SolidError> {
+    let axis = crate::measure::dominant_axis(plane);
+    let up = Sign::of(plane.normal()[axis]);
+    let mut out_of: HashMap<usize, Vec<usize>> = HashMap::new();
+    for (i, &(u, _)) in edges.iter().enumerate() {
+        out_of.entry(u).or_default().push(i);
+    }
+    let mut used = vec![false; edges.len()];
+    let mut loops = Vec::new();
+    for h0 in 0..edges.len() {
+        if used[h0] {
+            continue;
+        }
+        let mut lp = Vec::new();
+        let mut h = h0;
+        loop {
+            used[h] = true;
+            let (u, v) = edges[h];
+            lp.push(u);
+            let cands = out_of.get(&v).ok_or_else(|| SolidError::BadFaceBoundary {
+                face,
+                reason: format!("the boundary stops at vertex {v}"),
+            })?;
+            let next = if cands.len() == 1 {
+                cands[0]
+            } else {
+                first_clockwise(&points[v], &points[u], cands, edges, points, axis, up)
+            };
+            if next == h0 {
+                break;
+            }
+            if used[next] {
+                return Err(SolidError::BadFaceBoundary {
+                    face,
+                    reason: format!("the boundary revisits vertex {v}"),
+                });
+            }
+            h = next;
+        }
+        loops.push(lp);
+    }
+    Ok(loops)
+}
+
+/// The face with boundary `edges` in `plane`: loops traced and the outer one put first.
+pub fn assemble_face(
+    face: usize,
+    plane: Plane,
+    edges: &[(usize, usize)],
+    points: &[Point],
+) -> Result<Face, SolidError> {
+    let loops = trace_loops(face, &plane, edges, points)?;
+    order_loops(face, plane, loops, points)
+}
+
+/// Among the half-edges leaving `v`, the first one met turning clockwise
+/// (seen from outside) from the direction back to `u`.
+fn first_clockwise(
+    v: &Point,
+    u: &Point,
+    cands: &[usize],
+    edges: &[(usize, usize)],
+    points: &[Point],
+    axis: usize,
+    up: Sign,
+) -> usize {
+    let o = |a: &Point, b: &Point, c: &Point| {
+        let s = orient2d_in_plane(a, b, c, axis);
+        if up == Sign::Negative {
+            s.flip()
+        } else {
+            s
+        }
+    };
+    // class: 1 right of the reference ray (clockwise angle in (0,180)),
+    // 2 opposite, 3 left, 4 along the reference ray itself (angle 360)
+    let class = |w: &Point| match o(v, u, w) {
+        Sign::Negative => 1,
+        Sign::Positive => 3,
+        Sign::Zero => {
+            // collinear with v→u: same ray or opposite ray
+            let same = (0..3).all(|i| {
+                let (a, b, c) = (v.coord(i), u.coord(i), w.coord(i));
+                (&b - &a) * (&c - &a) >= Rational::ZERO
+            });
+            if same {
+                4
+            } else {
+                2
+            }
+        }
+    };
+    let mut best = cands[0];
+    let mut best_w = &points[edges[best].1];
+    let mut best_c = class(best_w);
+    for &c in &cands[1..] {
+        let w = &points[edges[c].1];
+        let cl = class(w);
+        // w comes first when its class is smaller, or same class and w lies
+        // counter-clockwise... i.e. at a smaller clockwise angle: o(v, w, best) < 0
+        let better = cl < best_c
+            || (cl == best_c && (cl == 1 || cl == 3) && o(v, w, best_w) == Sign::Negative);
+        if better {
+            best = c;
+            best_w = w;
+            best_c = cl;
+        }
+    }
+    best
+}
+
+/// Puts the outer loop first; checks there is exactly one.
+fn order_loops(
+    face: usize,
+    plane: Plane,
+    loops: Vec<Vec<usize>>,
+    points: &[Point],
+) -> Result<Face, SolidError> {
+    if loops.len() == 1 {
+        return Ok(Face { plane, loops });
+    }
+    let mut outer = Vec::new();
+    let mut holes = Vec::new();
+    for l in loops {
+        match crate::measure::loop_orientation(points, &l, &plane) {
+            Sign::Positive => outer.push(l),
+            Sign::Negative => holes.push(l),
+            Sign::Zero => {
+                return Err(SolidError::BadFaceBoundary {
+                    face,
+                    reason: "a boundary loop encloses zero area".into(),
+                })
+            }
+        }
+    }
+    if outer.len() != 1 {
+        return Err(SolidError::BadFaceBoundary {
+            face,
+            reason: format!("{} outer loops", outer.len()),
+        });
+    }
+    let mut loops = outer;
+    loops.extend(holes);
+    Ok(Face { plane, loops })
+}
+
+/// Removes from the loops every vertex that only two faces meet at: such a
+/// vertex lies inside the straight edge between them.
+fn remove_two_face_vertices(faces: &mut [Face], nv: usize) -> Result<(), SolidError> {
+    // the first two distinct faces at each vertex, and whether there is a third
+    let mut faces_at: Vec<[usize; 2]> = vec![[usize::MAX; 2]; nv];
+    let mut third = vec![false; nv];
+    for (f, face) in faces.iter().enumerate() {
+        for l in &face.loops {
+            for &v in l {
+                let slot = &mut faces_at[v];
+                if slot[0] == f || slot[1] == f {
+                    continue;
+                }
+                if slot[0] == usize::MAX {
+                    slot[0] = f;
+                } else if slot[1] == usize::MAX {
+                    slot[1] = f;
+                } else {
+                    third[v] = true;
+                }
+            }
+        }
+    }
+    for (f, face) in faces.iter_mut().enumerate() {
+        for l in face.loops.iter_mut() {
+            l.retain(|&v| third[v] || faces_at[v][1] == usize::MAX);
+            if l.len() < 3 {
+                return Err(SolidError::BadFaceBoundary {
+                    face: f,
+                    reason: "a loop collapses when vertices inside straight edges are removed"
+                        .into(),
+                });
+            }
+        }
+    }
+    Ok(())
+}

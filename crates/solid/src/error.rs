@@ -1,0 +1,117 @@
+//! Why a polygon soup is not a valid solid.
+
+/// A reason a soup or a face list is not a closed oriented 2-manifold with
+/// planar faces. Every variant names the offending element; `line` is the
+/// 1-based source line of a face when the soup came from a text file (0 if
+/// unknown).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolidError {
+    /// The soup has no faces.
+    #[error("the input has no faces")]
+    Empty,
+    /// A face names a vertex that does not exist.
+    #[error("face {face} (line {line}) uses vertex {vertex}, but there are only {count} vertices")]
+    VertexOutOfRange {
+        /// Face index in the input.
+        face: usize,
+        /// Source line.
+        line: usize,
+        /// The index named.
+        vertex: usize,
+        /// Number of vertices.
+        count: usize,
+    },
+    /// A face has fewer than three distinct vertices or all its vertices on one line.
+    #[error("face {face} (line {line}) has zero area: {reason}")]
+    ZeroAreaFace {
+        /// Face index in the input.
+        face: usize,
+        /// Source line.
+        line: usize,
+        /// What is degenerate.
+        reason: String,
+    },
+    /// A face's vertices do not lie in one plane and could not be made to.
+    #[error("face {face} (line {line}) is not planar: vertex {vertex} is off the plane of its first corners")]
+    NonPlanarFace {
+        /// Face index.
+        face: usize,
+        /// Source line.
+        line: usize,
+        /// The vertex off the plane.
+        vertex: usize,
+    },
+    /// An edge is used by only one face: the surface is open there.
+    #[error(
+        "open surface: edge {a}-{b} of face {face} (line {line}) has no face on its other side"
+    )]
+    OpenEdge {
+        /// Edge start vertex.
+        a: usize,
+        /// Edge end vertex.
+        b: usize,
+        /// The one face using it.
+        face: usize,
+        /// Its source line.
+        line: usize,
+    },
+    /// An edge is used by more than two faces, or twice in the same direction.
+    #[error("non-manifold edge {a}-{b}: used by faces {faces:?}")]
+    NonManifoldEdge {
+        /// One end.
+        a: usize,
+        /// Other end.
+        b: usize,
+        /// The faces using it (input indices).
+        faces: Vec<usize>,
+    },
+    /// The faces around a vertex form more than one circuit.
+    #[error("non-manifold vertex {vertex}: its faces form {fans} separate fans")]
+    NonManifoldVertex {
+        /// The vertex.
+        vertex: usize,
+        /// Number of separate circuits of faces.
+        fans: usize,
+    },
+    /// The faces cannot be oriented consistently (a one-sided surface).
+    #[error("the surface is not orientable: face {face} (line {line}) cannot be oriented consistently with its neighbours")]
+    NotOrientable {
+        /// A face where orientation fails.
+        face: usize,
+        /// Its line.
+        line: usize,
+    },
+    /// A face's loops do not form one outer boundary with holes inside.
+    #[error("face {face} has a boundary that is not one outer loop with holes: {reason}")]
+    BadFaceBoundary {
+        /// Face index in the built solid.
+        face: usize,
+        /// Details.
+        reason: String,
+    },
+    /// A shell whose Euler characteristic does not give a whole genus.
+    #[error("shell {shell}: v - e + f - r = {chi} gives no whole genus")]
+    BadEuler {
+        /// Shell index.
+        shell: usize,
+        /// The Euler characteristic found.
+        chi: i64,
+    },
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {vertex} (line {line}) has a coordinate that is not a finite number")]
+    NotFinite {
+        /// The vertex.
+        vertex: usize,
+        /// Its source line.
+        line: usize,
+    },
+    /// A shell encloses no volume or is turned inside out in a way that cannot be fixed.
+    #[error("shell {shell} has zero volume")]
+    ZeroVolume {
+        /// Shell index.
+        shell: usize,
+    },
+    /// A face loop uses an edge in both directions or is otherwise inconsistent.
+    #[error("invalid face list: {0}")]
+    Invalid(String),
+}

@@ -1,0 +1,202 @@
+//! Exact measures of solids: volume, centroid, bounding box; area for display.
+
+use crate::solid::Solid;
+use steinitz_exact::{orient2d_in_plane, Int, Plane, Point, Rational, Sign};
+
+/// The measures of a solid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measures {
+    /// Exact enclosed volume (cavities subtract).
+    pub volume: Rational,
+    /// Exact centroid of the enclosed material; `None` when the volume is zero.
+    pub centroid: Option<[Rational; 3]>,
+    /// Surface area (a sum of square roots: floating point, for display).
+    pub area: f64,
+    /// Exact axis-aligned bounding box: minimum corner.
+    pub bbox_min: [Rational; 3],
+    /// Exact axis-aligned bounding box: maximum corner.
+    pub bbox_max: [Rational; 3],
+}
+
+/// The coordinate axis along which `plane`'s normal is largest (projecting
+/// along it keeps the face's polygons non-degenerate).
+pub fn dominant_axis(plane: &Plane) -> usize {
+    let [a, b, c] = plane.normal().map(steinitz_exact::number::abs);
+    if a >= b && a >= c {
+        0
+    } else if b >= c {
+        1
+    } else {
+        2
+    }
+}
+
+/// Exact orientation of a planar loop seen from the side `plane`'s normal
+/// points to: `Positive` for counter-clockwise, `Negative` for clockwise,
+/// `Zero` for zero area.
+pub fn loop_orientation(vertices: &[Point], l: &[usize], plane: &Plane) -> Sign {
+    let axis = dominant_axis(plane);
+    let along = Sign::of(plane.normal()[axis]);
+    let s = if l.len() == 3 {
+        orient2d_in_plane(&vertices[l[0]], &vertices[l[1]], &vertices[l[2]], axis)
+    } else {
+        let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+        if l.iter().all(|&v| vertices[v].is_integral()) {
+            let mut sum = Int::ZERO;
+            for k in 0..l.len() {
+                let p = vertices[l[k]].homogeneous();
+                let q = vertices[l[(k + 1) % l.len()]].homogeneous();
+                sum += &p[i] * &q[j] - &q[i] * &p[j];
+            }
+            Sign::of(&sum)
+        } else {
+            let mut sum = Rational::ZERO;
+            for k in 0..l.len() {
+                let p = vertices[l[k]].coords();
+                let q = vertices[l[(k + 1) % l.len()]].coords();
+                sum += &p[i] * &q[j] - &q[i] * &p[j];
+            }
+            Sign::of(&sum.numerator().clone())
+        }
+    };
+    match along {
+        Sign::Positive => s,
+        Sign::Negative => s.flip(),
+        Sign::Zero => Sign::Zero,
+    }
+}
+
+/// Six times the signed volume and 24 times the first moments, exactly, of
+/// the tetrahedra (origin, a, b, c) over a fan of every face loop.
+fn moments(solid: &Solid) -> (Rational, [Rational; 3]) {
+    let vs = solid.vertices();
+    let integral = vs.iter().all(Point::is_integral);
+    if integral {
+        let mut s = Int::ZERO;
+        let mut t = [Int::ZERO, Int::ZERO, Int::ZERO];
+        for face in solid.faces() {
+            for l in &face.loops {
+                let a = vs[l[0]].homogeneous();
+                for k in 1..l.len() - 1 {
+                    let b = vs[l[k]].homogeneous();
+                    let c = vs[l[k + 1]].homogeneous();
+                    let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
+                        - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
+                        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
+                    for i in 0..3 {
+                        t[i] += &det * (&a[i] + &b[i] + &c[i]);
+                    }
+                    s += det;
+                }
+            }
+        }
+        return (Rational::from(s), t.map(Rational::from));
+    }
+    let mut s = Rational::ZERO;
+    let mut t = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
+    for face in solid.faces() {
+        for l in &face.loops {
+            let a = vs[l[0]].coords();
+            for k in 1..l.len() - 1 {
+                let b = vs[l[k]].coords();
+                let c = vs[l[k + 1]].coords();
+                let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
+                    - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
+                    + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
+                for i in 0..3 {
+                    t[i] += &det * (&a[i] + &b[i] + &c[i]);
+                }
+                s += det;
+            }
+        }
+    }
+    (s, t)
+}
+
+/// The exact signed volume of each shell (negative for cavities).
+pub fn shell_volumes(solid: &Solid) -> Vec<Rational> {
+    let vs = solid.vertices();
+    solid
+        .shells()
+        .iter()
+        .map(|sh| {
+            let mut s = Rational::ZERO;
+            for &f in &sh.faces {
+                for l in &solid.faces()[f].loops {
+                    let a = vs[l[0]].coords();
+                    for k in 1..l.len() - 1 {
+                        let b = vs[l[k]].coords();
+                        let c = vs[l[k + 1]].coords();
+                        s += &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
+                            - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
+                            + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
+                    }
+                }
+            }
+            s / Rational::from(6)
+        })
+        .collect()
+}
+
+/// The exact volume of a solid.
+pub fn volume(solid: &Solid) -> Rational {
+    moments(solid).0 / Rational::from(6)
+}
+
+/// Surface area in floating point.
+pub fn area(solid: &Solid) -> f64 {
+    let vs: Vec<[f64; 3]> = solid.vertices().iter().map(Point::to_f64).collect();
+    let mut total = 0.0;
+    for face in solid.faces() {
+        let mut n = [0.0f64; 3];
+        for l in &face.loops {
+            for k in 0..l.len() {
+                let p = vs[l[k]];
+                let q = vs[l[(k + 1) % l.len()]];
+                n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+                n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+                n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+            }
+        }
+        total += 0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    }
+    total
+}
+
+/// Exact bounding box corners.
+pub fn bounding_box(vertices: &[Point]) -> ([Rational; 3], [Rational; 3]) {
+    let mut lo = vertices[0].coords();
+    let mut hi = lo.clone();
+    for p in &vertices[1..] {
+        let c = p.coords();
+        for i in 0..3 {
+            if c[i] < lo[i] {
+                lo[i] = c[i].clone();
+            }
+            if c[i] > hi[i] {
+                hi[i] = c[i].clone();
+            }
+        }
+    }
+    (lo, hi)
+}
+
+/// All measures of `solid`.
+pub fn measures(solid: &Solid) -> Measures {
+    let (s, t) = moments(solid);
+    let volume = &s / Rational::from(6);
+    let centroid = if s == Rational::ZERO {
+        None
+    } else {
+        let four_s = &s * Rational::from(4);
+        Some(t.map(|m| m / &four_s))
+    };
+    let (bbox_min, bbox_max) = bounding_box(solid.vertices());
+    Measures {
+        volume,
+        centroid,
+        area: area(solid),
+        bbox_min,
+        bbox_max,
+    }
+}

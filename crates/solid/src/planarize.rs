@@ -1,0 +1,303 @@
+//! A nearby exactly planar realization of a polyhedron whose faces are
+//! planar only to rounding.
+//!
+//! The vertex–face incidence graph of a polyhedron is planar and bipartite,
+//! so some vertex or face always has at most three incidences. Peeling such
+//! elements one by one and building them back in reverse order means each
+//! face, when it is built, passes through at most three vertices built
+//! before it, and each vertex lies on at most three faces built before it.
+//! Every element is then chosen exactly to satisfy those (at most three)
+//! constraints and to stay near its floating-point position, so every
+//! incidence holds exactly in the end. Elements with fewer than three
+//! constraints keep small coordinates (free choices are rounded to the
+//! grid), which limits the bit growth of the forced ones.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+use steinitz_exact::number::rational_from_f64;
+use steinitz_exact::{intersect_planes, plane_through, Int, Plane, Point, Rational};
+
+/// How far the exact realization moved from the input.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanarizeReport {
+    /// Largest distance between an input position and its exact vertex.
+    pub max_displacement: f64,
+    /// That distance divided by the diameter of the input.
+    pub relative_displacement: f64,
+    /// Largest bit size of a vertex's homogeneous integers.
+    pub max_vertex_bits: usize,
+    /// Largest bit size of a face plane's coefficients.
+    pub max_plane_bits: usize,
+}
+
+/// Bits of the integer normals chosen for faces with fewer than three
+/// constraining vertices.
+const NORMAL_BITS: i32 = 30;
+
+/// Returns exact points near `approx` such that the vertices of every face
+/// of `faces` are exactly coplanar, or a reason it could not.
+pub fn planarize(
+    points: &[Point],
+    faces: &[Vec<usize>],
+    approx: &[[f64; 3]],
+) -> Result<(Vec<Point>, PlanarizeReport), String> {
+    let nv = points.len();
+    let nf = faces.len();
+    // incidence lists (distinct)
+    let mut vf: Vec<Vec<usize>> = vec![Vec::new(); nv];
+    let mut fv: Vec<Vec<usize>> = vec![Vec::new(); nf];
+    for (f, vs) in faces.iter().enumerate() {
+        for &v in vs {
+            if !fv[f].contains(&v) {
+                fv[f].push(v);
+                vf[v].push(f);
+            }
+        }
+    }
+    // element ids: vertices 0..nv, faces nv..nv+nf
+    let total = nv + nf;
+    let nbrs = |e: usize| -> &Vec<usize> {
+        if e < nv {
+            &vf[e]
+        } else {
+            &fv[e - nv]
+        }
+    };
+    let mut degree: Vec<usize> = (0..total).map(|e| nbrs(e).len()).collect();
+    let mut removed = vec![false; total];
+    // Remove first the elements of least original degree (the simple
+    // vertices of a dodecahedron, the triangles of an icosahedron), then by
+    // current degree. Elements removed early are built last, forced by
+    // elements that were built freely, which keeps chains of forced
+    // elements — and so their bit sizes — short.
+    let original: Vec<usize> = degree.clone();
+    let mut heap: BinaryHeap<Reverse<(usize, usize, usize)>> = (0..total)
+        .filter(|&e| degree[e] <= 3)
+        .map(|e| Reverse((original[e], degree[e], e)))
+        .collect();
+    let mut order = Vec::with_capacity(total);
+    let mut constraints: Vec<Vec<usize>> = vec![Vec::new(); total];
+    while let Some(Reverse((_, d, e))) = heap.pop() {
+        if removed[e] || d != degree[e] {
+            continue;
+        }
+        removed[e] = true;
+        order.push(e);
+        let other = |x: usize| if e < nv { nv + x } else { x };
+        for &x in nbrs(e) {
+            let o = other(x);
+            if !removed[o] {
+                constraints[e].push(o);
+                degree[o] -= 1;
+                if degree[o] <= 3 {
+                    heap.push(Reverse((original[o], degree[o], o)));
+                }
+            }
+        }
+    }
+    if order.len() != total {
+        return Err(
+            "no peeling order: the vertex-face incidences are not those of a polyhedron".into(),
+        );
+    }
+    // float geometry of faces
+    let centroid = |f: usize| {
+        let mut c = [0.0; 3];
+        for &v in &fv[f] {
+            for i in 0..3 {
+                c[i] += approx[v][i];
+            }
+        }
+        c.map(|x| x / fv[f].len() as f64)
+    };
+    let newell = |f: usize| {
+        let vs = &faces[f];
+        let mut n = [0.0f64; 3];
+        for k in 0..vs.len() {
+            let p = approx[vs[k]];
+            let q = approx[vs[(k + 1) % vs.len()]];
+            n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+            n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+            n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+        }
+        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        n.map(|x| x / len)
+    };
+    let mut vertex: Vec<Option<Point>> = vec![None; nv];
+    let mut plane: Vec<Option<Plane>> = vec![None; nf];
+    for &e in order.iter().rev() {
+        let cons = &constraints[e];
+        if e < nv {
+            let planes: Vec<&Plane> = cons
+                .iter()
+                .map(|&f| plane[f - nv].as_ref().expect("built"))
+                .collect();
+            let p = place_vertex(&points[e], &planes).ok_or_else(|| {
+                format!("vertex {e}: its constraining faces do not meet in a point")
+            })?;
+            vertex[e] = Some(p);
+        } else {
+            let f = e - nv;
+            let vs: Vec<&Point> = cons
+                .iter()
+                .map(|&v| vertex[v].as_ref().expect("built"))
+                .collect();
+            let n = newell(f);
+            if !n.iter().all(|x| x.is_finite()) {
+                return Err(format!("face {f} has no floating-point normal"));
+            }
+            let pl = place_plane(&vs, n, centroid(f), &fv[f], approx)
+                .ok_or_else(|| format!("face {f}: its constraining vertices are collinear"))?;
+            plane[f] = Some(pl);
+        }
+    }
+    let out: Vec<Point> = vertex.into_iter().map(|p| p.expect("built")).collect();
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for a in approx {
+        for i in 0..3 {
+            lo[i] = lo[i].min(a[i]);
+            hi[i] = hi[i].max(a[i]);
+        }
+    }
+    let diameter =
+        ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2)).sqrt();
+    let max_displacement = out
+        .iter()
+        .zip(approx)
+        .map(|(p, a)| {
+            let q = p.to_f64();
+            ((q[0] - a[0]).powi(2) + (q[1] - a[1]).powi(2) + (q[2] - a[2]).powi(2)).sqrt()
+        })
+        .fold(0.0, f64::max);
+    let report = PlanarizeReport {
+        max_displacement,
+        relative_displacement: if diameter > 0.0 {
+            max_displacement / diameter
+        } else {
+            0.0
+        },
+        max_vertex_bits: out.iter().map(Point::max_bits).max().unwrap_or(0),
+        max_plane_bits: plane
+            .iter()
+            .flatten()
+            .map(Plane::max_bits)
+            .max()
+            .unwrap_or(0),
+    };
+    Ok((out, report))
+}
+
+/// A point on all of `planes` (at most three) near `near`.
+fn place_vertex(near: &Point, planes: &[&Plane]) -> Option<Point> {
+    match planes.len() {
+        0 => Some(near.clone()),
+        1 => {
+            // keep the two coordinates across the dominant normal axis, solve the third
+            let pl = planes[0];
+            let k = crate::measure::dominant_axis(pl);
+            let c = near.coords();
+            let n = pl.normal().map(|x| Rational::from(x.clone()));
+            let mut rest = Rational::from(pl.offset().clone());
+            for i in 0..3 {
+                if i != k {
+                    rest -= &n[i] * &c[i];
+                }
+            }
+            let mut out = c.clone();
+            out[k] = rest / &n[k];
+            Some(Point::from_rationals(&out))
+        }
+        2 => {
+            // keep the coordinate along the line's dominant direction, solve the other two
+            let (p, q) = (planes[0], planes[1]);
+            let [a, b] = [p.normal(), q.normal()];
+            let dir = [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ];
+            if dir.iter().all(|x| x.is_zero()) {
+                return None;
+            }
+            let k = (0..3)
+                .max_by_key(|&i| steinitz_exact::number::abs(&dir[i]))
+                .expect("three axes");
+            // the plane x_k = near_k closes the system
+            let c = near.coords();
+            let mut e = [Int::ZERO, Int::ZERO, Int::ZERO];
+            e[k] = Int::from(c[k].denominator().clone());
+            let fix = Plane::new(
+                e[0].clone(),
+                e[1].clone(),
+                e[2].clone(),
+                c[k].numerator().clone(),
+            )?;
+            intersect_planes(p, q, &fix)
+        }
+        _ => intersect_planes(planes[0], planes[1], planes[2]),
+    }
+}
+
+/// A plane through all of `through` (at most three points) near the face
+/// with unit normal `n` and centroid `c` (oriented along `n`).
+fn place_plane(
+    through: &[&Point],
+    n: [f64; 3],
+    c: [f64; 3],
+    face_vertices: &[usize],
+    approx: &[[f64; 3]],
+) -> Option<Plane> {
+    let scale = 2f64.powi(NORMAL_BITS);
+    let int_normal = n.map(|x| Int::from((x * scale).round() as i64));
+    let oriented = |pl: Plane| -> Plane {
+        let u = pl.unit_normal();
+        if u[0] * n[0] + u[1] * n[1] + u[2] * n[2] < 0.0 {
+            pl.flipped()
+        } else {
+            pl
+        }
+    };
+    match through.len() {
+        0 => {
+            let d = int_normal[0].clone() * grid_rational(c[0])
+                + int_normal[1].clone() * grid_rational(c[1])
+                + int_normal[2].clone() * grid_rational(c[2]);
+            let nr = int_normal.map(Rational::from);
+            Plane::from_rationals(&nr, &d).map(oriented)
+        }
+        1 => {
+            let p = through[0].coords();
+            let nr = int_normal.map(Rational::from);
+            let d = &nr[0] * &p[0] + &nr[1] * &p[1] + &nr[2] * &p[2];
+            Plane::from_rationals(&nr, &d).map(oriented)
+        }
+        2 => {
+            // through the two points and the face's float vertex farthest from their line
+            let (a, b) = (through[0].to_f64(), through[1].to_f64());
+            let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+            let far = face_vertices.iter().map(|&v| approx[v]).max_by(|p, q| {
+                let dist = |x: &[f64; 3]| {
+                    let w = [x[0] - a[0], x[1] - a[1], x[2] - a[2]];
+                    let cr = [
+                        u[1] * w[2] - u[2] * w[1],
+                        u[2] * w[0] - u[0] * w[2],
+                        u[0] * w[1] - u[1] * w[0],
+                    ];
+                    cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]
+                };
+                dist(p).total_cmp(&dist(q))
+            })?;
+            let third = Point::from_rationals(&far.map(grid_rational));
+            plane_through(through[0], through[1], &third).map(oriented)
+        }
+        _ => plane_through(through[0], through[1], through[2]).map(oriented),
+    }
+}
+
+/// `x` rounded to a binary grid fine enough for display-level accuracy
+/// (2^-40 relative to 1), as an exact rational.
+fn grid_rational(x: f64) -> Rational {
+    let step = 2f64.powi(-40);
+    rational_from_f64((x / step).round() * step)
+}

@@ -1,0 +1,401 @@
+//! The validated boundary representation.
+
+use crate::error::SolidError;
+use steinitz_exact::{Plane, Point};
+
+/// Index of a vertex in [`Solid::vertices`].
+pub type VertexId = usize;
+/// Index of a face in [`Solid::faces`].
+pub type FaceId = usize;
+/// Index of an edge in [`Solid::edges`].
+pub type EdgeId = usize;
+
+/// A planar face: its exact plane and its boundary loops.
+///
+/// Invariant: every vertex of every loop lies exactly on `plane`; `loops[0]`
+/// is the outer boundary, counter-clockwise seen from outside (from the side
+/// the plane's normal points to); `loops[1..]` are holes, clockwise seen from
+/// outside. Consecutive vertices of a loop are distinct.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Face {
+    /// The oriented plane, normal pointing out of the material.
+    pub plane: Plane,
+    /// Outer loop first, then inner loops.
+    pub loops: Vec<Vec<VertexId>>,
+}
+
+impl Face {
+    /// Number of inner loops (holes).
+    pub fn hole_count(&self) -> usize {
+        self.loops.len() - 1
+    }
+
+    /// Every directed boundary edge `(from, to)` of the face, loop by loop.
+    pub fn directed_edges(&self) -> impl Iterator<Item = (VertexId, VertexId)> + '_ {
+        self.loops
+            .iter()
+            .flat_map(|l| (0..l.len()).map(move |i| (l[i], l[(i + 1) % l.len()])))
+    }
+}
+
+/// An edge: two vertices and the two faces that meet there.
+///
+/// Invariant: `faces[0]` traverses the edge `vertices[0] → vertices[1]`,
+/// `faces[1]` traverses it `vertices[1] → vertices[0]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Edge {
+    /// The end vertices.
+    pub vertices: [VertexId; 2],
+    /// The face on each side (see the invariant).
+    pub faces: [FaceId; 2],
+}
+
+/// A connected component of the surface.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Shell {
+    /// Faces of the shell, sorted.
+    pub faces: Vec<FaceId>,
+    /// Number of vertices.
+    pub vertices: usize,
+    /// Number of edges.
+    pub edges: usize,
+    /// Number of inner loops of its faces.
+    pub inner_loops: usize,
+    /// Genus: `(2 − (v − e + f − r)) / 2`.
+    pub genus: usize,
+}
+
+/// A closed, oriented 2-manifold polyhedral surface with exact planar faces.
+///
+/// Invariants (checked by [`Solid::from_faces`]): each undirected edge is
+/// used by exactly two face loops, once in each direction; the faces around
+/// every vertex form one circuit; each face satisfies the [`Face`]
+/// invariant; every vertex is used by some face.
+#[derive(Clone, Debug)]
+pub struct Solid {
+    vertices: Vec<Point>,
+    faces: Vec<Face>,
+    edges: Vec<Edge>,
+    /// For each vertex, its faces in counter-clockwise order seen from outside.
+    face_cycles: Vec<Vec<FaceId>>,
+    /// For each vertex, its edges in the same order (edge `i` lies between
+    /// faces `i` and `i + 1` of the face cycle).
+    edge_cycles: Vec<Vec<EdgeId>>,
+    shells: Vec<Shell>,
+}
+
+impl Solid {
+    /// Validates the topology of `faces` over `vertices` and builds the
+    /// derived structure (edges, face cycles around vertices, shells).
+    ///
+    /// Face planes and loop orientation are trusted here (the builder
+    /// establishes them); use [`Solid::check_geometry`] to verify them.
+    pub fn from_faces(vertices: Vec<Point>, faces: Vec<Face>) -> Result<Solid, SolidError> {
+        if faces.is_empty() {
+            return Err(SolidError::Empty);
+        }
+        let nv = vertices.len();
+        // half-edges: (from, to, face)
+        let mut half: Vec<(VertexId, VertexId, FaceId)> = Vec::new();
+        for (f, face) in faces.iter().enumerate() {
+            if face.loops.is_empty() {
+                return Err(SolidError::Invalid(format!("face {f} has no loops")));
+            }
+            for l in &face.loops {
+                if l.len() < 3 {
+                    return Err(SolidError::ZeroAreaFace {
+                        face: f,
+                        line: 0,
+                        reason: format!("a loop has only {} vertices", l.len()),
+                    });
+                }
+                for i in 0..l.len() {
+                    let (a, b) = (l[i], l[(i + 1) % l.len()]);
+                    if a >= nv || b >= nv {
+                        return Err(SolidError::VertexOutOfRange {
+                            face: f,
+                            line: 0,
+                            vertex: a.max(b),
+                            count: nv,
+                        });
+                    }
+                    if a == b {
+                        return Err(SolidError::ZeroAreaFace {
+                            face: f,
+                            line: 0,
+                            reason: format!("vertex {a} repeats consecutively"),
+                        });
+                    }
+                    half.push((a, b, f));
+                }
+            }
+        }
+        // pair half-edges by sorting on the undirected key
+        let mut order: Vec<u32> = (0..half.len() as u32).collect();
+        let key = |h: &(VertexId, VertexId, FaceId)| {
+            let (a, b) = (h.0.min(h.1) as u64, h.0.max(h.1) as u64);
+            (a << 32) | b
+        };
+        order.sort_unstable_by_key(|&i| key(&half[i as usize]));
+        let mut twin = vec![u32::MAX; half.len()];
+        let mut edge_of = vec![u32::MAX; half.len()];
+        let mut edges = Vec::with_capacity(half.len() / 2);
+        let mut i = 0;
+        while i < order.len() {
+            let k = key(&half[order[i] as usize]);
+            let mut j = i;
+            while j < order.len() && key(&half[order[j] as usize]) == k {
+                j += 1;
+            }
+            let group = &order[i..j];
+            let h0 = half[group[0] as usize];
+            if group.len() == 1 {
+                return Err(SolidError::OpenEdge {
+                    a: h0.0,
+                    b: h0.1,
+                    face: h0.2,
+                    line: 0,
+                });
+            }
+            let h1 = half[group[1] as usize];
+            if group.len() > 2 || h0.0 == h1.0 {
+                return Err(SolidError::NonManifoldEdge {
+                    a: h0.0.min(h0.1),
+                    b: h0.0.max(h0.1),
+                    faces: group.iter().map(|&g| half[g as usize].2).collect(),
+                });
+            }
+            twin[group[0] as usize] = group[1];
+            twin[group[1] as usize] = group[0];
+            let e = edges.len() as u32;
+            edge_of[group[0] as usize] = e;
+            edge_of[group[1] as usize] = e;
+            edges.push(Edge {
+                vertices: [h0.0, h0.1],
+                faces: [h0.2, h1.2],
+            });
+            i = j;
+        }
+        // prev pointers within loops
+        let mut prev = vec![0u32; half.len()];
+        let mut outgoing_count = vec![0u32; nv];
+        let mut first_out = vec![u32::MAX; nv];
+        {
+            let mut base = 0usize;
+            for face in &faces {
+                for l in &face.loops {
+                    let n = l.len();
+                    for k in 0..n {
+                        prev[base + k] = (base + (k + n - 1) % n) as u32;
+                    }
+                    base += n;
+                }
+            }
+        }
+        for (h, &(a, _, _)) in half.iter().enumerate() {
+            outgoing_count[a] += 1;
+            if first_out[a] == u32::MAX {
+                first_out[a] = h as u32;
+            }
+        }
+        // walk around each vertex: h -> twin(prev(h)) turns counter-clockwise seen from outside
+        let mut face_cycles = Vec::with_capacity(nv);
+        let mut edge_cycles = Vec::with_capacity(nv);
+        for v in 0..nv {
+            if first_out[v] == u32::MAX {
+                return Err(SolidError::Invalid(format!(
+                    "vertex {v} is used by no face"
+                )));
+            }
+            let start = first_out[v];
+            let mut h = start;
+            let mut fc = Vec::new();
+            let mut ec = Vec::new();
+            loop {
+                fc.push(half[h as usize].2);
+                let p = prev[h as usize];
+                ec.push(edge_of[p as usize] as usize);
+                h = twin[p as usize];
+                if h == start || fc.len() > outgoing_count[v] as usize {
+                    break;
+                }
+            }
+            if fc.len() != outgoing_count[v] as usize {
+                let fans = outgoing_count[v] as usize / fc.len().max(1);
+                return Err(SolidError::NonManifoldVertex {
+                    vertex: v,
+                    fans: fans.max(2),
+                });
+            }
+            face_cycles.push(fc);
+            edge_cycles.push(ec);
+        }
+        let shells = compute_shells(nv, &faces, &edges)?;
+        Ok(Solid {
+            vertices,
+            faces,
+            edges,
+            face_cycles,
+            edge_cycles,
+            shells,
+        })
+    }
+
+    /// The exact vertex positions.
+    pub fn vertices(&self) -> &[Point] {
+        &self.vertices
+    }
+
+    /// The faces.
+    pub fn faces(&self) -> &[Face] {
+        &self.faces
+    }
+
+    /// The edges.
+    pub fn edges(&self) -> &[Edge] {
+        &self.edges
+    }
+
+    /// The faces around vertex `v`, counter-clockwise seen from outside.
+    pub fn face_cycle(&self, v: VertexId) -> &[FaceId] {
+        &self.face_cycles[v]
+    }
+
+    /// The edges around vertex `v`; edge `i` lies between faces `i` and `i+1` of [`Solid::face_cycle`].
+    pub fn edge_cycle(&self, v: VertexId) -> &[EdgeId] {
+        &self.edge_cycles[v]
+    }
+
+    /// The connected components of the surface.
+    pub fn shells(&self) -> &[Shell] {
+        &self.shells
+    }
+
+    /// Total number of inner loops (holes in faces).
+    pub fn inner_loops(&self) -> usize {
+        self.faces.iter().map(Face::hole_count).sum()
+    }
+
+    /// `v − e + f − r`, which equals `2(s − h)` summed over shells.
+    pub fn euler_characteristic(&self) -> i64 {
+        self.vertices.len() as i64 - self.edges.len() as i64 + self.faces.len() as i64
+            - self.inner_loops() as i64
+    }
+
+    /// Checks the generalized Euler formula `v − e + f = 2(s − h) + r`.
+    pub fn euler_holds(&self) -> bool {
+        let s = self.shells.len() as i64;
+        let h: i64 = self.shells.iter().map(|s| s.genus as i64).sum();
+        self.vertices.len() as i64 - self.edges.len() as i64 + self.faces.len() as i64
+            == 2 * (s - h) + self.inner_loops() as i64
+    }
+
+    /// Verifies the geometric invariants exactly: every loop vertex on its
+    /// face plane and every outer loop counter-clockwise, every hole
+    /// clockwise, seen from outside. Returns the first violation.
+    pub fn check_geometry(&self) -> Result<(), SolidError> {
+        for (f, face) in self.faces.iter().enumerate() {
+            for l in &face.loops {
+                for &v in l {
+                    if steinitz_exact::side(&face.plane, &self.vertices[v])
+                        != steinitz_exact::Side::On
+                    {
+                        return Err(SolidError::NonPlanarFace {
+                            face: f,
+                            line: 0,
+                            vertex: v,
+                        });
+                    }
+                }
+            }
+            for (i, l) in face.loops.iter().enumerate() {
+                let s = crate::measure::loop_orientation(&self.vertices, l, &face.plane);
+                let want = if i == 0 {
+                    steinitz_exact::Sign::Positive
+                } else {
+                    steinitz_exact::Sign::Negative
+                };
+                if s != want {
+                    return Err(SolidError::BadFaceBoundary {
+                        face: f,
+                        reason: format!(
+                            "loop {i} runs {} seen from outside",
+                            if s == steinitz_exact::Sign::Positive {
+                                "counter-clockwise"
+                            } else {
+                                "clockwise or degenerately"
+                            }
+                        ),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Consumes the solid, returning its vertices and faces.
+    pub fn into_parts(self) -> (Vec<Point>, Vec<Face>) {
+        (self.vertices, self.faces)
+    }
+}
+
+fn compute_shells(nv: usize, faces: &[Face], edges: &[Edge]) -> Result<Vec<Shell>, SolidError> {
+    let mut parent: Vec<usize> = (0..faces.len()).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for e in edges {
+        let (a, b) = (find(&mut parent, e.faces[0]), find(&mut parent, e.faces[1]));
+        if a != b {
+            parent[a.max(b)] = a.min(b);
+        }
+    }
+    let mut shell_of_root = vec![usize::MAX; faces.len()];
+    let mut shells: Vec<Shell> = Vec::new();
+    let mut face_shell = vec![0; faces.len()];
+    for f in 0..faces.len() {
+        let r = find(&mut parent, f);
+        if shell_of_root[r] == usize::MAX {
+            shell_of_root[r] = shells.len();
+            shells.push(Shell {
+                faces: Vec::new(),
+                vertices: 0,
+                edges: 0,
+                inner_loops: 0,
+                genus: 0,
+            });
+        }
+        let s = shell_of_root[r];
+        face_shell[f] = s;
+        shells[s].faces.push(f);
+        shells[s].inner_loops += faces[f].hole_count();
+    }
+    for e in edges {
+        shells[face_shell[e.faces[0]]].edges += 1;
+    }
+    let mut vertex_shell = vec![usize::MAX; nv];
+    for (f, face) in faces.iter().enumerate() {
+        for l in &face.loops {
+            for &v in l {
+                vertex_shell[v] = face_shell[f];
+            }
+        }
+    }
+    for &s in &vertex_shell {
+        if s != usize::MAX {
+            shells[s].vertices += 1;
+        }
+    }
+    for (i, s) in shells.iter_mut().enumerate() {
+        let chi = s.vertices as i64 - s.edges as i64 + s.faces.len() as i64 - s.inner_loops as i64;
+        if chi > 2 || (2 - chi) % 2 != 0 {
+            return Err(SolidError::BadEuler { shell: i, chi });
+        }
+        s.genus = ((2 - chi) / 2) as usize;
+    }
+    Ok(shells)
+}

@@ -1,0 +1,84 @@
+//! Polygon soups: faces as vertex index lists over exact points.
+
+use crate::error::SolidError;
+use steinitz_exact::{CoordinateReader, Grid, Point, SnapReport};
+
+/// A list of exact points and polygons over them, as read from a mesh file.
+///
+/// Nothing is assumed about it: points may repeat, faces may be oriented
+/// either way, non-planar or degenerate. [`crate::build_solid`] turns it into
+/// a [`crate::Solid`] or says why it cannot.
+#[derive(Clone, Debug, Default)]
+pub struct Soup {
+    /// The points.
+    pub points: Vec<Point>,
+    /// Polygons as indices into `points`.
+    pub faces: Vec<Vec<usize>>,
+    /// 1-based source line of each face (0 when unknown or binary).
+    pub face_lines: Vec<usize>,
+    /// The floating-point positions the points came from (for display and
+    /// for choosing nearby exact realizations), when they came from a file.
+    pub source_positions: Option<Vec<[f64; 3]>>,
+}
+
+impl Soup {
+    /// A soup over exact points.
+    pub fn new(points: Vec<Point>, faces: Vec<Vec<usize>>) -> Soup {
+        let n = faces.len();
+        Soup {
+            points,
+            faces,
+            face_lines: vec![0; n],
+            source_positions: None,
+        }
+    }
+
+    /// The soup of floating-point file coordinates made exact: short
+    /// decimals exactly, other values snapped to `grid` (by default a grid
+    /// chosen from the bounding box; see [`steinitz_exact::decimal`]).
+    pub fn from_f64(
+        positions: &[[f64; 3]],
+        faces: Vec<Vec<usize>>,
+        face_lines: Vec<usize>,
+        vertex_lines: &[usize],
+        precision_f32: bool,
+        grid: Option<Grid>,
+    ) -> Result<(Soup, SnapReport), SolidError> {
+        let mut max_abs = 0.0f64;
+        for (i, p) in positions.iter().enumerate() {
+            if p.iter().any(|c| !c.is_finite()) {
+                return Err(SolidError::NotFinite {
+                    vertex: i,
+                    line: vertex_lines.get(i).copied().unwrap_or(0),
+                });
+            }
+            max_abs = p.iter().fold(max_abs, |m, c| m.max(c.abs()));
+        }
+        let mut reader = CoordinateReader::new(grid, max_abs, precision_f32);
+        let points = positions
+            .iter()
+            .map(|p| {
+                Point::from_rationals(&[reader.read(p[0]), reader.read(p[1]), reader.read(p[2])])
+            })
+            .collect();
+        let face_lines = if face_lines.len() == faces.len() {
+            face_lines
+        } else {
+            vec![0; faces.len()]
+        };
+        Ok((
+            Soup {
+                points,
+                faces,
+                face_lines,
+                source_positions: Some(positions.to_vec()),
+            },
+            reader.report().clone(),
+        ))
+    }
+
+    /// The source line of face `f` (0 if unknown).
+    pub fn line(&self, f: usize) -> usize {
+        self.face_lines.get(f).copied().unwrap_or(0)
+    }
+}

@@ -1,0 +1,125 @@
+//! Every solid in ../shared/data builds into a valid solid with the
+//! properties MANIFEST.md lists (shells, genus, volume).
+
+use std::path::{Path, PathBuf};
+use steinitz_exact::number::rational_to_f64;
+use steinitz_solid::{build_solid, measure, BuildOptions, Solid, Soup};
+
+fn data_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
+}
+
+fn load(path: &Path) -> (Solid, steinitz_solid::BuildReport) {
+    let raw = steinitz_io::read_mesh(path).unwrap();
+    let faces = raw
+        .faces
+        .iter()
+        .map(|f| f.iter().map(|&i| i as usize).collect())
+        .collect();
+    let (soup, _) = Soup::from_f64(
+        &raw.positions,
+        faces,
+        raw.face_lines.clone(),
+        &raw.vertex_lines,
+        matches!(raw.precision, steinitz_io::Precision::F32),
+        None,
+    )
+    .unwrap();
+    build_solid(&soup, &BuildOptions::default())
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+struct Row {
+    path: String,
+    vertices: usize,
+    faces: usize,
+    shells: usize,
+    genus: Vec<usize>,
+    volume: f64,
+}
+
+fn manifest() -> Vec<Row> {
+    let text = std::fs::read_to_string(data_dir().join("MANIFEST.md")).unwrap();
+    let mut rows = Vec::new();
+    let mut in_table = false;
+    for line in text.lines() {
+        if line.starts_with("| path | source | vertices") {
+            in_table = true;
+            continue;
+        }
+        if in_table {
+            if !line.starts_with('|') {
+                break;
+            }
+            let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+            if cells[1].starts_with("---") {
+                continue;
+            }
+            rows.push(Row {
+                path: cells[1].to_string(),
+                vertices: cells[3].parse().unwrap(),
+                faces: cells[4].parse().unwrap(),
+                shells: cells[5].parse().unwrap(),
+                genus: cells[6]
+                    .split(',')
+                    .map(|g| g.trim().parse().unwrap())
+                    .collect(),
+                volume: cells[8].parse().unwrap(),
+            });
+        }
+    }
+    rows
+}
+
+#[test]
+fn every_manifest_solid_builds_with_its_topology_and_volume() {
+    let rows = manifest();
+    assert!(rows.len() >= 130, "manifest rows: {}", rows.len());
+    let mut failures = Vec::new();
+    for row in &rows {
+        let (solid, report) = load(&data_dir().join(&row.path));
+        solid
+            .check_geometry()
+            .unwrap_or_else(|e| panic!("{}: {e}", row.path));
+        assert!(solid.euler_holds(), "{}", row.path);
+        let genus: Vec<usize> = solid.shells().iter().map(|s| s.genus).collect();
+        let mut g_sorted = genus.clone();
+        g_sorted.sort();
+        let mut want = row.genus.clone();
+        want.sort();
+        if solid.shells().len() != row.shells || g_sorted != want {
+            failures.push(format!(
+                "{}: shells {} genus {:?}",
+                row.path,
+                solid.shells().len(),
+                genus
+            ));
+        }
+        let v = rational_to_f64(&measure::volume(&solid));
+        // MANIFEST prints 6 significant digits
+        if ((v - row.volume) / row.volume).abs() > 5e-6 {
+            failures.push(format!("{}: volume {v} vs {}", row.path, row.volume));
+        }
+        if row.path.starts_with("convex/") {
+            // polygon faces are kept: same face count and sizes as the file
+            if solid.faces().len() != row.faces || !report.triangulated_faces.is_empty() {
+                failures.push(format!(
+                    "{}: {} faces (file {}), {} triangulated",
+                    row.path,
+                    solid.faces().len(),
+                    row.faces,
+                    report.triangulated_faces.len()
+                ));
+            }
+            if solid.vertices().len() != row.vertices {
+                failures.push(format!(
+                    "{}: {} vertices vs {}",
+                    row.path,
+                    solid.vertices().len(),
+                    row.vertices
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
