@@ -16,6 +16,7 @@
 
 pub mod asdr;
 pub mod canonical;
+pub mod congruence;
 pub mod fcg;
 pub mod format;
 pub mod frame;

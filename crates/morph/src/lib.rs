@@ -1,0 +1,1 @@
+//! steinitz-morph (to be written)

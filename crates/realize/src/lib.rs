@@ -1,0 +1,1 @@
+//! steinitz-realize (to be written)
