@@ -1,1 +1,250 @@
-fn main() {}
+//! `steinitz`: polyhedra by their face planes, from the command line.
+//!
+//! A thin layer over the library crates: it parses arguments, calls them,
+//! prints reports and sets the exit code (0 success; 1 a negative answer of
+//! `equal`/`congruent` or a failed check; 2 an error).
+
+mod args;
+mod commands;
+mod pictures;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "steinitz",
+    version,
+    about = "Exact polyhedra: solids, spherical dual representations, pictures"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Options shared by every command that reads a mesh.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct InputOptions {
+    /// Grid step for coordinates that are not short decimals (default: chosen from the bounding box, 26 bits).
+    #[arg(long, value_name = "STEP")]
+    grid: Option<String>,
+    /// Keep adjacent coplanar faces apart instead of merging them.
+    #[arg(long)]
+    no_merge: bool,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Runs the demo on built-in example data: report, SDR/ASDR, rebuild, pictures.
+    Demo {
+        /// Output folder.
+        #[arg(long, default_value = "out/demo")]
+        out: PathBuf,
+    },
+    /// Reports a solid: counts, genus per shell, exact volume and centroid, what was snapped or merged.
+    Info {
+        /// Mesh (.off .obj .stl .ply), native .json or .asdr.json file.
+        file: PathBuf,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        input: InputOptions,
+    },
+    /// Converts between formats (.off .obj .stl .ply .glb .json .asdr.json .sdr.json).
+    Convert {
+        /// Input file.
+        input: PathBuf,
+        /// Output file; its extension chooses the format.
+        output: PathBuf,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
+    /// Writes the spherical dual representation (SDR), or with --augmented the ASDR.
+    Dual {
+        /// Input solid.
+        input: PathBuf,
+        /// Output JSON file.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Write the augmented SDR (vertex colours), from which the solid can be rebuilt.
+        #[arg(long)]
+        augmented: bool,
+        /// Frame origin x,y,z (exact; default: the vertex centroid, moved off any face plane).
+        #[arg(long, value_name = "X,Y,Z")]
+        origin: Option<String>,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
+    /// Rebuilds the solid from an ASDR file, exactly.
+    Rebuild {
+        /// The .asdr.json file.
+        input: PathBuf,
+        /// Output solid file.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Decides whether two files describe the same solid in the same frame.
+    Equal {
+        /// First file.
+        a: PathBuf,
+        /// Second file.
+        b: PathBuf,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
+    /// Decides whether two solids are the same up to a rigid motion, and reports it.
+    Congruent {
+        /// First file.
+        a: PathBuf,
+        /// Second file.
+        b: PathBuf,
+        /// Also accept mirror images (improper motions).
+        #[arg(long)]
+        mirror: bool,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
+    /// Moves, turns or scales a solid exactly.
+    Transform {
+        /// Input solid.
+        input: PathBuf,
+        /// Output file.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Translation x,y,z (exact).
+        #[arg(long, value_name = "X,Y,Z")]
+        translate: Option<String>,
+        /// Rotation AXIS_X,AXIS_Y,AXIS_Z,DEGREES (replaced by the nearest exact rational rotation).
+        #[arg(long, value_name = "AX,AY,AZ,DEG")]
+        rotate: Option<String>,
+        /// Rotation by the rational quaternion w,x,y,z (exact).
+        #[arg(long, value_name = "W,X,Y,Z")]
+        quaternion: Option<String>,
+        /// Uniform scale factor (exact).
+        #[arg(long)]
+        scale: Option<String>,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
+    /// Writes an exact primitive solid.
+    Primitive {
+        #[command(subcommand)]
+        kind: commands::primitive::PrimitiveKind,
+    },
+    /// Draws a solid (PNG or SVG), optionally beside its dual spherical image.
+    Render {
+        /// Input solid.
+        input: PathBuf,
+        /// Output .png or .svg.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Draw the dual spherical image next to the solid.
+        #[arg(long)]
+        dual: bool,
+        /// Only the dual spherical image.
+        #[arg(long, conflicts_with = "dual")]
+        dual_only: bool,
+        /// View azimuth in degrees (default: automatic).
+        #[arg(long)]
+        azimuth: Option<f64>,
+        /// View elevation in degrees (default: automatic).
+        #[arg(long)]
+        elevation: Option<f64>,
+        /// Picture size WIDTHxHEIGHT.
+        #[arg(long, default_value = "900x700")]
+        size: String,
+        /// Hidden edges: dashed or removed.
+        #[arg(long, default_value = "dashed")]
+        hidden: String,
+        /// Number the faces.
+        #[arg(long)]
+        labels: bool,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
+    /// Planar graph tools.
+    Graph {
+        #[command(subcommand)]
+        command: commands::graph::GraphCommand,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Demo { out } => commands::demo::run(&out),
+        Command::Info { file, json, input } => commands::info::run(&file, json, &input),
+        Command::Convert {
+            input,
+            output,
+            opts,
+        } => commands::convert::run(&input, &output, &opts),
+        Command::Dual {
+            input,
+            output,
+            augmented,
+            origin,
+            opts,
+        } => commands::dual::run(&input, &output, augmented, origin.as_deref(), &opts),
+        Command::Rebuild { input, output } => commands::dual::rebuild(&input, &output),
+        Command::Equal { a, b, opts } => commands::compare::equal(&a, &b, &opts),
+        Command::Congruent { a, b, mirror, opts } => {
+            commands::compare::congruent(&a, &b, mirror, &opts)
+        }
+        Command::Transform {
+            input,
+            output,
+            translate,
+            rotate,
+            quaternion,
+            scale,
+            opts,
+        } => commands::transform::run(
+            &input,
+            &output,
+            commands::transform::Steps {
+                translate,
+                rotate,
+                quaternion,
+                scale,
+            },
+            &opts,
+        ),
+        Command::Primitive { kind } => commands::primitive::run(kind),
+        Command::Render {
+            input,
+            output,
+            dual,
+            dual_only,
+            azimuth,
+            elevation,
+            size,
+            hidden,
+            labels,
+            opts,
+        } => commands::render::run(
+            &input,
+            &output,
+            commands::render::RenderArgs {
+                dual,
+                dual_only,
+                azimuth,
+                elevation,
+                size,
+                hidden,
+                labels,
+            },
+            &opts,
+        ),
+        Command::Graph { command } => commands::graph::run(command),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

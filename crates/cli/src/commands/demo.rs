@@ -1,0 +1,180 @@
+//! `steinitz demo`: the main job on built-in example data.
+//!
+//! The example is a block with a square pocket in its top face — the top
+//! face is one face with a hole, as in the thesis' figures. The demo writes
+//! it as OFF (split into quadrilaterals, so the builder has to merge the
+//! top face back together), loads it, prints its report, writes its SDR and
+//! ASDR, rebuilds the solid from the ASDR, checks that the rebuilt solid is
+//! identical, and draws the solid and its dual spherical image.
+
+use crate::commands::render::{picture, RenderArgs};
+use crate::InputOptions;
+use anyhow::{anyhow, Result};
+use std::path::Path;
+use std::process::ExitCode;
+use steinitz_dual::format::{asdr_to_json, sdr_to_json};
+use steinitz_dual::{asdr::identical, Asdr, Sdr};
+
+/// The example: a 4×4×2 block with a 2×2×1 pocket in the top face, as quads.
+fn example_mesh() -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
+    let mut p = Vec::new();
+    for &(z, lo, hi) in &[
+        (0.0, 0.0, 4.0),
+        (2.0, 0.0, 4.0),
+        (2.0, 1.0, 3.0),
+        (1.0, 1.0, 3.0),
+    ] {
+        p.extend([[lo, lo, z], [hi, lo, z], [hi, hi, z], [lo, hi, z]]);
+    }
+    // 0-3 bottom, 4-7 top outer, 8-11 top inner (pocket rim), 12-15 pocket floor
+    let f = vec![
+        vec![3, 2, 1, 0],
+        vec![0, 1, 5, 4],
+        vec![1, 2, 6, 5],
+        vec![2, 3, 7, 6],
+        vec![3, 0, 4, 7],
+        vec![4, 5, 9, 8],
+        vec![5, 6, 10, 9],
+        vec![6, 7, 11, 10],
+        vec![7, 4, 8, 11],
+        vec![8, 9, 13, 12],
+        vec![9, 10, 14, 13],
+        vec![10, 11, 15, 14],
+        vec![11, 8, 12, 15],
+        vec![12, 13, 14, 15],
+    ];
+    (p, f)
+}
+
+/// Runs the demo into `out`.
+pub fn run(out: &Path) -> Result<ExitCode> {
+    std::fs::create_dir_all(out).map_err(|e| anyhow!("{}: {e}", out.display()))?;
+    let (positions, faces) = example_mesh();
+    let example = out.join("pocket_block.off");
+    steinitz_io::write_mesh(
+        &example,
+        &steinitz_io::MeshOut {
+            positions: &positions,
+            faces: &faces,
+            comment: Some("steinitz demo: a block with a pocket (top face split into quads)"),
+        },
+        steinitz_io::Format::Off,
+    )?;
+    println!("== 1. the example solid ({})", example.display());
+    let loaded = super::load(&example, &InputOptions::default())?;
+    let v = super::info::report_json(&example, &loaded);
+    println!(
+        "   V {} E {} F {}  inner loops {}  shells {}  genus {}  volume {}",
+        v["vertices"],
+        v["edges"],
+        v["faces"],
+        v["inner_loops"],
+        v["shells"],
+        v["genus"],
+        v["volume"].as_str().unwrap_or("?")
+    );
+    if let Some(b) = loaded.build.as_ref() {
+        println!(
+            "   the {} quads of the file became {} faces: {} merged into coplanar neighbours",
+            faces.len(),
+            loaded.solid.faces().len(),
+            b.merged_faces
+        );
+    }
+    println!("== 2. spherical dual representations");
+    let asdr = Asdr::of_solid(&loaded.solid, None)?;
+    let sdr = Sdr {
+        origin: asdr.origin.clone(),
+        fcg: asdr.fcg.clone(),
+    };
+    let sdr_path = out.join("pocket_block.sdr.json");
+    let asdr_path = out.join("pocket_block.asdr.json");
+    steinitz_files::write_text(
+        &sdr_path,
+        &serde_json::to_string_pretty(&sdr_to_json(&sdr))?,
+    )?;
+    steinitz_files::write_text(
+        &asdr_path,
+        &serde_json::to_string_pretty(&asdr_to_json(&asdr))?,
+    )?;
+    println!(
+        "   origin {}; {} face nodes, {} arcs, {} vertex colours",
+        steinitz_dual::motion::vector_to_string(&asdr.origin),
+        asdr.fcg.nodes.len(),
+        asdr.fcg.arcs.len(),
+        asdr.vertices.len()
+    );
+    for (i, n) in asdr.fcg.nodes.iter().enumerate().take(4) {
+        println!("   face {i}: plane {}  dual point {}", n.plane, n.dual);
+    }
+    println!(
+        "   ... wrote {} and {}",
+        sdr_path.display(),
+        asdr_path.display()
+    );
+    println!("== 3. rebuild from the ASDR alone");
+    let reread = steinitz_dual::format::asdr_from_json(&steinitz_files::read_json(&asdr_path)?)?;
+    let rebuilt = reread.rebuild()?;
+    let same = identical(&loaded.solid, &rebuilt);
+    let rebuilt_path = out.join("pocket_block.rebuilt.off");
+    steinitz_files::save(
+        &rebuilt_path,
+        &rebuilt,
+        Some("rebuilt by steinitz from its ASDR"),
+    )?;
+    println!(
+        "   rebuilt {} vertices from intersections of face planes: {}",
+        rebuilt.vertices().len(),
+        if same {
+            "identical to the original, exactly"
+        } else {
+            "DIFFERENT from the original"
+        }
+    );
+    println!("== 4. pictures");
+    let args = |dual: bool| RenderArgs {
+        dual,
+        dual_only: false,
+        azimuth: None,
+        elevation: None,
+        size: if dual {
+            "1400x650".into()
+        } else {
+            "900x700".into()
+        },
+        hidden: "dashed".into(),
+        labels: true,
+    };
+    let png = out.join("pocket_block.png");
+    let svg = out.join("pocket_block.svg");
+    let pair = out.join("pocket_block_dual.png");
+    picture(
+        &loaded.solid,
+        &png,
+        &args(false),
+        Some("block with a pocket: a face with a hole".into()),
+    )?;
+    picture(
+        &loaded.solid,
+        &svg,
+        &args(false),
+        Some("block with a pocket".into()),
+    )?;
+    picture(
+        &loaded.solid,
+        &pair,
+        &args(true),
+        Some("the solid and its dual spherical image".into()),
+    )?;
+    println!(
+        "   wrote {}, {} and {}",
+        png.display(),
+        svg.display(),
+        pair.display()
+    );
+    Ok(if same {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}

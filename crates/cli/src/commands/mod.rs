@@ -1,0 +1,42 @@
+//! One module per command; shared input handling here.
+
+pub mod compare;
+pub mod convert;
+pub mod demo;
+pub mod dual;
+pub mod graph;
+pub mod info;
+pub mod primitive;
+pub mod render;
+pub mod transform;
+
+use crate::InputOptions;
+use anyhow::Result;
+use std::path::Path;
+use steinitz_files::{LoadOptions, Loaded};
+
+/// Files larger than this get a progress spinner while they load.
+const SPINNER_BYTES: u64 = 4 << 20;
+
+/// Loads a solid with the command-line input options, showing a spinner for large files.
+pub fn load(path: &Path, opts: &InputOptions) -> Result<Loaded> {
+    let mut lo = LoadOptions::default();
+    if let Some(g) = &opts.grid {
+        lo.grid = Some(crate::args::grid(g)?);
+    }
+    lo.build.merge_coplanar = !opts.no_merge;
+    let big = std::fs::metadata(path)
+        .map(|m| m.len() > SPINNER_BYTES)
+        .unwrap_or(false);
+    let spinner = big.then(|| {
+        let s = indicatif::ProgressBar::new_spinner();
+        s.set_message(format!("reading and validating {}", path.display()));
+        s.enable_steady_tick(std::time::Duration::from_millis(120));
+        s
+    });
+    let loaded = steinitz_files::load(path, &lo);
+    if let Some(s) = spinner {
+        s.finish_and_clear();
+    }
+    Ok(loaded?)
+}

@@ -1,0 +1,103 @@
+//! `steinitz render`: pictures of a solid and of its dual spherical image.
+
+use crate::pictures::{dual_image, render_mesh};
+use crate::InputOptions;
+use anyhow::{anyhow, Result};
+use std::path::Path;
+use std::process::ExitCode;
+use steinitz_render::{auto_view, HiddenEdges, View};
+
+/// Picture options as given on the command line.
+pub struct RenderArgs {
+    /// Solid and dual side by side.
+    pub dual: bool,
+    /// Only the dual image.
+    pub dual_only: bool,
+    /// Azimuth in degrees.
+    pub azimuth: Option<f64>,
+    /// Elevation in degrees.
+    pub elevation: Option<f64>,
+    /// `WxH`.
+    pub size: String,
+    /// `dashed` or `removed`.
+    pub hidden: String,
+    /// Number the faces.
+    pub labels: bool,
+}
+
+/// Renders `solid` to `output` (PNG or SVG by extension).
+pub fn picture(
+    solid: &steinitz_solid::Solid,
+    output: &Path,
+    a: &RenderArgs,
+    title: Option<String>,
+) -> Result<()> {
+    let mesh = render_mesh(solid, a.labels);
+    let mut view: View = auto_view(&mesh);
+    let (w, h) = a
+        .size
+        .split_once('x')
+        .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
+        .ok_or_else(|| anyhow!("--size takes WIDTHxHEIGHT, like 900x700"))?;
+    view.width = w;
+    view.height = h;
+    if let Some(az) = a.azimuth {
+        view.azimuth_deg = az;
+    }
+    if let Some(el) = a.elevation {
+        view.elevation_deg = el;
+    }
+    view.hidden_edges = match a.hidden.as_str() {
+        "dashed" => HiddenEdges::Dashed,
+        "removed" => HiddenEdges::Removed,
+        other => return Err(anyhow!("--hidden takes dashed or removed, not \"{other}\"")),
+    };
+    view.show_face_labels = a.labels;
+    view.title = title;
+    let svg = output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.eq_ignore_ascii_case("svg"))
+        == Some(true);
+    if !svg
+        && output
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(|e| e.eq_ignore_ascii_case("png"))
+            != Some(true)
+    {
+        return Err(anyhow!("{}: pictures are .png or .svg", output.display()));
+    }
+    let needs_dual = a.dual || a.dual_only;
+    let dual = if needs_dual {
+        let asdr = steinitz_dual::Asdr::of_solid(solid, None)?;
+        Some(dual_image(&asdr))
+    } else {
+        None
+    };
+    if svg {
+        let text = match (&dual, a.dual_only) {
+            (Some(d), true) => steinitz_render::render_dual_svg(d, &view)?,
+            (Some(d), false) => steinitz_render::render_pair_svg(&mesh, d, &view)?,
+            (None, _) => steinitz_render::render_svg(&mesh, &view)?,
+        };
+        steinitz_files::write_text(output, &text)?;
+    } else {
+        let bytes = match (&dual, a.dual_only) {
+            (Some(d), true) => steinitz_render::render_dual_png(d, &view)?,
+            (Some(d), false) => steinitz_render::render_pair_png(&mesh, d, &view)?,
+            (None, _) => steinitz_render::render_png(&mesh, &view)?,
+        };
+        steinitz_files::write_bytes(output, &bytes)?;
+    }
+    Ok(())
+}
+
+/// Runs `render`.
+pub fn run(input: &Path, output: &Path, a: RenderArgs, opts: &InputOptions) -> Result<ExitCode> {
+    let l = super::load(input, opts)?;
+    let name = input.file_name().map(|n| n.to_string_lossy().to_string());
+    picture(&l.solid, output, &a, name)?;
+    eprintln!("wrote {}", output.display());
+    Ok(ExitCode::SUCCESS)
+}

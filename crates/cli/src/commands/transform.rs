@@ -1,0 +1,66 @@
+//! `steinitz transform`: exact motions, applied in the order scale, rotate, translate.
+
+use crate::args::{floats, rational, vector};
+use crate::InputOptions;
+use anyhow::{anyhow, Result};
+use std::path::Path;
+use std::process::ExitCode;
+use steinitz_solid::motion::Motion;
+
+/// The requested steps, as given.
+pub struct Steps {
+    /// `x,y,z`
+    pub translate: Option<String>,
+    /// `ax,ay,az,deg`
+    pub rotate: Option<String>,
+    /// `w,x,y,z`
+    pub quaternion: Option<String>,
+    /// factor
+    pub scale: Option<String>,
+}
+
+/// Runs `transform`.
+pub fn run(input: &Path, output: &Path, steps: Steps, opts: &InputOptions) -> Result<ExitCode> {
+    let l = super::load(input, opts)?;
+    let mut m = Motion::identity();
+    if let Some(s) = &steps.scale {
+        let s = rational(s)?;
+        if s == steinitz_exact::Rational::ZERO {
+            return Err(anyhow!("the scale factor must not be zero"));
+        }
+        m = Motion::scaling(s).after(&m);
+    }
+    if let Some(q) = &steps.quaternion {
+        let parts: Vec<&str> = q.split(',').collect();
+        if parts.len() != 4 {
+            return Err(anyhow!("--quaternion takes w,x,y,z"));
+        }
+        let q = [
+            rational(parts[0])?,
+            rational(parts[1])?,
+            rational(parts[2])?,
+            rational(parts[3])?,
+        ];
+        let r = Motion::from_quaternion(q).ok_or_else(|| anyhow!("the quaternion is zero"))?;
+        m = r.after(&m);
+    }
+    if let Some(r) = &steps.rotate {
+        let v = floats(r, 4)?;
+        let (rot, actual) = Motion::rotation([v[0], v[1], v[2]], v[3])
+            .ok_or_else(|| anyhow!("--rotate needs a nonzero axis"))?;
+        if (actual - v[3]).abs() > 1e-12 {
+            eprintln!(
+                "note: rotating by the exact rational rotation nearest to {}°, which turns by {actual:.9}°",
+                v[3]
+            );
+        }
+        m = rot.after(&m);
+    }
+    if let Some(t) = &steps.translate {
+        m = Motion::translation(vector(t)?).after(&m);
+    }
+    let moved = m.apply_to_solid(&l.solid)?;
+    steinitz_files::save(output, &moved, Some("transformed by steinitz"))?;
+    eprintln!("wrote {}", output.display());
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,324 @@
+//! Solids in and out of files, in every supported format.
+//!
+//! [`load`] reads a mesh file (OFF, OBJ, STL, PLY — through `steinitz-io`),
+//! a native exact solid (`.json`, format `steinitz-solid`) or an ASDR
+//! (`.json`, format `steinitz-asdr`) and returns a validated [`Solid`]
+//! together with what happened on the way (coordinates snapped, faces
+//! merged or planarized). [`save`] writes a solid in any of those formats,
+//! atomically. Errors always name the file.
+
+pub mod native;
+
+use std::path::{Path, PathBuf};
+use steinitz_dual::format::{asdr_from_json, FormatError};
+use steinitz_exact::{Grid, SnapReport};
+use steinitz_io::{Format, MeshOut, Precision};
+use steinitz_solid::{build_solid, BuildOptions, BuildReport, Solid, SolidError, Soup};
+
+/// What kind of file a solid came from or goes to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A polygon mesh format.
+    Mesh(Format),
+    /// The native exact solid JSON.
+    NativeSolid,
+    /// An augmented spherical dual representation (JSON).
+    Asdr,
+    /// A spherical dual representation without vertex colours (JSON).
+    Sdr,
+}
+
+impl std::fmt::Display for Kind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Kind::Mesh(m) => write!(f, "{m}"),
+            Kind::NativeSolid => write!(f, "steinitz solid JSON"),
+            Kind::Asdr => write!(f, "ASDR JSON"),
+            Kind::Sdr => write!(f, "SDR JSON"),
+        }
+    }
+}
+
+/// How to turn a file into a solid.
+#[derive(Clone, Debug, Default)]
+pub struct LoadOptions {
+    /// Grid for coordinates that are not short decimals (default: from the bounding box).
+    pub grid: Option<Grid>,
+    /// Builder choices.
+    pub build: BuildOptions,
+}
+
+/// A solid read from a file, with the record of how it was made.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// The validated solid.
+    pub solid: Solid,
+    /// What the file was.
+    pub kind: Kind,
+    /// Which coordinates were exact and which were snapped (mesh files).
+    pub snap: Option<SnapReport>,
+    /// What the builder did (mesh files).
+    pub build: Option<BuildReport>,
+    /// Vertex and face counts as stored in the file.
+    pub file_counts: (usize, usize),
+}
+
+/// Why a file could not be read or written.
+#[derive(Debug, thiserror::Error)]
+pub enum FileError {
+    /// The mesh reader failed (its message names file and line).
+    #[error("{0}")]
+    Read(#[from] steinitz_io::ReadError),
+    /// The mesh does not form a valid solid.
+    #[error("{file}: {source}")]
+    Solid {
+        /// The file.
+        file: String,
+        /// Why.
+        source: SolidError,
+    },
+    /// A JSON file is malformed or inconsistent.
+    #[error("{file}: {reason}")]
+    Json {
+        /// The file.
+        file: String,
+        /// Why.
+        reason: String,
+    },
+    /// Reading or writing failed.
+    #[error("{file}: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The mesh writer failed.
+    #[error("{file}: {reason}")]
+    Write {
+        /// The file.
+        file: String,
+        /// Why.
+        reason: String,
+    },
+    /// The file's kind cannot be told or is not supported for this use.
+    #[error("{file}: {reason}")]
+    Unsupported {
+        /// The file.
+        file: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+fn name(path: &Path) -> String {
+    path.display().to_string()
+}
+
+/// The kind a file name asks for when writing.
+pub fn kind_for_output(path: &Path) -> Result<Kind, FileError> {
+    let lower = name(path).to_ascii_lowercase();
+    if lower.ends_with(".asdr.json") {
+        return Ok(Kind::Asdr);
+    }
+    if lower.ends_with(".sdr.json") {
+        return Ok(Kind::Sdr);
+    }
+    if lower.ends_with(".json") {
+        return Ok(Kind::NativeSolid);
+    }
+    Format::from_path(path)
+        .map(Kind::Mesh)
+        .ok_or_else(|| FileError::Unsupported {
+            file: name(path),
+            reason: "unknown extension (use .off .obj .stl .ply .glb .json .asdr.json)".into(),
+        })
+}
+
+/// Reads a solid from any supported file.
+pub fn load(path: &Path, opts: &LoadOptions) -> Result<Loaded, FileError> {
+    let lower = name(path).to_ascii_lowercase();
+    if lower.ends_with(".json") {
+        return load_json(path);
+    }
+    let raw = steinitz_io::read_mesh(path)?;
+    let file_counts = (raw.positions.len(), raw.faces.len());
+    let faces: Vec<Vec<usize>> = raw
+        .faces
+        .iter()
+        .map(|f| f.iter().map(|&i| i as usize).collect())
+        .collect();
+    let solid_err = |source| FileError::Solid {
+        file: name(path),
+        source,
+    };
+    let (soup, snap) = Soup::from_f64(
+        &raw.positions,
+        faces,
+        raw.face_lines.clone(),
+        &raw.vertex_lines,
+        raw.precision == Precision::F32,
+        opts.grid.clone(),
+    )
+    .map_err(solid_err)?;
+    let (solid, report) = build_solid(&soup, &opts.build).map_err(|e| FileError::Solid {
+        file: name(path),
+        source: e,
+    })?;
+    Ok(Loaded {
+        solid,
+        kind: Kind::Mesh(raw.format),
+        snap: Some(snap),
+        build: Some(report),
+        file_counts,
+    })
+}
+
+/// Reads a JSON document.
+pub fn read_json(path: &Path) -> Result<serde_json::Value, FileError> {
+    let text = std::fs::read_to_string(path).map_err(|e| FileError::Io {
+        file: name(path),
+        source: e,
+    })?;
+    serde_json::from_str(&text).map_err(|e| FileError::Json {
+        file: name(path),
+        reason: format!("line {}: {e}", e.line()),
+    })
+}
+
+fn json_err(path: &Path) -> impl Fn(FormatError) -> FileError + '_ {
+    move |e| FileError::Json {
+        file: name(path),
+        reason: e.to_string(),
+    }
+}
+
+fn load_json(path: &Path) -> Result<Loaded, FileError> {
+    let v = read_json(path)?;
+    let format = v.get("format").and_then(|f| f.as_str()).unwrap_or("");
+    match format {
+        native::SOLID_FORMAT => {
+            let solid = native::solid_from_json(&v).map_err(json_err(path))?;
+            let n = (solid.vertices().len(), solid.faces().len());
+            Ok(Loaded {
+                solid,
+                kind: Kind::NativeSolid,
+                snap: None,
+                build: None,
+                file_counts: n,
+            })
+        }
+        steinitz_dual::format::ASDR_FORMAT => {
+            let asdr = asdr_from_json(&v).map_err(json_err(path))?;
+            let solid = asdr.rebuild().map_err(|e| FileError::Json {
+                file: name(path),
+                reason: e.to_string(),
+            })?;
+            let n = (solid.vertices().len(), solid.faces().len());
+            Ok(Loaded {
+                solid,
+                kind: Kind::Asdr,
+                snap: None,
+                build: None,
+                file_counts: n,
+            })
+        }
+        steinitz_dual::format::SDR_FORMAT => Err(FileError::Unsupported {
+            file: name(path),
+            reason: "an SDR has no vertex colours; rebuilding a solid from the face graph alone is not implemented yet — use the ASDR (steinitz dual --augmented)".into(),
+        }),
+        other => Err(FileError::Json {
+            file: name(path),
+            reason: format!("unknown \"format\": \"{other}\" (expected steinitz-solid, steinitz-asdr or steinitz-sdr)"),
+        }),
+    }
+}
+
+/// Writes `solid` to `path` in the kind its name asks for (atomically).
+/// Mesh formats that cannot hold faces with holes get those faces
+/// triangulated; STL and glTF get every face triangulated.
+pub fn save(path: &Path, solid: &Solid, comment: Option<&str>) -> Result<Kind, FileError> {
+    let kind = kind_for_output(path)?;
+    let werr = |reason: String| FileError::Write {
+        file: name(path),
+        reason,
+    };
+    match kind {
+        Kind::NativeSolid => {
+            let text =
+                serde_json::to_string_pretty(&native::solid_to_json(solid)).expect("serializable");
+            write_text(path, &text)?;
+        }
+        Kind::Asdr | Kind::Sdr => {
+            let asdr =
+                steinitz_dual::Asdr::of_solid(solid, None).map_err(|e| werr(e.to_string()))?;
+            let v = if kind == Kind::Asdr {
+                steinitz_dual::format::asdr_to_json(&asdr)
+            } else {
+                steinitz_dual::format::sdr_to_json(&steinitz_dual::Sdr {
+                    origin: asdr.origin.clone(),
+                    fcg: asdr.fcg.clone(),
+                })
+            };
+            write_text(
+                path,
+                &serde_json::to_string_pretty(&v).expect("serializable"),
+            )?;
+        }
+        Kind::Mesh(format) => {
+            let positions: Vec<[f64; 3]> = solid.vertices().iter().map(|p| p.to_f64()).collect();
+            let faces = mesh_faces(solid, format.triangles_only()).map_err(werr)?;
+            let mesh = MeshOut {
+                positions: &positions,
+                faces: &faces,
+                comment,
+            };
+            steinitz_io::write_mesh(path, &mesh, format).map_err(|e| werr(e.to_string()))?;
+        }
+    }
+    Ok(kind)
+}
+
+/// The faces of `solid` as index polygons: faces with holes (or every face,
+/// when `triangles` is set) are triangulated exactly.
+pub fn mesh_faces(solid: &Solid, triangles: bool) -> Result<Vec<Vec<u32>>, String> {
+    let mut out = Vec::with_capacity(solid.faces().len());
+    for (f, face) in solid.faces().iter().enumerate() {
+        if face.loops.len() == 1 && (!triangles || face.loops[0].len() == 3) {
+            out.push(face.loops[0].iter().map(|&v| v as u32).collect());
+        } else {
+            let tris = steinitz_solid::triangulate::triangulate_face(solid.vertices(), face)
+                .map_err(|e| format!("face {f}: {e}"))?;
+            out.extend(
+                tris.into_iter()
+                    .map(|t| t.iter().map(|&v| v as u32).collect()),
+            );
+        }
+    }
+    Ok(out)
+}
+
+/// Writes text atomically.
+pub fn write_text(path: &Path, text: &str) -> Result<(), FileError> {
+    steinitz_io::write_atomically(path, text.as_bytes()).map_err(|e| FileError::Io {
+        file: name(path),
+        source: e,
+    })
+}
+
+/// Writes bytes atomically.
+pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
+    steinitz_io::write_atomically(path, bytes).map_err(|e| FileError::Io {
+        file: name(path),
+        source: e,
+    })
+}
+
+/// `dir/file`, creating `dir` if needed.
+pub fn output_path(dir: &Path, file: &str) -> Result<PathBuf, FileError> {
+    std::fs::create_dir_all(dir).map_err(|e| FileError::Io {
+        file: name(dir),
+        source: e,
+    })?;
+    Ok(dir.join(file))
+}
