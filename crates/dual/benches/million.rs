@@ -1,0 +1,394 @@
+//! The issue-2 benchmark: a closed triangulated sphere of about a million
+//! triangles, written as OFF, then imported and validated, turned into its
+//! ASDR and rebuilt from it — each phase timed, peak memory measured — and
+//! the same file loaded by Python's `trimesh` (load + `is_watertight` +
+//! `euler_number`) for comparison.
+//!
+//! Run: `cargo bench -p steinitz-dual --bench million` (optional argument:
+//! the subdivision frequency `n`, default 354, giving `8 n²` triangles).
+//! Targets on the 2-core reference machine: import + validate ≤ 2 s,
+//! ASDR + rebuild ≤ 1 s, peak memory ≤ 1.5 GB.
+//!
+//! The sphere is an octahedron whose faces are cut into `n²` triangles, the
+//! grid points pushed out to the unit sphere and rounded to 6 decimals (so
+//! the file holds exactly what is imported). The measured phases run in a
+//! child process (this executable started again), so that its peak memory
+//! (`VmHWM`) counts only the import, the ASDR and the rebuild, not the
+//! generation of the sphere.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use steinitz_dual::asdr::identical;
+use steinitz_dual::Asdr;
+use steinitz_io::{read_mesh, write_mesh, Format, MeshOut, Precision};
+use steinitz_solid::{build_solid, BuildOptions, Soup};
+
+/// Environment variable that makes this executable run the measured phases on a file.
+const CHILD: &str = "STEINITZ_MILLION_CHILD";
+
+/// Default frequency: `8 · 354²` = 1,002,528 triangles.
+const DEFAULT_N: usize = 354;
+
+/// The pure-Python-side measurement: load + `is_watertight` + `euler_number`.
+const TRIMESH_SCRIPT: &str = r#"
+import sys, time, resource
+t0 = time.perf_counter()
+import trimesh
+t1 = time.perf_counter()
+m = trimesh.load(sys.argv[1], force="mesh")
+t2 = time.perf_counter()
+w = m.is_watertight
+e = m.euler_number
+t3 = time.perf_counter()
+print(f"load={t2 - t1}")
+print(f"check={t3 - t2}")
+print(f"watertight={w}")
+print(f"euler={e}")
+print(f"faces={len(m.faces)}")
+print(f"vertices={len(m.vertices)}")
+print(f"peak_kb={resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}")
+"#;
+
+fn main() {
+    if let Ok(path) = std::env::var(CHILD) {
+        run_phases(Path::new(&path));
+        return;
+    }
+    let n = std::env::args()
+        .skip(1)
+        .find_map(|a| a.parse::<usize>().ok())
+        .unwrap_or(DEFAULT_N);
+    let path = off_path(n);
+    let t = Instant::now();
+    let (positions, faces) = octasphere(n);
+    let gen_time = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    write_mesh(
+        &path,
+        &MeshOut {
+            positions: &positions,
+            faces: &faces,
+            comment: Some("octahedral sphere, 6-decimal coordinates (steinitz million benchmark)"),
+        },
+        Format::Off,
+    )
+    .expect("write the sphere");
+    let write_time = t.elapsed().as_secs_f64();
+    let bytes = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+    println!(
+        "sphere: n = {n}, {} vertices, {} triangles; generated in {gen_time:.2} s, \
+         written in {write_time:.2} s to {} ({:.1} MB)",
+        positions.len(),
+        faces.len(),
+        path.display(),
+        bytes as f64 / 1e6
+    );
+    drop((positions, faces));
+
+    let ours = child_run(&path);
+    let theirs = trimesh_run(&path);
+    print_table(&ours, theirs.as_ref());
+}
+
+/// Where the generated OFF file goes: beside the target directory's build outputs.
+fn off_path(n: usize) -> PathBuf {
+    let dir = std::env::current_exe()
+        .ok()
+        .and_then(|p| p.parent().and_then(Path::parent).map(Path::to_path_buf))
+        .unwrap_or_else(std::env::temp_dir);
+    dir.join(format!("million-sphere-n{n}.off"))
+}
+
+/// The octahedral sphere of frequency `n`: the points `(i, j, k)/|(i, j, k)|`
+/// for integers with `|i| + |j| + |k| = n`, rounded to 6 decimals, and the
+/// `8 n²` triangles of the octahedron's subdivided faces, oriented outward.
+fn octasphere(n: usize) -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
+    let n = n as i64;
+    let mut index: HashMap<[i64; 3], u32> = HashMap::new();
+    let mut positions: Vec<[f64; 3]> = Vec::new();
+    let mut vertex = |g: [i64; 3]| -> u32 {
+        *index.entry(g).or_insert_with(|| {
+            let p = g.map(|c| c as f64);
+            let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+            positions.push(p.map(|c| (c / r * 1e6).round() / 1e6));
+            positions.len() as u32 - 1
+        })
+    };
+    let mut faces = Vec::with_capacity(8 * (n * n) as usize);
+    for signs in 0..8 {
+        let s = [0, 1, 2].map(|b| if signs >> b & 1 == 1 { -1 } else { 1 });
+        let at = |a: i64, b: i64| [s[0] * a, s[1] * b, s[2] * (n - a - b)];
+        // outward when the octant's sign product is positive, reversed otherwise
+        let flip = s[0] * s[1] * s[2] < 0;
+        let mut push = |t: [[i64; 3]; 3], vertex: &mut dyn FnMut([i64; 3]) -> u32| {
+            let mut f = vec![vertex(t[0]), vertex(t[1]), vertex(t[2])];
+            if flip {
+                f.swap(1, 2);
+            }
+            faces.push(f);
+        };
+        for a in 0..n {
+            for b in 0..n - a {
+                // (a, b), (a+1, b), (a, b+1) is counter-clockwise seen from outside in the + octant
+                push([at(a, b), at(a + 1, b), at(a, b + 1)], &mut vertex);
+                if a + b + 2 <= n {
+                    push([at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)], &mut vertex);
+                }
+            }
+        }
+    }
+    (positions, faces)
+}
+
+/// Resident-set peak of this process in bytes (`VmHWM`).
+fn peak_rss() -> u64 {
+    status_kb("VmHWM:") * 1024
+}
+
+fn status_kb(key: &str) -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with(key))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|v| v.parse().ok())
+        })
+        .unwrap_or(0)
+}
+
+/// Resets `VmHWM` to the current resident size (Linux `clear_refs` 5);
+/// false when the kernel does not allow it.
+fn reset_peak() -> bool {
+    std::fs::write("/proc/self/clear_refs", "5").is_ok()
+}
+
+/// The measured phases, in the child process; prints `key=value` lines.
+fn run_phases(path: &Path) {
+    let t = Instant::now();
+    let raw = read_mesh(path).expect("read the sphere");
+    let read = t.elapsed().as_secs_f64();
+
+    let t = Instant::now();
+    let faces: Vec<Vec<usize>> = raw
+        .faces
+        .iter()
+        .map(|f| f.iter().map(|&i| i as usize).collect())
+        .collect();
+    let (soup, snap) = Soup::from_f64(
+        &raw.positions,
+        faces,
+        raw.face_lines,
+        &raw.vertex_lines,
+        raw.precision == Precision::F32,
+        None,
+    )
+    .expect("exact coordinates");
+    drop(raw.positions);
+    drop(raw.faces);
+    drop(raw.vertex_lines);
+    let exact = t.elapsed().as_secs_f64();
+
+    let t = Instant::now();
+    let (solid, report) = build_solid(&soup, &BuildOptions::default()).expect("a valid solid");
+    let build = t.elapsed().as_secs_f64();
+    drop(soup);
+    let peak_import = peak_rss();
+
+    let resettable = reset_peak();
+    let t = Instant::now();
+    let asdr = Asdr::of_solid(&solid, None).expect("the ASDR");
+    let of_solid = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let rebuilt = asdr.rebuild().expect("the rebuild");
+    let rebuild = t.elapsed().as_secs_f64();
+    let peak_dual = peak_rss();
+
+    let t = Instant::now();
+    let same = identical(&solid, &rebuilt);
+    let geometry = solid.check_geometry().is_ok() && rebuilt.check_geometry().is_ok();
+    let check = t.elapsed().as_secs_f64();
+
+    let shells = solid.shells();
+    let genus: Vec<String> = shells.iter().map(|s| s.genus.to_string()).collect();
+    for (k, v) in [
+        ("read", read.to_string()),
+        ("exact", exact.to_string()),
+        ("build", build.to_string()),
+        ("of_solid", of_solid.to_string()),
+        ("rebuild", rebuild.to_string()),
+        ("check", check.to_string()),
+        ("peak_import", peak_import.to_string()),
+        ("peak_dual", peak_dual.to_string()),
+        ("peak_resettable", resettable.to_string()),
+        ("vertices", solid.vertices().len().to_string()),
+        ("edges", solid.edges().len().to_string()),
+        ("faces", solid.faces().len().to_string()),
+        ("input_faces", report.input_faces.to_string()),
+        ("merged_faces", report.merged_faces.to_string()),
+        ("welded_points", report.welded_points.to_string()),
+        ("flipped_faces", report.flipped_faces.to_string()),
+        ("snapped", snap.snapped.to_string()),
+        ("exact_coords", snap.exact.to_string()),
+        ("shells", shells.len().to_string()),
+        ("genus", genus.join(",")),
+        ("euler", solid.euler_characteristic().to_string()),
+        ("euler_holds", solid.euler_holds().to_string()),
+        ("identical", same.to_string()),
+        ("geometry_ok", geometry.to_string()),
+        ("arcs", asdr.arcs.len().to_string()),
+    ] {
+        println!("{k}={v}");
+    }
+}
+
+/// Runs the measured phases in a child process and collects its `key=value` lines.
+fn child_run(path: &Path) -> HashMap<String, String> {
+    let exe = std::env::current_exe().expect("own executable");
+    let out = Command::new(exe)
+        .env(CHILD, path)
+        .output()
+        .expect("start the measuring child");
+    if !out.status.success() {
+        eprintln!("{}", String::from_utf8_lossy(&out.stderr));
+        panic!("the measuring child failed: {}", out.status);
+    }
+    key_values(&String::from_utf8_lossy(&out.stdout))
+}
+
+/// Times trimesh on the file; `None` (with a note) when Python or trimesh is missing.
+fn trimesh_run(path: &Path) -> Option<HashMap<String, String>> {
+    let out = Command::new("python3")
+        .arg("-c")
+        .arg(TRIMESH_SCRIPT)
+        .arg(path)
+        .output();
+    match out {
+        Ok(o) if o.status.success() => Some(key_values(&String::from_utf8_lossy(&o.stdout))),
+        Ok(o) => {
+            eprintln!(
+                "trimesh not measured ({}): {}\n  install it with: python3 -m pip install trimesh numpy",
+                o.status,
+                String::from_utf8_lossy(&o.stderr).lines().last().unwrap_or("")
+            );
+            None
+        }
+        Err(e) => {
+            eprintln!("trimesh not measured: cannot start python3: {e}");
+            None
+        }
+    }
+}
+
+fn key_values(text: &str) -> HashMap<String, String> {
+    text.lines()
+        .filter_map(|l| l.split_once('='))
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
+}
+
+fn print_table(ours: &HashMap<String, String>, theirs: Option<&HashMap<String, String>>) {
+    let f = |m: &HashMap<String, String>, k: &str| -> f64 {
+        m.get(k).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
+    };
+    let s = |k: &str| ours.get(k).cloned().unwrap_or_default();
+    let (read, exact, build) = (f(ours, "read"), f(ours, "exact"), f(ours, "build"));
+    let import = read + exact + build;
+    let (of_solid, rebuild) = (f(ours, "of_solid"), f(ours, "rebuild"));
+    let dual = of_solid + rebuild;
+    let peak = f(ours, "peak_import").max(f(ours, "peak_dual"));
+    let mb = |b: f64| b / (1024.0 * 1024.0);
+    let verdict = |ok: bool| if ok { "ok" } else { "OVER" };
+    println!();
+    println!(
+        "solid: V = {}, E = {}, F = {} (from {} triangles, {} merged into coplanar neighbours), \
+         shells = {}, genus = [{}], V − E + F = {} (Euler formula holds: {})",
+        s("vertices"),
+        s("edges"),
+        s("faces"),
+        s("input_faces"),
+        s("merged_faces"),
+        s("shells"),
+        s("genus"),
+        s("euler"),
+        s("euler_holds"),
+    );
+    println!(
+        "coordinates: {} exact, {} snapped; welded points {}, flipped faces {}; \
+         ASDR arcs {}; rebuilt solid identical: {}, geometry exact: {} (checked in {:.2} s, untimed)",
+        s("exact_coords"),
+        s("snapped"),
+        s("welded_points"),
+        s("flipped_faces"),
+        s("arcs"),
+        s("identical"),
+        s("geometry_ok"),
+        f(ours, "check"),
+    );
+    println!();
+    println!("| phase                           | steinitz  | target   |        |");
+    println!("|---------------------------------|-----------|----------|--------|");
+    println!("|   read OFF                      | {read:>7.3} s |          |        |");
+    println!("|   exact coordinates (soup)      | {exact:>7.3} s |          |        |");
+    println!("|   build + validate solid        | {build:>7.3} s |          |        |");
+    println!(
+        "| import + validate               | {import:>7.3} s | ≤ 2 s    | {:<6} |",
+        verdict(import <= 2.0)
+    );
+    println!("|   ASDR of solid                 | {of_solid:>7.3} s |          |        |");
+    println!("|   rebuild from ASDR             | {rebuild:>7.3} s |          |        |");
+    println!(
+        "| ASDR + rebuild                  | {dual:>7.3} s | ≤ 1 s    | {:<6} |",
+        verdict(dual <= 1.0)
+    );
+    println!(
+        "| peak memory (VmHWM)             | {:>5.0} MB | ≤ 1536 MB | {:<6} |",
+        mb(peak),
+        verdict(peak <= 1.5 * 1024.0 * 1024.0 * 1024.0)
+    );
+    println!(
+        "|   peak during import            | {:>5.0} MB |          |        |",
+        mb(f(ours, "peak_import"))
+    );
+    if s("peak_resettable") == "true" {
+        println!(
+            "|   peak during ASDR + rebuild    | {:>5.0} MB |          |        |",
+            mb(f(ours, "peak_dual"))
+        );
+    }
+    println!();
+    match theirs {
+        Some(t) => {
+            let (load, check) = (f(t, "load"), f(t, "check"));
+            let total = load + check;
+            println!(
+                "| same file                       | steinitz  | trimesh   | trimesh / steinitz |"
+            );
+            println!(
+                "|---------------------------------|-----------|-----------|--------------------|"
+            );
+            println!(
+                "| load + validate                 | {import:>7.3} s | {total:>7.3} s | {:>17.2}× |",
+                total / import
+            );
+            println!(
+                "| peak memory                     | {:>5.0} MB  | {:>5.0} MB  |                    |",
+                mb(peak),
+                f(t, "peak_kb") / 1024.0
+            );
+            println!(
+                "trimesh: load {load:.3} s, is_watertight + euler_number {check:.3} s; \
+                 watertight = {}, euler = {}, {} vertices, {} faces \
+                 (steinitz decides exactly and also builds planes, orientation, shells)",
+                t.get("watertight").map_or("?", String::as_str),
+                t.get("euler").map_or("?", String::as_str),
+                t.get("vertices").map_or("?", String::as_str),
+                t.get("faces").map_or("?", String::as_str),
+            );
+        }
+        None => println!("trimesh: not measured"),
+    }
+}
