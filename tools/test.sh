@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs what the tests need (test oracles and peers) and runs the whole test suite.
+# Idempotent: already-installed pieces are skipped. Used by .ci/run and by developers.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if [ ! -d ../shared/data ]; then
+  echo "error: ../shared/data is missing (the shared test data must sit beside the repository)" >&2
+  exit 2
+fi
+
+# Python oracles: networkx (planarity cross-check), trimesh + numpy (benchmark peer)
+if ! python3 -c "import networkx" 2>/dev/null; then
+  python3 -m pip install --quiet networkx
+fi
+
+# Khronos glTF validator for the .glb tests
+if [ ! -d tools/node/node_modules/gltf-validator ]; then
+  npm install --silent --no-audit --no-fund --prefix tools/node gltf-validator >/dev/null
+fi
+
+# Release mode: the exact kernel and the data-wide tests are far faster optimized.
+cargo test --workspace --release "$@"
