@@ -71,13 +71,17 @@ pub fn planarize(
     // elements that were built freely, which keeps chains of forced
     // elements — and so their bit sizes — short.
     let original: Vec<usize> = degree.clone();
-    let mut heap: BinaryHeap<Reverse<(usize, usize, usize)>> = (0..total)
+    // Ties are broken by a rank that depends only on the geometry (vertices
+    // by exact position, faces by their sorted vertex ranks), so the
+    // realization does not depend on how the file numbered things.
+    let rank = canonical_ranks(points, &fv);
+    let mut heap: BinaryHeap<Reverse<(usize, usize, usize, usize)>> = (0..total)
         .filter(|&e| degree[e] <= 3)
-        .map(|e| Reverse((original[e], degree[e], e)))
+        .map(|e| Reverse((original[e], degree[e], rank[e], e)))
         .collect();
     let mut order = Vec::with_capacity(total);
     let mut constraints: Vec<Vec<usize>> = vec![Vec::new(); total];
-    while let Some(Reverse((_, d, e))) = heap.pop() {
+    while let Some(Reverse((_, d, _, e))) = heap.pop() {
         if removed[e] || d != degree[e] {
             continue;
         }
@@ -90,7 +94,7 @@ pub fn planarize(
                 constraints[e].push(o);
                 degree[o] -= 1;
                 if degree[o] <= 3 {
-                    heap.push(Reverse((original[o], degree[o], o)));
+                    heap.push(Reverse((original[o], degree[o], rank[o], o)));
                 }
             }
         }
@@ -300,4 +304,30 @@ fn place_plane(
 fn grid_rational(x: f64) -> Rational {
     let step = 2f64.powi(-40);
     rational_from_f64((x / step).round() * step)
+}
+
+/// A numbering of vertices (by exact position) and faces (by their sorted
+/// vertex numbers), as element ranks: vertices `0..nv`, faces after them.
+fn canonical_ranks(points: &[Point], fv: &[Vec<usize>]) -> Vec<usize> {
+    let nv = points.len();
+    let mut order: Vec<usize> = (0..nv).collect();
+    order.sort_by(|&a, &b| points[a].cmp_lex(&points[b]));
+    let mut rank = vec![0; nv + fv.len()];
+    for (r, &v) in order.iter().enumerate() {
+        rank[v] = r;
+    }
+    let keys: Vec<Vec<usize>> = fv
+        .iter()
+        .map(|vs| {
+            let mut k: Vec<usize> = vs.iter().map(|&v| rank[v]).collect();
+            k.sort_unstable();
+            k
+        })
+        .collect();
+    let mut forder: Vec<usize> = (0..fv.len()).collect();
+    forder.sort_by(|&a, &b| keys[a].cmp(&keys[b]));
+    for (r, &f) in forder.iter().enumerate() {
+        rank[nv + f] = r;
+    }
+    rank
 }
