@@ -1,1 +1,54 @@
-//! steinitz-morph (to be written)
+//! steinitz-morph: shape morphing between genus-0 solids through their convex
+//! realizations (Shapiro–Tal, "Polyhedron realization for shape
+//! transformation", §4).
+//!
+//! 1. Both solids are realized convex (by `steinitz-realize`, or given
+//!    already convex, see [`Shape`]); each convex shape is centred at its
+//!    exact vertex centroid, which is strictly inside.
+//! 2. Central projection makes both vertex graphs graphs on one sphere of
+//!    directions: a vertex is the ray through it, an edge the planar sector
+//!    between its two rays. Which triangle of A holds a vertex of B, whether
+//!    two edges cross and in which order the crossings come along an edge
+//!    are signs of 3×3 determinants of exact integer directions
+//!    ([`steinitz_exact::orient3d`]). Edges of B are followed through A's
+//!    triangles and edges of A through B's; both runs must find the same
+//!    crossings. Special position (a vertex on an edge's plane sector, two
+//!    vertices on one ray) is detected exactly and resolved by an exact
+//!    rational rotation of B about the centre, tried from a fixed list.
+//! 3. The merged map has every vertex of A, every vertex of B and every
+//!    crossing; its edges are the pieces of the input edges and its faces,
+//!    traced from the exact cyclic order at every vertex, are the convex
+//!    intersections of an A triangle with a B triangle (fan-triangulated).
+//! 4. Every merged vertex gets the point of A and the point of B it stands
+//!    for ([`SurfacePoint`]): a vertex, a point on an edge, or barycentric
+//!    coordinates in a triangle, exact rationals from the convex shapes
+//!    rounded once to `f64`, then evaluated on the original solids.
+//! 5. Frames interpolate corresponding vertices ([`Schedule::Linear`] or
+//!    [`Schedule::Smooth`], smoothstep timing); frame 0 is A and the last
+//!    frame is B exactly.
+//!
+//! Outputs: GLB with B as a morph target ([`Morph::write_glb`]), OFF/OBJ
+//! frames ([`Morph::write_frames`]), a contact sheet PNG and an animated GIF.
+
+mod error;
+mod icosphere;
+mod induce;
+mod morph;
+mod output;
+mod overlay;
+mod realized;
+mod shape;
+mod sphere;
+mod topology;
+mod walk;
+
+pub use error::MorphError;
+pub use icosphere::icosphere;
+pub use induce::SurfacePoint;
+pub use morph::{morph_shapes, Morph, MorphStats, PhaseTimes, Schedule};
+pub use overlay::{Along, MergedEdge, Origin};
+pub use realized::{is_own_realization, morph_files, MorphOptions};
+pub use shape::{fan, Shape};
+pub use steinitz_io::Format;
+pub use steinitz_realize::Method;
+pub use steinitz_render::View;

@@ -1,0 +1,78 @@
+//! The inputs of a morph: a triangulated genus-0 solid together with a
+//! convex shape with the same vertex graph (its realization).
+
+use std::path::Path;
+
+use steinitz_exact::number::rational_from_f64;
+use steinitz_exact::Point;
+
+use crate::error::MorphError;
+
+/// One input of a morph.
+///
+/// `original[i]` and `convex[i]` are the same vertex `i`: on the solid as
+/// given and on its convex realization. `triangles` are the faces of both,
+/// counter-clockwise seen from outside. The convex shape only has to see
+/// every triangle from its vertex centroid (`det > 0`); strict convexity is
+/// not needed, so a convex polyhedron with fan-triangulated faces will do.
+#[derive(Debug, Clone)]
+pub struct Shape {
+    /// A name for messages (usually the file name).
+    pub name: String,
+    /// Vertex positions of the solid as given (the morph starts or ends here).
+    pub original: Vec<[f64; 3]>,
+    /// Exact vertex positions of the convex realization, same numbering.
+    pub convex: Vec<Point>,
+    /// Triangles over the vertices, counter-clockwise seen from outside.
+    pub triangles: Vec<[usize; 3]>,
+}
+
+impl Shape {
+    /// A shape that is its own realization: a convex solid's exact vertex
+    /// positions (the `f64` values read are taken exactly) and its faces,
+    /// polygons fan-triangulated.
+    pub fn convex(name: &str, positions: &[[f64; 3]], faces: &[Vec<usize>]) -> Shape {
+        let convex = positions
+            .iter()
+            .map(|p| Point::from_rationals(&p.map(rational_from_f64)))
+            .collect();
+        Shape {
+            name: name.to_string(),
+            original: positions.to_vec(),
+            convex,
+            triangles: fan(faces),
+        }
+    }
+
+    /// Reads a mesh file whose solid is already convex (checked when the
+    /// morph is built: every triangle must face away from the centroid).
+    pub fn convex_from_file(path: &Path) -> Result<Shape, MorphError> {
+        let raw = steinitz_io::read_mesh(path)?;
+        let faces: Vec<Vec<usize>> = raw
+            .faces
+            .iter()
+            .map(|f| f.iter().map(|&i| i as usize).collect())
+            .collect();
+        Ok(Shape::convex(
+            &path.display().to_string(),
+            &raw.positions,
+            &faces,
+        ))
+    }
+
+    /// Number of vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.original.len()
+    }
+}
+
+/// Fan triangulation of polygons (from their first corner).
+pub fn fan(faces: &[Vec<usize>]) -> Vec<[usize; 3]> {
+    let mut out = Vec::new();
+    for f in faces {
+        for i in 1..f.len().saturating_sub(1) {
+            out.push([f[0], f[i], f[i + 1]]);
+        }
+    }
+    out
+}

@@ -1,0 +1,165 @@
+//! Tracing the edges of one triangulated sphere of directions through
+//! another: which face of the base holds each vertex of the mover, and which
+//! base edges each mover edge crosses, in order.
+//!
+//! Every decision is the exact sign of a 3×3 determinant of integer
+//! directions. Any zero that would matter (a vertex on an arc or on another
+//! vertex, an arc through a vertex) is reported as [`Special`] so that the
+//! caller can rotate one shape exactly and try again.
+
+use crate::sphere::{det_sign, Centred};
+use crate::topology::Topology;
+use steinitz_exact::{Point, Sign};
+
+/// The configuration is in special position (some determinant that decides
+/// topology is exactly zero).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Special;
+
+/// The result of tracing a mover through a base.
+#[derive(Debug, Clone)]
+pub struct Trace {
+    /// Per mover vertex: the base triangle whose open cone holds its direction.
+    pub location: Vec<usize>,
+    /// Per mover edge `[u, v]` (`u < v`): the base edges its arc crosses, in
+    /// order from `u` to `v`.
+    pub crossings: Vec<Vec<usize>>,
+}
+
+/// Whether direction `w` is strictly inside the cone of base triangle `f`:
+/// `Some(true)` inside, `Some(false)` outside, `Err` on its boundary.
+fn inside(base: &Centred, topo: &Topology, f: usize, w: &Point) -> Result<bool, Special> {
+    let t = topo.triangles[f];
+    let mut zero = false;
+    for k in 0..3 {
+        match det_sign(&base.dir[t[k]], &base.dir[t[(k + 1) % 3]], w) {
+            Sign::Negative => return Ok(false),
+            Sign::Zero => zero = true,
+            Sign::Positive => {}
+        }
+    }
+    if zero {
+        Err(Special)
+    } else {
+        Ok(true)
+    }
+}
+
+/// The base triangle holding direction `w`, by testing every triangle.
+fn locate_by_scan(base: &Centred, topo: &Topology, w: &Point) -> Result<usize, Special> {
+    let mut found = None;
+    for f in 0..topo.triangles.len() {
+        if inside(base, topo, f, w)? {
+            if found.is_some() {
+                // Two cones hold it: the cones overlap, which a convex shape
+                // around the origin cannot do.
+                return Err(Special);
+            }
+            found = Some(f);
+        }
+    }
+    found.ok_or(Special)
+}
+
+/// Follows the arc from `u` (inside base triangle `start`) to `w`; returns
+/// the crossed base edges and the triangle holding `w`.
+fn follow(
+    base: &Centred,
+    topo: &Topology,
+    start: usize,
+    u: &Point,
+    w: &Point,
+) -> Result<(Vec<usize>, usize), Special> {
+    let mut crossed = Vec::new();
+    if inside(base, topo, start, w)? {
+        return Ok((crossed, start));
+    }
+    let side = |v: usize| det_sign(u, w, &base.dir[v]);
+    // First triangle: the exit side runs from a vertex right of the arc to one left of it.
+    let t = topo.triangles[start];
+    let signs = t.map(side);
+    let mut exit = None;
+    for k in 0..3 {
+        if signs[k] == Sign::Negative && signs[(k + 1) % 3] == Sign::Positive {
+            exit = Some(k);
+        }
+    }
+    let mut k = exit.ok_or(Special)?;
+    let mut f = start;
+    for _ in 0..=topo.triangles.len() {
+        crossed.push(topo.side_edge[f][k]);
+        let g = topo.across[f][k];
+        let shared = topo.side_edge[f][k];
+        let kg = (0..3)
+            .find(|&j| topo.side_edge[g][j] == shared)
+            .expect("adjacent triangles share the edge");
+        if inside(base, topo, g, w)? {
+            return Ok((crossed, g));
+        }
+        let o = topo.triangles[g][(kg + 2) % 3];
+        k = match side(o) {
+            Sign::Positive => (kg + 1) % 3,
+            Sign::Negative => (kg + 2) % 3,
+            Sign::Zero => return Err(Special),
+        };
+        f = g;
+    }
+    // An arc shorter than a half circle cannot visit every triangle twice.
+    Err(Special)
+}
+
+/// Traces every edge of `mover` through `base`. `Err(Special)` when some
+/// deciding determinant is zero; `Ok(Err(msg))` when the results disagree
+/// with themselves (a vertex reached in two different triangles).
+pub fn trace(
+    mover: &Centred,
+    mover_topo: &Topology,
+    base: &Centred,
+    base_topo: &Topology,
+) -> Result<Result<Trace, String>, Special> {
+    let n = mover.dir.len();
+    let mut location: Vec<Option<usize>> = vec![None; n];
+    let mut crossings: Vec<Vec<usize>> = vec![Vec::new(); mover_topo.edges.len()];
+    let mut done = vec![false; mover_topo.edges.len()];
+    location[0] = Some(locate_by_scan(base, base_topo, &mover.dir[0])?);
+    let mut queue = std::collections::VecDeque::from([0usize]);
+    while let Some(u) = queue.pop_front() {
+        let fu = location[u].expect("queued vertices are located");
+        for &v in &mover_topo.rotation[u] {
+            let e = mover_topo.edge_id(u, v).expect("rotation lists edges");
+            if done[e] {
+                continue;
+            }
+            done[e] = true;
+            let (mut crossed, fv) = follow(base, base_topo, fu, &mover.dir[u], &mover.dir[v])?;
+            match location[v] {
+                None => {
+                    location[v] = Some(fv);
+                    queue.push_back(v);
+                }
+                Some(f) if f != fv => {
+                    return Ok(Err(format!(
+                        "mover vertex {v} found in base triangles {f} and {fv}"
+                    )))
+                }
+                Some(_) => {}
+            }
+            if u > v {
+                crossed.reverse();
+            }
+            crossings[e] = crossed;
+        }
+    }
+    match location.iter().position(Option::is_none) {
+        Some(v) => Ok(Err(format!(
+            "mover vertex {v} is not reachable (graph not connected)"
+        ))),
+        None => Ok(Ok(Trace {
+            location: location
+                .into_iter()
+                .map(|l| l.expect("all located"))
+                .collect(),
+            crossings,
+        })),
+    }
+}
