@@ -1,0 +1,368 @@
+//! The `steinitz` command end to end: reports, round trips, and clear errors on bad input.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn data(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data")
+        .join(rel)
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("steinitz-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_steinitz"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).to_string()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).to_string()
+}
+
+fn info_json(path: &Path) -> (Value, i32) {
+    let o = run(&["info", path.to_str().unwrap(), "--json"]);
+    let v: Value = serde_json::from_str(stdout(&o).trim())
+        .unwrap_or_else(|e| panic!("{e}: {}{}", stdout(&o), stderr(&o)));
+    (v, o.status.code().unwrap())
+}
+
+#[test]
+fn info_json_has_the_documented_keys() {
+    let (v, code) = info_json(&data("convex/cube.off"));
+    assert_eq!(code, 0);
+    for k in [
+        "vertices",
+        "edges",
+        "faces",
+        "inner_loops",
+        "shells",
+        "genus",
+        "volume",
+        "closed",
+        "valid",
+    ] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    assert_eq!(
+        (
+            v["vertices"].as_u64(),
+            v["edges"].as_u64(),
+            v["faces"].as_u64()
+        ),
+        (Some(8), Some(12), Some(6))
+    );
+    assert_eq!(v["volume"], "8");
+    assert_eq!(v["genus"], serde_json::json!([0]));
+    assert_eq!(v["valid"], true);
+    let (v, _) = info_json(&data("openscad/cavity_box.off"));
+    assert_eq!(v["shells"], 2);
+    assert_eq!(v["volume"], "26000");
+    let (v, _) = info_json(&data("openscad/genus2_plate.off"));
+    assert_eq!(v["genus"], serde_json::json!([2]));
+    let (v, _) = info_json(&data("openscad/hole_in_face.off"));
+    assert_eq!(v["inner_loops"], 1);
+    // irrational coordinates: snapped and planarized, and info says so
+    let (v, _) = info_json(&data("convex/dodecahedron.off"));
+    assert!(v["coordinates"]["snapped"].as_u64().unwrap() > 0);
+    assert!(
+        v["build"]["planarized"]["relative_displacement"]
+            .as_f64()
+            .unwrap()
+            < 1e-7
+    );
+    assert_eq!(v["faces"], 12);
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn bad_input_gets_a_clear_error_and_no_panic() {
+    let dir = scratch("bad");
+    let tetra_v = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+    let cases: Vec<(&str, String, &str)> = vec![
+        ("truncated.off", format!("OFF\n4 4 0\n{tetra_v}3 0 2 1\n3 0 1 3\n"), "ends after"),
+        ("counts.off", format!("OFF\n5 4 0\n{tetra_v}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"), "truncated.off"),
+        ("nan.off", "OFF\n4 4 0\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n".into(), "not a finite number"),
+        ("inf.obj", "v 0 0 0\nv inf 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n".into(), "not a finite number"),
+        ("range.off", format!("OFF\n4 4 0\n{tetra_v}3 0 2 1\n3 0 1 7\n3 0 3 2\n3 1 2 3\n"), "out of range"),
+        ("zero_area.off", "OFF\n5 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n2 0 0\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 1 4\n".into(), "zero area"),
+        ("open.off", format!("OFF\n4 3 0\n{tetra_v}3 0 2 1\n3 0 1 3\n3 0 3 2\n"), "open surface"),
+        (
+            "nonmanifold.off",
+            format!("OFF\n5 7 0\n{tetra_v}1 1 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 1 4\n3 1 2 4\n3 2 0 4\n"),
+            "non-manifold edge",
+        ),
+        ("garbage.stl", "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0\n".into(), "garbage.stl"),
+        ("empty.ply", "".into(), "empty.ply"),
+    ];
+    for (name, text, needle) in &cases {
+        let p = write(&dir, name, text);
+        let needle = if *needle == "truncated.off" {
+            name
+        } else {
+            needle
+        };
+        let o = run(&[
+            "convert",
+            p.to_str().unwrap(),
+            dir.join("out.off").to_str().unwrap(),
+        ]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert!(err.starts_with("error: "), "{name}: {err}");
+        assert!(
+            err.contains(name) && err.contains(needle),
+            "{name}: expected \"{needle}\" in {err}"
+        );
+        assert!(!err.contains("panicked"), "{name}: {err}");
+        assert!(
+            !dir.join("out.off").exists(),
+            "{name}: an output was written"
+        );
+    }
+    // info reports an invalid solid as such
+    let (v, code) = info_json(&dir.join("open.off"));
+    assert_eq!(code, 1);
+    assert_eq!(
+        (v["valid"].as_bool(), v["closed"].as_bool()),
+        (Some(false), Some(false))
+    );
+    let (v, _) = info_json(&dir.join("nonmanifold.off"));
+    assert_eq!(
+        (v["valid"].as_bool(), v["closed"].as_bool()),
+        (Some(false), Some(true))
+    );
+    // a bad ASDR names the JSON path
+    let p = write(
+        &dir,
+        "bad.asdr.json",
+        r#"{"format":"steinitz-asdr","version":1,"origin":["0","0","0"],"faces":[{"dual":["1","0"],"origin_inside":true}],"vertices":[],"arcs":[]}"#,
+    );
+    let o = run(&[
+        "rebuild",
+        p.to_str().unwrap(),
+        "-o",
+        dir.join("r.off").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("faces[0].dual: expected 3 numbers"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn dual_rebuild_equal_round_trip() {
+    let dir = scratch("round");
+    let src = data("openscad/hole_in_face.off");
+    let asdr = dir.join("h.asdr.json");
+    let sdr = dir.join("h.sdr.json");
+    let back = dir.join("h.obj");
+    assert!(run(&[
+        "dual",
+        src.to_str().unwrap(),
+        "-o",
+        asdr.to_str().unwrap(),
+        "--augmented"
+    ])
+    .status
+    .success());
+    assert!(run(&[
+        "dual",
+        src.to_str().unwrap(),
+        "-o",
+        sdr.to_str().unwrap(),
+        "--origin",
+        "20,20,10"
+    ])
+    .status
+    .success());
+    let s: Value = serde_json::from_str(&std::fs::read_to_string(&sdr).unwrap()).unwrap();
+    assert_eq!(s["origin"], serde_json::json!(["20", "20", "10"]));
+    let o = run(&[
+        "rebuild",
+        asdr.to_str().unwrap(),
+        "-o",
+        back.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run(&["equal", src.to_str().unwrap(), back.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let o = run(&["equal", src.to_str().unwrap(), asdr.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    // an origin on a face plane is refused with the face named
+    let o = run(&[
+        "dual",
+        src.to_str().unwrap(),
+        "-o",
+        sdr.to_str().unwrap(),
+        "--origin",
+        "0,5,5",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("lies on the plane of face"),
+        "{}",
+        stderr(&o)
+    );
+    // moved: not equal
+    let moved = dir.join("moved.off");
+    assert!(run(&[
+        "transform",
+        src.to_str().unwrap(),
+        "-o",
+        moved.to_str().unwrap(),
+        "--translate",
+        "1/3,0,0"
+    ])
+    .status
+    .success());
+    let o = run(&["equal", src.to_str().unwrap(), moved.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+}
+
+#[test]
+fn primitives_transform_and_pictures() {
+    let dir = scratch("prim");
+    let p = dir.join("prism.json");
+    assert!(run(&[
+        "primitive",
+        "prism",
+        "--sides",
+        "6",
+        "--radius",
+        "2",
+        "--height",
+        "3",
+        "-o",
+        p.to_str().unwrap()
+    ])
+    .status
+    .success());
+    let (v, _) = info_json(&p);
+    assert_eq!(
+        (v["vertices"].as_u64(), v["faces"].as_u64()),
+        (Some(12), Some(8))
+    );
+    let turned = dir.join("turned.json");
+    let o = run(&[
+        "transform",
+        p.to_str().unwrap(),
+        "-o",
+        turned.to_str().unwrap(),
+        "--quaternion",
+        "1,2,3,4",
+        "--translate",
+        "1,2,3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (w, _) = info_json(&turned);
+    assert_eq!(w["volume"], v["volume"]);
+    let png = dir.join("p.png");
+    let o = run(&[
+        "render",
+        turned.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+        "--dual",
+        "--labels",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(&std::fs::read(&png).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
+    let svg = dir.join("p.svg");
+    assert!(
+        run(&["render", p.to_str().unwrap(), "-o", svg.to_str().unwrap()])
+            .status
+            .success()
+    );
+    assert!(
+        std::fs::read_to_string(&svg).unwrap().starts_with("<svg")
+            || std::fs::read_to_string(&svg).unwrap().contains("<svg")
+    );
+    let o = run(&[
+        "render",
+        p.to_str().unwrap(),
+        "-o",
+        dir.join("p.bmp").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn graph_info_json_per_graph() {
+    let o = run(&[
+        "graph",
+        "info",
+        data("graphs/polyhedral_n06.txt").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 7);
+    let mut codes = std::collections::HashSet::new();
+    for v in &lines {
+        for k in [
+            "vertices",
+            "edges",
+            "planar",
+            "biconnected",
+            "triconnected",
+            "polyhedral",
+            "articulation_points",
+            "biconnected_components",
+            "separation_pairs",
+            "canonical",
+        ] {
+            assert!(v.get(k).is_some(), "missing {k}");
+        }
+        assert_eq!(v["polyhedral"], true);
+        codes.insert(v["canonical"].as_str().unwrap().to_string());
+    }
+    assert_eq!(codes.len(), 7);
+    let o = run(&[
+        "graph",
+        "info",
+        data("graphs/nonplanar_random.txt").to_str().unwrap(),
+        "--json",
+    ]);
+    let first: Value = serde_json::from_str(stdout(&o).lines().next().unwrap()).unwrap();
+    assert_eq!(first["planar"], false);
+}
+
+#[test]
+fn demo_runs_and_rebuilds_identically() {
+    let dir = scratch("demo");
+    let o = run(&["demo", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    assert!(stdout(&o).contains("identical to the original, exactly"));
+    for f in [
+        "pocket_block.off",
+        "pocket_block.sdr.json",
+        "pocket_block.asdr.json",
+        "pocket_block.png",
+        "pocket_block.svg",
+        "pocket_block_dual.png",
+    ] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+}
