@@ -171,7 +171,18 @@ enum Command {
     },
 }
 
+/// Lets `steinitz ... | head` end quietly, as command-line tools do, instead
+/// of failing on the closed pipe.
+fn restore_default_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal disposition to its default at start-up, before any threads exist.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
+    restore_default_sigpipe();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Demo { out } => commands::demo::run(&out),

@@ -27,9 +27,17 @@ pub fn plane_in_frame(plane: &Plane, origin: &[Rational; 3]) -> Plane {
     plane.translated(&origin.clone().map(|c| -c))
 }
 
-/// Chooses an origin on no face plane: the vertex centroid when it is
-/// (inside every convex solid it is), otherwise the first of a fixed
-/// sequence of small rational offsets from it that is.
+/// Faces up to which [`choose_origin`] searches for a well-placed origin;
+/// larger solids take the vertex centroid when it is on no face plane.
+const ORIGIN_SEARCH_FACES: usize = 20_000;
+
+/// Chooses an origin on no face plane, as far from the face planes as a
+/// small search finds (far planes keep dual points near the unit sphere):
+/// among the vertex centroid and the points `lo + (hi − lo)·k/6` of the
+/// bounding box, the one inside every face plane if any (a convex solid
+/// has such points), else the one farthest from its nearest face plane.
+/// Whether a candidate lies on a plane is decided exactly; the distances
+/// only rank candidates.
 pub fn choose_origin(solid: &Solid) -> [Rational; 3] {
     let n = Rational::from(solid.vertices().len() as i64);
     let mut c = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
@@ -39,15 +47,56 @@ pub fn choose_origin(solid: &Solid) -> [Rational; 3] {
         }
     }
     let c = c.map(|x| x / &n);
-    let ok = |o: &[Rational; 3]| {
+    let on_no_plane = |o: &[Rational; 3]| {
         let p = Point::from_rationals(o);
         solid.faces().iter().all(|f| side(&f.plane, &p) != Side::On)
     };
-    if ok(&c) {
-        return c;
-    }
-    // scale of the solid for the offsets
     let (lo, hi) = steinitz_solid::measure::bounding_box(solid.vertices());
+    let mut candidates = vec![c.clone()];
+    if solid.faces().len() <= ORIGIN_SEARCH_FACES {
+        for i in 1..6i64 {
+            for j in 1..6i64 {
+                for k in 1..6i64 {
+                    let t = [i, j, k].map(|x| Rational::from(x) / Rational::from(6));
+                    candidates.push([0, 1, 2].map(|a| &lo[a] + (&hi[a] - &lo[a]) * &t[a]));
+                }
+            }
+        }
+    }
+    let planes: Vec<[f64; 4]> = solid
+        .faces()
+        .iter()
+        .map(|f| f.plane.to_f64_unit())
+        .collect();
+    let score = |o: &[Rational; 3]| {
+        let p = o
+            .clone()
+            .map(|x| steinitz_exact::number::rational_to_f64(&x));
+        let mut inside = true;
+        let mut nearest = f64::INFINITY;
+        for q in &planes {
+            let d = q[3] - (q[0] * p[0] + q[1] * p[1] + q[2] * p[2]);
+            inside &= d > 0.0;
+            nearest = nearest.min(d.abs());
+        }
+        (inside, nearest)
+    };
+    let mut scored: Vec<(bool, f64, usize)> = candidates
+        .iter()
+        .enumerate()
+        .map(|(i, o)| {
+            let (inside, nearest) = score(o);
+            (inside, nearest, i)
+        })
+        .collect();
+    // inside first, then farthest from the nearest plane, then the earlier candidate
+    scored.sort_by(|a, b| b.0.cmp(&a.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(&b.2)));
+    for &(_, _, i) in &scored {
+        if on_no_plane(&candidates[i]) {
+            return candidates[i].clone();
+        }
+    }
+    // every candidate lies on some plane: small offsets from the centroid
     let size = (0..3)
         .map(|i| &hi[i] - &lo[i])
         .max()
@@ -59,7 +108,7 @@ pub fn choose_origin(solid: &Solid) -> [Rational; 3] {
             &c[1] + &step * Rational::from(k * k % 13 - 6),
             &c[2] + &step * Rational::from(k * 31 % 17 - 8),
         ];
-        if ok(&o) {
+        if on_no_plane(&o) {
             return o;
         }
     }
