@@ -96,6 +96,28 @@ fn every_manifest_solid_builds_with_its_topology_and_volume() {
             ));
         }
         let v = rational_to_f64(&measure::volume(&solid));
+        if !row.path.starts_with("convex/") {
+            // the OpenSCAD renders and the bunny have exact short-decimal coordinates:
+            // the exact volume must match a plain f64 evaluation of the file to 1e-9
+            let raw = steinitz_io::read_mesh(&data_dir().join(&row.path)).unwrap();
+            let mut six = 0.0f64;
+            for f in &raw.faces {
+                let a = raw.positions[f[0] as usize];
+                for k in 1..f.len() - 1 {
+                    let b = raw.positions[f[k] as usize];
+                    let c = raw.positions[f[k + 1] as usize];
+                    six += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                        + a[2] * (b[0] * c[1] - b[1] * c[0]);
+                }
+            }
+            let float_volume = six / 6.0;
+            if ((v - float_volume) / v).abs() > 1e-9 {
+                failures.push(format!(
+                    "{}: exact volume {v} vs float {float_volume}",
+                    row.path
+                ));
+            }
+        }
         // MANIFEST prints 6 significant digits
         if ((v - row.volume) / row.volume).abs() > 5e-6 {
             failures.push(format!("{}: volume {v} vs {}", row.path, row.volume));
@@ -110,6 +132,14 @@ fn every_manifest_solid_builds_with_its_topology_and_volume() {
                     row.faces,
                     report.triangulated_faces.len()
                 ));
+            }
+            let raw = steinitz_io::read_mesh(&data_dir().join(&row.path)).unwrap();
+            let mut file_sizes: Vec<usize> = raw.faces.iter().map(Vec::len).collect();
+            let mut sizes: Vec<usize> = solid.faces().iter().map(|f| f.loops[0].len()).collect();
+            file_sizes.sort_unstable();
+            sizes.sort_unstable();
+            if sizes != file_sizes {
+                failures.push(format!("{}: face sizes changed", row.path));
             }
             if solid.vertices().len() != row.vertices {
                 failures.push(format!(
