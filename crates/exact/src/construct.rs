@@ -3,11 +3,14 @@
 use crate::number::Int;
 use crate::plane::Plane;
 use crate::point::Point;
-use crate::predicates::det3_exact;
+use crate::predicates::{det3_exact, det3_i128, exact_ints, small_ints, SMALL_DIFF_LIMIT};
 
 /// The plane through `a`, `b`, `c`, oriented by the right-hand rule (normal
 /// `(b − a) × (c − a)`); `None` when the points are collinear.
 pub fn plane_through(a: &Point, b: &Point, c: &Point) -> Option<Plane> {
+    if let Some(p) = plane_through_small(a, b, c) {
+        return p;
+    }
     let [ha, hb, hc] = [a.homogeneous(), b.homogeneous(), c.homogeneous()];
     if a.is_integral() && b.is_integral() && c.is_integral() {
         let u = [&hb[0] - &ha[0], &hb[1] - &ha[1], &hb[2] - &ha[2]];
@@ -31,9 +34,77 @@ pub fn plane_through(a: &Point, b: &Point, c: &Point) -> Option<Plane> {
     Plane::new(a_, b_, c_, -e)
 }
 
+/// [`plane_through`] in `i128` when every homogeneous integer is below
+/// `2^39` (integral points: differences below `2^40`, normal entries below
+/// `2^81`, offset below `2^123`; otherwise 3×3 minors below `2^123`).
+/// `None` when the inputs are too large for it.
+fn plane_through_small(a: &Point, b: &Point, c: &Point) -> Option<Option<Plane>> {
+    let lim = SMALL_DIFF_LIMIT;
+    let [ha, hb, hc] = [a, b, c].map(|p| small_ints(p.homogeneous_approx(), lim));
+    let (ha, hb, hc) = (ha?, hb?, hc?);
+    let [ha, hb, hc] = [ha, hb, hc].map(|h| h.map(i128::from));
+    if ha[3] == 1 && hb[3] == 1 && hc[3] == 1 {
+        let u = [hb[0] - ha[0], hb[1] - ha[1], hb[2] - ha[2]];
+        let v = [hc[0] - ha[0], hc[1] - ha[1], hc[2] - ha[2]];
+        let n = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        let d = n[0] * ha[0] + n[1] * ha[1] + n[2] * ha[2];
+        return Some(Plane::from_i128(n[0], n[1], n[2], d));
+    }
+    let minor = |cols: [usize; 3]| det3_i128(&[ha, hb, hc].map(|h| cols.map(|j| h[j])));
+    let a_ = minor([1, 2, 3]);
+    let b_ = -minor([0, 2, 3]);
+    let c_ = minor([0, 1, 3]);
+    let e = -minor([0, 1, 2]);
+    Some(Plane::from_i128(a_, b_, c_, -e))
+}
+
 /// The common point of three planes; `None` when their normals are linearly
 /// dependent (no single common point).
 pub fn intersect_planes(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> {
+    // Cramer's rule, each 3×3 determinant expanded along p's row over the
+    // 2×2 minors of q's and r's rows (in i128 when every coefficient is
+    // below 2^53: the minors stay below 2^107).
+    let pc = p.coefficients();
+    let minors: [[Int; 4]; 4] = match (exact_ints(q.approx()), exact_ints(r.approx())) {
+        (Some(qs), Some(rs)) => {
+            let m = |i: usize, j: usize| {
+                Int::from(qs[i] as i128 * rs[j] as i128 - qs[j] as i128 * rs[i] as i128)
+            };
+            [0, 1, 2, 3].map(|i| [0, 1, 2, 3].map(|j| if i < j { m(i, j) } else { Int::ZERO }))
+        }
+        _ => {
+            let (qc, rc) = (q.coefficients(), r.coefficients());
+            let m = |i: usize, j: usize| &qc[i] * &rc[j] - &qc[j] * &rc[i];
+            [0, 1, 2, 3].map(|i| [0, 1, 2, 3].map(|j| if i < j { m(i, j) } else { Int::ZERO }))
+        }
+    };
+    let minor = |i: usize, j: usize| -> Int {
+        if i < j {
+            minors[i][j].clone()
+        } else {
+            -minors[j][i].clone()
+        }
+    };
+    // the determinant of the 3×3 matrix of the three planes' columns `cols`
+    let det = |cols: [usize; 3]| -> Int {
+        let [a, b, c] = cols;
+        &pc[a] * minor(b, c) - &pc[b] * minor(a, c) + &pc[c] * minor(a, b)
+    };
+    let d = det([0, 1, 2]);
+    if d.is_zero() {
+        return None;
+    }
+    Point::from_homogeneous(det([3, 1, 2]), det([0, 3, 2]), det([0, 1, 3]), d)
+}
+
+/// The definition of [`intersect_planes`] (Cramer's rule on full 3×3
+/// determinants), to test the expansion against.
+#[cfg(test)]
+fn intersect_planes_by_cramer(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> {
     let rows = [p, q, r].map(|pl| pl.coefficients());
     let col = |j: usize| -> [[Int; 3]; 3] {
         rows.map(|c| [0, 1, 2].map(|k| if k == j { c[3].clone() } else { c[k].clone() }))
@@ -84,5 +155,69 @@ mod tests {
         let p = intersect_planes(&x, &y, &z).unwrap();
         assert_eq!(p.to_string(), "(1, 1/2, -1/2)");
         assert!(intersect_planes(&x, &x.flipped(), &y).is_none());
+    }
+
+    #[test]
+    fn expansion_agrees_with_cramer_small_and_big() {
+        let i = |v: i128| Int::from(v);
+        let big = Int::from(3u8).pow(60); // beyond 2^53: the big-integer minors
+        let planes = [
+            Plane::new(i(1), i(2), i(3), i(4)).unwrap(),
+            Plane::new(i(-5), i(7), i(1), i(-2)).unwrap(),
+            Plane::new(i(2), i(0), i(-9), i(11)).unwrap(),
+            Plane::new(big.clone(), i(1), i(-1), i(5)).unwrap(),
+            Plane::new(i(3), &big + i(1), i(2), -big.clone()).unwrap(),
+            Plane::new(i(1 << 50), i(3 << 49), i(-(1 << 51)), i(7)).unwrap(),
+        ];
+        for a in &planes {
+            for b in &planes {
+                for c in &planes {
+                    assert_eq!(
+                        intersect_planes(a, b, c),
+                        intersect_planes_by_cramer(a, b, c)
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn small_and_big_plane_through_agree() {
+        // 2^45 is beyond the i128 path's 2^39 limit: both paths, same planes
+        let h = |x: i128, y: i128, z: i128, w: i128| Point::from_i128([x, y, z, w]).unwrap();
+        let s = 1i128 << 45;
+        let pts = [
+            h(1, 2, 3, 1),
+            h(-4, 5, 1, 1),
+            h(7, -1, 2, 3),
+            h(s + 1, 3, -s, 1),
+            h(5, s, 2, 7),
+            h(s, s + 3, 1, s - 1),
+        ];
+        for a in &pts {
+            for b in &pts {
+                for c in &pts {
+                    let p = plane_through(a, b, c);
+                    if let Some(p) = &p {
+                        for q in [a, b, c] {
+                            assert_eq!(side(p, q), Side::On);
+                        }
+                    }
+                    // same as the plane through the points scaled by 1 (big path untouched):
+                    // compare with the homogeneous minors computed in big integers
+                    let [ha, hb, hc] = [a, b, c].map(|p| p.homogeneous().clone());
+                    let minor = |cols: [usize; 3]| {
+                        det3_exact(&[&ha, &hb, &hc].map(|h| cols.map(|j| h[j].clone())))
+                    };
+                    let want = Plane::new(
+                        minor([1, 2, 3]),
+                        -minor([0, 2, 3]),
+                        minor([0, 1, 3]),
+                        minor([0, 1, 2]),
+                    );
+                    assert_eq!(p, want);
+                }
+            }
+        }
     }
 }

@@ -11,6 +11,7 @@
 //! snapped and by how much at most.
 
 use crate::number::{rational_from_f64, rational_to_f64, Int, Rational};
+use crate::point::Point;
 use dashu_int::ops::UnsignedAbs;
 use dashu_int::UBig;
 
@@ -98,6 +99,64 @@ pub fn shortest_decimal(x: f64, precision_f32: bool) -> Option<(usize, Rational)
         scale_by_power_of_ten(if negative { -m } else { m }, exp10)
     };
     Some((digits.len(), value))
+}
+
+/// Powers of ten exactly representable in `f64` (`10^0 ..= 10^22`).
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// `2^50`: below it `round(x · 10^k)` recovers the mantissa `m` of `x = m / 10^k`.
+const MANTISSA_LIMIT: f64 = 1_125_899_906_842_624.0;
+
+/// The shortest round-trip decimal of an `f64` as `(m, k)` meaning `m / 10^k`,
+/// found without formatting, when it has at most [`SHORT_DECIMAL_DIGITS`]
+/// significant digits and the search below applies (`None` otherwise, which
+/// sends the caller to [`shortest_decimal`]).
+///
+/// Why it is the shortest: `m / 10^k` is checked to round to `x` (both
+/// exactly representable, so the `f64` division is the correctly rounded
+/// parse of the decimal). Decimals of at most 15 significant digits near
+/// `x` are at least `10^-15 |x|` apart, more than the width (at most
+/// `2^-52 |x|`) of the set of reals that round to `x`; so at most one of them
+/// reads back as `x`, and the shortest round-trip decimal — which has no more
+/// digits than `m` — is this one. (For `|x| < 2^50` the ends of that set are
+/// dyadic numbers with more than 15 significant digits, so whether they
+/// count does not matter.)
+fn short_decimal_f64(x: f64) -> Option<(i64, u32)> {
+    if x.is_nan() || x.abs() >= MANTISSA_LIMIT {
+        return None;
+    }
+    for (k, &p) in POW10.iter().enumerate() {
+        let m = (x * p).round();
+        if m.abs() >= MANTISSA_LIMIT {
+            return None;
+        }
+        if m / p == x {
+            let mut mi = m as i64;
+            let mut k = k as u32;
+            // significant digits: strip trailing zeros (only possible at k = 0)
+            let mut stripped = mi;
+            while stripped != 0 && stripped % 10 == 0 {
+                stripped /= 10;
+            }
+            let digits = if stripped == 0 {
+                0
+            } else {
+                stripped.unsigned_abs().ilog10() as usize + 1
+            };
+            if digits > SHORT_DECIMAL_DIGITS {
+                return None;
+            }
+            while k > 0 && mi % 10 == 0 {
+                mi /= 10;
+                k -= 1;
+            }
+            return Some((mi, k));
+        }
+    }
+    None
 }
 
 /// A grid of exact multiples of a positive rational step.
@@ -188,6 +247,23 @@ impl CoordinateReader {
         snapped
     }
 
+    /// The exact point given to the file position `p` (finite coordinates):
+    /// the same as [`Point::from_rationals`] of [`CoordinateReader::read`]
+    /// of each coordinate, without big-number arithmetic for the usual
+    /// short decimals.
+    pub fn read_point(&mut self, p: [f64; 3]) -> Point {
+        if !self.precision_f32 {
+            if let [Some(a), Some(b), Some(c)] = p.map(short_decimal_f64) {
+                self.report.exact += 3;
+                let k = a.1.max(b.1).max(c.1);
+                let scale = |(m, e): (i64, u32)| m as i128 * 10i128.pow(k - e);
+                return Point::from_i128([scale(a), scale(b), scale(c), 10i128.pow(k)])
+                    .expect("w > 0");
+            }
+        }
+        Point::from_rationals(&p.map(|x| self.read(x)))
+    }
+
     /// What was taken exactly and what was snapped so far.
     pub fn report(&self) -> &SnapReport {
         &self.report
@@ -230,6 +306,54 @@ mod tests {
         assert!(r.report().max_displacement <= 2f64.powi(-26));
         assert_eq!(r.report().exact, 2);
         assert_eq!(r.report().snapped, 1);
+    }
+
+    #[test]
+    fn fast_points_agree_with_the_formatting_path() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -2.5,
+            0.1,
+            0.123456,
+            -0.999999,
+            1e-7,
+            1.5e-12,
+            3.25e-20,
+            123456.789,
+            1e12,
+            1e15,
+            123456789012.0,
+            1234567890123.0,
+            0.1234567890123,
+            2f64.powi(49),
+            2f64.powi(52) + 1.0,
+            std::f64::consts::PI,
+            1.0 / 3.0,
+            9.999999999999,
+            1e22,
+            5e-324,
+        ];
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..3000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let digits = (s % 9) as i32;
+            let m = ((s >> 8) % 2_000_001) as f64 - 1e6;
+            values.push(m / 10f64.powi(digits));
+            values.push(f64::from_bits(s >> 2));
+        }
+        let values: Vec<f64> = values.into_iter().filter(|v| v.is_finite()).collect();
+        for p in values.chunks(3).filter(|c| c.len() == 3) {
+            let p = [p[0], p[1], p[2]];
+            let mut fast = CoordinateReader::new(None, 1e6, false);
+            let mut slow = CoordinateReader::new(None, 1e6, false);
+            let want = Point::from_rationals(&p.map(|x| slow.read(x)));
+            assert_eq!(fast.read_point(p), want, "{p:?}");
+            assert_eq!(fast.report(), slow.report(), "{p:?}");
+        }
     }
 
     #[test]

@@ -17,11 +17,106 @@ pub struct Plane {
     approx: [f64; 4],
 }
 
+/// Greatest common divisor of two machine integers (binary algorithm, in
+/// `u64` when both fit).
+pub(crate) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    if a <= u64::MAX as u128 && b <= u64::MAX as u128 {
+        return gcd_u64(a as u64, b as u64) as u128;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+        if b <= u64::MAX as u128 && a <= u64::MAX as u128 {
+            return (gcd_u64(a as u64, b as u64) as u128) << shift;
+        }
+    }
+}
+
+/// Greatest common divisor of two `u64` (binary algorithm).
+pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+/// `values` divided by the gcd of their magnitudes (unchanged when all are 0).
+pub(crate) fn reduce_i128<const N: usize>(values: [i128; N]) -> [i128; N] {
+    let mut g = 0u128;
+    for v in values {
+        g = gcd_u128(g, v.unsigned_abs());
+        if g == 1 {
+            return values;
+        }
+    }
+    if g <= 1 {
+        return values;
+    }
+    // g divides every value, so the quotients are exact and no larger
+    values.map(|v| {
+        if v < 0 {
+            -((v.unsigned_abs() / g) as i128)
+        } else {
+            (v as u128 / g) as i128
+        }
+    })
+}
+
+/// Nearest `f64` of an `i128`.
+pub(crate) fn i128_to_f64(v: i128) -> f64 {
+    v as f64
+}
+
 impl Plane {
+    /// The plane `a x + b y + c z = d` with machine-integer coefficients
+    /// (normalized here); `None` when the normal is zero.
+    pub fn from_i128(a: i128, b: i128, c: i128, d: i128) -> Option<Plane> {
+        if a == 0 && b == 0 && c == 0 {
+            return None;
+        }
+        let k = reduce_i128([a, b, c, d]);
+        Some(Plane {
+            c: k.map(Int::from),
+            approx: k.map(i128_to_f64),
+        })
+    }
+
     /// The plane `a x + b y + c z = d`; `None` when the normal is zero.
     pub fn new(a: Int, b: Int, c: Int, d: Int) -> Option<Plane> {
         if a.is_zero() && b.is_zero() && c.is_zero() {
             return None;
+        }
+        let approx = [to_f64(&a), to_f64(&b), to_f64(&c), to_f64(&d)];
+        if let Some(k) = crate::predicates::exact_ints(&approx) {
+            return Plane::from_i128(k[0] as i128, k[1] as i128, k[2] as i128, k[3] as i128);
         }
         let mut k = [a, b, c, d];
         let g = gcd_all(&k);
@@ -96,6 +191,11 @@ impl Plane {
         if self.through_origin() {
             return None;
         }
+        // gcd(A, B, C, D) = 1 already: only the sign of w may need fixing
+        if let Some(k) = crate::predicates::exact_ints(&self.approx) {
+            let s = if k[3] < 0 { -1 } else { 1 };
+            return Some(Point::from_normalized_i64(k.map(|v| v * s)));
+        }
         Point::from_homogeneous(
             self.c[0].clone(),
             self.c[1].clone(),
@@ -134,6 +234,37 @@ impl Plane {
 
     /// The plane moved by the rational vector `t` (`n·x = d + n·t`).
     pub fn translated(&self, t: &[Rational; 3]) -> Plane {
+        if t.iter().all(|r| r == &Rational::ZERO) {
+            return self.clone();
+        }
+        // with t = p / q (q the lcm of the denominators):
+        // q n·x = q d + n·p, then normalized
+        let mut q = UBig::ONE;
+        for r in t {
+            let den = r.denominator();
+            if den != &UBig::ONE {
+                q = &q / dashu_int::ops::Gcd::gcd(&q, den) * den;
+            }
+        }
+        if q == UBig::ONE {
+            let [a, b, c, d] = &self.c;
+            let d = d + a * t[0].numerator() + b * t[1].numerator() + c * t[2].numerator();
+            return Plane::new(a.clone(), b.clone(), c.clone(), d).expect("normal is nonzero");
+        }
+        let q = Int::from(q);
+        let p = t.clone().map(|r| {
+            let (num, den) = r.into_parts();
+            num * (&q / Int::from(den))
+        });
+        let [a, b, c, d] = &self.c;
+        let d = d * &q + a * &p[0] + b * &p[1] + c * &p[2];
+        Plane::new(a * &q, b * &q, c * &q, d).expect("normal is nonzero")
+    }
+
+    /// [`Plane::translated`] by the definition (rational arithmetic); kept
+    /// to test the integer version against.
+    #[cfg(test)]
+    fn translated_by_rationals(&self, t: &[Rational; 3]) -> Plane {
         let n: [Rational; 3] = [0, 1, 2].map(|i| Rational::from(self.c[i].clone()));
         let d = Rational::from(self.c[3].clone()) + &n[0] * &t[0] + &n[1] * &t[1] + &n[2] * &t[2];
         Plane::from_rationals(&n, &d).expect("normal is nonzero")
@@ -192,5 +323,43 @@ mod tests {
         assert_eq!(p.dual_point().unwrap().to_string(), "(1/2, 0, 0)");
         assert_eq!(Plane::from_dual_point(&p.dual_point().unwrap()).unwrap(), p);
         assert!((p.distance_from_origin() - 2.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn machine_gcd_agrees_with_big_gcd() {
+        let cases: [[i128; 4]; 5] = [
+            [6, -9, 15, 0],
+            [1 << 100, 3 << 99, 0, -(5 << 98)],
+            [i64::MAX as i128 * 6, i64::MAX as i128 * 4, 2, 0],
+            [0, 0, 7, 14],
+            [(1 << 126) - 1, 3, 5, 7],
+        ];
+        for k in cases {
+            let fast = Plane::from_i128(k[0], k[1], k[2], k[3]).unwrap();
+            let big = k.map(Int::from);
+            let g = Int::from(gcd_all(&big));
+            let want = big.map(|v| v / &g);
+            assert_eq!(fast.coefficients(), &want, "{k:?}");
+            assert_eq!(fast.approx(), &want.each_ref().map(to_f64));
+        }
+    }
+
+    #[test]
+    fn translation_by_integers_and_rationals() {
+        use crate::number::parse_rational;
+        let p = Plane::new(3.into(), (-6).into(), 9.into(), 4.into()).unwrap();
+        let r = |s: &str| parse_rational(s).unwrap();
+        for t in [
+            [r("0"), r("0"), r("0")],
+            [r("1"), r("-2"), r("5")],
+            [r("1/3"), r("-2/7"), r("5")],
+            [r("123456789123456789/2"), r("1/3"), r("-1/6")],
+        ] {
+            assert_eq!(p.translated(&t), p.translated_by_rationals(&t));
+            assert_eq!(
+                p.flipped().translated(&t),
+                p.flipped().translated_by_rationals(&t)
+            );
+        }
     }
 }

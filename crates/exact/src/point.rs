@@ -23,6 +23,10 @@ impl Point {
         if w.is_zero() {
             return None;
         }
+        let approx = [to_f64(&x), to_f64(&y), to_f64(&z), to_f64(&w)];
+        if let Some(k) = crate::predicates::exact_ints(&approx) {
+            return Point::from_i128(k.map(i128::from));
+        }
         let mut h = [x, y, z, w];
         if h[3] < Int::ZERO {
             for v in &mut h {
@@ -37,6 +41,35 @@ impl Point {
             }
         }
         Some(Point::from_normalized(h))
+    }
+
+    /// The point with machine-integer homogeneous coordinates `[x, y, z, w]`
+    /// (normalized here); `None` when `w == 0`.
+    pub fn from_i128(h: [i128; 4]) -> Option<Point> {
+        if h[3] == 0 {
+            return None;
+        }
+        let s = if h[3] < 0 { -1 } else { 1 };
+        let k = crate::plane::reduce_i128(h.map(|v| v * s));
+        Some(Point {
+            h: k.map(Int::from),
+            approx: k.map(crate::plane::i128_to_f64),
+        })
+    }
+
+    /// The point of already normalized homogeneous integers (gcd 1, `w > 0`).
+    pub(crate) fn from_normalized_i64(h: [i64; 4]) -> Point {
+        debug_assert!(h[3] > 0);
+        Point {
+            h: h.map(Int::from),
+            approx: h.map(|v| v as f64),
+        }
+    }
+
+    /// The homogeneous integers as `i64` when all are below `2^53` in
+    /// magnitude (read exactly from the cached `f64`s), else `None`.
+    pub fn small_homogeneous(&self) -> Option<[i64; 4]> {
+        crate::predicates::exact_ints(&self.approx)
     }
 
     fn from_normalized(h: [Int; 4]) -> Point {
@@ -132,6 +165,15 @@ impl Point {
 
     /// The point moved by the rational vector `d`.
     pub fn translated(&self, d: &[Rational; 3]) -> Point {
+        if d.iter().all(|r| r == &Rational::ZERO) {
+            return self.clone();
+        }
+        if d.iter().all(|r| r.denominator() == &UBig::ONE) {
+            // (x + d w, w) keeps gcd(x, y, z, w) = 1
+            let [x, y, z, w] = &self.h;
+            let m = |v: &Int, r: &Rational| v + r.numerator() * w;
+            return Point::from_normalized([m(x, &d[0]), m(y, &d[1]), m(z, &d[2]), w.clone()]);
+        }
         let c = self.coords();
         Point::from_rationals(&[&c[0] + &d[0], &c[1] + &d[1], &c[2] + &d[2]])
     }
@@ -189,5 +231,29 @@ mod tests {
         assert_eq!(p.homogeneous()[3], Int::from(6));
         assert_eq!(p.to_string(), "(1/2, 1/3, -5)");
         assert_eq!(p.cmp_lex(&Point::from_ints(0, 9, 9)), Ordering::Greater);
+        let q = Point::from_i128([-4, 8, 0, -6]).unwrap();
+        assert_eq!(q.to_string(), "(2/3, -4/3, 0)");
+        assert_eq!(q.homogeneous(), &[2, -4, 0, 3].map(Int::from));
+        assert_eq!(q.small_homogeneous(), Some([2, -4, 0, 3]));
+        assert!(Point::from_i128([1, 2, 3, 0]).is_none());
+    }
+
+    #[test]
+    fn translations_agree_with_rational_arithmetic() {
+        let r = |s: &str| parse_rational(s).unwrap();
+        let p = Point::from_rationals(&[r("1/2"), r("-7/3"), r("5")]);
+        for d in [
+            [r("0"), r("0"), r("0")],
+            [r("3"), r("-1"), r("0")],
+            [r("1/2"), r("1/3"), r("-1/6")],
+        ] {
+            let c = p.coords();
+            let want = Point::from_rationals(&[&c[0] + &d[0], &c[1] + &d[1], &c[2] + &d[2]]);
+            assert_eq!(p.translated(&d), want);
+            assert_eq!(
+                p.translated(&d).homogeneous_approx(),
+                want.homogeneous_approx()
+            );
+        }
     }
 }

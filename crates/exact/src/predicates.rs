@@ -60,6 +60,35 @@ pub enum Side {
 /// Unit roundoff of `f64`.
 const U: f64 = f64::EPSILON / 2.0;
 
+/// `2^53`: every `f64` of smaller magnitude that approximates an integer to
+/// nearest *is* that integer (integers up to `2^53` are representable, and
+/// rounding is monotone, so a larger integer never rounds below `2^53`).
+const EXACT_F64_LIMIT: f64 = 9_007_199_254_740_992.0;
+
+/// The integers whose nearest `f64`s are `approx`, when all of them are
+/// smaller than `limit ≤ 2^53` in magnitude (then the `f64`s are exact).
+pub(crate) fn small_ints<const N: usize>(approx: &[f64; N], limit: f64) -> Option<[i64; N]> {
+    debug_assert!(limit <= EXACT_F64_LIMIT);
+    if approx.iter().all(|v| v.abs() < limit) {
+        Some(approx.map(|v| v as i64))
+    } else {
+        None
+    }
+}
+
+/// The integers of [`small_ints`] below `2^53`.
+pub(crate) fn exact_ints<const N: usize>(approx: &[f64; N]) -> Option<[i64; N]> {
+    small_ints(approx, EXACT_F64_LIMIT)
+}
+
+fn sign_i128(v: i128) -> Sign {
+    match v.cmp(&0) {
+        std::cmp::Ordering::Less => Sign::Negative,
+        std::cmp::Ordering::Equal => Sign::Zero,
+        std::cmp::Ordering::Greater => Sign::Positive,
+    }
+}
+
 /// Decides the sign of `value` when its rounding error is at most `bound`.
 fn filtered(value: f64, bound: f64) -> Option<Sign> {
     if !value.is_finite() || !bound.is_finite() {
@@ -100,6 +129,12 @@ pub fn side_sign(plane: &Plane, p: &Point) -> Sign {
     if let Some(s) = filtered(value, 12.0 * U * perm) {
         return s;
     }
+    // exact in i128 when every integer is below 2^53: four products below
+    // 2^106 and their sum below 2^108
+    if let (Some(c), Some(h)) = (exact_ints(a), exact_ints(x)) {
+        let m = |i: usize| c[i] as i128 * h[i] as i128;
+        return sign_i128(m(0) + m(1) + m(2) - m(3));
+    }
     let c = plane.coefficients();
     let h = p.homogeneous();
     Sign::of(&(&c[0] * &h[0] + &c[1] * &h[1] + &c[2] * &h[2] - &c[3] * &h[3]))
@@ -136,6 +171,13 @@ fn orient3d_integral(a: &Point, b: &Point, c: &Point, d: &Point) -> Sign {
     if let Some(s) = filtered(value, 24.0 * U * perm) {
         return s;
     }
+    // exact in i128 when every coordinate is below 2^39 (differences below
+    // 2^40, |det| ≤ 6·2^120)
+    let small = [a, b, c, d].map(|p| small_ints(p.homogeneous_approx(), SMALL_DIFF_LIMIT));
+    if let [Some(pa), Some(pb), Some(pc), Some(pd)] = small {
+        let r = [pb, pc, pd].map(|q| [0, 1, 2].map(|k| q[k] as i128 - pa[k] as i128));
+        return sign_i128(det3_i128(&r));
+    }
     let ha = a.homogeneous();
     let r = [b, c, d].map(|p| {
         let h = p.homogeneous();
@@ -171,11 +213,31 @@ pub fn orient2d_in_plane(a: &Point, b: &Point, c: &Point, axis: usize) -> Sign {
     if let Some(s) = filtered(value, 16.0 * U * perm) {
         return s;
     }
+    // exact in i128 when every entry is below 2^40 (|det| ≤ 6·2^120)
+    let small = [a, b, c].map(|p| small_ints(p.homogeneous_approx(), SMALL_DET3_LIMIT));
+    if let [Some(x), Some(y), Some(z)] = small {
+        let r = [x, y, z].map(|q| [q[i] as i128, q[j] as i128, q[3] as i128]);
+        return sign_i128(det3_i128(&r));
+    }
     let rows = [a, b, c].map(|p| {
         let h = p.homogeneous();
         [h[i].clone(), h[j].clone(), h[3].clone()]
     });
     Sign::of(&det3_exact(&rows))
+}
+
+/// Entries below this (`2^40`) keep a 3×3 determinant within `i128`.
+pub(crate) const SMALL_DET3_LIMIT: f64 = 1_099_511_627_776.0;
+
+/// Coordinates below this (`2^39`) keep differences below [`SMALL_DET3_LIMIT`].
+pub(crate) const SMALL_DIFF_LIMIT: f64 = 549_755_813_888.0;
+
+/// 3×3 determinant in `i128`; the caller keeps entries below `2^40` in
+/// magnitude (then each product is below `2^120` and the sum below `2^123`).
+pub fn det3_i128(m: &[[i128; 3]; 3]) -> i128 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
 fn det3(m: &[[f64; 3]; 3]) -> f64 {

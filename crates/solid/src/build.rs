@@ -286,6 +286,10 @@ fn face_planes(
                 line: soup.line(f),
                 reason: "all its vertices lie on one line".into(),
             })?;
+            if vs.len() == 3 {
+                // the plane was constructed exactly through these three points
+                return Ok(Ok(plane));
+            }
             Ok(
                 match vs.iter().find(|&&v| side(&plane, &points[v]) != Side::On) {
                     None => Ok(plane),
@@ -457,12 +461,12 @@ fn orient(
         }
     }
     // outward: signed volume per component and nesting depth
-    let volumes: Vec<Rational> = components
+    let volumes: Vec<Sign> = components
         .iter()
-        .map(|c| six_volume(c.iter().map(|&p| polys[p].verts.as_slice()), points))
+        .map(|c| volume_sign(c.iter().map(|&p| polys[p].verts.as_slice()), points))
         .collect();
     for (c, v) in volumes.iter().enumerate() {
-        if *v == Rational::ZERO {
+        if *v == Sign::Zero {
             return Err(SolidError::ZeroVolume { shell: c });
         }
     }
@@ -480,7 +484,7 @@ fn orient(
                 })
                 .count()
         };
-        let positive = volumes[c] > Rational::ZERO;
+        let positive = volumes[c] == Sign::Positive;
         reverse[c] = positive != (depth % 2 == 0);
     }
     let mut flipped = 0;
@@ -503,6 +507,80 @@ fn orient(
 /// The fan triangles of a polygon.
 pub(crate) fn fan(vs: &[usize]) -> impl Iterator<Item = [usize; 3]> + '_ {
     (1..vs.len() - 1).map(move |k| [vs[0], vs[k], vs[k + 1]])
+}
+
+/// The sign of the volume enclosed by the polygons (exact).
+fn volume_sign<'a>(polys: impl Iterator<Item = &'a [usize]> + Clone, points: &[Point]) -> Sign {
+    if let Some(s) = volume_sign_small(polys.clone(), points) {
+        return s;
+    }
+    let v = six_volume(polys, points);
+    if v == Rational::ZERO {
+        Sign::Zero
+    } else if v > Rational::ZERO {
+        Sign::Positive
+    } else {
+        Sign::Negative
+    }
+}
+
+/// [`volume_sign`] in `i128`: the points scaled by the lcm `L` of their
+/// denominators have integer coordinates, and `L³` times six times the
+/// volume is the sum of the fan triangles' 3×3 determinants. `None` when
+/// `L` or a scaled coordinate reaches `2^40`, or the sum would overflow.
+fn volume_sign_small<'a>(
+    polys: impl Iterator<Item = &'a [usize]>,
+    points: &[Point],
+) -> Option<Sign> {
+    const LIMIT: i64 = 1 << 40;
+    let polys: Vec<&[usize]> = polys.collect();
+    let mut l: i64 = 1;
+    for vs in &polys {
+        for &v in vs.iter() {
+            let w = points[v].small_homogeneous()?[3];
+            if l % w != 0 {
+                l = (l / gcd_i64(l, w)).checked_mul(w)?;
+                if l >= LIMIT {
+                    return None;
+                }
+            }
+        }
+    }
+    let scale = |v: usize| -> Option<[i128; 3]> {
+        let h = points[v].small_homogeneous()?;
+        let f = l / h[3];
+        let mut x = [0i128; 3];
+        for i in 0..3 {
+            let c = h[i].checked_mul(f)?;
+            if c.abs() >= LIMIT {
+                return None;
+            }
+            x[i] = c as i128;
+        }
+        Some(x)
+    };
+    let mut sum: i128 = 0;
+    for vs in polys {
+        let a = scale(vs[0])?;
+        for k in 1..vs.len() - 1 {
+            let m = [a, scale(vs[k])?, scale(vs[k + 1])?];
+            // entries below 2^40: each determinant below 2^123
+            sum = sum.checked_add(steinitz_exact::predicates::det3_i128(&m))?;
+        }
+    }
+    Some(match sum.cmp(&0) {
+        std::cmp::Ordering::Less => Sign::Negative,
+        std::cmp::Ordering::Equal => Sign::Zero,
+        std::cmp::Ordering::Greater => Sign::Positive,
+    })
+}
+
+fn gcd_i64(a: i64, b: i64) -> i64 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a as i64
 }
 
 /// Six times the signed volume enclosed by the polygons (exact).

@@ -55,12 +55,7 @@ impl Soup {
             max_abs = p.iter().fold(max_abs, |m, c| m.max(c.abs()));
         }
         let mut reader = CoordinateReader::new(grid, max_abs, precision_f32);
-        let points = positions
-            .iter()
-            .map(|p| {
-                Point::from_rationals(&[reader.read(p[0]), reader.read(p[1]), reader.read(p[2])])
-            })
-            .collect();
+        let points = positions.iter().map(|&p| reader.read_point(p)).collect();
         let face_lines = if face_lines.len() == faces.len() {
             face_lines
         } else {
