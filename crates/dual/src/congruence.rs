@@ -76,6 +76,9 @@ pub struct Congruence {
 /// it true a reflection is accepted as well, but a rotation is preferred
 /// when both exist (so `proper` is false only for chiral pairs).
 pub fn congruence(a: &Solid, b: &Solid, allow_mirror: bool) -> Option<Congruence> {
+    if !same_sizes(a, b) {
+        return None;
+    }
     let mut interner = Interner::default();
     let ia = Invariants::new(a, &mut interner);
     let ib = Invariants::new(b, &mut interner);
@@ -100,6 +103,9 @@ pub fn congruence(a: &Solid, b: &Solid, allow_mirror: bool) -> Option<Congruence
 /// isomorphism of their oriented surfaces, faces and holes included;
 /// orientation reversing ones too when `allow_mirror`), ignoring geometry.
 pub fn combinatorially_equivalent(a: &Solid, b: &Solid, allow_mirror: bool) -> bool {
+    if !same_sizes(a, b) {
+        return false;
+    }
     let mut interner = Interner::default();
     let ia = Invariants::combinatorial(a, &mut interner);
     let ib = Invariants::combinatorial(b, &mut interner);
@@ -139,6 +145,15 @@ pub fn symmetry_count(a: &Solid, allow_mirror: bool) -> usize {
         }
     }
     count
+}
+
+/// Same numbers of vertices, edges, faces, inner loops and shells.
+fn same_sizes(a: &Solid, b: &Solid) -> bool {
+    a.vertices().len() == b.vertices().len()
+        && a.edges().len() == b.edges().len()
+        && a.faces().len() == b.faces().len()
+        && a.inner_loops() == b.inner_loops()
+        && a.shells().len() == b.shells().len()
 }
 
 fn orientations(allow_mirror: bool) -> &'static [bool] {
@@ -318,12 +333,7 @@ impl Invariants {
 
     /// Same element counts and class histograms.
     fn same_counts(&self, other: &Invariants, a: &Solid, b: &Solid) -> bool {
-        if a.vertices().len() != b.vertices().len()
-            || a.edges().len() != b.edges().len()
-            || a.faces().len() != b.faces().len()
-            || a.shells().len() != b.shells().len()
-            || self.components != other.components
-        {
+        if !same_sizes(a, b) || self.components != other.components {
             return false;
         }
         let sorted = |v: &[u32]| {

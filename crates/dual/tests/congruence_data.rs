@@ -290,9 +290,13 @@ fn combinatorially_equal_convex_solids_are_not_congruent() {
             let (na, a) = &solids[i];
             let (nb, b) = &solids[j];
             let same = combinatorially_equivalent(a, b, true);
-            // cross-check with the graph crate (Whitney: one embedding up to mirror)
-            let graphs = polyhedral_isomorphic(&vertex_graph(a), &vertex_graph(b)).unwrap();
-            assert_eq!(same, graphs, "{na} {nb}");
+            if a.vertices().len() == b.vertices().len() && a.edges().len() == b.edges().len() {
+                // cross-check with the graph crate (Whitney: one embedding up to mirror)
+                let graphs = polyhedral_isomorphic(&vertex_graph(a), &vertex_graph(b)).unwrap();
+                assert_eq!(same, graphs, "{na} {nb}");
+            } else {
+                assert!(!same);
+            }
             let congruent = congruence(a, b, true);
             if (na.as_str(), nb.as_str()) == ("icosidodecahedron.off", "johnson34.off") {
                 // a defect of the data: polymake's johnson34 (pentagonal
@@ -308,10 +312,16 @@ fn combinatorially_equal_convex_solids_are_not_congruent() {
             }
         }
     }
-    eprintln!("combinatorially equal pairs: {isomorphic:?}");
+    eprintln!("combinatorially equal, not congruent: {isomorphic:?}");
+    // Another defect of the data: johnson30.off (meant as the pentagonal
+    // orthobicupola) holds a pentagonal gyrobicupola like johnson31.off, in
+    // another orientation. In floats the two are congruent (pairwise
+    // distances agree to 5e-16), but each file's irrational coordinates
+    // were rounded in its own orientation, so the exact solids imported
+    // from them are not congruent, and `congruence` says so.
     assert!(
-        !isomorphic.is_empty(),
-        "the Johnson solids contain combinatorially equal pairs"
+        isomorphic.contains(&"johnson30.off~johnson31.off".to_string()),
+        "{isomorphic:?}"
     );
 }
 
