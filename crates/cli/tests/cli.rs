@@ -275,6 +275,38 @@ fn primitives_transform_and_pictures() {
     assert!(o.status.success(), "{}", stderr(&o));
     let (w, _) = info_json(&turned);
     assert_eq!(w["volume"], v["volume"]);
+    let o = run(&["congruent", p.to_str().unwrap(), turned.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}{}", stdout(&o), stderr(&o));
+    assert!(
+        stdout(&o).contains("proper") && stdout(&o).contains("exactly rational"),
+        "{}",
+        stdout(&o)
+    );
+    let stretched = dir.join("stretched.json");
+    assert!(run(&[
+        "primitive",
+        "prism",
+        "--sides",
+        "6",
+        "--radius",
+        "2",
+        "--height",
+        "4",
+        "-o",
+        stretched.to_str().unwrap()
+    ])
+    .status
+    .success());
+    assert_eq!(
+        run(&[
+            "congruent",
+            p.to_str().unwrap(),
+            stretched.to_str().unwrap()
+        ])
+        .status
+        .code(),
+        Some(1)
+    );
     let png = dir.join("p.png");
     let o = run(&[
         "render",
