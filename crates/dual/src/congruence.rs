@@ -69,6 +69,35 @@ pub struct Congruence {
     pub exact: Option<Motion>,
 }
 
+impl Congruence {
+    /// The rotation as an axis (unit vector) and an angle in degrees in
+    /// `[0, 180]`, for display. For a mirror motion (`proper` false) this is
+    /// the rotation `−R`: the motion is that rotation followed by the point
+    /// reflection `x ↦ −x` (then the translation). The axis is arbitrary
+    /// (`[0, 0, 1]`) for the identity.
+    pub fn axis_angle(&self) -> ([f64; 3], f64) {
+        let sign = if self.proper { 1.0 } else { -1.0 };
+        let r = self.rotation.map(|row| row.map(|e| sign * e));
+        let trace = r[0][0] + r[1][1] + r[2][2];
+        let angle = ((trace - 1.0) / 2.0).clamp(-1.0, 1.0).acos();
+        let skew = [r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]];
+        let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let axis = if norm(skew) > 1e-6 {
+            skew.map(|c| c / norm(skew))
+        } else if trace > 0.0 {
+            [0.0, 0.0, 1.0]
+        } else {
+            // a half turn: R + I = 2 a aᵀ, take its largest column
+            let k = (0..3)
+                .max_by(|&i, &j| r[i][i].total_cmp(&r[j][j]))
+                .unwrap_or(0);
+            let col = [0, 1, 2].map(|i| r[i][k] + if i == k { 1.0 } else { 0.0 });
+            col.map(|c| c / norm(col))
+        };
+        (axis, angle.to_degrees())
+    }
+}
+
 /// Decides whether `a` and `b` are congruent and returns a motion mapping `a`
 /// onto `b`, or `None`.
 ///
@@ -805,5 +834,161 @@ fn image_position(base: usize, k: usize, deg: usize, mirror: bool) -> usize {
         (base + deg - k % deg) % deg
     } else {
         (base + k) % deg
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use steinitz_exact::number::parse_rational;
+    use steinitz_solid::primitives::cuboid;
+
+    fn q(s: &str) -> Rational {
+        parse_rational(s).unwrap()
+    }
+
+    fn unit_box(hi: [&str; 3]) -> Solid {
+        cuboid([q("0"), q("0"), q("0")], hi.map(q)).unwrap()
+    }
+
+    #[test]
+    fn rotations_step_backwards_when_mirrored() {
+        assert_eq!(image_position(2, 1, 5, false), 3);
+        assert_eq!(image_position(2, 1, 5, true), 1);
+        assert_eq!(image_position(0, 4, 5, true), 1);
+        assert_eq!(image_position(4, 3, 5, false), 2);
+    }
+
+    #[test]
+    fn inverse_of_rational_matrices() {
+        let m = [["2", "1", "0"], ["0", "1", "3"], ["1", "0", "1"]].map(|r| r.map(q));
+        let inv = inverse(&m).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                let dot = &m[i][0] * &inv[0][j] + &m[i][1] * &inv[1][j] + &m[i][2] * &inv[2][j];
+                assert_eq!(
+                    dot,
+                    if i == j {
+                        Rational::ONE
+                    } else {
+                        Rational::ZERO
+                    }
+                );
+            }
+        }
+        let singular = [["1", "2", "3"], ["2", "4", "6"], ["0", "1", "1"]].map(|r| r.map(q));
+        assert!(inverse(&singular).is_none());
+    }
+
+    #[test]
+    fn box_edges_are_convex_with_right_angles() {
+        let b = unit_box(["1", "2", "3"]);
+        let mut lengths = Vec::new();
+        for e in b.edges() {
+            let (len2, cos2, turn) = edge_key(&b, e.vertices, e.faces);
+            assert_eq!(cos2, Rational::ZERO);
+            assert_eq!(turn, Sign::Positive);
+            lengths.push(len2);
+        }
+        lengths.sort();
+        let want: Vec<Rational> = ["1", "1", "1", "1", "4", "4", "4", "4", "9", "9", "9", "9"]
+            .map(q)
+            .into();
+        assert_eq!(lengths, want);
+    }
+
+    #[test]
+    fn reflex_edges_are_told_from_convex_ones() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/data/openscad/lshape.off"
+        );
+        let raw = steinitz_io::read_mesh(std::path::Path::new(path)).unwrap();
+        let faces = raw
+            .faces
+            .iter()
+            .map(|f| f.iter().map(|&i| i as usize).collect())
+            .collect();
+        let (soup, _) = steinitz_solid::Soup::from_f64(
+            &raw.positions,
+            faces,
+            raw.face_lines.clone(),
+            &raw.vertex_lines,
+            false,
+            None,
+        )
+        .unwrap();
+        let l = steinitz_solid::build_solid(&soup, &Default::default())
+            .unwrap()
+            .0;
+        let turns: Vec<Sign> = l
+            .edges()
+            .iter()
+            .map(|e| edge_key(&l, e.vertices, e.faces).2)
+            .collect();
+        assert_eq!(turns.iter().filter(|&&t| t == Sign::Negative).count(), 1);
+        assert!(turns.iter().all(|&t| t != Sign::Zero));
+    }
+
+    #[test]
+    fn affine_frames_skip_degenerate_choices() {
+        let pts = [
+            (0, 0, 0),
+            (1, 0, 0),
+            (2, 0, 0),
+            (0, 1, 0),
+            (1, 1, 0),
+            (0, 0, 5),
+        ]
+        .map(|(x, y, z)| Point::from_ints(x, y, z));
+        assert_eq!(affine_frame(&pts, &[0, 1, 2, 3, 4, 5]), Some([0, 1, 3, 5]));
+        assert_eq!(affine_frame(&pts, &[0, 1, 2, 3, 4]), None);
+    }
+
+    /// A tetrahedron with six different edge lengths: no symmetry.
+    fn scalene_tetrahedron() -> Solid {
+        let pts = [(0, 0, 0), (1, 0, 0), (0, 2, 0), (0, 0, 3)]
+            .map(|(x, y, z)| Point::from_ints(x, y, z))
+            .to_vec();
+        let faces = vec![vec![0, 2, 1], vec![0, 1, 3], vec![0, 3, 2], vec![1, 2, 3]];
+        let soup = steinitz_solid::Soup::new(pts, faces);
+        steinitz_solid::build_solid(&soup, &Default::default())
+            .unwrap()
+            .0
+    }
+
+    #[test]
+    fn quarter_and_half_turns_are_reported_with_axis_and_angle() {
+        let a = scalene_tetrahedron();
+        assert_eq!(symmetry_count(&a, true), 1);
+        let m = Motion::from_quaternion([q("1"), q("0"), q("0"), q("1")]).unwrap();
+        let c = congruence(&a, &m.apply_to_solid(&a).unwrap(), false).unwrap();
+        assert_eq!(c.exact.as_ref(), Some(&m));
+        let (axis, angle) = c.axis_angle();
+        assert!((angle - 90.0).abs() < 1e-9, "{angle}");
+        assert!((axis[2] - 1.0).abs() < 1e-9, "{axis:?}");
+        let h = Motion::from_quaternion([q("0"), q("1"), q("0"), q("0")]).unwrap();
+        let c = congruence(&a, &h.apply_to_solid(&a).unwrap(), false).unwrap();
+        let (axis, angle) = c.axis_angle();
+        assert!((angle - 180.0).abs() < 1e-9, "{angle}");
+        assert!((axis[0].abs() - 1.0).abs() < 1e-9, "{axis:?}");
+        // mirrored in the plane z = 0: −R is the half turn about z
+        let mut flip = Motion::identity();
+        flip.matrix[2][2] = q("-1");
+        let c = congruence(&a, &flip.apply_to_solid(&a).unwrap(), true).unwrap();
+        assert!(!c.proper);
+        let (axis, angle) = c.axis_angle();
+        assert!((angle - 180.0).abs() < 1e-9, "{angle}");
+        assert!((axis[2].abs() - 1.0).abs() < 1e-9, "{axis:?}");
+        assert!(congruence(&a, &flip.apply_to_solid(&a).unwrap(), false).is_none());
+    }
+
+    #[test]
+    fn different_sizes_are_rejected_before_any_work() {
+        let a = unit_box(["1", "1", "1"]);
+        let b = unit_box(["1", "1", "2"]);
+        assert!(congruence(&a, &b, true).is_none());
+        assert!(combinatorially_equivalent(&a, &b, false));
+        assert_eq!(symmetry_count(&b, true), 16);
     }
 }
