@@ -73,6 +73,18 @@ fn face_size_histogram(s: &steinitz_solid::Solid) -> Value {
     json!(h)
 }
 
+/// An exact rational for reading: itself when short, else its value to 10
+/// digits with the size of the exact form (the JSON report has it whole).
+fn short(exact: &str) -> String {
+    if exact.len() <= 40 {
+        return exact.to_string();
+    }
+    let value = steinitz_exact::number::parse_rational(exact)
+        .map(|r| rational_to_f64(&r))
+        .unwrap_or(f64::NAN);
+    format!("≈{value:.10e} (exact: {} digits)", exact.len())
+}
+
 fn print_text(path: &Path, v: &Value) {
     println!(
         "{}  ({})",
@@ -92,13 +104,14 @@ fn print_text(path: &Path, v: &Value) {
             "FAILS"
         }
     );
-    println!(
-        "  volume    {} (≈ {})",
-        v["volume"].as_str().unwrap_or(""),
-        v["volume_approx"]
-    );
+    let volume = v["volume"].as_str().unwrap_or("");
+    if volume.len() <= 40 {
+        println!("  volume    {volume} (≈ {})", v["volume_approx"]);
+    } else {
+        println!("  volume    {}", short(volume));
+    }
     if let Some(c) = v["centroid"].as_array() {
-        let c: Vec<&str> = c.iter().filter_map(Value::as_str).collect();
+        let c: Vec<String> = c.iter().filter_map(Value::as_str).map(short).collect();
         println!("  centroid  ({})", c.join(", "));
     }
     println!(
@@ -110,6 +123,7 @@ fn print_text(path: &Path, v: &Value) {
             .map(|a| {
                 a.iter()
                     .filter_map(Value::as_str)
+                    .map(short)
                     .collect::<Vec<_>>()
                     .join(", ")
             })
