@@ -863,19 +863,10 @@ mod tests {
     fn inverse_of_rational_matrices() {
         let m = [["2", "1", "0"], ["0", "1", "3"], ["1", "0", "1"]].map(|r| r.map(q));
         let inv = inverse(&m).unwrap();
-        for i in 0..3 {
-            for j in 0..3 {
-                let dot = &m[i][0] * &inv[0][j] + &m[i][1] * &inv[1][j] + &m[i][2] * &inv[2][j];
-                assert_eq!(
-                    dot,
-                    if i == j {
-                        Rational::ONE
-                    } else {
-                        Rational::ZERO
-                    }
-                );
-            }
-        }
+        let product: [[Rational; 3]; 3] = [0, 1, 2].map(|i| {
+            [0, 1, 2].map(|j| &m[i][0] * &inv[0][j] + &m[i][1] * &inv[1][j] + &m[i][2] * &inv[2][j])
+        });
+        assert_eq!(product, Motion::identity().matrix);
         let singular = [["1", "2", "3"], ["2", "4", "6"], ["0", "1", "1"]].map(|r| r.map(q));
         assert!(inverse(&singular).is_none());
     }
