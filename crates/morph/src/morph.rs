@@ -4,7 +4,7 @@ use std::time::{Duration, Instant};
 
 use crate::error::MorphError;
 use crate::induce::{induce, SurfacePoint};
-use crate::overlay::{self, MergedEdge, Origin};
+use crate::overlay::{self, Along, MergedEdge, Origin};
 use crate::shape::Shape;
 use crate::sphere::{det_sign, Centred};
 use crate::topology::Topology;
@@ -79,8 +79,16 @@ pub struct Morph {
     pub merged_faces: Vec<[usize; 3]>,
     /// The merged map's faces before triangulation.
     pub merged_polygons: Vec<Vec<usize>>,
+    /// Per merged polygon: the triangle of A and the triangle of B it lies in.
+    pub polygon_triangles: Vec<[usize; 2]>,
+    /// Per merged triangle: the merged polygon it comes from.
+    pub triangle_polygon: Vec<usize>,
     /// The merged graph's edges, each a piece of an edge of A or of B.
     pub merged_edges: Vec<MergedEdge>,
+    /// Per merged edge: whether the input edge it is a piece of is a crease
+    /// of its solid (its two triangles are not coplanar; decided in floating
+    /// point, for pictures only).
+    pub creases: Vec<bool>,
     /// What each merged vertex is (a vertex of A, of B, or a crossing).
     pub origins: Vec<Origin>,
     /// The point of A each merged vertex stands for.
@@ -143,6 +151,79 @@ fn clearance(points: &[SurfacePoint]) -> f64 {
             SurfacePoint::Face { bary, .. } => bary.iter().copied().fold(1.0, f64::min),
         })
         .fold(1.0, f64::min)
+}
+
+/// Which triangles hold a vertex, an edge point or a face point.
+struct Holders<'a> {
+    topo: &'a Topology,
+    around: Vec<Vec<usize>>,
+}
+
+impl<'a> Holders<'a> {
+    fn new(topo: &'a Topology) -> Holders<'a> {
+        let mut around = vec![Vec::new(); topo.rotation.len()];
+        for (f, t) in topo.triangles.iter().enumerate() {
+            for &v in t {
+                around[v].push(f);
+            }
+        }
+        Holders { topo, around }
+    }
+
+    fn of(&self, p: SurfacePoint) -> Vec<usize> {
+        match p {
+            SurfacePoint::Vertex(i) => self.around[i].clone(),
+            SurfacePoint::Edge { ends, .. } => self.around[ends[0]]
+                .iter()
+                .copied()
+                .filter(|f| self.topo.triangles[*f].contains(&ends[1]))
+                .collect(),
+            SurfacePoint::Face { triangle, .. } => vec![triangle],
+        }
+    }
+
+    /// The one triangle holding all the points, if there is exactly one.
+    fn common(&self, mut points: impl Iterator<Item = SurfacePoint>) -> Option<usize> {
+        let mut set = self.of(points.next()?);
+        for p in points {
+            let other = self.of(p);
+            set.retain(|f| other.contains(f));
+        }
+        (set.len() == 1).then(|| set[0])
+    }
+}
+
+/// Per edge of a solid: whether its two triangles are not coplanar (the
+/// angle between their normals exceeds about 0.06°).
+fn creases(pos: &[[f64; 3]], topo: &Topology) -> Vec<bool> {
+    let normal = |t: [usize; 3]| {
+        let [a, b, c] = t.map(|i| pos[i]);
+        let (u, v) = (
+            [0, 1, 2].map(|k| b[k] - a[k]),
+            [0, 1, 2].map(|k| c[k] - a[k]),
+        );
+        let n = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        n.map(|x| x / l)
+    };
+    let normals: Vec<[f64; 3]> = topo.triangles.iter().map(|&t| normal(t)).collect();
+    let mut crease = vec![true; topo.edges.len()];
+    for (f, t) in topo.triangles.iter().enumerate() {
+        for k in 0..3 {
+            let g = topo.across[f][k];
+            let (n, m) = (normals[f], normals[g]);
+            let c = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
+            if c > 1.0 - 5e-7 {
+                crease[topo.side_edge[f][k]] = false;
+            }
+        }
+        let _ = t;
+    }
+    crease
 }
 
 fn bad(shape: &Shape, reason: String) -> MorphError {
@@ -247,11 +328,28 @@ pub fn morph_shapes(a: &Shape, b: &Shape) -> Result<Morph, MorphError> {
     let convex_a = eval(&on_a, &centred_a, &ta.triangles);
     let convex_b = eval(&on_b, &centred_b, &tb.triangles);
     let mut merged_faces = Vec::new();
-    for p in &map.polygons {
+    let mut triangle_polygon = Vec::new();
+    for (k, p) in map.polygons.iter().enumerate() {
         for i in 1..p.len() - 1 {
             merged_faces.push([p[0], p[i], p[i + 1]]);
+            triangle_polygon.push(k);
         }
     }
+    let holder_a = Holders::new(&ta);
+    let holder_b = Holders::new(&tb);
+    let polygon_triangles = map
+        .polygons
+        .iter()
+        .map(|p| {
+            let a = holder_a.common(p.iter().map(|&v| on_a[v]));
+            let b = holder_b.common(p.iter().map(|&v| on_b[v]));
+            a.zip(b).map(|(a, b)| [a, b]).ok_or_else(|| {
+                MorphError::Internal(format!(
+                    "merged polygon {p:?} lies in no single input triangle"
+                ))
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let induce_time = induce_time + start.elapsed();
     let stats = MorphStats {
         vertices_a: a.original.len(),
@@ -270,7 +368,20 @@ pub fn morph_shapes(a: &Shape, b: &Shape) -> Result<Morph, MorphError> {
             induce: induce_time,
         },
     };
+    let crease_a = creases(&a.original, &ta);
+    let crease_b = creases(&b.original, &tb);
+    let creases = map
+        .edges
+        .iter()
+        .map(|e| match e.along {
+            Along::A(k) => crease_a[ta.edge_id(k[0], k[1]).expect("A edge")],
+            Along::B(k) => crease_b[tb.edge_id(k[0], k[1]).expect("B edge")],
+        })
+        .collect();
     Ok(Morph {
+        creases,
+        polygon_triangles,
+        triangle_polygon,
         merged_faces,
         merged_polygons: map.polygons,
         merged_edges: map.edges,

@@ -34,7 +34,57 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+fn norm(a: [f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+fn unit(a: [f64; 3]) -> [f64; 3] {
+    let l = norm(a);
+    if l > 0.0 {
+        a.map(|x| x / l)
+    } else {
+        a
+    }
+}
+
+/// Appends the segments that draw the polyline `chain`, joining pieces that
+/// are straight to within 1/2000 of their length (joints of many short
+/// pieces would show as dark dots).
+fn straighten(chain: &[usize], p: &[[f64; 3]], out: &mut Vec<[usize; 2]>) {
+    if chain.len() < 2 {
+        return;
+    }
+    let mut anchor = chain[0];
+    for w in chain[1..].windows(2) {
+        let (mid, next) = (w[0], w[1]);
+        let d = sub(p[next], p[anchor]);
+        let off = norm(cross(sub(p[mid], p[anchor]), d));
+        let len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if off > 5e-4 * len2 {
+            out.push([anchor, mid]);
+            anchor = mid;
+        }
+    }
+    out.push([anchor, chain[chain.len() - 1]]);
+}
+
+fn triangle_normal(p: &[[f64; 3]], t: [usize; 3]) -> [f64; 3] {
+    let [a, b, c] = t.map(|i| p[i]);
+    cross(sub(b, a), sub(c, a))
+}
+
 impl Morph {
+    /// The (unnormalized) normal of A's triangle `t`; A's vertices are merged vertices `0..vertices_a`.
+    fn input_normal_a(&self, t: usize) -> [f64; 3] {
+        triangle_normal(&self.positions_a, self.triangles_a[t])
+    }
+
+    /// The (unnormalized) normal of B's triangle `t`; B's vertices are the merged vertices after A's.
+    fn input_normal_b(&self, t: usize) -> [f64; 3] {
+        let off = self.stats.vertices_a;
+        triangle_normal(&self.positions_b, self.triangles_b[t].map(|i| i + off))
+    }
+
     /// Writes a glTF 2.0 binary: the merged mesh at shape A with one morph
     /// target (named `B`, default weight 0) that moves every vertex to shape B.
     pub fn write_glb(&self, path: &Path) -> Result<(), MorphError> {
@@ -109,24 +159,32 @@ impl Morph {
 
     /// The picture mesh of the frame at time `t`: the merged triangles with
     /// normals from the frame's positions, and as drawn lines the pieces of
-    /// the edges of whichever solid the frame is nearer to (A before the
-    /// midpoint, B from it on). Eight corners of the box holding every frame
-    /// are added as unused points, so a fixed view frames all pictures alike.
+    /// the creases (edges between two triangles that are not coplanar) of
+    /// whichever solid the frame is nearer to: A before the midpoint of the
+    /// schedule, B from it on. Each picture is framed on its own shape.
     pub fn render_mesh(&self, t: f64) -> RenderMesh {
-        let mut positions = self.frame(t, self.schedule);
+        let positions = self.frame(t, self.schedule);
+        let s = self.schedule.weight(t);
         let faces = self
             .merged_faces
             .iter()
-            .map(|f| {
+            .zip(&self.triangle_polygon)
+            .map(|(f, &poly)| {
                 let [a, b, c] = f.map(|i| positions[i]);
                 let n = cross(sub(b, a), sub(c, a));
-                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-                // A triangle squashed flat in passing borrows the normal it has on A.
-                let normal = if len > 0.0 && len.is_finite() {
+                let longest = [sub(b, a), sub(c, b), sub(a, c)]
+                    .iter()
+                    .map(|d| d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+                    .fold(0.0, f64::max);
+                // A sliver's own normal is noise: it takes the normals of the
+                // input triangles it lies in, blended like its positions.
+                let normal = if norm(n) > 1e-4 * longest {
                     n
                 } else {
-                    let [a, b, c] = f.map(|i| self.positions_a[i]);
-                    cross(sub(b, a), sub(c, a))
+                    let [ta, tb] = self.polygon_triangles[poly];
+                    let na = unit(self.input_normal_a(ta));
+                    let nb = unit(self.input_normal_b(tb));
+                    [0, 1, 2].map(|k| (1.0 - s) * na[k] + s * nb[k])
                 };
                 RenderFace {
                     loops: vec![f.to_vec()],
@@ -136,17 +194,23 @@ impl Morph {
                 }
             })
             .collect();
-        let near_a = self.schedule.weight(t) < 0.5;
-        let edges = self
-            .merged_edges
-            .iter()
-            .filter(|e| matches!(e.along, Along::A(_)) == near_a)
-            .map(|e| e.ends)
-            .collect();
-        let (lo, hi) = self.bounds();
-        for corner in 0..8 {
-            positions.push([0, 1, 2].map(|k| if corner >> k & 1 == 0 { lo[k] } else { hi[k] }));
+        let near_a = s < 0.5;
+        let mut edges = Vec::new();
+        let mut chain: Vec<usize> = Vec::new();
+        let mut current = None;
+        for (e, &crease) in self.merged_edges.iter().zip(&self.creases) {
+            if !crease || matches!(e.along, Along::A(_)) != near_a {
+                continue;
+            }
+            if current != Some(e.along) {
+                straighten(&chain, &positions, &mut edges);
+                chain.clear();
+                chain.push(e.ends[0]);
+                current = Some(e.along);
+            }
+            chain.push(e.ends[1]);
         }
+        straighten(&chain, &positions, &mut edges);
         RenderMesh {
             positions,
             faces,
