@@ -96,6 +96,35 @@ impl Congruence {
         };
         (axis, angle.to_degrees())
     }
+
+    /// A few lines for people: the kind of motion, its axis and angle, the
+    /// translation, and the exact matrix and translation as `p/q` strings.
+    pub fn describe(&self) -> String {
+        let (axis, angle) = self.axis_angle();
+        let kind = if self.proper {
+            "rotation"
+        } else {
+            "rotation then point reflection (mirror)"
+        };
+        let t = self.translation;
+        let mut out = format!(
+            "{kind} by {angle:.6}° about ({:.6}, {:.6}, {:.6}), then translation ({:.6}, {:.6}, {:.6})",
+            axis[0], axis[1], axis[2], t[0], t[1], t[2]
+        );
+        if let Some(m) = &self.exact {
+            let s = steinitz_exact::number::rational_to_string;
+            for (row, ti) in m.matrix.iter().zip(&m.translation) {
+                out.push_str(&format!(
+                    "\n  [{} {} {}] + {}",
+                    s(&row[0]),
+                    s(&row[1]),
+                    s(&row[2]),
+                    s(ti)
+                ));
+            }
+        }
+        out
+    }
 }
 
 /// Decides whether `a` and `b` are congruent and returns a motion mapping `a`
@@ -972,6 +1001,11 @@ mod tests {
         assert!((angle - 180.0).abs() < 1e-9, "{angle}");
         assert!((axis[2].abs() - 1.0).abs() < 1e-9, "{axis:?}");
         assert!(congruence(&a, &flip.apply_to_solid(&a).unwrap(), false).is_none());
+        let text = c.describe();
+        assert!(text.starts_with("rotation then point reflection"), "{text}");
+        assert!(text.contains("180.000000°"), "{text}");
+        assert!(text.contains("[1 0 0] + 0"), "{text}");
+        assert!(text.contains("[0 0 -1] + 0"), "{text}");
     }
 
     #[test]
