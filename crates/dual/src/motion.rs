@@ -74,6 +74,31 @@ impl Sdr {
         })
     }
 
+    /// The SDR of the solid scaled by `s > 0` about the frame's origin: `P ↦ P / s`.
+    pub fn scaled(&self, s: &Rational) -> Result<Sdr, DualError> {
+        if *s <= Rational::ZERO {
+            return Err(DualError::Inconsistent(
+                "the scale factor must be positive".into(),
+            ));
+        }
+        let nodes = self
+            .fcg
+            .nodes
+            .iter()
+            .map(|n| {
+                let c = n.dual.coords().map(|x| x / s);
+                FcgNode::from_dual(Point::from_rationals(&c), n.origin_inside)
+                    .expect("nonzero dual")
+            })
+            .collect();
+        let mut fcg = self.fcg.clone();
+        fcg.nodes = nodes;
+        Ok(Sdr {
+            origin: self.origin.clone(),
+            fcg,
+        })
+    }
+
     /// The SDR of the solid rotated about the frame's origin by the exactly
     /// orthogonal linear part of `m` (its translation is ignored).
     pub fn rotated(&self, m: &Motion) -> Result<Sdr, DualError> {

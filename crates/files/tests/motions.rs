@@ -88,6 +88,16 @@ proptest! {
     }
 
     #[test]
+    fn scaling_the_solid_divides_the_dual_points(s in primitive(), k in 1i64..9, d in 1i64..9) {
+        let sdr = Sdr::of_solid(&s, None).unwrap();
+        let f = q(k, d);
+        let o = sdr.origin.clone();
+        let about = Motion::translation(o.clone()).after(&Motion::scaling(f.clone()).after(&Motion::translation(o.clone().map(|x| -x))));
+        let direct = Sdr::of_solid(&about.apply_to_solid(&s).unwrap(), Some(o)).unwrap();
+        prop_assert_eq!(sdr.scaled(&f).unwrap(), direct);
+    }
+
+    #[test]
     fn rational_motions_round_trip_exactly_and_keep_volume(s in primitive(), r in rotation(), t in vector()) {
         let m = Motion::translation(t.clone()).after(&r);
         let moved = m.apply_to_solid(&s).unwrap();
