@@ -20,6 +20,7 @@ pub mod congruence;
 pub mod fcg;
 pub mod format;
 pub mod frame;
+pub mod graphs;
 pub mod motion;
 
 pub use asdr::{Asdr, AsdrArc, AsdrVertex};
