@@ -1,6 +1,8 @@
 //! Morphs two solids and writes the GLB, a contact sheet and a GIF.
 //!
 //! `cargo run --release -p steinitz-morph --example morph_pictures -- A.off B.off OUTDIR [FRAMES]`
+//!
+//! `icosphere:F` for A or B stands for a geodesic sphere of frequency F (20 F² triangles).
 
 use std::path::PathBuf;
 
@@ -20,15 +22,47 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         schedule: Schedule::Smooth,
         ..MorphOptions::default()
     };
-    let m = morph_files(args[1].as_ref(), args[2].as_ref(), &opts)?;
+    let input = |arg: &str| -> Result<PathBuf, Box<dyn std::error::Error>> {
+        let Some(f) = arg.strip_prefix("icosphere:") else {
+            return Ok(PathBuf::from(arg));
+        };
+        let (p, t) = steinitz_morph::icosphere(f.parse()?, 3.0);
+        let faces: Vec<Vec<u32>> = t
+            .iter()
+            .map(|f| f.iter().map(|&i| i as u32).collect())
+            .collect();
+        let path = out.join(format!("icosphere{f}.off"));
+        steinitz_io::write_mesh(
+            &path,
+            &steinitz_io::MeshOut {
+                positions: &p,
+                faces: &faces,
+                comment: None,
+            },
+            steinitz_io::Format::Off,
+        )?;
+        Ok(path)
+    };
+    let m = morph_files(&input(&args[1])?, &input(&args[2])?, &opts)?;
     println!("{:?}", m.stats);
     m.write_glb(&out.join("morph.glb"))?;
+    // Hidden edges removed: dense merged meshes read better without dashes.
     let view = View {
         width: 320,
         height: 320,
+        hidden_edges: steinitz_render::HiddenEdges::Removed,
         ..View::default()
     };
     m.write_contact_sheet(&out.join("sheet.png"), frames, &view)?;
     m.write_gif(&out.join("morph.gif"), frames, &view)?;
+    // The middle GIF frame as a PNG, to look at the GIF's palette quality.
+    use image::AnimationDecoder;
+    let gif = std::fs::File::open(out.join("morph.gif"))?;
+    let decoded = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(gif))?
+        .into_frames()
+        .collect_frames()?;
+    decoded[frames / 2]
+        .buffer()
+        .save(out.join("gif_middle_frame.png"))?;
     Ok(())
 }

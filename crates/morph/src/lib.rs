@@ -27,6 +27,26 @@
 //!    [`Schedule::Smooth`], smoothstep timing); frame 0 is A and the last
 //!    frame is B exactly.
 //!
+//! ```
+//! use steinitz_morph::{morph_shapes, Schedule, Shape};
+//!
+//! // An octahedron into a cube, both their own convex realizations.
+//! let oct = [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
+//! let oct_faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+//! let cube: Vec<[f64; 3]> = (0..8)
+//!     .map(|i| [0, 1, 2].map(|k| if i >> k & 1 == 1 { 0.5 } else { -0.5 }))
+//!     .collect();
+//! let cube_faces = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+//! let a = Shape::convex("octahedron", &oct, &oct_faces.map(|f| f.to_vec()));
+//! let b = Shape::convex("cube", &cube, &cube_faces.map(|f| f.to_vec()));
+//! let m = morph_shapes(&a, &b)?;
+//! let s = m.stats;
+//! assert_eq!(s.merged_vertices, 6 + 8 + s.crossings);
+//! assert_eq!(m.frame(0.0, Schedule::Smooth), m.positions_a);
+//! assert_eq!(m.frame(1.0, Schedule::Linear), m.positions_b);
+//! # Ok::<(), steinitz_morph::MorphError>(())
+//! ```
+//!
 //! Outputs: GLB with B as a morph target ([`Morph::write_glb`]), OFF/OBJ
 //! frames ([`Morph::write_frames`]), a contact sheet PNG and an animated GIF.
 
