@@ -143,6 +143,41 @@ fn octasphere(n: usize) -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
     (positions, faces)
 }
 
+/// A wall clock and this thread's CPU clock (`/proc/thread-self/schedstat`):
+/// on a machine shared with other work the CPU time is what the phase
+/// itself cost.
+#[derive(Clone, Copy)]
+struct Clock {
+    wall: Instant,
+    cpu: f64,
+}
+
+impl Clock {
+    fn start() -> Clock {
+        Clock {
+            wall: Instant::now(),
+            cpu: cpu_seconds(),
+        }
+    }
+
+    /// Seconds since the start: `(wall, cpu)`.
+    fn elapsed(&self) -> (f64, f64) {
+        (self.wall.elapsed().as_secs_f64(), cpu_seconds() - self.cpu)
+    }
+}
+
+/// CPU time of the calling thread so far, in seconds (0 when unavailable).
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| {
+            s.split_whitespace()
+                .next()
+                .and_then(|v| v.parse::<f64>().ok())
+        })
+        .map_or(0.0, |ns| ns / 1e9)
+}
+
 /// Resident-set peak of this process in bytes (`VmHWM`).
 fn peak_rss() -> u64 {
     status_kb("VmHWM:") * 1024
@@ -168,11 +203,11 @@ fn reset_peak() -> bool {
 
 /// The measured phases, in the child process; prints `key=value` lines.
 fn run_phases(path: &Path) {
-    let t = Instant::now();
+    let t = Clock::start();
     let raw = read_mesh(path).expect("read the sphere");
-    let read = t.elapsed().as_secs_f64();
+    let read = t.elapsed();
 
-    let t = Instant::now();
+    let t = Clock::start();
     let faces: Vec<Vec<usize>> = raw
         .faces
         .iter()
@@ -190,21 +225,21 @@ fn run_phases(path: &Path) {
     drop(raw.positions);
     drop(raw.faces);
     drop(raw.vertex_lines);
-    let exact = t.elapsed().as_secs_f64();
+    let exact = t.elapsed();
 
-    let t = Instant::now();
+    let t = Clock::start();
     let (solid, report) = build_solid(&soup, &BuildOptions::default()).expect("a valid solid");
-    let build = t.elapsed().as_secs_f64();
     drop(soup);
+    let build = t.elapsed();
     let peak_import = peak_rss();
 
     let resettable = reset_peak();
-    let t = Instant::now();
+    let t = Clock::start();
     let asdr = Asdr::of_solid(&solid, None).expect("the ASDR");
-    let of_solid = t.elapsed().as_secs_f64();
-    let t = Instant::now();
+    let of_solid = t.elapsed();
+    let t = Clock::start();
     let rebuilt = asdr.rebuild().expect("the rebuild");
-    let rebuild = t.elapsed().as_secs_f64();
+    let rebuild = t.elapsed();
     let peak_dual = peak_rss();
 
     let t = Instant::now();
@@ -212,14 +247,19 @@ fn run_phases(path: &Path) {
     let geometry = solid.check_geometry().is_ok() && rebuilt.check_geometry().is_ok();
     let check = t.elapsed().as_secs_f64();
 
+    for (k, (wall, cpu)) in [
+        ("read", read),
+        ("exact", exact),
+        ("build", build),
+        ("of_solid", of_solid),
+        ("rebuild", rebuild),
+    ] {
+        println!("{k}={wall}");
+        println!("{k}_cpu={cpu}");
+    }
     let shells = solid.shells();
     let genus: Vec<String> = shells.iter().map(|s| s.genus.to_string()).collect();
     for (k, v) in [
-        ("read", read.to_string()),
-        ("exact", exact.to_string()),
-        ("build", build.to_string()),
-        ("of_solid", of_solid.to_string()),
-        ("rebuild", rebuild.to_string()),
         ("check", check.to_string()),
         ("peak_import", peak_import.to_string()),
         ("peak_dual", peak_dual.to_string()),
@@ -329,36 +369,52 @@ fn print_table(ours: &HashMap<String, String>, theirs: Option<&HashMap<String, S
         f(ours, "check"),
     );
     println!();
-    println!("| phase                           | steinitz  | target   |        |");
-    println!("|---------------------------------|-----------|----------|--------|");
-    println!("|   read OFF                      | {read:>7.3} s |          |        |");
-    println!("|   exact coordinates (soup)      | {exact:>7.3} s |          |        |");
-    println!("|   build + validate solid        | {build:>7.3} s |          |        |");
-    println!(
-        "| import + validate               | {import:>7.3} s | ≤ 2 s    | {:<6} |",
-        verdict(import <= 2.0)
+    let c = |k: &str| f(ours, &format!("{k}_cpu"));
+    let import_cpu = c("read") + c("exact") + c("build");
+    let dual_cpu = c("of_solid") + c("rebuild");
+    println!("| phase                           | wall      | CPU       | target    |        |");
+    println!("|---------------------------------|-----------|-----------|-----------|--------|");
+    let row = |name: &str, wall: f64, cpu: f64, target: &str, verdict: &str| {
+        println!("| {name:<31} | {wall:>7.3} s | {cpu:>7.3} s | {target:<9} | {verdict:<6} |")
+    };
+    row("  read OFF", read, c("read"), "", "");
+    row("  exact coordinates (soup)", exact, c("exact"), "", "");
+    row("  build + validate solid", build, c("build"), "", "");
+    row(
+        "import + validate",
+        import,
+        import_cpu,
+        "≤ 2 s",
+        verdict(import <= 2.0),
     );
-    println!("|   ASDR of solid                 | {of_solid:>7.3} s |          |        |");
-    println!("|   rebuild from ASDR             | {rebuild:>7.3} s |          |        |");
-    println!(
-        "| ASDR + rebuild                  | {dual:>7.3} s | ≤ 1 s    | {:<6} |",
-        verdict(dual <= 1.0)
+    row("  ASDR of solid", of_solid, c("of_solid"), "", "");
+    row("  rebuild from ASDR", rebuild, c("rebuild"), "", "");
+    row(
+        "ASDR + rebuild",
+        dual,
+        dual_cpu,
+        "≤ 1 s",
+        verdict(dual <= 1.0),
     );
     println!(
-        "| peak memory (VmHWM)             | {:>5.0} MB | ≤ 1536 MB | {:<6} |",
+        "| peak memory (VmHWM)             | {:>7.0} MB |           | ≤ 1536 MB | {:<6} |",
         mb(peak),
         verdict(peak <= 1.5 * 1024.0 * 1024.0 * 1024.0)
     );
     println!(
-        "|   peak during import            | {:>5.0} MB |          |        |",
+        "|   peak during import            | {:>7.0} MB |           |           |        |",
         mb(f(ours, "peak_import"))
     );
     if s("peak_resettable") == "true" {
         println!(
-            "|   peak during ASDR + rebuild    | {:>5.0} MB |          |        |",
+            "|   peak during ASDR + rebuild    | {:>7.0} MB |           |           |        |",
             mb(f(ours, "peak_dual"))
         );
     }
+    println!(
+        "(wall = elapsed time; CPU = time the measuring thread ran: on a machine shared with \
+         other jobs it is the better estimate of the unloaded time; verdicts use wall time)"
+    );
     println!();
     match theirs {
         Some(t) => {

@@ -2,8 +2,7 @@
 
 use crate::fcg::{Fcg, FcgNode};
 use crate::frame::DualError;
-use std::collections::BTreeMap;
-use steinitz_exact::{intersect_planes, side, Point, Rational, Side};
+use steinitz_exact::{intersect_planes, side, Rational, Side};
 use steinitz_solid::{assemble_face, Face, Solid};
 
 /// A vertex of the ASDR: a colour with its cycle of faces.
@@ -51,20 +50,32 @@ impl Asdr {
                 cycle: solid.face_cycle(v).to_vec(),
             })
             .collect();
-        let mut by_pair: BTreeMap<[usize; 2], Vec<[usize; 2]>> = BTreeMap::new();
-        for e in solid.edges() {
-            let [f, g] = e.faces;
-            let [u, v] = e.vertices;
-            if f < g {
-                by_pair.entry([f, g]).or_default().push([u, v]);
-            } else {
-                by_pair.entry([g, f]).or_default().push([v, u]);
+        // edges grouped by sorted face pair, each group in edge order (a
+        // stable sort on the pair, as a sorted map of lists would give)
+        let mut oriented: Vec<([usize; 2], [usize; 2])> = solid
+            .edges()
+            .iter()
+            .map(|e| {
+                let [f, g] = e.faces;
+                let [u, v] = e.vertices;
+                if f < g {
+                    ([f, g], [u, v])
+                } else {
+                    ([g, f], [v, u])
+                }
+            })
+            .collect();
+        oriented.sort_by_key(|&(pair, _)| pair);
+        let mut arcs: Vec<AsdrArc> = Vec::with_capacity(fcg.arcs.len());
+        for (faces, edge) in oriented {
+            match arcs.last_mut() {
+                Some(last) if last.faces == faces => last.edges.push(edge),
+                _ => arcs.push(AsdrArc {
+                    faces,
+                    edges: vec![edge],
+                }),
             }
         }
-        let arcs = by_pair
-            .into_iter()
-            .map(|(faces, edges)| AsdrArc { faces, edges })
-            .collect();
         Ok(Asdr {
             origin,
             fcg,
@@ -121,12 +132,8 @@ impl Asdr {
     /// Vertex `i` of the result is colour `i`; face `j` is node `j`.
     pub fn rebuild(&self) -> Result<Solid, DualError> {
         self.check()?;
-        let planes: Vec<_> = self
-            .fcg
-            .nodes
-            .iter()
-            .map(|n: &FcgNode| n.plane.clone())
-            .collect();
+        let planes: Vec<&steinitz_exact::Plane> =
+            self.fcg.nodes.iter().map(|n: &FcgNode| &n.plane).collect();
         let mut vertices = Vec::with_capacity(self.vertices.len());
         for (v, vx) in self.vertices.iter().enumerate() {
             let c = &vx.cycle;
@@ -134,8 +141,7 @@ impl Asdr {
             'search: for i in 0..c.len() {
                 for j in i + 1..c.len() {
                     for k in j + 1..c.len() {
-                        if let Some(p) =
-                            intersect_planes(&planes[c[i]], &planes[c[j]], &planes[c[k]])
+                        if let Some(p) = intersect_planes(planes[c[i]], planes[c[j]], planes[c[k]])
                         {
                             found = Some(p);
                             break 'search;
@@ -148,43 +154,52 @@ impl Asdr {
                     "vertex {v}: the planes of its faces do not meet in one point"
                 ))
             })?;
-            if let Some(&f) = c.iter().find(|&&f| side(&planes[f], &p) != Side::On) {
+            if let Some(&f) = c.iter().find(|&&f| side(planes[f], &p) != Side::On) {
                 return Err(DualError::Inconsistent(format!(
                     "vertex {v}: face {f} of its cycle does not pass through the point where the others meet"
                 )));
             }
             vertices.push(p);
         }
-        let mut edges_of: Vec<Vec<(usize, usize)>> = vec![Vec::new(); planes.len()];
+        // each face's directed edges, in arc order, as one flat array with
+        // offsets (no per-face allocation)
+        let nf = planes.len();
+        let mut start = vec![0usize; nf + 1];
+        for a in &self.arcs {
+            start[a.faces[0] + 1] += a.edges.len();
+            start[a.faces[1] + 1] += a.edges.len();
+        }
+        for f in 0..nf {
+            start[f + 1] += start[f];
+        }
+        let mut fill = start.clone();
+        let mut flat = vec![(0usize, 0usize); start[nf]];
         for a in &self.arcs {
             for &[u, v] in &a.edges {
-                edges_of[a.faces[0]].push((u, v));
-                edges_of[a.faces[1]].push((v, u));
+                flat[fill[a.faces[0]]] = (u, v);
+                fill[a.faces[0]] += 1;
+                flat[fill[a.faces[1]]] = (v, u);
+                fill[a.faces[1]] += 1;
             }
         }
-        let faces = planes
-            .into_iter()
-            .zip(edges_of)
-            .enumerate()
-            .map(|(f, (plane, edges))| {
-                if edges.is_empty() {
-                    return Err(DualError::Inconsistent(format!("face {f} has no edges")));
-                }
-                Ok(assemble_face(f, plane, &edges, &vertices)?)
-            })
-            .collect::<Result<Vec<Face>, DualError>>()?;
-        // back from frame coordinates to the solid's
-        let vertices: Vec<Point> = vertices
-            .iter()
-            .map(|p| p.translated(&self.origin))
-            .collect();
-        let faces: Vec<Face> = faces
-            .into_iter()
-            .map(|f| Face {
-                plane: f.plane.translated(&self.origin),
-                loops: f.loops,
-            })
-            .collect();
+        drop(fill);
+        let mut faces = Vec::with_capacity(nf);
+        for (f, plane) in planes.into_iter().enumerate() {
+            let edges = &flat[start[f]..start[f + 1]];
+            if edges.is_empty() {
+                return Err(DualError::Inconsistent(format!("face {f} has no edges")));
+            }
+            let face = assemble_face(f, plane.clone(), edges, &vertices)?;
+            // back from frame coordinates to the solid's
+            faces.push(Face {
+                plane: face.plane.translated(&self.origin),
+                loops: face.loops,
+            });
+        }
+        drop((flat, start));
+        for p in &mut vertices {
+            *p = p.translated(&self.origin);
+        }
         let solid = Solid::from_faces(vertices, faces)?;
         for (v, vx) in self.vertices.iter().enumerate() {
             if !same_cycle(solid.face_cycle(v), &vx.cycle) {

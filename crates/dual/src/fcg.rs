@@ -1,7 +1,6 @@
 //! The face connectivity graph and the SDR.
 
 use crate::frame::{plane_in_frame, DualError};
-use std::collections::BTreeMap;
 use steinitz_exact::number::rational_to_string;
 use steinitz_exact::{Plane, Point, Rational};
 use steinitz_solid::Solid;
@@ -90,15 +89,23 @@ impl Fcg {
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let mut count: BTreeMap<[usize; 2], usize> = BTreeMap::new();
-        for e in solid.edges() {
-            let [a, b] = e.faces;
-            *count.entry([a.min(b), a.max(b)]).or_default() += 1;
-        }
-        let arcs = count
-            .into_iter()
-            .map(|(faces, edges)| FcgArc { faces, edges })
+        // sorted face pairs, counted in runs (as a sorted map would)
+        let mut pairs: Vec<[usize; 2]> = solid
+            .edges()
+            .iter()
+            .map(|e| {
+                let [a, b] = e.faces;
+                [a.min(b), a.max(b)]
+            })
             .collect();
+        pairs.sort_unstable();
+        let mut arcs: Vec<FcgArc> = Vec::new();
+        for faces in pairs {
+            match arcs.last_mut() {
+                Some(last) if last.faces == faces => last.edges += 1,
+                _ => arcs.push(FcgArc { faces, edges: 1 }),
+            }
+        }
         Ok(Fcg { nodes, arcs })
     }
 

@@ -31,6 +31,50 @@ pub fn plane_in_frame(plane: &Plane, origin: &[Rational; 3]) -> Plane {
 /// larger solids take the vertex centroid when it is on no face plane.
 const ORIGIN_SEARCH_FACES: usize = 20_000;
 
+/// The exact sums of the points' coordinates: in machine integers over the
+/// lcm of the denominators when that stays small, else in rationals.
+fn coordinate_sums(points: &[Point]) -> [Rational; 3] {
+    if let Some(s) = coordinate_sums_small(points) {
+        return s;
+    }
+    let mut c = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
+    for p in points {
+        for (i, x) in p.coords().into_iter().enumerate() {
+            c[i] += x;
+        }
+    }
+    c
+}
+
+/// [`coordinate_sums`] as `Σ x·(L/w) / L` with `L` the lcm of the
+/// denominators `w`, when `L` stays below `2^62` and the sums fit in `i128`.
+fn coordinate_sums_small(points: &[Point]) -> Option<[Rational; 3]> {
+    let mut l: i64 = 1;
+    for p in points {
+        let w = p.small_homogeneous()?[3];
+        if l % w != 0 {
+            let (mut a, mut b) = (l, w);
+            while b != 0 {
+                (a, b) = (b, a % b);
+            }
+            l = (l / a).checked_mul(w)?;
+            if l >= 1 << 62 {
+                return None;
+            }
+        }
+    }
+    let mut sum = [0i128; 3];
+    for p in points {
+        let h = p.small_homogeneous()?;
+        let f = (l / h[3]) as i128;
+        for i in 0..3 {
+            sum[i] = sum[i].checked_add((h[i] as i128).checked_mul(f)?)?;
+        }
+    }
+    let l = Rational::from(l);
+    Some(sum.map(|s| Rational::from(steinitz_exact::Int::from(s)) / &l))
+}
+
 /// Chooses an origin on no face plane, as far from the face planes as a
 /// small search finds (far planes keep dual points near the unit sphere):
 /// among the vertex centroid and the points `lo + (hi − lo)·k/6` of the
@@ -40,13 +84,7 @@ const ORIGIN_SEARCH_FACES: usize = 20_000;
 /// only rank candidates.
 pub fn choose_origin(solid: &Solid) -> [Rational; 3] {
     let n = Rational::from(solid.vertices().len() as i64);
-    let mut c = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
-    for p in solid.vertices() {
-        for (i, x) in p.coords().into_iter().enumerate() {
-            c[i] += x;
-        }
-    }
-    let c = c.map(|x| x / &n);
+    let c = coordinate_sums(solid.vertices()).map(|x| x / &n);
     let on_no_plane = |o: &[Rational; 3]| {
         let p = Point::from_rationals(o);
         solid.faces().iter().all(|f| side(&f.plane, &p) != Side::On)

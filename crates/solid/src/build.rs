@@ -197,16 +197,25 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         .map(|p| region_of_root[find(&mut parent, p)])
         .collect();
     report.merged_faces = n - regions.len();
+    // where each polygon's half-edges start in `adjacency.half`
+    let mut base = Vec::with_capacity(polys.len());
+    let mut b = 0;
+    for p in &polys {
+        base.push(b);
+        b += p.verts.len();
+    }
     let mut out_faces: Vec<Face> = Vec::with_capacity(regions.len());
     for (ri, members) in regions.iter().enumerate() {
         let plane = polys[members[0]].plane.clone();
         let loops = if members.len() == 1 {
-            vec![polys[members[0]].verts.clone()]
+            // a lone polygon's loop is needed nowhere else
+            vec![std::mem::take(&mut polys[members[0]].verts)]
         } else {
-            trace_region_loops(ri, members, &polys, &adjacency, &region_of, &points)?
+            trace_region_loops(ri, members, &polys, &base, &adjacency, &region_of, &points)?
         };
         out_faces.push(order_loops(ri, plane, loops, &points)?);
     }
+    drop(base);
     report.face_map = vec![Vec::new(); soup.faces.len()];
     for (p, poly) in polys.iter().enumerate() {
         let r = region_of[p];
@@ -253,6 +262,7 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         .iter()
         .map(|&v| slots[v].take().expect("kept once"))
         .collect();
+    drop((polys, adjacency, regions, region_of, parent, region_of_root));
     let solid = Solid::from_faces(vertices, out_faces)?;
     Ok((solid, report))
 }
@@ -612,16 +622,11 @@ fn trace_region_loops(
     ri: usize,
     members: &[usize],
     polys: &[Poly],
+    base: &[usize],
     adj: &Adjacency,
     region_of: &[usize],
     points: &[Point],
 ) -> Result<Vec<Vec<usize>>, SolidError> {
-    let mut base = Vec::with_capacity(polys.len());
-    let mut b = 0;
-    for p in polys {
-        base.push(b);
-        b += p.verts.len();
-    }
     let mut boundary: Vec<(usize, usize)> = Vec::new();
     for &p in members {
         for k in 0..polys[p].verts.len() {
@@ -647,10 +652,16 @@ pub fn trace_loops(
 ) -> Result<Vec<Vec<usize>>, SolidError> {
     let axis = crate::measure::dominant_axis(plane);
     let up = Sign::of(plane.normal()[axis]);
+    // the edges leaving each vertex, in edge order: a linear scan for small
+    // faces, a map for large ones
+    const SCAN: usize = 16;
     let mut out_of: HashMap<usize, Vec<usize>> = HashMap::new();
-    for (i, &(u, _)) in edges.iter().enumerate() {
-        out_of.entry(u).or_default().push(i);
+    if edges.len() > SCAN {
+        for (i, &(u, _)) in edges.iter().enumerate() {
+            out_of.entry(u).or_default().push(i);
+        }
     }
+    let mut scanned: Vec<usize> = Vec::new();
     let mut used = vec![false; edges.len()];
     let mut loops = Vec::new();
     for h0 in 0..edges.len() {
@@ -663,10 +674,19 @@ pub fn trace_loops(
             used[h] = true;
             let (u, v) = edges[h];
             lp.push(u);
-            let cands = out_of.get(&v).ok_or_else(|| SolidError::BadFaceBoundary {
-                face,
-                reason: format!("the boundary stops at vertex {v}"),
-            })?;
+            let cands: &[usize] = if edges.len() > SCAN {
+                out_of.get(&v).map(Vec::as_slice).unwrap_or(&[])
+            } else {
+                scanned.clear();
+                scanned.extend((0..edges.len()).filter(|&i| edges[i].0 == v));
+                &scanned
+            };
+            if cands.is_empty() {
+                return Err(SolidError::BadFaceBoundary {
+                    face,
+                    reason: format!("the boundary stops at vertex {v}"),
+                });
+            }
             let next = if cands.len() == 1 {
                 cands[0]
             } else {

@@ -76,11 +76,15 @@ pub struct Solid {
     vertices: Vec<Point>,
     faces: Vec<Face>,
     edges: Vec<Edge>,
-    /// For each vertex, its faces in counter-clockwise order seen from outside.
-    face_cycles: Vec<Vec<FaceId>>,
-    /// For each vertex, its edges in the same order (edge `i` lies between
-    /// faces `i` and `i + 1` of the face cycle).
-    edge_cycles: Vec<Vec<EdgeId>>,
+    /// Vertex `v`'s cycles occupy `cycle_start[v]..cycle_start[v + 1]` of
+    /// `face_cycles` and `edge_cycles` (one flat array each, no per-vertex
+    /// allocation).
+    cycle_start: Vec<usize>,
+    /// The faces around each vertex in counter-clockwise order seen from outside.
+    face_cycles: Vec<FaceId>,
+    /// The edges around each vertex in the same order (edge `i` lies between
+    /// faces `i` and `i + 1` of the vertex's face cycle).
+    edge_cycles: Vec<EdgeId>,
     shells: Vec<Shell>,
 }
 
@@ -96,7 +100,11 @@ impl Solid {
         }
         let nv = vertices.len();
         // half-edges: (from, to, face)
-        let mut half: Vec<(VertexId, VertexId, FaceId)> = Vec::new();
+        let total: usize = faces
+            .iter()
+            .flat_map(|f| f.loops.iter().map(Vec::len))
+            .sum();
+        let mut half: Vec<(VertexId, VertexId, FaceId)> = Vec::with_capacity(total);
         for (f, face) in faces.iter().enumerate() {
             if face.loops.is_empty() {
                 return Err(SolidError::Invalid(format!("face {f} has no loops")));
@@ -136,15 +144,17 @@ impl Solid {
             let (a, b) = (h.0.min(h.1) as u64, h.0.max(h.1) as u64);
             (a << 32) | b
         };
-        order.sort_unstable_by_key(|&i| key(&half[i as usize]));
+        // the keys computed once (the same comparisons, so the same order)
+        let keys: Vec<u64> = half.iter().map(key).collect();
+        order.sort_unstable_by_key(|&i| keys[i as usize]);
         let mut twin = vec![u32::MAX; half.len()];
         let mut edge_of = vec![u32::MAX; half.len()];
         let mut edges = Vec::with_capacity(half.len() / 2);
         let mut i = 0;
         while i < order.len() {
-            let k = key(&half[order[i] as usize]);
+            let k = keys[order[i] as usize];
             let mut j = i;
-            while j < order.len() && key(&half[order[j] as usize]) == k {
+            while j < order.len() && keys[order[j] as usize] == k {
                 j += 1;
             }
             let group = &order[i..j];
@@ -199,8 +209,10 @@ impl Solid {
             }
         }
         // walk around each vertex: h -> twin(prev(h)) turns counter-clockwise seen from outside
-        let mut face_cycles = Vec::with_capacity(nv);
-        let mut edge_cycles = Vec::with_capacity(nv);
+        let mut cycle_start = Vec::with_capacity(nv + 1);
+        let mut face_cycles = Vec::with_capacity(half.len());
+        let mut edge_cycles = Vec::with_capacity(half.len());
+        cycle_start.push(0);
         for v in 0..nv {
             if first_out[v] == u32::MAX {
                 return Err(SolidError::Invalid(format!(
@@ -209,32 +221,33 @@ impl Solid {
             }
             let start = first_out[v];
             let mut h = start;
-            let mut fc = Vec::new();
-            let mut ec = Vec::new();
+            let base = face_cycles.len();
             loop {
-                fc.push(half[h as usize].2);
+                face_cycles.push(half[h as usize].2);
                 let p = prev[h as usize];
-                ec.push(edge_of[p as usize] as usize);
+                edge_cycles.push(edge_of[p as usize] as usize);
                 h = twin[p as usize];
-                if h == start || fc.len() > outgoing_count[v] as usize {
+                if h == start || face_cycles.len() - base > outgoing_count[v] as usize {
                     break;
                 }
             }
-            if fc.len() != outgoing_count[v] as usize {
-                let fans = outgoing_count[v] as usize / fc.len().max(1);
+            let len = face_cycles.len() - base;
+            if len != outgoing_count[v] as usize {
+                let fans = outgoing_count[v] as usize / len.max(1);
                 return Err(SolidError::NonManifoldVertex {
                     vertex: v,
                     fans: fans.max(2),
                 });
             }
-            face_cycles.push(fc);
-            edge_cycles.push(ec);
+            cycle_start.push(face_cycles.len());
         }
+        drop((keys, order, twin, edge_of, prev, half));
         let shells = compute_shells(nv, &faces, &edges)?;
         Ok(Solid {
             vertices,
             faces,
             edges,
+            cycle_start,
             face_cycles,
             edge_cycles,
             shells,
@@ -258,12 +271,12 @@ impl Solid {
 
     /// The faces around vertex `v`, counter-clockwise seen from outside.
     pub fn face_cycle(&self, v: VertexId) -> &[FaceId] {
-        &self.face_cycles[v]
+        &self.face_cycles[self.cycle_start[v]..self.cycle_start[v + 1]]
     }
 
     /// The edges around vertex `v`; edge `i` lies between faces `i` and `i+1` of [`Solid::face_cycle`].
     pub fn edge_cycle(&self, v: VertexId) -> &[EdgeId] {
-        &self.edge_cycles[v]
+        &self.edge_cycles[self.cycle_start[v]..self.cycle_start[v + 1]]
     }
 
     /// The connected components of the surface.
