@@ -72,6 +72,27 @@ pub struct MorphStats {
     pub times: PhaseTimes,
 }
 
+impl std::fmt::Display for MorphStats {
+    /// One line: the inputs' sizes against the merged mesh's.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "A: {} vertices, {} triangles; B: {} vertices, {} triangles; merged: {} vertices ({} + {} + {} crossings), {} edges, {} faces, {} triangles",
+            self.vertices_a,
+            self.triangles_a,
+            self.vertices_b,
+            self.triangles_b,
+            self.merged_vertices,
+            self.vertices_a,
+            self.vertices_b,
+            self.crossings,
+            self.merged_edges,
+            self.merged_polygons,
+            self.merged_triangles
+        )
+    }
+}
+
 /// A morph between two genus-0 solids over one merged mesh.
 #[derive(Debug, Clone)]
 pub struct Morph {

@@ -163,3 +163,99 @@ pub fn trace(
         })),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::{fan, Shape};
+    use steinitz_exact::Point;
+
+    /// Whether the arcs `p q` and `r s` cross at a point inside both, by the
+    /// four-orientation rule (independent of the walk).
+    fn arcs_cross(p: &Point, q: &Point, r: &Point, s: &Point) -> bool {
+        let (pqr, pqs) = (det_sign(p, q, r), det_sign(p, q, s));
+        let (rsp, rsq) = (det_sign(r, s, p), det_sign(r, s, q));
+        pqr != Sign::Zero
+            && pqr == pqs.flip()
+            && rsp != Sign::Zero
+            && rsp == rsq.flip()
+            && pqr == rsq
+    }
+
+    fn shape(rel: &str) -> Shape {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../../shared/data")
+            .join(rel);
+        Shape::convex_from_file(&path).unwrap()
+    }
+
+    /// A lumpy convex-ish star-shaped sphere: an icosphere with radii varied per vertex.
+    fn lumpy(seed: u64) -> Shape {
+        let (mut p, t) = crate::icosphere::icosphere(3, 1.0);
+        let mut x = seed;
+        for v in &mut p {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let r = 0.8 + 0.4 * ((x >> 11) as f64 / (1u64 << 53) as f64);
+            *v = v.map(|c| c * r);
+        }
+        let faces: Vec<Vec<usize>> = t.iter().map(|f| f.to_vec()).collect();
+        let s = Shape::convex("lumpy", &p, &faces);
+        assert!(crate::realized::is_own_realization(&s));
+        s
+    }
+
+    #[test]
+    fn walk_finds_exactly_the_crossings_of_a_brute_force_test() {
+        let pairs = [
+            (
+                shape("convex/icosahedron.off"),
+                shape("convex/snub_cube.off"),
+            ),
+            (shape("convex/truncated_octahedron.off"), lumpy(1)),
+            (lumpy(2), lumpy(3)),
+        ];
+        for (a, b) in &pairs {
+            let ta = Topology::new(a.original.len(), &a.triangles).unwrap();
+            let tb = Topology::new(
+                b.original.len(),
+                &fan(&b.triangles.iter().map(|t| t.to_vec()).collect::<Vec<_>>()),
+            )
+            .unwrap();
+            let ca = Centred::new(&a.convex);
+            let cb = Centred::new(&b.convex).rotated([7, 2, 3, 1]);
+            let tr = trace(&cb, &tb, &ca, &ta).unwrap().unwrap();
+            let mut walked = 0;
+            for (eb, [r, s]) in tb.edges.iter().enumerate() {
+                let brute: Vec<usize> = ta
+                    .edges
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, [p, q])| {
+                        arcs_cross(&ca.dir[*p], &ca.dir[*q], &cb.dir[*r], &cb.dir[*s])
+                    })
+                    .map(|(ea, _)| ea)
+                    .collect();
+                let mut got = tr.crossings[eb].clone();
+                walked += got.len();
+                got.sort_unstable();
+                assert_eq!(got, brute, "B edge {eb}");
+            }
+            assert!(walked > 20);
+            // Every B vertex is in the A triangle a scan finds.
+            for (v, &f) in tr.location.iter().enumerate() {
+                assert_eq!(locate_by_scan(&ca, &ta, &cb.dir[v]).unwrap(), f);
+            }
+        }
+    }
+
+    #[test]
+    fn special_position_is_reported() {
+        // The same solid twice: every vertex of B is on a vertex of A.
+        let a = shape("convex/octahedron.off");
+        let t = Topology::new(a.original.len(), &a.triangles).unwrap();
+        let c = Centred::new(&a.convex);
+        assert_eq!(trace(&c, &t, &c, &t).unwrap_err(), Special);
+    }
+}

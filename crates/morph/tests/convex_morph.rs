@@ -73,3 +73,29 @@ fn bad_inputs_are_refused_with_reasons() {
     short.convex.pop();
     assert!(morph_shapes(&short, &a).is_err());
 }
+
+#[test]
+fn mirrored_realization_is_mirrored_back() {
+    // A convex "realization" that is the mirror image of the solid: every
+    // triangle is seen clockwise; the morph mirrors it back and still
+    // produces an outward oriented mesh at both ends.
+    let a = file("convex/snub_cube.off");
+    let mut mirrored = a.clone();
+    mirrored.convex = a
+        .original
+        .iter()
+        .map(|p| {
+            let q = [-p[0], p[1], p[2]].map(steinitz_exact::number::rational_from_f64);
+            steinitz_exact::Point::from_rationals(&q)
+        })
+        .collect();
+    let b = file("convex/icosahedron.off");
+    let m = morph_shapes(&mirrored, &b).unwrap();
+    check_morph(&m, &mirrored, &b);
+    let text = m.stats.to_string();
+    assert!(text.contains("merged: "), "{text}");
+    assert!(
+        text.contains(&format!("{} vertices", m.stats.merged_vertices)),
+        "{text}"
+    );
+}
