@@ -53,6 +53,21 @@ fn house_to_icosahedron_and_back() {
 }
 
 #[test]
+fn house_through_tutte_lifting() {
+    let dir = scratch("house-tutte");
+    let house = house_file(&dir);
+    let ico = data("convex/icosahedron.off");
+    let opts = MorphOptions {
+        method: Method::TutteLift,
+        ..MorphOptions::default()
+    };
+    let m = morph_files(&house, &ico, &opts).unwrap();
+    let sh = Shape::realized(&house, Method::TutteLift).unwrap().0;
+    check_morph(&m, &sh, &realized(&ico));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn bad_files_give_errors() {
     let dir = scratch("badfiles");
     let missing = dir.join("missing.off");
