@@ -14,7 +14,7 @@ use steinitz_realize::{
 };
 
 /// Tutte lifting is a dense exact solve: only run it up to this size here.
-const TUTTE_BENCH_LIMIT: usize = 400;
+const TUTTE_BENCH_LIMIT: usize = 700;
 
 fn row(name: &str, t: &Triangulation, method: Method) -> Option<f64> {
     let start = Instant::now();

@@ -1,33 +1,45 @@
-//! Exact-rational version of the Shapiro–Tal placement ray, used when the
+//! Exact version of the Shapiro–Tal placement ray, used when the
 //! floating-point proposal fails (deep, nearly flat configurations whose
-//! angles are below `f64` resolution). Every quantity is an exact rational;
-//! only normalizing factors (inverse norms) are approximated, which changes
-//! the chosen ray but not the correctness of the exact final test.
+//! angles are below `f64` resolution).
+//!
+//! All points involved are dyadic (`w` a power of two), so the computation
+//! runs in a local integer frame: coordinates relative to the fan corner,
+//! scaled by a common power of two. Normals, the ray, the crossing
+//! parameters and the slacks are exact integers or integer fractions; only
+//! normalizing factors (vector lengths) are approximated (53-bit
+//! mantissas), which changes the chosen ray but not the exactness of the
+//! final test. The candidate is rounded to a binary grid finer than its
+//! smallest distance to any constraint plane, so every strict inequality
+//! survives the rounding (the caller still re-checks them exactly).
 
-use dashu_int::ops::{BitTest, UnsignedAbs};
+use dashu_int::ops::{BitTest, PowerOfTwo, UnsignedAbs};
 use dashu_int::{IBig, UBig};
-use steinitz_exact::{Point, Rational as Q};
+use steinitz_exact::Point;
 
-/// An exact 3-vector.
-pub type QV = [Q; 3];
+/// An integer 3-vector.
+pub type IV = [IBig; 3];
 
-fn sub(a: &QV, b: &QV) -> QV {
+fn sub(a: &IV, b: &IV) -> IV {
     [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
 }
 
-fn add(a: &QV, b: &QV) -> QV {
+fn add(a: &IV, b: &IV) -> IV {
     [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2]]
 }
 
-fn scale(a: &QV, s: &Q) -> QV {
+fn mul(a: &IV, s: &IBig) -> IV {
     [&a[0] * s, &a[1] * s, &a[2] * s]
 }
 
-fn dot(a: &QV, b: &QV) -> Q {
+fn shl(a: &IV, s: usize) -> IV {
+    [&a[0] << s, &a[1] << s, &a[2] << s]
+}
+
+fn dot(a: &IV, b: &IV) -> IBig {
     &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
 }
 
-fn cross(a: &QV, b: &QV) -> QV {
+fn cross(a: &IV, b: &IV) -> IV {
     [
         &a[1] * &b[2] - &a[2] * &b[1],
         &a[2] * &b[0] - &a[0] * &b[2],
@@ -35,200 +47,427 @@ fn cross(a: &QV, b: &QV) -> QV {
     ]
 }
 
-/// `2^e` as a rational.
-fn pow2(e: i64) -> Q {
-    if e >= 0 {
-        Q::from(IBig::ONE << e as usize)
-    } else {
-        Q::from_parts(IBig::ONE, UBig::ONE << (-e) as usize)
-    }
+fn is_zero(a: &IV) -> bool {
+    a.iter().all(|c| *c == IBig::ZERO)
 }
 
-/// `⌊log2 |q|⌋` within one (from the bit lengths), `None` for zero.
-fn log2(q: &Q) -> Option<i64> {
-    if *q == Q::ZERO {
+/// `log2 |v|` of an integer (−∞ for zero), to about 1e-15 relative.
+pub fn log2_int(v: &IBig) -> f64 {
+    let u = v.clone().unsigned_abs();
+    let b = u.bit_len();
+    if b == 0 {
+        return f64::NEG_INFINITY;
+    }
+    let shift = b.saturating_sub(60);
+    let top: UBig = u >> shift;
+    top.to_f64().value().log2() + shift as f64
+}
+
+/// `|v|` as `(mantissa, exponent)` with a 53-bit integer mantissa:
+/// `|v| ≈ mantissa · 2^exponent` (relative error ~1e-16).
+fn norm_mantissa(v: &IV) -> Option<(IBig, i64)> {
+    let q = dot(v, v);
+    let l = log2_int(&q);
+    if !l.is_finite() {
         return None;
     }
-    let nb = q.numerator().unsigned_abs().bit_len() as i64;
-    let db = q.denominator().bit_len() as i64;
-    Some(nb - db)
+    // |v| = 2^(l/2); mantissa = 2^(frac + 52)
+    let half = l / 2.0;
+    let e = half.floor() as i64 - 52;
+    let m = (half - (e as f64)).exp2();
+    Some((IBig::from(m.round() as u64), e))
 }
 
-/// An approximation of `1/|v|` (a dyadic rational), `None` for the zero vector.
-fn inv_norm(v: &QV) -> Option<Q> {
-    let q = dot(v, v);
-    let e = log2(&q)?.div_euclid(2);
-    let scaled = steinitz_exact::number::rational_to_f64(&(&q * &pow2(-2 * e)));
-    let r = 1.0 / scaled.sqrt();
-    Some(Q::try_from(r).ok()? * pow2(-e))
+/// `a/|a| + b/|b|` up to a positive factor, as an integer vector.
+fn unit_sum(a: &IV, b: &IV) -> Option<IV> {
+    let (ma, ea) = norm_mantissa(a)?;
+    let (mb, eb) = norm_mantissa(b)?;
+    // a·|b| + b·|a| = a·mb·2^eb + b·ma·2^ea
+    let e0 = ea.min(eb);
+    Some(add(
+        &shl(&mul(a, &mb), (eb - e0) as usize),
+        &shl(&mul(b, &ma), (ea - e0) as usize),
+    ))
 }
 
-/// `x` rounded to the nearest multiple of `2^k`.
-fn round_to(x: &Q, k: i64) -> Q {
-    let y = x * &pow2(-k) + Q::from_parts(IBig::ONE, UBig::from(2u8));
-    Q::from(y.floor()) * pow2(k)
+/// The power-of-two exponent `e` of a dyadic point (`w = 2^e`), `None` otherwise.
+fn dyadic_exponent(p: &Point) -> Option<usize> {
+    let w = p.homogeneous()[3].clone().unsigned_abs();
+    w.is_power_of_two().then(|| w.trailing_zeros().unwrap_or(0))
 }
 
-/// An oriented plane through `p` with normal `n`; `above`: the vertex must be strictly above.
-pub struct QPlane {
-    /// Normal `(b − a) × (c − a)`.
-    pub n: QV,
-    /// A point of the plane.
-    pub p: QV,
-    /// Side the new vertex must be on.
-    pub above: bool,
+/// A constraint plane in the local frame: normal and a point.
+struct IPlane {
+    n: IV,
+    p: IV,
+    above: bool,
 }
 
-/// The exact coordinates of a point.
-pub fn relaxed(p: &Point) -> QV {
-    p.coords()
-}
-
-/// The plane of an oriented triangle of exact points.
-pub fn qplane(a: &Point, b: &Point, c: &Point, above: bool) -> QPlane {
-    let (a, b, c) = (relaxed(a), relaxed(b), relaxed(c));
-    QPlane {
-        n: cross(&sub(&b, &a), &sub(&c, &a)),
-        p: a,
-        above,
+/// Proposes exact candidates for a vertex: `hole` in fan order (`hole[0]`
+/// is the fan corner), `patch` and `ring` triangles (as points), with the
+/// indices into `ring` of the two ring triangles through the fan corner
+/// (degree 5). Candidates come from the half-way point of the ray on,
+/// each next one four times closer to the base.
+pub fn candidates(
+    hole: &[&Point],
+    patch: &[[&Point; 3]],
+    ring: &[[&Point; 3]],
+    ring_w: &[usize],
+    tries: usize,
+) -> Vec<Point> {
+    let all = hole
+        .iter()
+        .copied()
+        .chain(patch.iter().flatten().copied())
+        .chain(ring.iter().flatten().copied());
+    let mut m = 0;
+    for p in all {
+        match dyadic_exponent(p) {
+            Some(e) => m = m.max(e),
+            None => return Vec::new(),
+        }
     }
-}
-
-/// Proposes exact candidate points for a vertex whose hole (fan order,
-/// `hole[0]` = fan corner) has the given patch planes (first) and ring
-/// planes; `ring_w` are the indices into `planes` of the ring planes through
-/// the fan corner (degree 5). Returns candidates from the highest to lower
-/// heights along the ray; the caller tests them exactly.
-pub fn candidates(hole: &[QV], planes: &[QPlane], ring_w: &[usize], tries: usize) -> Vec<Point> {
     let k = hole.len();
-    let base: QV;
-    let dir: QV;
-    match k {
+    let s = match k {
+        3 => 2,
+        4 => 1,
+        _ => 0,
+    };
+    // local integer frame: (coords − w) · 2^(m + s)
+    let w = hole[0];
+    let ew = dyadic_exponent(w).expect("dyadic");
+    let hw = w.homogeneous();
+    let frame = |p: &Point| -> IV {
+        let e = dyadic_exponent(p).expect("dyadic");
+        let h = p.homogeneous();
+        [0, 1, 2].map(|i| (&h[i] << (m + s - e)) - (&hw[i] << (m + s - ew)))
+    };
+    let hl: Vec<IV> = hole.iter().map(|p| frame(p)).collect();
+    let mk = |t: &[&Point; 3], above: bool| {
+        let (a, b, c) = (frame(t[0]), frame(t[1]), frame(t[2]));
+        IPlane {
+            n: cross(&sub(&b, &a), &sub(&c, &a)),
+            p: a,
+            above,
+        }
+    };
+    let mut planes: Vec<IPlane> = patch.iter().map(|t| mk(t, true)).collect();
+    planes.extend(ring.iter().map(|t| mk(t, false)));
+    // base (scaled by 2^s) and direction
+    let (base, dir) = match k {
         3 => {
-            let third = Q::from_parts(IBig::ONE, UBig::from(3u8));
-            base = scale(&add(&add(&hole[0], &hole[1]), &hole[2]), &third);
-            dir = planes[0].n.clone();
+            // (h0 + h1 + 2 h2) / 4: inside the triangle; frame already ×4
+            let b = add(&add(&hl[0], &hl[1]), &shl(&hl[2], 1));
+            let b = [0, 1, 2].map(|i| &b[i] >> 2);
+            (b, planes[0].n.clone())
         }
         4 => {
-            base = scale(
-                &add(&hole[0], &hole[2]),
-                &Q::from_parts(IBig::ONE, UBig::from(2u8)),
-            );
-            let (Some(s1), Some(s2)) = (inv_norm(&planes[0].n), inv_norm(&planes[1].n)) else {
+            let b = add(&hl[0], &hl[2]);
+            let b = [0, 1, 2].map(|i| &b[i] >> 1);
+            let Some(d) = unit_sum(&planes[0].n, &planes[1].n) else {
                 return Vec::new();
             };
-            dir = add(&scale(&planes[0].n, &s1), &scale(&planes[1].n, &s2));
+            (b, d)
         }
         _ => {
-            base = hole[0].clone();
-            let Some(d) = cone_direction(planes, ring_w) else {
+            let Some(d) = cone_direction(&planes, k - 2, ring_w) else {
                 return Vec::new();
             };
-            dir = d;
+            ([IBig::ZERO, IBig::ZERO, IBig::ZERO], d)
         }
-    }
-    let Some(inv_dir) = inv_norm(&dir) else {
-        return Vec::new();
     };
-    // first crossing of a violated plane along base + t·dir
-    let mut t_max: Option<Q> = None;
-    for pl in planes {
+    // smallest crossing parameter t = num/den (den > 0) of a violated plane
+    let mut t_max: Option<(IBig, IBig)> = None;
+    for pl in &planes {
         let v0 = dot(&pl.n, &sub(&base, &pl.p));
         let slope = dot(&pl.n, &dir);
         let bad = if pl.above {
-            slope < Q::ZERO
+            slope < IBig::ZERO
         } else {
-            slope > Q::ZERO
+            slope > IBig::ZERO
         };
         if bad {
-            let t = -v0 / slope;
-            if t > Q::ZERO && t_max.as_ref().is_none_or(|m| t < *m) {
-                t_max = Some(t);
+            let (num, den) = if slope > IBig::ZERO {
+                (-v0, slope)
+            } else {
+                (v0, -slope)
+            };
+            if num > IBig::ZERO && t_max.as_ref().is_none_or(|(n0, d0)| &num * d0 < n0 * &den) {
+                t_max = Some((num, den));
             }
         }
     }
-    let t_max = match t_max {
+    let (num, den) = match t_max {
         Some(t) => t,
         None => {
-            let edge = sub(&hole[1], &hole[0]);
-            match inv_norm(&edge) {
-                Some(ie) => &inv_dir / &ie,
-                None => return Vec::new(),
+            // unbounded: a height of about the hole's first edge
+            let (Some((me, ee)), Some((md, ed))) =
+                (norm_mantissa(&sub(&hl[1], &hl[0])), norm_mantissa(&dir))
+            else {
+                return Vec::new();
+            };
+            // t = |edge| / |dir| = me·2^ee / (md·2^ed)
+            if ee >= ed {
+                (me << (ee - ed) as usize, md)
+            } else {
+                (me, md << (ed - ee) as usize)
             }
         }
     };
+    let norms: Vec<f64> = planes
+        .iter()
+        .map(|pl| 0.5 * log2_int(&dot(&pl.n, &pl.n)))
+        .collect();
     let mut out = Vec::new();
-    let mut t = t_max * Q::from_parts(IBig::ONE, UBig::from(2u8));
-    let inv_normals: Vec<Option<Q>> = planes.iter().map(|pl| inv_norm(&pl.n)).collect();
+    let mut den = den << 1; // start half-way
     for _ in 0..tries {
-        // grid: below the smallest distance of the exact ray point to any
-        // constraint plane, so rounding keeps every strict inequality
-        let x = add(&base, &scale(&dir, &t));
-        let mut slack: Option<Q> = None;
-        for (pl, inv) in planes.iter().zip(&inv_normals) {
-            let Some(inv) = inv else { continue };
-            let mut d = dot(&pl.n, &sub(&x, &pl.p)) * inv;
-            if d < Q::ZERO {
-                d = -d;
-            }
-            if slack.as_ref().is_none_or(|s| d < *s) {
-                slack = Some(d);
-            }
+        // x = base + (num/den)·dir  →  X = base·den + num·dir (over den, in frame units)
+        let x = add(&mul(&base, &den), &mul(&dir, &num));
+        let mut ls = f64::INFINITY;
+        for (pl, ln) in planes.iter().zip(&norms) {
+            let v = dot(&pl.n, &sub(&x, &mul(&pl.p, &den)));
+            ls = ls.min(log2_int(&v) - ln);
         }
-        let Some(ls) = slack.as_ref().and_then(log2) else {
+        ls -= log2_int(&den);
+        if !ls.is_finite() {
             break;
-        };
-        let g = ls - 4;
-        let r = [round_to(&x[0], g), round_to(&x[1], g), round_to(&x[2], g)];
-        out.push(Point::from_rationals(&r));
-        t *= Q::from_parts(IBig::ONE, UBig::from(4u8));
+        }
+        // grid 2^g in frame units, then in real units 2^(g − m − s)
+        let g = ls.floor() as i64 - 4;
+        let r = [0, 1, 2].map(|i| round_div_pow2(&x[i], &den, g));
+        // real coordinate = w + r·2^(g − m − s)
+        let ge = g - (m + s) as i64;
+        let e_out = (ew as i64).max(-ge).max(0) as usize;
+        let hx: [IBig; 3] = [0, 1, 2].map(|i| {
+            let wpart = &hw[i] << (e_out - ew);
+            let sh = ge + e_out as i64;
+            let rpart = if sh >= 0 {
+                &r[i] << sh as usize
+            } else {
+                // cannot happen: e_out ≥ −ge
+                r[i].clone()
+            };
+            wpart + rpart
+        });
+        if let Some(p) = Point::from_homogeneous(
+            hx[0].clone(),
+            hx[1].clone(),
+            hx[2].clone(),
+            IBig::ONE << e_out,
+        ) {
+            out.push(p);
+        }
+        den <<= 2;
     }
     out
 }
 
-/// Degree 5: a direction strictly inside the cone at the fan corner `w`
-/// (above the three patch planes, below the two ring planes through `w`),
-/// from the separating great circle through the two ring normals, tilted.
-fn cone_direction(planes: &[QPlane], ring_w: &[usize]) -> Option<QV> {
-    let (ma, md) = (&planes[ring_w[0]].n, &planes[ring_w[1]].n);
-    let ns = [&planes[0].n, &planes[1].n, &planes[2].n];
-    let (sa, sd) = (inv_norm(ma)?, inv_norm(md)?);
-    let mhat = add(&scale(ma, &sa), &scale(md, &sd));
-    let mut d0 = cross(ma, md);
-    if d0.iter().all(|c| *c == Q::ZERO) {
-        // both ring faces are one face: a supporting great circle at its normal,
-        // along the external bisector of the polygon corner (patch normals 1 and 3)
-        let m = ma;
-        let e1 = sub(ns[0], &scale(m, &(dot(ns[0], m) / dot(m, m))));
-        let e3 = sub(ns[2], &scale(m, &(dot(ns[2], m) / dot(m, m))));
-        let (i1, i3) = (inv_norm(&e1)?, inv_norm(&e3)?);
-        let u = sub(&scale(&e1, &i1), &scale(&e3, &i3));
-        d0 = cross(m, &u);
+/// `round(x / (den · 2^g))` for `den > 0`.
+fn round_div_pow2(x: &IBig, den: &IBig, g: i64) -> IBig {
+    let (num, d) = if g >= 0 {
+        (x.clone(), den << g as usize)
+    } else {
+        (x << (-g) as usize, den.clone())
+    };
+    // floor((2 num + d) / (2 d))
+    let n2: IBig = (num << 1) + &d;
+    let d2: IBig = d << 1;
+    floor_div(&n2, &d2)
+}
+
+fn floor_div(a: &IBig, b: &IBig) -> IBig {
+    let q = a / b;
+    if (a % b != IBig::ZERO) && ((*a < IBig::ZERO) != (*b < IBig::ZERO)) {
+        q - IBig::ONE
+    } else {
+        q
     }
-    if dot(&d0, ns[1]) < Q::ZERO {
-        d0 = d0.map(|c| -c);
-    }
-    if ns.iter().any(|n| dot(&d0, n) <= Q::ZERO) {
+}
+
+/// A float scalar `s` as `(mantissa, exponent)` with `s ≈ mantissa · 2^exponent`,
+/// given `log2 |s|` and the sign.
+fn scalar(log2_abs: f64, negative: bool) -> Option<(IBig, i64)> {
+    if !log2_abs.is_finite() {
         return None;
     }
-    // tilt: d = d0 − ε·mhat with ε below every patch limit
-    let mut eps: Option<Q> = None;
+    let x = log2_abs.floor() as i64 - 52;
+    let m = (log2_abs - x as f64).exp2().round() as i64;
+    Some((IBig::from(if negative { -m } else { m }), x))
+}
+
+/// `Σ s_k · v_k` for scalars `(mantissa, exponent)`, up to a positive power of two.
+fn combine(terms: &[((IBig, i64), &IV)]) -> IV {
+    let e0 = terms.iter().map(|((_, x), _)| *x).min().unwrap_or(0);
+    let mut out = [IBig::ZERO, IBig::ZERO, IBig::ZERO];
+    for ((m, x), v) in terms {
+        out = add(&out, &shl(&mul(v, m), (x - e0) as usize));
+    }
+    out
+}
+
+/// Degree 5, well-centred: in the gnomonic projection of the Gauss image
+/// of the fan corner onto the tangent plane at the middle patch normal `N`
+/// (computed in floating point on a logarithmic scale, so that however
+/// small the Gauss image is it is resolved), take the line through the two
+/// ring normals' images, shifted half-way towards the patch normals' images;
+/// lift it back to a 3D direction `δ = u₁ ê₁ + u₂ ê₂ + β N̂`. `None` when the
+/// float picture is not consistent (the caller falls back).
+fn central_cone_direction(ns: [&IV; 3], ma: &IV, md: &IV) -> Option<IV> {
+    let nn = ns[1];
+    let ax = (0..3)
+        .min_by(|&i, &j| log2_int(&nn[i]).total_cmp(&log2_int(&nn[j])))
+        .unwrap_or(0);
+    let mut x = [IBig::ZERO, IBig::ZERO, IBig::ZERO];
+    x[ax] = IBig::ONE;
+    let e1 = cross(nn, &x);
+    let e2 = cross(nn, &e1);
+    let l_n = 0.5 * log2_int(&dot(nn, nn));
+    let l_e = [
+        0.5 * log2_int(&dot(&e1, &e1)),
+        0.5 * log2_int(&dot(&e2, &e2)),
+    ];
+    let es = [&e1, &e2];
+    // log-scale 2D coordinates c_k(g) = (g·e_k)/(g·N) · |N|² / |e_k|
+    let pts: Vec<[(f64, bool); 2]> = [ns[0], ns[1], ns[2], ma, md]
+        .iter()
+        .map(|g| {
+            let gn = dot(g, nn);
+            [0, 1].map(|k| {
+                let ge = dot(g, es[k]);
+                let neg = (ge < IBig::ZERO) != (gn < IBig::ZERO);
+                (log2_int(&ge) - log2_int(&gn) + 2.0 * l_n - l_e[k], neg)
+            })
+        })
+        .collect();
+    if [ns[0], ns[1], ns[2], ma, md]
+        .iter()
+        .any(|g| dot(g, nn) <= IBig::ZERO)
+    {
+        return None;
+    }
+    let lmax = pts
+        .iter()
+        .flatten()
+        .map(|p| p.0)
+        .filter(|l| l.is_finite())
+        .fold(f64::NEG_INFINITY, f64::max);
+    if !lmax.is_finite() {
+        return None;
+    }
+    let c: Vec<[f64; 2]> = pts
+        .iter()
+        .map(|p| {
+            p.map(|(l, neg)| {
+                if neg {
+                    -(l - lmax).exp2()
+                } else {
+                    (l - lmax).exp2()
+                }
+            })
+        })
+        .collect();
+    let (p, qa, qd) = (&c[0..3], c[3], c[4]);
+    let t = [qd[0] - qa[0], qd[1] - qa[1]];
+    let tl = (t[0] * t[0] + t[1] * t[1]).sqrt();
+    let mut nu = if tl > 1e-9 {
+        [-t[1] / tl, t[0] / tl]
+    } else {
+        // one ring face: bisector at its corner towards patch normals 1 and 3
+        let d = |a: [f64; 2]| {
+            let v = [a[0] - qa[0], a[1] - qa[1]];
+            let l = (v[0] * v[0] + v[1] * v[1]).sqrt();
+            [v[0] / l, v[1] / l]
+        };
+        let (a, b) = (d(p[0]), d(p[2]));
+        let v = [a[0] + b[0], a[1] + b[1]];
+        let l = (v[0] * v[0] + v[1] * v[1]).sqrt();
+        [v[0] / l, v[1] / l]
+    };
+    let side = |q: [f64; 2], nu: [f64; 2]| nu[0] * (q[0] - qa[0]) + nu[1] * (q[1] - qa[1]);
+    if side(p[1], nu) < 0.0 {
+        nu = [-nu[0], -nu[1]];
+    }
+    let h = p.iter().map(|&q| side(q, nu)).fold(f64::INFINITY, f64::min);
+    if !(h > 0.0 && h.is_finite()) {
+        return None;
+    }
+    let alpha = -(nu[0] * qa[0] + nu[1] * qa[1] + 0.5 * h);
+    // δ = u1 e1/|e1| + u2 e2/|e2| + α·2^lmax · N/|N|²
+    let s1 = scalar(nu[0].abs().log2() - l_e[0], nu[0] < 0.0);
+    let s2 = scalar(nu[1].abs().log2() - l_e[1], nu[1] < 0.0);
+    let s3 = scalar(alpha.abs().log2() + lmax - 2.0 * l_n, alpha < 0.0)?;
+    let mut terms = vec![(s3, nn)];
+    if let Some(s) = s1 {
+        terms.push((s, &e1));
+    }
+    if let Some(s) = s2 {
+        terms.push((s, &e2));
+    }
+    Some(combine(&terms))
+}
+
+/// Degree 5: a direction strictly inside the cone at the fan corner
+/// (origin): above the three patch planes, below the two ring planes
+/// through it. First the well-centred direction of
+/// [`central_cone_direction`]; if that fails the exact test, the great
+/// circle through the two ring normals, tilted.
+fn cone_direction(planes: &[IPlane], first_ring: usize, ring_w: &[usize]) -> Option<IV> {
+    let ma = &planes[first_ring + ring_w[0]].n;
+    let md = &planes[first_ring + ring_w[1]].n;
+    let ns = [&planes[0].n, &planes[1].n, &planes[2].n];
+    if let Some(d) = central_cone_direction(ns, ma, md) {
+        let ok = ns.iter().all(|n| dot(&d, n) > IBig::ZERO)
+            && dot(&d, ma) < IBig::ZERO
+            && dot(&d, md) < IBig::ZERO;
+        if ok {
+            return Some(d);
+        }
+    }
+    let mhat = unit_sum(ma, md)?;
+    let mut d0 = cross(ma, md);
+    if is_zero(&d0) {
+        // one ring face: supporting great circle at its normal, along the
+        // external bisector of the Gauss-polygon corner (patch normals 1, 3)
+        let mm = dot(ma, ma);
+        let e1 = sub(&mul(ns[0], &mm), &mul(ma, &dot(ns[0], ma)));
+        let e3 = sub(&mul(ns[2], &mm), &mul(ma, &dot(ns[2], ma)));
+        let (m1, x1) = norm_mantissa(&e1)?;
+        let (m3, x3) = norm_mantissa(&e3)?;
+        let e0 = x1.min(x3);
+        // e1/|e1| − e3/|e3|  ∝  e1·|e3| − e3·|e1|
+        let u = sub(
+            &shl(&mul(&e1, &m3), (x3 - e0) as usize),
+            &shl(&mul(&e3, &m1), (x1 - e0) as usize),
+        );
+        d0 = cross(ma, &u);
+    }
+    if dot(&d0, ns[1]) < IBig::ZERO {
+        d0 = d0.map(|c| -c);
+    }
+    if ns.iter().any(|n| dot(&d0, n) <= IBig::ZERO) {
+        return None;
+    }
+    // d = d0 − ε·mhat, ε = ½ min (d0·n)/(mhat·n) over n with mhat·n > 0
+    let mut best: Option<(IBig, IBig)> = None;
     for n in ns {
         let den = dot(&mhat, n);
-        if den > Q::ZERO {
-            let e = dot(&d0, n) / den;
-            if eps.as_ref().is_none_or(|x| e < *x) {
-                eps = Some(e);
+        if den > IBig::ZERO {
+            let num = dot(&d0, n);
+            if best.as_ref().is_none_or(|(bn, bd)| &num * bd < bn * &den) {
+                best = Some((num, den));
             }
         }
     }
-    let eps = match eps {
-        Some(e) => e * Q::from_parts(IBig::ONE, UBig::from(2u8)),
+    Some(match best {
+        Some((num, den)) => sub(&mul(&d0, &(den << 1)), &mul(&mhat, &num)),
         None => {
-            // any ε > 0 works for the patch planes; scale it to d0
-            let (i0, im) = (inv_norm(&d0)?, inv_norm(&mhat)?);
-            &im / &i0
+            let (m0, x0) = norm_mantissa(&d0)?;
+            let (mh, xh) = norm_mantissa(&mhat)?;
+            let e0 = x0.min(xh);
+            sub(
+                &shl(&mul(&d0, &mh), (xh - e0) as usize),
+                &shl(&mul(&mhat, &m0), (x0 - e0) as usize),
+            )
         }
-    };
-    Some(sub(&d0, &scale(&mhat, &eps)))
+    })
 }

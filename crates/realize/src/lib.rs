@@ -221,6 +221,7 @@ pub fn realize_triangulation(
                     "exact_placements".to_string(),
                     st.exact_placements.to_string(),
                 ),
+                ("exact_retries".to_string(), st.exact_retries.to_string()),
             ];
             let faces = t.triangles().iter().map(|f| f.to_vec()).collect();
             finish(pos, faces, &expected, method, stats)

@@ -41,7 +41,7 @@
 //! size grows only with the logarithm of the local feature size.
 
 use crate::error::RealizeError;
-use crate::exact_ray::{self, qplane, QPlane};
+use crate::exact_ray;
 use crate::geom::{add, cross, dot, norm, offset_point, rel, round_to_grid, scale, sub, unit, V3};
 use crate::simplify::{Hierarchy, Removal};
 use steinitz_exact::{orient3d, Point, Sign};
@@ -55,6 +55,8 @@ pub struct StStats {
     pub retries: usize,
     /// Placements that needed the exact-rational ray (float too coarse).
     pub exact_placements: usize,
+    /// Exact candidates rejected before one passed (each moves 4× closer).
+    pub exact_retries: usize,
     /// Rounds of the simplification.
     pub rounds: usize,
 }
@@ -195,6 +197,7 @@ fn place_vertex(
     if !t_max.is_finite() {
         t_max = (0..k).map(|i| norm(sub(h(i), b0))).fold(0.0, f64::max);
     }
+    let size = (0..k).map(|i| norm(sub(h(i), b0))).fold(0.0, f64::max);
     let mut lambda = 0.5;
     for attempt in 0..FLOAT_ATTEMPTS {
         let t = lambda * t_max;
@@ -205,6 +208,10 @@ fn place_vertex(
             .iter()
             .map(|pl| (dot(pl.normal, sub(x, pl.point)) / norm(pl.normal)).abs())
             .fold(f64::INFINITY, f64::min);
+        // too flat for floating point: the float distances are not trustworthy
+        if slack < size * FLOAT_TRUST {
+            break;
+        }
         let off = round_to_grid(x, slack * 2f64.powi(-4));
         if !off.iter().all(|c| c.is_finite()) || slack.is_nan() || slack <= 0.0 {
             break;
@@ -224,6 +231,10 @@ fn place_vertex(
     place_exact(rem, pos, stats)
 }
 
+/// Smallest slack, relative to the hole size, for which the floating-point
+/// proposal is used; flatter configurations go to the exact ray.
+const FLOAT_TRUST: f64 = 1e-9;
+
 /// Floating-point proposals tried before switching to exact rational rays.
 const FLOAT_ATTEMPTS: usize = 2;
 
@@ -238,25 +249,22 @@ fn place_exact(
     let get = |v: usize| pos[v].as_ref().expect("placed");
     let patch = rem.patch();
     let ring = rem.ring();
-    let mut planes: Vec<QPlane> = patch
-        .iter()
-        .map(|t| qplane(get(t[0]), get(t[1]), get(t[2]), true))
-        .collect();
-    planes.extend(
-        ring.iter()
-            .map(|t| qplane(get(t[0]), get(t[1]), get(t[2]), false)),
-    );
-    let hole: Vec<_> = (0..k)
-        .map(|i| exact_ray::relaxed(get(rem.hole[(rem.fan + i) % k])))
-        .collect();
+    let hole: Vec<&Point> = (0..k).map(|i| get(rem.hole[(rem.fan + i) % k])).collect();
+    let pt = |t: &[usize; 3]| [get(t[0]), get(t[1]), get(t[2])];
+    let patch_p: Vec<[&Point; 3]> = patch.iter().map(pt).collect();
+    let ring_p: Vec<[&Point; 3]> = ring.iter().map(pt).collect();
     let ring_w = if k == 5 {
-        vec![k - 2 + rem.fan, k - 2 + (rem.fan + 4) % 5]
+        vec![rem.fan, (rem.fan + 4) % 5]
     } else {
         Vec::new()
     };
     stats.exact_placements += 1;
-    for cand in exact_ray::candidates(&hole, &planes, &ring_w, 60) {
+    for (i, cand) in exact_ray::candidates(&hole, &patch_p, &ring_p, &ring_w, 60)
+        .into_iter()
+        .enumerate()
+    {
         if satisfies(&cand, &patch, &ring, &get) {
+            stats.exact_retries += i;
             return Ok(cand);
         }
     }
