@@ -275,3 +275,33 @@ fn method_names_parse() {
     }
     assert!("koebe".parse::<Method>().is_err());
 }
+
+#[test]
+fn polygon_meshes_by_both_methods() {
+    for name in ["cube", "dodecahedron", "truncated_octahedron", "johnson91"] {
+        let path = data(&format!("convex/{name}.off"));
+        let mesh = steinitz_io::read_mesh(&path).unwrap();
+        let faces: Vec<Vec<usize>> = mesh
+            .faces
+            .iter()
+            .map(|f| f.iter().map(|&v| v as usize).collect())
+            .collect();
+        // Tutte lifting keeps the polygon faces (possibly all reversed)
+        let r =
+            realize_mesh_file(&path, Method::TutteLift).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(r.certificate.certified, "{name}");
+        assert_eq!(r.faces.len(), faces.len());
+        for (a, b) in r.faces.iter().zip(&faces) {
+            let mut rb = b.clone();
+            rb.reverse();
+            let rot = |x: &Vec<usize>, y: &Vec<usize>| {
+                (0..y.len()).any(|s| (0..y.len()).all(|i| x[i] == y[(i + s) % y.len()]))
+            };
+            assert!(rot(a, b) || rot(a, &rb), "{name}: face {a:?} vs {b:?}");
+        }
+        // Shapiro–Tal realizes the fan-triangulated surface
+        let r = realize_mesh_file(&path, Method::ShapiroTal).unwrap();
+        assert!(r.certificate.certified);
+        assert!(r.faces.iter().all(|f| f.len() == 3));
+    }
+}
