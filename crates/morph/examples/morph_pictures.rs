@@ -2,6 +2,7 @@
 //!
 //! `cargo run --release -p steinitz-morph --example morph_pictures -- A.off B.off OUTDIR [FRAMES]`
 //!
+//! `MORPH_METHOD=tutte-lift` picks the realizer (default Shapiro–Tal).
 //! `icosphere:F` for A or B stands for a geodesic sphere of frequency F (20 F² triangles).
 
 use std::path::PathBuf;
@@ -20,6 +21,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let opts = MorphOptions {
         frames,
         schedule: Schedule::Smooth,
+        method: match std::env::var("MORPH_METHOD").as_deref() {
+            Ok("tutte-lift") => steinitz_morph::Method::TutteLift,
+            _ => steinitz_morph::Method::ShapiroTal,
+        },
         ..MorphOptions::default()
     };
     let input = |arg: &str| -> Result<PathBuf, Box<dyn std::error::Error>> {
