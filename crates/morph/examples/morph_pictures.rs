@@ -25,7 +25,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             Ok("tutte-lift") => steinitz_morph::Method::TutteLift,
             _ => steinitz_morph::Method::ShapiroTal,
         },
-        ..MorphOptions::default()
     };
     let input = |arg: &str| -> Result<PathBuf, Box<dyn std::error::Error>> {
         let Some(f) = arg.strip_prefix("icosphere:") else {
