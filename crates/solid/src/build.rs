@@ -412,12 +412,13 @@ fn orient(
     report: &mut BuildReport,
 ) -> Result<(), SolidError> {
     let n = polys.len();
-    let mut nbrs: Vec<Vec<(usize, bool)>> = vec![Vec::new(); n];
+    // neighbours of each polygon in pair order, as one flat array with
+    // offsets: polygon p's are nbr_list[nbr_start[p]..nbr_start[p + 1]]
+    let mut nbr_start = vec![0usize; n + 1];
     for &(a, b) in &adj.pairs {
         let (ha, hb) = (adj.half[a], adj.half[b]);
-        let same_direction = ha.0 == hb.0;
         if ha.2 == hb.2 {
-            if same_direction {
+            if ha.0 == hb.0 {
                 let f = polys[ha.2].input;
                 return Err(SolidError::NotOrientable {
                     face: f,
@@ -426,9 +427,27 @@ fn orient(
             }
             continue;
         }
-        nbrs[ha.2].push((hb.2, same_direction));
-        nbrs[hb.2].push((ha.2, same_direction));
+        nbr_start[ha.2 + 1] += 1;
+        nbr_start[hb.2 + 1] += 1;
     }
+    for p in 0..n {
+        nbr_start[p + 1] += nbr_start[p];
+    }
+    let mut fill = nbr_start.clone();
+    let mut nbr_list = vec![(0usize, false); nbr_start[n]];
+    for &(a, b) in &adj.pairs {
+        let (ha, hb) = (adj.half[a], adj.half[b]);
+        if ha.2 == hb.2 {
+            continue;
+        }
+        let same_direction = ha.0 == hb.0;
+        nbr_list[fill[ha.2]] = (hb.2, same_direction);
+        fill[ha.2] += 1;
+        nbr_list[fill[hb.2]] = (ha.2, same_direction);
+        fill[hb.2] += 1;
+    }
+    drop(fill);
+    let nbrs = |p: usize| &nbr_list[nbr_start[p]..nbr_start[p + 1]];
     let mut flip: Vec<Option<bool>> = vec![None; n];
     let mut component = vec![usize::MAX; n];
     let mut components: Vec<Vec<usize>> = Vec::new();
@@ -443,7 +462,7 @@ fn orient(
         let mut stack = vec![s];
         while let Some(p) = stack.pop() {
             let fp = flip[p].expect("visited");
-            for &(q, same) in &nbrs[p] {
+            for &(q, same) in nbrs(p) {
                 let want = fp ^ same;
                 match flip[q] {
                     None => {
@@ -556,19 +575,26 @@ fn volume_sign_small<'a>(
             }
         }
     }
-    let scale = |v: usize| -> Option<[i128; 3]> {
-        let h = points[v].small_homogeneous()?;
-        let f = l / h[3];
-        let mut x = [0i128; 3];
-        for i in 0..3 {
-            let c = h[i].checked_mul(f)?;
-            if c.abs() >= LIMIT {
-                return None;
+    // each point's coordinates times L, computed once
+    let mut scaled: Vec<Option<[i64; 3]>> = vec![None; points.len()];
+    for vs in &polys {
+        for &v in vs.iter() {
+            if scaled[v].is_none() {
+                let h = points[v].small_homogeneous()?;
+                let f = l / h[3];
+                let mut x = [0i64; 3];
+                for i in 0..3 {
+                    let c = h[i].checked_mul(f)?;
+                    if c.abs() >= LIMIT {
+                        return None;
+                    }
+                    x[i] = c;
+                }
+                scaled[v] = Some(x);
             }
-            x[i] = c as i128;
         }
-        Some(x)
-    };
+    }
+    let scale = |v: usize| scaled[v].map(|x| x.map(i128::from));
     let mut sum: i128 = 0;
     for vs in polys {
         let a = scale(vs[0])?;

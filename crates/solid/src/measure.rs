@@ -165,6 +165,9 @@ pub fn area(solid: &Solid) -> f64 {
 
 /// Exact bounding box corners.
 pub fn bounding_box(vertices: &[Point]) -> ([Rational; 3], [Rational; 3]) {
+    if let Some(b) = bounding_box_small(vertices) {
+        return b;
+    }
     let mut lo = vertices[0].coords();
     let mut hi = lo.clone();
     for p in &vertices[1..] {
@@ -179,6 +182,36 @@ pub fn bounding_box(vertices: &[Point]) -> ([Rational; 3], [Rational; 3]) {
         }
     }
     (lo, hi)
+}
+
+/// [`bounding_box`] when every homogeneous integer is below `2^53`: the
+/// extreme points per axis are found by exact cross-multiplied comparisons
+/// in `i128` (`x/w < x'/w'` iff `x w' < x' w`, as `w, w' > 0`), and only
+/// their coordinates become rationals.
+fn bounding_box_small(vertices: &[Point]) -> Option<([Rational; 3], [Rational; 3])> {
+    let h: Vec<[i64; 4]> = vertices
+        .iter()
+        .map(Point::small_homogeneous)
+        .collect::<Option<_>>()?;
+    let less = |a: &[i64; 4], b: &[i64; 4], i: usize| {
+        (a[i] as i128) * (b[3] as i128) < (b[i] as i128) * (a[3] as i128)
+    };
+    let mut lo = [0usize; 3];
+    let mut hi = [0usize; 3];
+    for (v, p) in h.iter().enumerate() {
+        for i in 0..3 {
+            if less(p, &h[lo[i]], i) {
+                lo[i] = v;
+            }
+            if less(&h[hi[i]], p, i) {
+                hi[i] = v;
+            }
+        }
+    }
+    Some((
+        [0, 1, 2].map(|i| vertices[lo[i]].coord(i)),
+        [0, 1, 2].map(|i| vertices[hi[i]].coord(i)),
+    ))
 }
 
 /// All measures of `solid`.
@@ -198,5 +231,37 @@ pub fn measures(solid: &Solid) -> Measures {
         area: area(solid),
         bbox_min,
         bbox_max,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_bounding_box_agrees_with_rationals() {
+        let h = |x: i128, y: i128, z: i128, w: i128| Point::from_i128([x, y, z, w]).unwrap();
+        let pts = vec![
+            h(1, 2, 3, 7),
+            h(-5, 9, 0, 3),
+            h(4, -4, 11, 5),
+            h(2, 2, 2, 1),
+            h(-1, 3, -8, 2),
+        ];
+        let fast = bounding_box_small(&pts).unwrap();
+        let mut lo = pts[0].coords();
+        let mut hi = lo.clone();
+        for p in &pts {
+            let c = p.coords();
+            for i in 0..3 {
+                if c[i] < lo[i] {
+                    lo[i] = c[i].clone();
+                }
+                if c[i] > hi[i] {
+                    hi[i] = c[i].clone();
+                }
+            }
+        }
+        assert_eq!(fast, (lo, hi));
     }
 }
