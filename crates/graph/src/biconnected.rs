@@ -14,6 +14,8 @@
 use crate::graph::{ArcId, Graph, NodeId};
 
 const NONE: usize = usize::MAX;
+/// "No node / arc / block" in the `u32` arrays of the search.
+const NIL: u32 = u32::MAX;
 
 /// The blocks of a graph together with its articulation points: the
 /// bipartite block–cut tree (a forest when the graph is disconnected).
@@ -31,117 +33,187 @@ pub struct BlockCutTree {
     pub self_loops: Vec<ArcId>,
 }
 
-/// Raw result of the search: blocks in discovery order, plus cut flags.
+/// Raw result of the search: blocks sorted by their smallest arc (each
+/// sorted), plus cut flags.
 struct Search {
     blocks: Vec<Vec<ArcId>>,
     is_cut: Vec<bool>,
 }
 
-/// One iterative DFS over every connected component.
-fn search(g: &Graph) -> Search {
+/// Adjacency of the loop-free part of `g` as one flat array of
+/// `(neighbour, arc)` pairs, node by node in insertion order, built from the
+/// arc list in two sequential passes (no per-node allocation, `u32` wide so
+/// that the search touches half the memory).
+fn flat_adjacency(g: &Graph) -> (Vec<u32>, Vec<(u32, u32)>) {
     let n = g.node_count();
-    let mut disc = vec![NONE; n];
-    let mut low = vec![0usize; n];
+    let mut start = vec![0u32; n + 1];
+    for a in g.arcs() {
+        let [u, v] = a.ends;
+        if u != v {
+            start[u + 1] += 1;
+            start[v + 1] += 1;
+        }
+    }
+    for v in 0..n {
+        start[v + 1] += start[v];
+    }
+    let mut fill: Vec<u32> = start[..n].to_vec();
+    let mut adj = vec![(0u32, 0u32); start[n] as usize];
+    for (id, a) in g.arcs().iter().enumerate() {
+        let [u, v] = a.ends;
+        if u != v {
+            adj[fill[u] as usize] = (v as u32, id as u32);
+            fill[u] += 1;
+            adj[fill[v] as usize] = (u as u32, id as u32);
+            fill[v] += 1;
+        }
+    }
+    (start, adj)
+}
+
+/// One iterative DFS over every connected component. With `want_blocks`
+/// false only the cut flags are computed.
+///
+/// Node and arc ids are kept as `u32` (as in the planarity test): graphs
+/// with 2³² arc ends would not fit in memory anyway.
+fn search(g: &Graph, want_blocks: bool) -> Search {
+    let n = g.node_count();
+    let m = g.arc_count();
+    let (start, adj) = flat_adjacency(g);
+    let mut disc = vec![NIL; n];
+    let mut low = vec![0u32; n];
     let mut is_cut = vec![false; n];
-    let mut blocks = Vec::new();
-    let mut arc_stack: Vec<ArcId> = Vec::new();
-    // Frame: node, arc to the parent (NONE at a root), next incidence index.
-    let mut frames: Vec<(NodeId, ArcId, usize)> = Vec::new();
-    let mut time = 0usize;
+    // block_of[a]: index (in discovery order) of the block of arc a
+    let mut block_of = if want_blocks {
+        vec![NIL; m]
+    } else {
+        Vec::new()
+    };
+    let mut block_count = 0u32;
+    let mut arc_stack: Vec<u32> = Vec::new();
+    // Frame: node, arc to the parent (NIL at a root), next and end adjacency index.
+    let mut frames: Vec<(u32, u32, u32, u32)> = Vec::new();
+    let mut time = 0u32;
     for root in 0..n {
-        if disc[root] != NONE {
+        if disc[root] != NIL {
             continue;
         }
         disc[root] = time;
         low[root] = time;
         time += 1;
         let mut root_children = 0usize;
-        frames.push((root, NONE, 0));
+        frames.push((root as u32, NIL, start[root], start[root + 1]));
         while let Some(frame) = frames.last_mut() {
-            let (v, parent_arc, idx) = *frame;
-            let inc = g.incident(v);
-            if idx < inc.len() {
+            let (v, parent_arc, idx, end) = *frame;
+            if idx < end {
                 frame.2 += 1;
-                let a = inc[idx];
+                let (w, a) = adj[idx as usize];
                 if a == parent_arc {
                     continue;
                 }
-                let w = g.arc(a).other(v);
-                if w == v {
-                    continue; // self-loop
-                }
-                if disc[w] == NONE {
+                let dw = disc[w as usize];
+                if dw == NIL {
                     arc_stack.push(a);
-                    disc[w] = time;
-                    low[w] = time;
+                    disc[w as usize] = time;
+                    low[w as usize] = time;
                     time += 1;
-                    if v == root {
+                    if v as usize == root {
                         root_children += 1;
                     }
-                    frames.push((w, a, 0));
-                } else if disc[w] < disc[v] {
+                    frames.push((w, a, start[w as usize], start[w as usize + 1]));
+                } else if dw < disc[v as usize] {
                     // Back arc to an ancestor (or a parallel arc to the parent).
                     arc_stack.push(a);
-                    low[v] = low[v].min(disc[w]);
+                    let lv = &mut low[v as usize];
+                    *lv = (*lv).min(dw);
                 }
                 continue;
             }
             frames.pop();
-            if parent_arc == NONE {
+            let Some(&(p, ..)) = frames.last() else {
                 continue;
-            }
-            let p = g.arc(parent_arc).other(v);
+            };
+            let (p, v) = (p as usize, v as usize);
             low[p] = low[p].min(low[v]);
             if low[v] >= disc[p] {
                 if p != root {
                     is_cut[p] = true;
                 }
-                let mut block = Vec::new();
                 while let Some(a) = arc_stack.pop() {
-                    block.push(a);
+                    if want_blocks {
+                        block_of[a as usize] = block_count;
+                    }
                     if a == parent_arc {
                         break;
                     }
                 }
-                block.sort_unstable();
-                blocks.push(block);
+                block_count += 1;
             }
         }
         if root_children >= 2 {
             is_cut[root] = true;
         }
     }
+    let blocks = if want_blocks {
+        blocks_by_smallest_arc(&block_of, block_count as usize)
+    } else {
+        Vec::new()
+    };
     Search { blocks, is_cut }
+}
+
+/// Groups arcs by block label in one pass over the arcs: every block comes
+/// out sorted and the blocks in the order of their smallest arc, without
+/// sorting (arcs labelled [`NIL`] belong to no block).
+fn blocks_by_smallest_arc(block_of: &[u32], count: usize) -> Vec<Vec<ArcId>> {
+    let mut size = vec![0u32; count];
+    for &b in block_of {
+        if b != NIL {
+            size[b as usize] += 1;
+        }
+    }
+    // rank[b]: position of block b in the output
+    let mut rank = vec![NIL; count];
+    let mut blocks: Vec<Vec<ArcId>> = Vec::with_capacity(count);
+    for (a, &b) in block_of.iter().enumerate() {
+        if b == NIL {
+            continue;
+        }
+        let r = &mut rank[b as usize];
+        if *r == NIL {
+            *r = blocks.len() as u32;
+            blocks.push(Vec::with_capacity(size[b as usize] as usize));
+        }
+        blocks[*r as usize].push(a);
+    }
+    blocks
 }
 
 /// The articulation points of `g` (nodes whose removal increases the number
 /// of connected components), sorted. `O(n + m)`.
 pub fn articulation_points(g: &Graph) -> Vec<NodeId> {
-    let s = search(g);
+    let s = search(g, false);
     (0..g.node_count()).filter(|&v| s.is_cut[v]).collect()
 }
 
 /// The biconnected components (blocks) of `g`, each as its sorted list of
 /// arcs. A bridge is a component of one arc; parallel arcs share a block;
 /// self-loops and isolated nodes are in no component. Components are sorted
-/// by their smallest arc. `O(n + m)` (plus sorting the arc lists).
+/// by their smallest arc. `O(n + m)`.
 pub fn biconnected_components(g: &Graph) -> Vec<Vec<ArcId>> {
-    let mut blocks = search(g).blocks;
-    blocks.sort_unstable_by_key(|b| b[0]);
-    blocks
+    search(g, true).blocks
 }
 
 /// The bridges of `g`: arcs whose removal disconnects their two ends (a
 /// block of exactly one arc), sorted.
 pub fn bridges(g: &Graph) -> Vec<ArcId> {
-    let mut out: Vec<ArcId> = search(g)
+    // blocks come in the order of their smallest arc, so bridges come sorted
+    search(g, true)
         .blocks
         .into_iter()
         .filter(|b| b.len() == 1)
         .map(|b| b[0])
-        .collect();
-    out.sort_unstable();
-    out
+        .collect()
 }
 
 /// True when `g` is connected, has at least two nodes and no articulation
@@ -154,9 +226,8 @@ pub fn is_biconnected(g: &Graph) -> bool {
 impl BlockCutTree {
     /// Builds the block–cut tree of `g` in `O(n + m)`.
     pub fn new(g: &Graph) -> Self {
-        let s = search(g);
-        let mut blocks = s.blocks;
-        blocks.sort_unstable_by_key(|b| b[0]);
+        let s = search(g, true);
+        let blocks = s.blocks;
         let n = g.node_count();
         let mut stamp = vec![NONE; n];
         let mut block_nodes = Vec::with_capacity(blocks.len());
