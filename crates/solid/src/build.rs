@@ -347,7 +347,7 @@ struct Adjacency {
 }
 
 fn pair_edges(polys: &[Poly], soup: &Soup, first_of: &[usize]) -> Result<Adjacency, SolidError> {
-    let mut half = Vec::new();
+    let mut half = Vec::with_capacity(polys.iter().map(|p| p.verts.len()).sum());
     for (p, poly) in polys.iter().enumerate() {
         let l = &poly.verts;
         for i in 0..l.len() {
@@ -356,14 +356,16 @@ fn pair_edges(polys: &[Poly], soup: &Soup, first_of: &[usize]) -> Result<Adjacen
     }
     let key = |h: &(usize, usize, usize)| ((h.0.min(h.1) as u64) << 32) | h.0.max(h.1) as u64;
     let mut order: Vec<u32> = (0..half.len() as u32).collect();
-    order.sort_unstable_by_key(|&i| key(&half[i as usize]));
+    // the keys computed once (the same comparisons, so the same order)
+    let keys: Vec<u64> = half.iter().map(key).collect();
+    order.sort_unstable_by_key(|&i| keys[i as usize]);
     let mut twin = vec![usize::MAX; half.len()];
     let mut pairs = Vec::with_capacity(half.len() / 2);
     let mut i = 0;
     while i < order.len() {
-        let k = key(&half[order[i] as usize]);
+        let k = keys[order[i] as usize];
         let mut j = i + 1;
-        while j < order.len() && key(&half[order[j] as usize]) == k {
+        while j < order.len() && keys[order[j] as usize] == k {
             j += 1;
         }
         let h0 = half[order[i] as usize];
