@@ -186,6 +186,7 @@ impl Solid {
             });
             i = j;
         }
+        drop((keys, order));
         // prev pointers within loops
         let mut prev = vec![0u32; half.len()];
         let mut outgoing_count = vec![0u32; nv];
@@ -241,7 +242,7 @@ impl Solid {
             }
             cycle_start.push(face_cycles.len());
         }
-        drop((keys, order, twin, edge_of, prev, half));
+        drop((twin, edge_of, prev, half));
         let shells = compute_shells(nv, &faces, &edges)?;
         Ok(Solid {
             vertices,
