@@ -107,14 +107,16 @@ struct IPlane {
 /// is the fan corner), `patch` and `ring` triangles (as points), with the
 /// indices into `ring` of the two ring triangles through the fan corner
 /// (degree 5). Candidates come from the half-way point of the ray on,
-/// each next one four times closer to the base.
-pub fn candidates(
+/// each next one four times closer to the base; the first one `accept`ed
+/// is returned with the number rejected before it.
+pub fn first_accepted(
     hole: &[&Point],
     patch: &[[&Point; 3]],
     ring: &[[&Point; 3]],
     ring_w: &[usize],
     tries: usize,
-) -> Vec<Point> {
+    accept: &dyn Fn(&Point) -> bool,
+) -> Option<(Point, usize)> {
     let all = hole
         .iter()
         .copied()
@@ -124,7 +126,7 @@ pub fn candidates(
     for p in all {
         match dyadic_exponent(p) {
             Some(e) => m = m.max(e),
-            None => return Vec::new(),
+            None => return None,
         }
     }
     let k = hole.len();
@@ -165,13 +167,13 @@ pub fn candidates(
             let b = add(&hl[0], &hl[2]);
             let b = [0, 1, 2].map(|i| &b[i] >> 1);
             let Some(d) = unit_sum(&planes[0].n, &planes[1].n) else {
-                return Vec::new();
+                return None;
             };
             (b, d)
         }
         _ => {
             let Some(d) = cone_direction(&planes, k - 2, ring_w) else {
-                return Vec::new();
+                return None;
             };
             ([IBig::ZERO, IBig::ZERO, IBig::ZERO], d)
         }
@@ -204,7 +206,7 @@ pub fn candidates(
             let (Some((me, ee)), Some((md, ed))) =
                 (norm_mantissa(&sub(&hl[1], &hl[0])), norm_mantissa(&dir))
             else {
-                return Vec::new();
+                return None;
             };
             // t = |edge| / |dir| = me·2^ee / (md·2^ed)
             if ee >= ed {
@@ -218,9 +220,8 @@ pub fn candidates(
         .iter()
         .map(|pl| 0.5 * log2_int(&dot(&pl.n, &pl.n)))
         .collect();
-    let mut out = Vec::new();
     let mut den = den << 1; // start half-way
-    for _ in 0..tries {
+    for attempt in 0..tries {
         // x = base + (num/den)·dir  →  X = base·den + num·dir (over den, in frame units)
         let x = add(&mul(&base, &den), &mul(&dir, &num));
         let mut ls = f64::INFINITY;
@@ -255,11 +256,13 @@ pub fn candidates(
             hx[2].clone(),
             IBig::ONE << e_out,
         ) {
-            out.push(p);
+            if accept(&p) {
+                return Some((p, attempt));
+            }
         }
         den <<= 2;
     }
-    out
+    None
 }
 
 /// `round(x / (den · 2^g))` for `den > 0`.

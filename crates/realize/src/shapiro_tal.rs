@@ -259,14 +259,12 @@ fn place_exact(
         Vec::new()
     };
     stats.exact_placements += 1;
-    for (i, cand) in exact_ray::candidates(&hole, &patch_p, &ring_p, &ring_w, 60)
-        .into_iter()
-        .enumerate()
+    let accept = |c: &Point| satisfies(c, &patch, &ring, &get);
+    if let Some((cand, rejected)) =
+        exact_ray::first_accepted(&hole, &patch_p, &ring_p, &ring_w, 60, &accept)
     {
-        if satisfies(&cand, &patch, &ring, &get) {
-            stats.exact_retries += i;
-            return Ok(cand);
-        }
+        stats.exact_retries += rejected;
+        return Ok(cand);
     }
     Err(RealizeError::Construction(format!(
         "vertex {} (degree {k}) could not be placed: no exact candidate on the ray passed the test",
