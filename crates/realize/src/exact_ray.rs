@@ -166,15 +166,11 @@ pub fn first_accepted(
         4 => {
             let b = add(&hl[0], &hl[2]);
             let b = [0, 1, 2].map(|i| &b[i] >> 1);
-            let Some(d) = unit_sum(&planes[0].n, &planes[1].n) else {
-                return None;
-            };
+            let d = unit_sum(&planes[0].n, &planes[1].n)?;
             (b, d)
         }
         _ => {
-            let Some(d) = cone_direction(&planes, k - 2, ring_w) else {
-                return None;
-            };
+            let d = cone_direction(&planes, k - 2, ring_w)?;
             ([IBig::ZERO, IBig::ZERO, IBig::ZERO], d)
         }
     };
