@@ -164,6 +164,51 @@ enum Command {
         #[command(flatten)]
         opts: InputOptions,
     },
+    /// Realizes a genus-0 solid's vertex graph as a convex polyhedron, with an exact certificate.
+    Realize {
+        /// Input mesh (its vertex numbering is kept).
+        input: PathBuf,
+        /// Output: a mesh file, or .json for the exact coordinates.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// shapiro-tal (triangulations) or tutte-lift (any polyhedral graph).
+        #[arg(long, default_value = "shapiro-tal")]
+        method: String,
+        /// Print the report as one JSON object.
+        #[arg(long)]
+        json: bool,
+        /// Write the result even when it is not certified.
+        #[arg(long)]
+        allow_uncertified: bool,
+    },
+    /// Morphs one genus-0 solid into another through their convex realizations.
+    Morph {
+        /// Start solid.
+        a: PathBuf,
+        /// End solid.
+        b: PathBuf,
+        /// Output .glb: the merged mesh at A with B as a morph target.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Number of frames for the frame files and pictures.
+        #[arg(long, default_value_t = 9)]
+        frames: usize,
+        /// Write OFF frames into this folder.
+        #[arg(long)]
+        frames_dir: Option<PathBuf>,
+        /// Write an animated GIF.
+        #[arg(long)]
+        gif: Option<PathBuf>,
+        /// Write a contact sheet PNG of the frames.
+        #[arg(long)]
+        sheet: Option<PathBuf>,
+        /// Realization method.
+        #[arg(long, default_value = "shapiro-tal")]
+        method: String,
+        /// Ease in and out (smoothstep) instead of linear timing.
+        #[arg(long)]
+        smooth: bool,
+    },
     /// Planar graph tools.
     Graph {
         #[command(subcommand)]
@@ -250,6 +295,36 @@ fn main() -> ExitCode {
             &opts,
         ),
         Command::Graph { command } => commands::graph::run(command),
+        Command::Realize {
+            input,
+            output,
+            method,
+            json,
+            allow_uncertified,
+        } => commands::realize::run(&input, &output, &method, json, allow_uncertified),
+        Command::Morph {
+            a,
+            b,
+            output,
+            frames,
+            frames_dir,
+            gif,
+            sheet,
+            method,
+            smooth,
+        } => commands::realize::morph(
+            &a,
+            &b,
+            &output,
+            commands::realize::MorphArgs {
+                frames,
+                frames_dir,
+                gif,
+                sheet,
+                method,
+                smooth,
+            },
+        ),
     };
     match result {
         Ok(code) => code,

@@ -398,3 +398,60 @@ fn demo_runs_and_rebuilds_identically() {
         assert!(dir.join(f).exists(), "{f}");
     }
 }
+
+#[test]
+fn realize_certifies_and_morph_writes_its_outputs() {
+    let dir = scratch("realize");
+    let out = dir.join("ico.json");
+    let o = run(&[
+        "realize",
+        data("convex/icosahedron.off").to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+    for k in ["certified", "method", "vertices", "min_margin", "max_bits"] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    assert_eq!(v["certified"], true);
+    assert_eq!(v["vertices"], 12);
+    let (info, _) = info_json(&out);
+    assert_eq!(
+        (info["vertices"].as_u64(), info["faces"].as_u64()),
+        (Some(12), Some(20))
+    );
+    // genus 1 cannot be realized: a clear error, nothing written
+    let bad = dir.join("frame.off");
+    let o = run(&[
+        "realize",
+        data("openscad/genus1_frame.off").to_str().unwrap(),
+        "-o",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("genus 1"), "{}", stderr(&o));
+    assert!(!bad.exists());
+    let glb = dir.join("m.glb");
+    let gif = dir.join("m.gif");
+    let frames = dir.join("frames");
+    let o = run(&[
+        "morph",
+        data("convex/cube.off").to_str().unwrap(),
+        data("convex/icosahedron.off").to_str().unwrap(),
+        "-o",
+        glb.to_str().unwrap(),
+        "--frames",
+        "5",
+        "--gif",
+        gif.to_str().unwrap(),
+        "--frames-dir",
+        frames.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("merged"), "{}", stdout(&o));
+    assert_eq!(&std::fs::read(&glb).unwrap()[..4], b"glTF");
+    assert_eq!(&std::fs::read(&gif).unwrap()[..3], b"GIF");
+    assert_eq!(std::fs::read_dir(&frames).unwrap().count(), 5);
+}

@@ -7,6 +7,7 @@ pub mod dual;
 pub mod graph;
 pub mod info;
 pub mod primitive;
+pub mod realize;
 pub mod render;
 pub mod transform;
 

@@ -1,0 +1,189 @@
+//! `steinitz realize` and `steinitz morph`.
+
+use anyhow::{anyhow, Result};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use steinitz_realize::{Method, Realization};
+use steinitz_solid::{Face, Solid};
+
+/// The realization as an exact solid (faces are convex, so three consecutive
+/// corners give the outward plane).
+fn realization_solid(r: &Realization) -> Result<Solid> {
+    let faces = r
+        .faces
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let plane = steinitz_exact::plane_through(
+                &r.positions[f[0]],
+                &r.positions[f[1]],
+                &r.positions[f[2]],
+            )
+            .ok_or_else(|| anyhow!("face {i} of the realization is degenerate"))?;
+            Ok(Face {
+                plane,
+                loops: vec![f.clone()],
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let s = Solid::from_faces(r.positions.clone(), faces)?;
+    s.check_geometry()?;
+    Ok(s)
+}
+
+/// Runs `realize`: exit 0 when certified (or written with --allow-uncertified), 1 when not certified.
+pub fn run(
+    input: &Path,
+    output: &Path,
+    method: &str,
+    json: bool,
+    allow_uncertified: bool,
+) -> Result<ExitCode> {
+    let method: Method = method.parse()?;
+    let t = std::time::Instant::now();
+    let r = steinitz_realize::realize_mesh_file(input, method)?;
+    let elapsed = t.elapsed();
+    let certified = r.certificate.certified;
+    if json {
+        let mut v = r.report_json();
+        v["seconds"] = serde_json::json!(elapsed.as_secs_f64());
+        v["file"] = serde_json::json!(input.display().to_string());
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        println!(
+            "{}: {} vertices, {} faces realized by {} in {:.3} s",
+            input.display(),
+            r.positions.len(),
+            r.faces.len(),
+            r.method,
+            elapsed.as_secs_f64()
+        );
+        println!(
+            "  certificate: {} (strictly convex edges: {}, every vertex beneath every other face plane: {}, same graph and labels: {})",
+            if certified { "CERTIFIED" } else { "NOT certified" },
+            r.certificate.strictly_convex_edges,
+            r.certificate.vertices_beneath,
+            r.certificate.same_graph
+        );
+        println!(
+            "  conditioning: min margin {:.3e} of the diameter; coordinates up to {} bits",
+            r.min_margin, r.max_bits
+        );
+        for d in &r.certificate.details {
+            println!("  {d}");
+        }
+    }
+    if !certified && !allow_uncertified {
+        eprintln!(
+            "not writing {}: the result is not certified (--allow-uncertified writes it anyway)",
+            output.display()
+        );
+        return Ok(ExitCode::from(1));
+    }
+    let is_json = output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.eq_ignore_ascii_case("json"))
+        == Some(true);
+    if is_json {
+        steinitz_files::save(output, &realization_solid(&r)?, None)?;
+    } else {
+        let format = steinitz_io::Format::from_path(output)
+            .ok_or_else(|| anyhow!("{}: unknown output format", output.display()))?;
+        let positions = r.positions_f64();
+        let faces: Vec<Vec<u32>> = if format.triangles_only() {
+            r.faces
+                .iter()
+                .flat_map(|f| {
+                    (1..f.len() - 1).map(move |k| vec![f[0] as u32, f[k] as u32, f[k + 1] as u32])
+                })
+                .collect()
+        } else {
+            r.faces
+                .iter()
+                .map(|f| f.iter().map(|&v| v as u32).collect())
+                .collect()
+        };
+        let comment = format!(
+            "convex realization of {} by {} ({})",
+            input.display(),
+            r.method,
+            if certified {
+                "certified"
+            } else {
+                "NOT certified"
+            }
+        );
+        steinitz_io::write_mesh(
+            output,
+            &steinitz_io::MeshOut {
+                positions: &positions,
+                faces: &faces,
+                comment: Some(&comment),
+            },
+            format,
+        )?;
+    }
+    eprintln!("wrote {}", output.display());
+    Ok(if certified {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+/// Options of `morph`.
+pub struct MorphArgs {
+    /// Number of frames.
+    pub frames: usize,
+    /// Folder for OFF frames.
+    pub frames_dir: Option<PathBuf>,
+    /// Animated GIF.
+    pub gif: Option<PathBuf>,
+    /// Contact sheet PNG.
+    pub sheet: Option<PathBuf>,
+    /// Realization method.
+    pub method: String,
+    /// Smoothstep timing instead of linear.
+    pub smooth: bool,
+}
+
+/// Runs `morph`.
+pub fn morph(a: &Path, b: &Path, output: &Path, args: MorphArgs) -> Result<ExitCode> {
+    let schedule = if args.smooth {
+        steinitz_morph::Schedule::Smooth
+    } else {
+        steinitz_morph::Schedule::Linear
+    };
+    let opts = steinitz_morph::MorphOptions {
+        frames: args.frames,
+        schedule,
+        method: args.method.parse()?,
+    };
+    let m = steinitz_morph::morph_files(a, b, &opts)?;
+    println!("{}", m.stats);
+    m.write_glb(output)?;
+    eprintln!(
+        "wrote {} (merged mesh at A with B as a morph target)",
+        output.display()
+    );
+    if let Some(dir) = &args.frames_dir {
+        let files = m.write_frames(dir, args.frames, steinitz_io::Format::Off)?;
+        eprintln!("wrote {} frames into {}", files.len(), dir.display());
+    }
+    let view = steinitz_render::View {
+        width: 320,
+        height: 320,
+        hidden_edges: steinitz_render::HiddenEdges::Removed,
+        ..Default::default()
+    };
+    if let Some(g) = &args.gif {
+        m.write_gif(g, args.frames, &view)?;
+        eprintln!("wrote {}", g.display());
+    }
+    if let Some(s) = &args.sheet {
+        m.write_contact_sheet(s, args.frames, &view)?;
+        eprintln!("wrote {}", s.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
