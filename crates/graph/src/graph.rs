@@ -110,7 +110,9 @@ impl Graph {
 
     /// The neighbours of `n`, one entry per incident arc end.
     pub fn neighbours(&self, n: NodeId) -> impl Iterator<Item = NodeId> + '_ {
-        self.adjacency[n].iter().map(move |&a| self.arcs[a].other(n))
+        self.adjacency[n]
+            .iter()
+            .map(move |&a| self.arcs[a].other(n))
     }
 
     /// True when the graph has no self-loops and no parallel arcs.

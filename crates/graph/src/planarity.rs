@@ -65,12 +65,13 @@ impl Planarity {
 }
 
 /// The simple graph under a multigraph: `edges[e] = (u, v)` with `u < v`,
-/// `rep[e]` the first arc it stands for, the further parallel arcs of edge
+/// `rep[e]` the first arc it stands for (with that arc's first end, so that
+/// lifting an embedding need not look the arc up), the further parallel arcs of edge
 /// `e` in `multi[multi_start[e]..multi_start[e + 1]]` (both empty when the
 /// graph has no parallel arcs), and the self-loops.
 struct Simple {
     edges: Vec<(u32, u32)>,
-    rep: Vec<ArcId>,
+    rep: Vec<(ArcId, NodeId)>,
     multi_start: Vec<u32>,
     multi: Vec<ArcId>,
     loops: Vec<ArcId>,
@@ -96,28 +97,47 @@ fn simple_of(g: &Graph) -> Simple {
     let mut rep = Vec::with_capacity(g.arc_count());
     let mut extra: Vec<(u32, ArcId)> = Vec::new();
     let mut loops = Vec::new();
+    // Arcs to higher neighbours, node by node in insertion order, as one
+    // flat u32 array filled from the arc list (sequential reads instead of
+    // chasing every node's incidence vector and every arc).
+    let mut up_start = vec![0u32; n + 1];
+    for (id, arc) in g.arcs().iter().enumerate() {
+        let [u, v] = arc.ends;
+        if u == v {
+            loops.push(id); // in id order, so sorted
+        } else {
+            up_start[u.min(v) + 1] += 1;
+        }
+    }
+    for v in 0..n {
+        up_start[v + 1] += up_start[v];
+    }
+    let mut fill: Vec<u32> = up_start[..n].to_vec();
+    // (higher neighbour, arc, whether the arc was given from the higher end)
+    let mut up = vec![(0u32, 0u32, false); up_start[n] as usize];
+    for (id, arc) in g.arcs().iter().enumerate() {
+        let [u, v] = arc.ends;
+        if u != v {
+            let lo = u.min(v);
+            up[fill[lo] as usize] = (u.max(v) as u32, id as u32, u > v);
+            fill[lo] += 1;
+        }
+    }
+    drop(fill);
     for u in 0..n {
-        for &a in g.incident(u) {
-            let v = g.arc(a).other(u);
-            if v == u {
-                loops.push(a); // listed twice; deduplicated below
-                continue;
-            }
-            if v < u {
-                continue;
-            }
+        let range = up_start[u] as usize..up_start[u + 1] as usize;
+        for &(v, a, from_higher) in &up[range] {
+            let (v, a) = (v as usize, a as ArcId);
             if stamp[v] == u {
                 extra.push((edge_to[v], a));
             } else {
                 stamp[v] = u;
                 edge_to[v] = edges.len() as u32;
                 edges.push((u as u32, v as u32));
-                rep.push(a);
+                rep.push((a, if from_higher { v } else { u }));
             }
         }
     }
-    loops.sort_unstable();
-    loops.dedup();
     let (mut multi_start, mut multi) = (Vec::new(), Vec::new());
     if !extra.is_empty() {
         multi_start = vec![0u32; edges.len() + 1];
@@ -192,20 +212,19 @@ fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
         for &sd in &rot.darts[rot.start[i] as usize..rot.start[i + 1] as usize] {
             let e = (sd / 2) as usize;
             let at_tail = sd % 2 == 0;
-            let (rep, more) = (s.rep[e], s.parallels(e));
+            let ((rep, rep_first), more) = (s.rep[e], s.parallels(e));
             // at the DFS tail the parallel arcs go in order, at the head
             // reversed, so consecutive copies bound digon faces.
-            let mut push = |a: ArcId| {
-                let side = usize::from(g.arc(a).ends[0] != v);
-                darts[at] = dart(a, side);
+            let mut push = |a: ArcId, first: NodeId| {
+                darts[at] = dart(a, usize::from(first != v));
                 at += 1;
             };
             if at_tail {
-                push(rep);
-                more.iter().for_each(|&a| push(a));
+                push(rep, rep_first);
+                more.iter().for_each(|&a| push(a, g.arc(a).ends[0]));
             } else {
-                more.iter().rev().for_each(|&a| push(a));
-                push(rep);
+                more.iter().rev().for_each(|&a| push(a, g.arc(a).ends[0]));
+                push(rep, rep_first);
             }
         }
         fill[v] = at;
@@ -260,7 +279,7 @@ fn extract_kuratowski(g: &Graph, s: &Simple) -> Kuratowski {
     } else {
         KuratowskiKind::K33
     };
-    let mut arcs: Vec<ArcId> = essential_ids.iter().map(|&e| s.rep[e]).collect();
+    let mut arcs: Vec<ArcId> = essential_ids.iter().map(|&e| s.rep[e].0).collect();
     arcs.sort_unstable();
     Kuratowski {
         kind,

@@ -52,11 +52,11 @@ pub(crate) struct Lr {
     /// Both ends of every edge; after orientation `src -> dst` is the DFS direction.
     src: Vec<u32>,
     dst: Vec<u32>,
-    /// CSR adjacency (undirected): edges of node `v` are `adj[adj_start[v]..adj_start[v+1]]`.
+    /// CSR adjacency (undirected): the `(edge, neighbour)` pairs of node
+    /// `v` are `adj[adj_start[v]..adj_start[v+1]]` (one cache line holds
+    /// both, which matters on the random node order of the first DFS).
     adj_start: Vec<u32>,
-    adj: Vec<u32>,
-    /// The neighbour at each adjacency entry.
-    adj_nbr: Vec<u32>,
+    adj: Vec<(u32, u32)>,
     height: Vec<u32>,
     parent_edge: Vec<u32>,
     lowpt: Vec<u32>,
@@ -94,16 +94,11 @@ impl Lr {
             adj_start[v + 1] = adj_start[v] + deg[v];
         }
         let mut fill: Vec<u32> = adj_start[..n].to_vec();
-        let mut adj = vec![0u32; 2 * m];
-        let mut adj_nbr = vec![0u32; 2 * m];
+        let mut adj = vec![(0u32, 0u32); 2 * m];
         for (e, &(u, v)) in edges.iter().enumerate() {
-            let i = fill[u as usize] as usize;
-            adj[i] = e as u32;
-            adj_nbr[i] = v;
+            adj[fill[u as usize] as usize] = (e as u32, v);
             fill[u as usize] += 1;
-            let j = fill[v as usize] as usize;
-            adj[j] = e as u32;
-            adj_nbr[j] = u;
+            adj[fill[v as usize] as usize] = (e as u32, u);
             fill[v as usize] += 1;
         }
         Lr {
@@ -112,7 +107,6 @@ impl Lr {
             dst: edges.iter().map(|e| e.1).collect(),
             adj_start,
             adj,
-            adj_nbr,
             height: vec![NONE; n],
             parent_edge: vec![NONE; n],
             lowpt: vec![0; m],
@@ -160,11 +154,10 @@ impl Lr {
                 if i < self.adj_start[vu + 1] {
                     let top = frames.len() - 1;
                     frames[top].1 = i + 1;
-                    let e = self.adj[i as usize];
+                    let (e, w) = self.adj[i as usize];
                     if e == pe {
                         continue;
                     }
-                    let w = self.adj_nbr[i as usize];
                     let wu = w as usize;
                     let hw = self.height[wu];
                     let eu = e as usize;
@@ -289,7 +282,6 @@ impl Lr {
         self.old_vertex = std::mem::take(&mut self.preorder);
         self.old_edge = old_edge;
         self.adj = Vec::new();
-        self.adj_nbr = Vec::new();
         self.adj_start = Vec::new();
     }
 
