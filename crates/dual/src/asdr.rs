@@ -143,18 +143,26 @@ impl Asdr {
                     for k in j + 1..c.len() {
                         if let Some(p) = intersect_planes(planes[c[i]], planes[c[j]], planes[c[k]])
                         {
-                            found = Some(p);
+                            found = Some((p, [i, j, k]));
                             break 'search;
                         }
                     }
                 }
             }
-            let p = found.ok_or_else(|| {
+            let (p, used) = found.ok_or_else(|| {
                 DualError::Inconsistent(format!(
                     "vertex {v}: the planes of its faces do not meet in one point"
                 ))
             })?;
-            if let Some(&f) = c.iter().find(|&&f| side(planes[f], &p) != Side::On) {
+            // the three planes it was constructed from pass through it exactly
+            let unchecked = |t: usize| !used.contains(&t);
+            if let Some(&f) = c
+                .iter()
+                .enumerate()
+                .filter(|&(t, _)| unchecked(t))
+                .map(|(_, f)| f)
+                .find(|&&f| side(planes[f], &p) != Side::On)
+            {
                 return Err(DualError::Inconsistent(format!(
                     "vertex {v}: face {f} of its cycle does not pass through the point where the others meet"
                 )));

@@ -492,10 +492,15 @@ fn orient(
         }
     }
     // outward: signed volume per component and nesting depth
+    let scaled = scaled_points(points);
     let volumes: Vec<Sign> = components
         .iter()
-        .map(|c| volume_sign(c.iter().map(|&p| polys[p].verts.as_slice()), points))
+        .map(|c| {
+            let loops = c.iter().map(|&p| polys[p].verts.as_slice());
+            volume_sign(loops, points, scaled.as_deref())
+        })
         .collect();
+    drop(scaled);
     for (c, v) in volumes.iter().enumerate() {
         if *v == Sign::Zero {
             return Err(SolidError::ZeroVolume { shell: c });
@@ -541,8 +546,12 @@ pub(crate) fn fan(vs: &[usize]) -> impl Iterator<Item = [usize; 3]> + '_ {
 }
 
 /// The sign of the volume enclosed by the polygons (exact).
-fn volume_sign<'a>(polys: impl Iterator<Item = &'a [usize]> + Clone, points: &[Point]) -> Sign {
-    if let Some(s) = volume_sign_small(polys.clone(), points) {
+fn volume_sign<'a>(
+    polys: impl Iterator<Item = &'a [usize]> + Clone,
+    points: &[Point],
+    scaled: Option<&[[i64; 3]]>,
+) -> Sign {
+    if let Some(s) = scaled.and_then(|x| volume_sign_small(polys.clone(), x)) {
         return s;
     }
     let v = six_volume(polys, points);
@@ -555,54 +564,51 @@ fn volume_sign<'a>(polys: impl Iterator<Item = &'a [usize]> + Clone, points: &[P
     }
 }
 
-/// [`volume_sign`] in `i128`: the points scaled by the lcm `L` of their
-/// denominators have integer coordinates, and `L³` times six times the
-/// volume is the sum of the fan triangles' 3×3 determinants. `None` when
-/// `L` or a scaled coordinate reaches `2^40`, or the sum would overflow.
+/// The points times the lcm `L` of all their denominators, as integers below
+/// `2^40` in magnitude; `None` when `L` or a scaled coordinate reaches `2^40`.
+fn scaled_points(points: &[Point]) -> Option<Vec<[i64; 3]>> {
+    const LIMIT: i64 = 1 << 40;
+    let mut l: i64 = 1;
+    for p in points {
+        let w = p.small_homogeneous()?[3];
+        if l % w != 0 {
+            l = (l / gcd_i64(l, w)).checked_mul(w)?;
+            if l >= LIMIT {
+                return None;
+            }
+        }
+    }
+    let mut scaled: Vec<[i64; 3]> = Vec::with_capacity(points.len());
+    for p in points {
+        let h = p.small_homogeneous()?;
+        let f = l / h[3];
+        let mut x = [0i64; 3];
+        for i in 0..3 {
+            let c = h[i].checked_mul(f)?;
+            if c.abs() >= LIMIT {
+                return None;
+            }
+            x[i] = c;
+        }
+        scaled.push(x);
+    }
+    Some(scaled)
+}
+
+/// [`volume_sign`] in `i128` from [`scaled_points`]: `L³` times six times
+/// the volume is the sum of the fan triangles' 3×3 determinants of the
+/// scaled points (entries below `2^40`, so each determinant is below
+/// `2^123`). `None` when the sum would overflow.
 fn volume_sign_small<'a>(
     polys: impl Iterator<Item = &'a [usize]>,
-    points: &[Point],
+    scaled: &[[i64; 3]],
 ) -> Option<Sign> {
-    const LIMIT: i64 = 1 << 40;
-    let polys: Vec<&[usize]> = polys.collect();
-    let mut l: i64 = 1;
-    for vs in &polys {
-        for &v in vs.iter() {
-            let w = points[v].small_homogeneous()?[3];
-            if l % w != 0 {
-                l = (l / gcd_i64(l, w)).checked_mul(w)?;
-                if l >= LIMIT {
-                    return None;
-                }
-            }
-        }
-    }
-    // each point's coordinates times L, computed once
-    let mut scaled: Vec<Option<[i64; 3]>> = vec![None; points.len()];
-    for vs in &polys {
-        for &v in vs.iter() {
-            if scaled[v].is_none() {
-                let h = points[v].small_homogeneous()?;
-                let f = l / h[3];
-                let mut x = [0i64; 3];
-                for i in 0..3 {
-                    let c = h[i].checked_mul(f)?;
-                    if c.abs() >= LIMIT {
-                        return None;
-                    }
-                    x[i] = c;
-                }
-                scaled[v] = Some(x);
-            }
-        }
-    }
-    let scale = |v: usize| scaled[v].map(|x| x.map(i128::from));
+    let scale = |v: usize| scaled[v].map(i128::from);
     let mut sum: i128 = 0;
     for vs in polys {
-        let a = scale(vs[0])?;
+        let a = scale(vs[0]);
         for k in 1..vs.len() - 1 {
-            let m = [a, scale(vs[k])?, scale(vs[k + 1])?];
-            // entries below 2^40: each determinant below 2^123
+            let m = [a, scale(vs[k]), scale(vs[k + 1])];
             sum = sum.checked_add(steinitz_exact::predicates::det3_i128(&m))?;
         }
     }
