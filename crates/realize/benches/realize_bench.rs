@@ -128,7 +128,7 @@ fn main() {
     if !quick {
         println!();
         let mut best = None;
-        for m in [16, 22, 32, 45, 55, 64] {
+        for m in [16, 22, 32, 45, 55, 64, 72, 80, 90, 100] {
             let g = generators::icosphere(m);
             let t = tri(&g);
             let start = Instant::now();

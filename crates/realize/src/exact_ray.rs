@@ -106,7 +106,7 @@ struct IPlane {
 /// Proposes exact candidates for a vertex: `hole` in fan order (`hole[0]`
 /// is the fan corner), `patch` and `ring` triangles (as points), with the
 /// indices into `ring` of the two ring triangles through the fan corner
-/// (degree 5). Candidates come from the half-way point of the ray on,
+/// (degree 5). Candidates come from 2/3 of the way to the first violated plane on,
 /// each next one four times closer to the base; the first one `accept`ed
 /// is returned with the number rejected before it.
 pub fn first_accepted(
@@ -216,7 +216,10 @@ pub fn first_accepted(
         .iter()
         .map(|pl| 0.5 * log2_int(&dot(&pl.n, &pl.n)))
         .collect();
-    let mut den = den << 1; // start half-way
+    // start at 2/3 of the way to the first violated plane (measured: slightly
+    // better conditioned results than 1/2, 1/3, 1/4 or 3/4)
+    let num = num << 1;
+    let mut den = den * IBig::from(3u8);
     for attempt in 0..tries {
         // x = base + (num/den)·dir  →  X = base·den + num·dir (over den, in frame units)
         let x = add(&mul(&base, &den), &mul(&dir, &num));

@@ -32,13 +32,20 @@
 //!   transformation is needed to open it — does not arise with this choice of
 //!   ray, and no projective transformation is applied.
 //!
-//! Along the ray the vertex is put at a fraction `λ` (first ½) of the
-//! distance at which the first ring plane is crossed, computed in floating
-//! point from exact differences; the offset is rounded to a binary grid about
-//! 2⁻²⁴ times the height above the patch, added to the exact base vertex, and
-//! the strict inequalities are then checked **exactly**. On failure `λ` is
-//! quartered and the step repeated. Coordinates are dyadic rationals whose
-//! size grows only with the logarithm of the local feature size.
+//! Along the ray the vertex is put at a fraction `λ` of the distance at
+//! which the first constraint plane would be crossed. Two implementations:
+//! * floating point on exact differences (fast), `λ = ½`, used only while the
+//!   configuration is well conditioned (smallest float slack at least
+//!   `1e-9` of the hole size);
+//! * otherwise [`crate::exact_ray`]: the same ray in exact integer arithmetic
+//!   in a local frame, `λ = ⅔`, with a well-centred degree-5 direction.
+//!
+//! In both, the point is rounded to a binary grid finer than its smallest
+//! distance to a constraint plane, added to the exact base vertex, and the
+//! strict inequalities are checked **exactly**; on failure `λ` is quartered.
+//! Coordinates are dyadic rationals. Their size grows with the logarithm of
+//! the smallest feature, which for this algorithm shrinks geometrically with
+//! the depth of the simplification hierarchy (see the benchmark).
 
 use crate::error::RealizeError;
 use crate::exact_ray;
