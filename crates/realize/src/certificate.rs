@@ -126,6 +126,12 @@ pub fn certify(pos: &[Point], faces: &[Vec<usize>], expected_edges: &[(usize, us
         same_graph = false;
         details.push(format!("edge {}-{} lies on {} faces", e.0, e.1, fs.len()));
     }
+    if same_graph {
+        if let Err(why) = sphere_check(pos.len(), faces, edge_faces.len()) {
+            same_graph = false;
+            details.push(why);
+        }
+    }
     // 1. planes and planarity
     let mut planes = Vec::with_capacity(faces.len());
     let mut convex_edges = true;
@@ -230,6 +236,66 @@ pub fn certify(pos: &[Point], faces: &[Vec<usize>], expected_edges: &[(usize, us
         min_margin_log10: min_log2 * std::f64::consts::LOG10_2,
         max_bits,
     }
+}
+
+/// The faces must form one closed oriented surface of genus 0 with disk-like
+/// vertex neighbourhoods (so the local-to-global theorem applies).
+fn sphere_check(n: usize, faces: &[Vec<usize>], edges: usize) -> Result<(), String> {
+    let mut corners: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
+    for f in faces {
+        let k = f.len();
+        for i in 0..k {
+            corners[f[i]].push((f[(i + k - 1) % k], f[(i + 1) % k]));
+        }
+    }
+    for (v, cs) in corners.iter().enumerate() {
+        if cs.is_empty() {
+            return Err(format!("vertex {v} is on no face"));
+        }
+        let next: HashMap<usize, usize> = cs.iter().map(|&(a, b)| (a, b)).collect();
+        if next.len() != cs.len() {
+            return Err(format!("vertex {v}: inconsistent orientation around it"));
+        }
+        let start = cs[0].0;
+        let mut cur = start;
+        let mut len = 0;
+        loop {
+            cur = match next.get(&cur) {
+                Some(&c) => c,
+                None => return Err(format!("vertex {v}: its faces do not close up")),
+            };
+            len += 1;
+            if cur == start || len > cs.len() {
+                break;
+            }
+        }
+        if len != cs.len() {
+            return Err(format!("vertex {v} is pinched (several fans of faces)"));
+        }
+    }
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for f in faces {
+        for w in f.windows(2) {
+            let (a, b) = (find(&mut parent, w[0]), find(&mut parent, w[1]));
+            parent[a] = b;
+        }
+    }
+    let comps = (0..n).filter(|&v| find(&mut parent, v) == v).count();
+    if comps != 1 {
+        return Err(format!("the faces form {comps} separate surfaces"));
+    }
+    let euler = n as i64 - edges as i64 + faces.len() as i64;
+    if euler != 2 {
+        return Err(format!("Euler characteristic {euler}, not a sphere"));
+    }
+    Ok(())
 }
 
 /// Inputs with at most this many vertex–face pairs also get the direct

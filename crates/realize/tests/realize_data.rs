@@ -305,3 +305,40 @@ fn polygon_meshes_by_both_methods() {
         assert!(r.faces.iter().all(|f| f.len() == 3));
     }
 }
+
+#[test]
+fn certificate_rejects_two_separate_convex_pieces() {
+    // two disjoint tetrahedra: every edge and every vertex star is convex,
+    // but this is not one convex polyhedron
+    let p = |x: i64, y: i64, z: i64| Point::from_ints(x, y, z);
+    let mut pos = vec![p(0, 0, 0), p(1, 0, 0), p(0, 1, 0), p(0, 0, 1)];
+    pos.extend([p(10, 0, 0), p(11, 0, 0), p(10, 1, 0), p(10, 0, 1)]);
+    let tet = |o: usize| {
+        vec![
+            vec![o, o + 2, o + 1],
+            vec![o, o + 1, o + 3],
+            vec![o, o + 3, o + 2],
+            vec![o + 1, o + 2, o + 3],
+        ]
+    };
+    let mut faces = tet(0);
+    faces.extend(tet(4));
+    let mut edges: Vec<(usize, usize)> = faces
+        .iter()
+        .flat_map(|f| (0..3).map(move |i| (f[i].min(f[(i + 1) % 3]), f[i].max(f[(i + 1) % 3]))))
+        .collect();
+    edges.sort_unstable();
+    edges.dedup();
+    assert!(
+        certify(&pos[..4], &tet(0), &edges[..6])
+            .certificate
+            .certified
+    );
+    let c = certify(&pos, &faces, &edges);
+    assert!(!c.certificate.certified);
+    assert!(
+        c.certificate.details.iter().any(|d| d.contains("separate")),
+        "{:?}",
+        c.certificate.details
+    );
+}
