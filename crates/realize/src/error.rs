@@ -46,6 +46,15 @@ pub enum RealizeError {
         /// The uncertified realization.
         realization: Box<crate::Realization>,
     },
+    /// An error about the surface of a mesh file (the inner error keeps its kind).
+    #[error("{path}: {source}")]
+    InFile {
+        /// The file.
+        path: String,
+        /// What is wrong with its surface.
+        #[source]
+        source: Box<RealizeError>,
+    },
     /// Reading the mesh file failed.
     #[error("{0}")]
     Read(String),

@@ -302,7 +302,10 @@ pub fn realize_mesh_file(path: &Path, method: Method) -> Result<Realization, Rea
     let n = mesh.positions.len();
     let in_file = |e: RealizeError| match e {
         RealizeError::Uncertified { .. } => e,
-        other => RealizeError::InvalidInput(format!("{}: {other}", path.display())),
+        other => RealizeError::InFile {
+            path: path.display().to_string(),
+            source: Box::new(other),
+        },
     };
     let t = triangulation_from_faces(n, &faces).map_err(in_file)?;
     match method {

@@ -174,6 +174,16 @@ fn openscad_genus0_meshes_realize() {
 fn genus_one_and_several_shells_are_refused() {
     let e = realize_mesh_file(&data("openscad/genus1_frame.off"), Method::ShapiroTal).unwrap_err();
     assert!(e.to_string().contains("genus 1"), "{e}");
+    match &e {
+        RealizeError::InFile { path, source } => {
+            assert!(path.ends_with("genus1_frame.off"));
+            assert!(
+                matches!(**source, RealizeError::Genus { genus: 1, euler: 0 }),
+                "{source}"
+            );
+        }
+        other => panic!("unexpected {other:?}"),
+    }
     let e = realize_mesh_file(&data("openscad/cavity_box.off"), Method::ShapiroTal).unwrap_err();
     assert!(e.to_string().contains("2 connected shells"), "{e}");
     let e = realize_mesh_file(&data("openscad/genus2_plate.off"), Method::TutteLift).unwrap_err();
