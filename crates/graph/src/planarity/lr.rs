@@ -46,6 +46,15 @@ pub(crate) struct SimpleRotation {
     pub(crate) darts: Vec<u32>,
 }
 
+/// What the orientation DFS needs of a node, in one cache line's quarter.
+#[derive(Clone, Copy)]
+struct NodeRecord {
+    start: u32,
+    end: u32,
+    height: u32,
+    parent_edge: u32,
+}
+
 /// State of one run of the test on a simple graph with `n` nodes.
 pub(crate) struct Lr {
     n: usize,
@@ -138,39 +147,51 @@ impl Lr {
     }
 
     /// Phase 1: DFS orientation, heights, lowpoints and nesting depths.
+    ///
+    /// The nodes come in the caller's (often random) order, so every node
+    /// visited is a cache miss; its adjacency range, height and parent edge
+    /// are kept in one 16-byte record so that one miss fetches them all.
     fn orient(&mut self) {
-        // frame: node, next adjacency index, its height, its parent edge
-        let mut frames: Vec<(u32, u32, u32, u32)> = Vec::new();
+        let mut rec: Vec<NodeRecord> = (0..self.n)
+            .map(|v| NodeRecord {
+                start: self.adj_start[v],
+                end: self.adj_start[v + 1],
+                height: NONE,
+                parent_edge: NONE,
+            })
+            .collect();
+        // frame: node, next adjacency index, end of its adjacency, its height, its parent edge
+        let mut frames: Vec<(u32, u32, u32, u32, u32)> = Vec::new();
         for s in 0..self.n {
-            if self.height[s] != NONE {
+            if rec[s].height != NONE {
                 continue;
             }
-            self.height[s] = 0;
+            rec[s].height = 0;
             self.roots.push(s as u32);
             self.preorder.push(s as u32);
-            frames.push((s as u32, self.adj_start[s], 0, NONE));
-            while let Some(&(v, i, hv, pe)) = frames.last() {
-                let vu = v as usize;
-                if i < self.adj_start[vu + 1] {
+            frames.push((s as u32, rec[s].start, rec[s].end, 0, NONE));
+            while let Some(&(v, i, end, hv, pe)) = frames.last() {
+                if i < end {
                     let top = frames.len() - 1;
                     frames[top].1 = i + 1;
                     let (e, w) = self.adj[i as usize];
                     if e == pe {
                         continue;
                     }
-                    let wu = w as usize;
-                    let hw = self.height[wu];
+                    let wr = &mut rec[w as usize];
+                    let hw = wr.height;
                     let eu = e as usize;
                     if hw == NONE {
                         // tree edge; finished when w is
+                        wr.height = hv + 1;
+                        wr.parent_edge = e;
+                        let (ws, we) = (wr.start, wr.end);
                         self.src[eu] = v;
                         self.dst[eu] = w;
                         self.lowpt[eu] = hv;
                         self.lowpt2[eu] = hv;
-                        self.parent_edge[wu] = e;
-                        self.height[wu] = hv + 1;
                         self.preorder.push(w);
-                        frames.push((w, self.adj_start[wu], hv + 1, e));
+                        frames.push((w, ws, we, hv + 1, e));
                     } else if hw < hv {
                         // back edge to an ancestor (in a DFS of a simple
                         // graph every non-tree edge joins ancestor and
@@ -180,27 +201,30 @@ impl Lr {
                         self.dst[eu] = w;
                         self.lowpt[eu] = hw;
                         self.lowpt2[eu] = hv;
-                        self.finish_orient_edge(eu);
+                        self.finish_orient_edge(eu, hv, pe);
                     }
                 } else {
                     frames.pop();
-                    if pe != NONE {
-                        self.finish_orient_edge(pe as usize);
+                    if let Some(&(_, _, _, hp, pp)) = frames.last() {
+                        self.finish_orient_edge(pe as usize, hp, pp);
                     }
                 }
             }
         }
+        for (v, r) in rec.iter().enumerate() {
+            self.height[v] = r.height;
+            self.parent_edge[v] = r.parent_edge;
+        }
     }
 
-    /// Nesting depth of `e = (v, w)` and the lowpoint update of v's parent edge.
-    fn finish_orient_edge(&mut self, e: usize) {
-        let v = self.src[e] as usize;
+    /// Nesting depth of `e = (v, w)` and the lowpoint update of v's parent
+    /// edge `pe` (`hv` the height of v).
+    fn finish_orient_edge(&mut self, e: usize, hv: u32, pe: u32) {
         let mut nd = 2 * self.lowpt[e] as i32;
-        if self.lowpt2[e] < self.height[v] {
+        if self.lowpt2[e] < hv {
             nd += 1; // chordal
         }
         self.nesting[e] = nd;
-        let pe = self.parent_edge[v];
         if pe == NONE {
             return;
         }
