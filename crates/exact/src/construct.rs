@@ -54,6 +54,21 @@ fn plane_through_small(a: &Point, b: &Point, c: &Point) -> Option<Option<Plane>>
         let d = n[0] * ha[0] + n[1] * ha[1] + n[2] * ha[2];
         return Some(Plane::from_i128(n[0], n[1], n[2], d));
     }
+    if ha[3] == hb[3] && hb[3] == hc[3] {
+        // one denominator w: with X = w·p the plane is (w n)·x = n·X_a for
+        // n = (X_b − X_a) × (X_c − X_a), a positive multiple of the
+        // minors' plane (same bounds as the integral case, w below 2^39)
+        let w = ha[3];
+        let u = [hb[0] - ha[0], hb[1] - ha[1], hb[2] - ha[2]];
+        let v = [hc[0] - ha[0], hc[1] - ha[1], hc[2] - ha[2]];
+        let n = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
+        let d = n[0] * ha[0] + n[1] * ha[1] + n[2] * ha[2];
+        return Some(Plane::from_i128(w * n[0], w * n[1], w * n[2], d));
+    }
     let minor = |cols: [usize; 3]| det3_i128(&[ha, hb, hc].map(|h| cols.map(|j| h[j])));
     let a_ = minor([1, 2, 3]);
     let b_ = -minor([0, 2, 3]);
@@ -193,6 +208,9 @@ mod tests {
             h(s + 1, 3, -s, 1),
             h(5, s, 2, 7),
             h(s, s + 3, 1, s - 1),
+            h(3, 8, -2, 7),
+            h(-9, 1, 5, 7),
+            h(1, -1, 11, 7),
         ];
         for a in &pts {
             for b in &pts {

@@ -88,7 +88,8 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         }
     }
     // weld equal points
-    let mut ids: HashMap<&Point, usize> = HashMap::with_capacity(count);
+    let mut ids: HashMap<ByApprox<'_>, usize, BuildApproxHasher> =
+        HashMap::with_capacity_and_hasher(count, BuildApproxHasher);
     let mut points: Vec<Point> = Vec::with_capacity(count);
     let mut approx: Vec<[f64; 3]> = Vec::with_capacity(count);
     let mut first_of: Vec<usize> = Vec::with_capacity(count);
@@ -97,7 +98,7 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         .iter()
         .enumerate()
         .map(|(i, p)| {
-            *ids.entry(p).or_insert_with(|| {
+            *ids.entry(ByApprox(p)).or_insert_with(|| {
                 points.push(p.clone());
                 approx.push(match &soup.source_positions {
                     Some(s) => s[i],
@@ -265,6 +266,56 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
     drop((polys, adjacency, regions, region_of, parent, region_of_root));
     let solid = Solid::from_faces(vertices, out_faces)?;
     Ok((solid, report))
+}
+
+/// A point as a welding key: equal as exact points, hashed by the bits of
+/// its cached `f64`s where those are exact integers (equal points then have
+/// equal bits, so the hash agrees with equality) with a cheap
+/// multiplicative hasher.
+#[derive(PartialEq, Eq)]
+struct ByApprox<'a>(&'a Point);
+
+impl std::hash::Hash for ByApprox<'_> {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        // only exactly represented integers (below 2^53) are hashed: every
+        // constructor gives those the same f64, whatever it rounds larger ones to
+        for v in self.0.homogeneous_approx() {
+            let exact = v.abs() < 9_007_199_254_740_992.0;
+            state.write_u64(if exact { v.to_bits() } else { u64::MAX });
+        }
+    }
+}
+
+/// Builds [`ApproxHasher`]s.
+#[derive(Clone, Copy, Default)]
+struct BuildApproxHasher;
+
+impl std::hash::BuildHasher for BuildApproxHasher {
+    type Hasher = ApproxHasher;
+    fn build_hasher(&self) -> ApproxHasher {
+        ApproxHasher(0)
+    }
+}
+
+/// Multiply-rotate hashing of 64-bit words (not for untrusted keys'
+/// denial-of-service resistance; welding only needs a good spread).
+struct ApproxHasher(u64);
+
+impl std::hash::Hasher for ApproxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut b = [0u8; 8];
+            b[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(b));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn finish(&self) -> u64 {
+        // fold the high bits down: hashbrown takes its bucket from the low bits
+        self.0 ^ (self.0 >> 29) ^ (self.0 >> 47)
+    }
 }
 
 fn distinct(points: &[Point]) -> bool {
