@@ -932,3 +932,60 @@ fn remove_two_face_vertices(faces: &mut [Face], nv: usize) -> Result<(), SolidEr
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cube of side 1/2 made of 12 triangles, every triangle with its own
+    /// copies of its corners, built by different constructors (and, for
+    /// some, from unreduced homogeneous integers).
+    fn unwelded_cube() -> Soup {
+        let corner = |c: [i128; 3], k: usize| -> Point {
+            match k % 3 {
+                0 => Point::from_i128([c[0], c[1], c[2], 2]).unwrap(),
+                1 => Point::from_i128([3 * c[0], 3 * c[1], 3 * c[2], 6]).unwrap(),
+                _ => Point::from_rationals(
+                    &c.map(|v| Rational::from_parts(steinitz_exact::Int::from(v), 2u8.into())),
+                ),
+            }
+        };
+        let v = |i: usize| [(i & 1) as i128, (i >> 1 & 1) as i128, (i >> 2 & 1) as i128];
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let mut points = Vec::new();
+        let mut faces = Vec::new();
+        for q in quads {
+            for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
+                let base = points.len();
+                for (k, &c) in t.iter().enumerate() {
+                    points.push(corner(v(c), base + k));
+                }
+                faces.push(vec![base, base + 1, base + 2]);
+            }
+        }
+        Soup::new(points, faces)
+    }
+
+    #[test]
+    fn equal_points_weld_whatever_their_construction() {
+        let soup = unwelded_cube();
+        let (solid, report) = build_solid(&soup, &BuildOptions::default()).unwrap();
+        assert_eq!(report.input_points, 36);
+        assert_eq!(report.welded_points, 28);
+        assert_eq!(solid.vertices().len(), 8);
+        assert_eq!(solid.faces().len(), 6);
+        assert_eq!(report.merged_faces, 6);
+        assert_eq!(
+            crate::measure::volume(&solid),
+            Rational::from_parts(1.into(), 8u8.into())
+        );
+        solid.check_geometry().unwrap();
+    }
+}
