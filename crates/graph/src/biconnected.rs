@@ -11,6 +11,7 @@
 //!   in networkx); [`BlockCutTree::self_loops`] lists them;
 //! - isolated nodes belong to no block and are never articulation points.
 
+use crate::cache::prefetch;
 use crate::graph::{ArcId, Graph, NodeId};
 
 const NONE: usize = usize::MAX;
@@ -71,6 +72,18 @@ fn flat_adjacency(g: &Graph) -> (Vec<u32>, Vec<(u32, u32)>) {
     (start, adj)
 }
 
+/// What the search needs of a node, together so that visiting a node in a
+/// random order costs one cache miss.
+#[derive(Clone, Copy)]
+struct NodeRecord {
+    /// Its adjacency range in the flat array.
+    start: u32,
+    end: u32,
+    /// Discovery time (`NIL` until discovered) and lowpoint.
+    disc: u32,
+    low: u32,
+}
+
 /// One iterative DFS over every connected component. With `want_blocks`
 /// false only the cut flags are computed.
 ///
@@ -80,8 +93,15 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
     let n = g.node_count();
     let m = g.arc_count();
     let (start, adj) = flat_adjacency(g);
-    let mut disc = vec![NIL; n];
-    let mut low = vec![0u32; n];
+    let mut rec: Vec<NodeRecord> = (0..n)
+        .map(|v| NodeRecord {
+            start: start[v],
+            end: start[v + 1],
+            disc: NIL,
+            low: 0,
+        })
+        .collect();
+    drop(start);
     let mut is_cut = vec![false; n];
     // block_of[a]: index (in discovery order) of the block of arc a
     let mut block_of = if want_blocks {
@@ -95,14 +115,14 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
     let mut frames: Vec<(u32, u32, u32, u32)> = Vec::new();
     let mut time = 0u32;
     for root in 0..n {
-        if disc[root] != NIL {
+        if rec[root].disc != NIL {
             continue;
         }
-        disc[root] = time;
-        low[root] = time;
+        rec[root].disc = time;
+        rec[root].low = time;
         time += 1;
         let mut root_children = 0usize;
-        frames.push((root as u32, NIL, start[root], start[root + 1]));
+        frames.push((root as u32, NIL, rec[root].start, rec[root].end));
         while let Some(frame) = frames.last_mut() {
             let (v, parent_arc, idx, end) = *frame;
             if idx < end {
@@ -111,21 +131,29 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
                 if a == parent_arc {
                     continue;
                 }
-                let dw = disc[w as usize];
+                let wr = &mut rec[w as usize];
+                let dw = wr.disc;
                 if dw == NIL {
-                    arc_stack.push(a);
-                    disc[w as usize] = time;
-                    low[w as usize] = time;
+                    wr.disc = time;
+                    wr.low = time;
+                    let (ws, we) = (wr.start, wr.end);
                     time += 1;
+                    arc_stack.push(a);
                     if v as usize == root {
                         root_children += 1;
                     }
-                    frames.push((w, a, start[w as usize], start[w as usize + 1]));
-                } else if dw < disc[v as usize] {
-                    // Back arc to an ancestor (or a parallel arc to the parent).
-                    arc_stack.push(a);
-                    let lv = &mut low[v as usize];
-                    *lv = (*lv).min(dw);
+                    // w's neighbours are read next: fetch their records together
+                    for &(x, _) in &adj[ws as usize..we as usize] {
+                        prefetch(&rec[x as usize]);
+                    }
+                    frames.push((w, a, ws, we));
+                } else {
+                    let vr = &mut rec[v as usize];
+                    if dw < vr.disc {
+                        // Back arc to an ancestor (or a parallel arc to the parent).
+                        arc_stack.push(a);
+                        vr.low = vr.low.min(dw);
+                    }
                 }
                 continue;
             }
@@ -134,8 +162,10 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
                 continue;
             };
             let (p, v) = (p as usize, v as usize);
-            low[p] = low[p].min(low[v]);
-            if low[v] >= disc[p] {
+            let low_v = rec[v].low;
+            let pr = &mut rec[p];
+            pr.low = pr.low.min(low_v);
+            if low_v >= pr.disc {
                 if p != root {
                     is_cut[p] = true;
                 }

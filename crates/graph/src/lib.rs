@@ -7,6 +7,7 @@
 //! (Steinitz: planar and 3-connected) and canonical forms of planar maps.
 
 pub mod biconnected;
+mod cache;
 pub mod canonical;
 pub mod embedding;
 pub mod formats;

@@ -3,6 +3,8 @@
 //! simple graph given as an edge list. Every phase is an iterative DFS over
 //! flat arrays, so the whole test runs in O(n + m) time and memory.
 
+use crate::cache::prefetch;
+
 /// "No edge / no value" marker for the `u32` arrays.
 const NONE: u32 = u32::MAX;
 
@@ -191,6 +193,11 @@ impl Lr {
                         self.lowpt[eu] = hv;
                         self.lowpt2[eu] = hv;
                         self.preorder.push(w);
+                        // the records of all of w's neighbours are about
+                        // to be read: start fetching them together
+                        for &(_, x) in &self.adj[ws as usize..we as usize] {
+                            prefetch(&rec[x as usize]);
+                        }
                         frames.push((w, ws, we, hv + 1, e));
                     } else if hw < hv {
                         // back edge to an ancestor (in a DFS of a simple
