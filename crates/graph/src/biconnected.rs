@@ -39,6 +39,8 @@ pub struct BlockCutTree {
 struct Search {
     blocks: Vec<Vec<ArcId>>,
     is_cut: Vec<bool>,
+    /// DFS discovery time of every node (all nodes are discovered).
+    disc: Vec<u32>,
 }
 
 /// Adjacency of the loop-free part of `g` as one flat array of
@@ -189,7 +191,12 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
     } else {
         Vec::new()
     };
-    Search { blocks, is_cut }
+    let disc = rec.iter().map(|r| r.disc).collect();
+    Search {
+        blocks,
+        is_cut,
+        disc,
+    }
 }
 
 /// Groups arcs by block label in one pass over the arcs: every block comes
@@ -232,6 +239,15 @@ pub fn articulation_points(g: &Graph) -> Vec<NodeId> {
 /// by their smallest arc. `O(n + m)`.
 pub fn biconnected_components(g: &Graph) -> Vec<Vec<ArcId>> {
     search(g, true).blocks
+}
+
+/// The blocks as [`biconnected_components`] gives them, with the discovery
+/// time of every node in the depth-first search that found them (numbering
+/// a block's nodes by it makes later searches of the block walk memory in
+/// order).
+pub(crate) fn blocks_with_discovery(g: &Graph) -> (Vec<Vec<ArcId>>, Vec<u32>) {
+    let s = search(g, true);
+    (s.blocks, s.disc)
 }
 
 /// The bridges of `g`: arcs whose removal disconnects their two ends (a

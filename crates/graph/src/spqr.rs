@@ -22,7 +22,7 @@
 
 mod tric;
 
-use crate::biconnected::{biconnected_components, BlockCutTree};
+use crate::biconnected::BlockCutTree;
 use crate::graph::{ArcId, Graph, NodeId};
 use serde::Serialize;
 use tric::CompKind;
@@ -529,27 +529,35 @@ pub fn is_triconnected(g: &Graph) -> bool {
 
 /// The triconnected components of an arbitrary graph: one SPQR tree per
 /// biconnected component (block), in the order of
-/// [`biconnected_components`]. Self-loops are ignored (they belong to no
+/// [`biconnected_components`](crate::biconnected::biconnected_components). Self-loops are ignored (they belong to no
 /// block); a bridge gives a tree of one P-node with a single real arc, a
 /// block of two nodes and `k` parallel arcs one P-node with `k` arcs.
 pub fn triconnected_components(g: &Graph) -> Vec<BlockSpqr> {
     let n = g.node_count();
     let mut local = vec![usize::MAX; n];
     let mut out = Vec::new();
-    for block in biconnected_components(g) {
+    let (blocks, disc) = crate::biconnected::blocks_with_discovery(g);
+    for block in blocks {
+        // the block's nodes numbered in the order the block search found
+        // them: the searches of the split-component algorithm then follow
+        // the same order and walk their arrays mostly sequentially
         let mut node_map = Vec::new();
-        let mut arcs = Vec::with_capacity(block.len());
         for &a in &block {
-            let mut le = [0usize; 2];
-            for (k, &x) in g.arc(a).ends.iter().enumerate() {
+            for &x in &g.arc(a).ends {
                 if local[x] == usize::MAX {
-                    local[x] = node_map.len();
+                    local[x] = 0;
                     node_map.push(x);
                 }
-                le[k] = local[x];
             }
-            arcs.push(le);
         }
+        node_map.sort_unstable_by_key(|&x| disc[x]);
+        for (i, &x) in node_map.iter().enumerate() {
+            local[x] = i;
+        }
+        let arcs: Vec<[usize; 2]> = block
+            .iter()
+            .map(|&a| g.arc(a).ends.map(|x| local[x]))
+            .collect();
         let tree = tree_of_block(n, &arcs, &node_map, &block);
         for &x in &node_map {
             local[x] = usize::MAX;
