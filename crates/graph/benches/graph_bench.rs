@@ -2,10 +2,13 @@
 //! edges) and on the plantri sets, next to networkx (same graphs, timed
 //! inside Python) and nauty's `planarg`.
 //!
-//! Run: `CARGO_TARGET_DIR=/work/target-planar cargo bench -p steinitz-graph --bench graph_bench`
-//! (`GRAPH_BENCH_SCALING=1` prints only our time per edge from 5k to 1.3M
-//! edges; `GRAPH_BENCH_QUICK=1` skips the 1M-edge graph; networkx runs on it only
-//! with `GRAPH_BENCH_NX_1M=1`, as it takes minutes there).
+//! Run: `CARGO_TARGET_DIR=/work/target-gperf cargo bench -p steinitz-graph --bench graph_bench`
+//! (`GRAPH_BENCH_SCALING=1` prints only our time per edge — planarity test,
+//! embedding, blocks, SPQR — from 5k to 1.3M edges; `GRAPH_BENCH_QUICK=1`
+//! skips the 1M-edge graph; `GRAPH_BENCH_SCALING=1 GRAPH_BENCH_LOCAL=1` times
+//! the same graphs with nodes renumbered in BFS order, to show how much of
+//! the growth per edge is cache misses of the random numbering; networkx runs on it only with
+//! `GRAPH_BENCH_NX_1M=1`, as it takes minutes there).
 
 #[path = "../tests/planarity_common/mod.rs"]
 mod planarity_common;
@@ -111,6 +114,38 @@ fn planar_with_edges(m: usize, rng: &mut Rng) -> (usize, Vec<(usize, usize)>) {
     (n, edges)
 }
 
+/// The same graph with nodes numbered in BFS order from node 0 and the
+/// edges sorted: a control showing how much of the time at large sizes is
+/// the cache misses of the generator's random node numbering.
+fn bfs_relabelled(n: usize, edges: &[(usize, usize)]) -> Vec<(usize, usize)> {
+    let g = Graph::from_arcs(n, edges.iter().copied());
+    let mut new = vec![usize::MAX; n];
+    let mut next = 0;
+    for s in 0..n {
+        if new[s] != usize::MAX {
+            continue;
+        }
+        new[s] = next;
+        next += 1;
+        let mut queue = std::collections::VecDeque::from([s]);
+        while let Some(u) = queue.pop_front() {
+            for w in g.neighbours(u) {
+                if new[w] == usize::MAX {
+                    new[w] = next;
+                    next += 1;
+                    queue.push_back(w);
+                }
+            }
+        }
+    }
+    let mut out: Vec<(usize, usize)> = edges
+        .iter()
+        .map(|&(u, v)| (new[u].min(new[v]), new[u].max(new[v])))
+        .collect();
+    out.sort_unstable();
+    out
+}
+
 const NX_SCRIPT: &str = r#"
 import sys, time
 try:
@@ -174,26 +209,48 @@ fn main() {
     let quick = std::env::var("GRAPH_BENCH_QUICK").is_ok();
     if std::env::var("GRAPH_BENCH_SCALING").is_ok() {
         // ours only: time per edge over a range of sizes
+        let local = std::env::var("GRAPH_BENCH_LOCAL").is_ok();
+        if local {
+            println!("nodes renumbered in BFS order and arcs sorted (locality control)");
+        }
         let mut rng = Rng(7);
         println!(
-            "{:>9} {:>12} {:>12} {:>10} {:>10}",
-            "edges", "planar?", "embed", "ns/e test", "ns/e emb"
+            "{:>9} {:>12} {:>12} {:>12} {:>12} | {:>10} {:>10} {:>10} {:>10}",
+            "edges",
+            "planar?",
+            "embed",
+            "bicon",
+            "spqr",
+            "ns/e test",
+            "ns/e emb",
+            "ns/e bic",
+            "ns/e spq"
         );
         let mut m = 5_000;
         while m <= 1_280_000 {
-            let (n, edges) = planar_with_edges(m, &mut rng);
+            let (n, mut edges) = planar_with_edges(m, &mut rng);
+            if local {
+                edges = bfs_relabelled(n, &edges);
+            }
             let g = Graph::from_arcs(n, edges.iter().copied());
             let reps = (2_000_000 / m).clamp(1, 20);
             let (t1, _) = best_of(reps, || is_planar(&g));
             let (t2, _) = best_of(reps, || planar_embedding(&g).is_some());
+            let (t3, _) = best_of(reps, || biconnected_components(&g).len());
+            let (t4, _) = best_of(reps, || triconnected_components(&g).len());
             let e = g.arc_count() as f64;
+            let per = |t: Duration| t.as_secs_f64() * 1e9 / e;
             println!(
-                "{:>9} {} {} {:10.1} {:10.1}",
+                "{:>9} {} {} {} {} | {:10.1} {:10.1} {:10.1} {:10.1}",
                 g.arc_count(),
                 ms(t1.as_secs_f64()),
                 ms(t2.as_secs_f64()),
-                t1.as_secs_f64() * 1e9 / e,
-                t2.as_secs_f64() * 1e9 / e
+                ms(t3.as_secs_f64()),
+                ms(t4.as_secs_f64()),
+                per(t1),
+                per(t2),
+                per(t3),
+                per(t4)
             );
             m *= 4;
         }
@@ -237,7 +294,8 @@ fn main() {
         } else if m <= 200_000 {
             5
         } else {
-            1
+            // best of 3, not 1: a single run on a shared machine is mostly noise
+            3
         };
         let (t_test, planar) = best_of(reps, || is_planar(&g));
         assert!(planar);
