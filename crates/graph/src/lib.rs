@@ -15,6 +15,7 @@ pub mod graph;
 pub mod planarity;
 pub mod reduce;
 pub mod report;
+mod scratch;
 pub mod spqr;
 
 pub use graph::{Arc, ArcId, Graph, NodeId};

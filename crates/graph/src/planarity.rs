@@ -229,6 +229,7 @@ fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
         }
         fill[v] = at;
     }
+    rot.recycle();
     for &a in &s.loops {
         let v = g.arc(a).ends[0];
         darts[fill[v]] = dart(a, 0);

@@ -4,6 +4,7 @@
 //! flat arrays, so the whole test runs in O(n + m) time and memory.
 
 use crate::cache::prefetch;
+use crate::scratch::{give, take, take_from};
 
 /// "No edge / no value" marker for the `u32` arrays.
 const NONE: u32 = u32::MAX;
@@ -95,16 +96,17 @@ impl Lr {
     /// (no loops, no duplicates — the caller guarantees it).
     pub(crate) fn new(n: usize, edges: &[(u32, u32)]) -> Lr {
         let m = edges.len();
-        let mut deg = vec![0u32; n + 1];
+        let mut deg = take(n + 1, 0);
         for &(u, v) in edges {
             deg[u as usize] += 1;
             deg[v as usize] += 1;
         }
-        let mut adj_start = vec![0u32; n + 1];
+        let mut adj_start = take(n + 1, 0);
         for v in 0..n {
             adj_start[v + 1] = adj_start[v] + deg[v];
         }
-        let mut fill: Vec<u32> = adj_start[..n].to_vec();
+        give(deg);
+        let mut fill = take_from(adj_start[..n].iter().copied());
         let mut adj = vec![(0u32, 0u32); 2 * m];
         for (e, &(u, v)) in edges.iter().enumerate() {
             adj[fill[u as usize] as usize] = (e as u32, v);
@@ -112,27 +114,28 @@ impl Lr {
             adj[fill[v as usize] as usize] = (e as u32, u);
             fill[v as usize] += 1;
         }
+        give(fill);
         Lr {
             n,
-            src: edges.iter().map(|e| e.0).collect(),
-            dst: edges.iter().map(|e| e.1).collect(),
+            src: take_from(edges.iter().map(|e| e.0)),
+            dst: take_from(edges.iter().map(|e| e.1)),
             adj_start,
             adj,
-            height: vec![NONE; n],
-            parent_edge: vec![NONE; n],
-            lowpt: vec![0; m],
-            lowpt2: vec![0; m],
+            height: take(n, NONE),
+            parent_edge: take(n, NONE),
+            lowpt: take(m, 0),
+            lowpt2: take(m, 0),
             nesting: vec![0; m],
             out_start: Vec::new(),
             out: Vec::new(),
             roots: Vec::new(),
-            preorder: Vec::with_capacity(n),
+            preorder: take(0, 0),
             old_vertex: Vec::new(),
             old_edge: Vec::new(),
             stack: Vec::new(),
-            stack_bottom: vec![0; m],
-            lowpt_edge: vec![NONE; m],
-            refs: vec![NONE; m],
+            stack_bottom: take(m, 0),
+            lowpt_edge: take(m, NONE),
+            refs: take(m, NONE),
             side: vec![1; m],
         }
     }
@@ -254,21 +257,21 @@ impl Lr {
         self.sort_out_edges(false);
         let n = self.n;
         let m = self.src.len();
-        let mut new_v = vec![0u32; n];
+        let mut new_v = take(n, 0);
         for (i, &v) in self.preorder.iter().enumerate() {
             new_v[v as usize] = i as u32;
         }
         // edges sorted by (new src, nesting): stable distribution of the
         // nesting order (self.out, grouped by old src) by new src
-        let mut out_start = vec![0u32; n + 1];
+        let mut out_start = take(n + 1, 0);
         for e in 0..m {
             out_start[new_v[self.src[e] as usize] as usize + 1] += 1;
         }
         for v in 0..n {
             out_start[v + 1] += out_start[v];
         }
-        let mut old_edge = vec![0u32; m];
-        let mut new_e = vec![0u32; m];
+        let mut old_edge = take(m, 0);
+        let mut new_e = take(m, 0);
         for (i, &old) in self.preorder.iter().enumerate() {
             let (a, b) = (
                 self.out_start[old as usize] as usize,
@@ -280,22 +283,26 @@ impl Lr {
                 new_e[e as usize] = (base + k) as u32;
             }
         }
-        let permute = |a: &[u32]| -> Vec<u32> { old_edge.iter().map(|&e| a[e as usize]).collect() };
-        let src: Vec<u32> = old_edge
-            .iter()
-            .map(|&e| new_v[self.src[e as usize] as usize])
-            .collect();
-        let dst: Vec<u32> = old_edge
-            .iter()
-            .map(|&e| new_v[self.dst[e as usize] as usize])
-            .collect();
-        self.lowpt = permute(&self.lowpt);
-        self.lowpt2 = permute(&self.lowpt2);
+        let permute = |a: &[u32]| take_from(old_edge.iter().map(|&e| a[e as usize]));
+        let src = take_from(
+            old_edge
+                .iter()
+                .map(|&e| new_v[self.src[e as usize] as usize]),
+        );
+        let dst = take_from(
+            old_edge
+                .iter()
+                .map(|&e| new_v[self.dst[e as usize] as usize]),
+        );
+        let lowpt = permute(&self.lowpt);
+        give(std::mem::replace(&mut self.lowpt, lowpt));
+        let lowpt2 = permute(&self.lowpt2);
+        give(std::mem::replace(&mut self.lowpt2, lowpt2));
         self.nesting = old_edge.iter().map(|&e| self.nesting[e as usize]).collect();
-        self.src = src;
-        self.dst = dst;
-        let mut height = vec![0u32; n];
-        let mut parent_edge = vec![NONE; n];
+        give(std::mem::replace(&mut self.src, src));
+        give(std::mem::replace(&mut self.dst, dst));
+        let mut height = take(n, 0);
+        let mut parent_edge = take(n, NONE);
         for (i, &old) in self.preorder.iter().enumerate() {
             height[i] = self.height[old as usize];
             let pe = self.parent_edge[old as usize];
@@ -303,17 +310,22 @@ impl Lr {
                 parent_edge[i] = new_e[pe as usize];
             }
         }
-        self.height = height;
-        self.parent_edge = parent_edge;
+        give(std::mem::replace(&mut self.height, height));
+        give(std::mem::replace(&mut self.parent_edge, parent_edge));
         for r in &mut self.roots {
             *r = new_v[*r as usize];
         }
-        self.out_start = out_start;
-        self.out = (0..m as u32).collect();
-        self.old_vertex = std::mem::take(&mut self.preorder);
-        self.old_edge = old_edge;
+        give(new_v);
+        give(new_e);
+        give(std::mem::replace(&mut self.out_start, out_start));
+        give(std::mem::replace(&mut self.out, take_from(0..m as u32)));
+        give(std::mem::replace(
+            &mut self.old_vertex,
+            std::mem::take(&mut self.preorder),
+        ));
+        give(std::mem::replace(&mut self.old_edge, old_edge));
         self.adj = Vec::new();
-        self.adj_start = Vec::new();
+        give(std::mem::take(&mut self.adj_start));
     }
 
     /// Bucket-sorts the outgoing edges of every node by (signed) nesting depth.
@@ -321,35 +333,38 @@ impl Lr {
         let m = self.src.len();
         let offset = if signed { 2 * self.n as i32 + 2 } else { 0 };
         let buckets = (2 * offset + 2 * self.n as i32 + 4) as usize;
-        let mut count = vec![0u32; buckets + 1];
+        let mut count = take(buckets + 1, 0);
         for e in 0..m {
             count[(self.nesting[e] + offset) as usize + 1] += 1;
         }
         for b in 0..buckets {
             count[b + 1] += count[b];
         }
-        let mut sorted = vec![0u32; m];
+        let mut sorted = take(m, 0);
         for e in 0..m {
             let b = (self.nesting[e] + offset) as usize;
             sorted[count[b] as usize] = e as u32;
             count[b] += 1;
         }
-        let mut out_start = vec![0u32; self.n + 1];
+        give(count);
+        let mut out_start = take(self.n + 1, 0);
         for e in 0..m {
             out_start[self.src[e] as usize + 1] += 1;
         }
         for v in 0..self.n {
             out_start[v + 1] += out_start[v];
         }
-        let mut fill: Vec<u32> = out_start[..self.n].to_vec();
-        let mut out = vec![0u32; m];
+        let mut fill = take_from(out_start[..self.n].iter().copied());
+        let mut out = take(m, 0);
         for &e in &sorted {
             let s = self.src[e as usize] as usize;
             out[fill[s] as usize] = e;
             fill[s] += 1;
         }
-        self.out_start = out_start;
-        self.out = out;
+        give(sorted);
+        give(fill);
+        give(std::mem::replace(&mut self.out_start, out_start));
+        give(std::mem::replace(&mut self.out, out));
     }
 
     fn lowest(&self, p: &ConflictPair) -> u32 {
@@ -558,9 +573,9 @@ impl Lr {
         }
         self.sort_out_edges(true);
         // doubly linked cyclic lists of darts: dart 2e at src, 2e+1 at dst
-        let mut cw = vec![NONE; 2 * m];
-        let mut ccw = vec![NONE; 2 * m];
-        let mut first = vec![NONE; self.n];
+        let mut cw = take(2 * m, NONE);
+        let mut ccw = take(2 * m, NONE);
+        let mut first = take(self.n, NONE);
         fn insert_cw_after(cw: &mut [u32], ccw: &mut [u32], reference: u32, d: u32) {
             let after = cw[reference as usize];
             cw[reference as usize] = d;
@@ -582,8 +597,8 @@ impl Lr {
                 prev = d;
             }
         }
-        let mut left_ref = vec![NONE; self.n];
-        let mut right_ref = vec![NONE; self.n];
+        let mut left_ref = take(self.n, NONE);
+        let mut right_ref = take(self.n, NONE);
         let mut frames: Vec<(u32, u32)> = Vec::new();
         let roots = std::mem::take(&mut self.roots);
         for &r in &roots {
@@ -627,8 +642,13 @@ impl Lr {
         }
         // read the lists counter-clockwise (the order in which faces are traced
         // by "next after the twin")
-        let mut start = Vec::with_capacity(self.n + 1);
-        let mut darts = Vec::with_capacity(2 * m);
+        give(left_ref);
+        give(right_ref);
+        self.roots = roots;
+        let mut start = take(0, 0);
+        start.reserve(self.n + 1);
+        let mut darts = take(2 * m, 0);
+        darts.clear();
         start.push(0u32);
         for &f in &first {
             if f != NONE {
@@ -643,10 +663,48 @@ impl Lr {
             }
             start.push(darts.len() as u32);
         }
+        give(cw);
+        give(ccw);
+        give(first);
         SimpleRotation {
-            node: self.old_vertex,
+            node: std::mem::take(&mut self.old_vertex),
             start,
             darts,
         }
+    }
+}
+
+impl Drop for Lr {
+    /// Hands the index arrays back to the thread's scratch pool.
+    fn drop(&mut self) {
+        for v in [
+            &mut self.src,
+            &mut self.dst,
+            &mut self.adj_start,
+            &mut self.height,
+            &mut self.parent_edge,
+            &mut self.lowpt,
+            &mut self.lowpt2,
+            &mut self.out_start,
+            &mut self.out,
+            &mut self.roots,
+            &mut self.preorder,
+            &mut self.old_vertex,
+            &mut self.old_edge,
+            &mut self.stack_bottom,
+            &mut self.lowpt_edge,
+            &mut self.refs,
+        ] {
+            give(std::mem::take(v));
+        }
+    }
+}
+
+impl SimpleRotation {
+    /// Hands the arrays back to the thread's scratch pool once read.
+    pub(crate) fn recycle(self) {
+        give(self.node);
+        give(self.start);
+        give(self.darts);
     }
 }
