@@ -233,7 +233,8 @@ fn main() {
                 edges = bfs_relabelled(n, &edges);
             }
             let g = Graph::from_arcs(n, edges.iter().copied());
-            let reps = (2_000_000 / m).clamp(1, 20);
+            // at least 3: the best of a single run on a shared machine is noise
+            let reps = (2_000_000 / m).clamp(3, 20);
             let (t1, _) = best_of(reps, || is_planar(&g));
             let (t2, _) = best_of(reps, || planar_embedding(&g).is_some());
             let (t3, _) = best_of(reps, || biconnected_components(&g).len());
