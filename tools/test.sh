@@ -14,6 +14,15 @@ if ! python3 -c "import networkx" 2>/dev/null; then
   python3 -m pip install --quiet networkx
 fi
 
+# polymake, the independent checker of the convex realizations (about 4-5 minutes to install)
+if ! command -v polymake >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq polymake >/dev/null
+  else
+    echo "polymake is missing: sudo apt-get install -y polymake" >&2
+  fi
+fi
+
 # Khronos glTF validator for the .glb tests
 if [ ! -d tools/node/node_modules/gltf-validator ]; then
   npm install --silent --no-audit --no-fund --prefix tools/node gltf-validator >/dev/null
