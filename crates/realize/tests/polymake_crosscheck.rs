@@ -297,7 +297,7 @@ fn check_tutte(c: &Case, r: &Reply) {
 #[test]
 fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
     let mut cases = Vec::new();
-    for n in 4..=6 {
+    for n in 4..=7 {
         sample(
             &format!("graphs/polyhedral_n{n:02}.txt"),
             1,
@@ -306,18 +306,18 @@ fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
         );
     }
     sample(
-        "graphs/polyhedral_n07.txt",
-        3,
+        "graphs/polyhedral_n08.txt",
+        5,
         &[Method::TutteLift],
         &mut cases,
     );
     sample(
-        "graphs/polyhedral_n08.txt",
-        10,
+        "graphs/polyhedral_n09.txt",
+        50,
         &[Method::TutteLift],
         &mut cases,
     );
-    for n in 4..=7 {
+    for n in 4..=8 {
         sample(
             &format!("graphs/triangulations_n{n:02}.txt"),
             1,
@@ -372,10 +372,11 @@ fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
         assert_eq!(tuttes[id], c.tutte, "tutte line for {}", c.name);
     }
     let graphs = cases.iter().filter(|c| c.tutte).count();
-    // all n <= 6, every 3rd n = 7, every 10th n = 8 and the cube (the only
-    // one without a triangular face), both methods on the triangulations n <= 7
-    assert_eq!(graphs, 10 + 12 + 27 + 9);
-    assert_eq!(cases.len(), graphs + 9);
+    // all 44 with n <= 7; every 5th n = 8 and the cube (the only one without
+    // a triangular face); every 50th n = 9; both methods on the 23
+    // triangulations n <= 8
+    assert_eq!(graphs, 44 + (52 + 1) + 53 + 23);
+    assert_eq!(cases.len(), graphs + 23);
     // polymake lifts every graph with a triangular face (refusals of the
     // others are checked above)
     let with_triangle = cases.iter().filter(|c| c.tutte && has_triangle(c)).count();
