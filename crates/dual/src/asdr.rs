@@ -1,7 +1,8 @@
 //! The augmented SDR and the exact reconstruction of a solid from it.
 
-use crate::fcg::{Fcg, FcgNode};
+use crate::fcg::{map_in_order, Fcg, FcgNode, PAR_MIN};
 use crate::frame::DualError;
+use rayon::prelude::*;
 use steinitz_exact::{intersect_planes, side, Rational, Side};
 use steinitz_solid::{assemble_face, Face, Solid};
 
@@ -45,11 +46,15 @@ impl Asdr {
     pub fn of_solid(solid: &Solid, origin: Option<[Rational; 3]>) -> Result<Asdr, DualError> {
         let origin = origin.unwrap_or_else(|| crate::frame::choose_origin(solid));
         let fcg = Fcg::of_solid(solid, &origin)?;
-        let vertices = (0..solid.vertices().len())
-            .map(|v| AsdrVertex {
-                cycle: solid.face_cycle(v).to_vec(),
-            })
-            .collect();
+        let cycle = |v: usize| AsdrVertex {
+            cycle: solid.face_cycle(v).to_vec(),
+        };
+        let nv = solid.vertices().len();
+        let vertices = if nv < PAR_MIN {
+            (0..nv).map(cycle).collect()
+        } else {
+            (0..nv).into_par_iter().map(cycle).collect()
+        };
         // edges grouped by sorted face pair, each group in edge order (a
         // stable sort on the pair, as a sorted map of lists would give)
         let mut oriented: Vec<([usize; 2], [usize; 2])> = solid
@@ -65,7 +70,11 @@ impl Asdr {
                 }
             })
             .collect();
-        oriented.sort_by_key(|&(pair, _)| pair);
+        if oriented.len() < PAR_MIN {
+            oriented.sort_by_key(|&(pair, _)| pair);
+        } else {
+            oriented.par_sort_by_key(|&(pair, _)| pair);
+        }
         let mut arcs: Vec<AsdrArc> = Vec::with_capacity(fcg.arcs.len());
         for (faces, edge) in oriented {
             match arcs.last_mut() {
@@ -134,9 +143,8 @@ impl Asdr {
         self.check()?;
         let planes: Vec<&steinitz_exact::Plane> =
             self.fcg.nodes.iter().map(|n: &FcgNode| &n.plane).collect();
-        let mut vertices = Vec::with_capacity(self.vertices.len());
-        for (v, vx) in self.vertices.iter().enumerate() {
-            let c = &vx.cycle;
+        let mut vertices = map_in_order(self.vertices.len(), |v| {
+            let c = &self.vertices[v].cycle;
             let mut found = None;
             'search: for i in 0..c.len() {
                 for j in i + 1..c.len() {
@@ -167,8 +175,8 @@ impl Asdr {
                     "vertex {v}: face {f} of its cycle does not pass through the point where the others meet"
                 )));
             }
-            vertices.push(p);
-        }
+            Ok(p)
+        })?;
         // each face's directed edges, in arc order, as one flat array with
         // offsets (no per-face allocation)
         let nf = planes.len();
@@ -191,35 +199,83 @@ impl Asdr {
             }
         }
         drop(fill);
-        let mut faces = Vec::with_capacity(nf);
-        for (f, plane) in planes.into_iter().enumerate() {
+        let faces = map_in_order(nf, |f| {
             let edges = &flat[start[f]..start[f + 1]];
             if edges.is_empty() {
                 return Err(DualError::Inconsistent(format!("face {f} has no edges")));
             }
-            let face = assemble_face(f, plane.clone(), edges, &vertices)?;
             // back from frame coordinates to the solid's
-            faces.push(Face {
+            if let Some(lp) = single_loop(edges) {
+                return Ok(Face {
+                    plane: planes[f].translated(&self.origin),
+                    loops: vec![lp],
+                });
+            }
+            let face = assemble_face(f, planes[f].clone(), edges, &vertices)?;
+            Ok(Face {
                 plane: face.plane.translated(&self.origin),
                 loops: face.loops,
-            });
-        }
+            })
+        })?;
         drop((flat, start));
-        for p in &mut vertices {
-            *p = p.translated(&self.origin);
+        let translate = |p: &mut steinitz_exact::Point| *p = p.translated(&self.origin);
+        if vertices.len() < PAR_MIN {
+            vertices.iter_mut().for_each(translate);
+        } else {
+            vertices.par_iter_mut().for_each(translate);
         }
         let solid = Solid::from_faces(vertices, faces)?;
-        for (v, vx) in self.vertices.iter().enumerate() {
-            if !same_cycle(solid.face_cycle(v), &vx.cycle) {
-                return Err(DualError::Inconsistent(format!(
-                    "vertex {v}: rebuilt face cycle {:?} differs from the recorded {:?}",
-                    solid.face_cycle(v),
-                    vx.cycle
-                )));
-            }
+        let differs = |v: usize| !same_cycle(solid.face_cycle(v), &self.vertices[v].cycle);
+        let nv = self.vertices.len();
+        let first_different = if nv < PAR_MIN {
+            (0..nv).find(|&v| differs(v))
+        } else {
+            (0..nv).into_par_iter().find_first(|&v| differs(v))
+        };
+        if let Some(v) = first_different {
+            return Err(DualError::Inconsistent(format!(
+                "vertex {v}: rebuilt face cycle {:?} differs from the recorded {:?}",
+                solid.face_cycle(v),
+                self.vertices[v].cycle
+            )));
         }
         Ok(solid)
     }
+}
+
+/// The boundary of a small face whose directed edges form one closed loop
+/// with no choice on the way (each edge's end starts exactly one edge), as
+/// [`assemble_face`] would trace it: from the start of the first edge.
+/// `None` for large faces, several loops, or where the boundary touches
+/// itself or stops: those are left to [`assemble_face`].
+fn single_loop(edges: &[(usize, usize)]) -> Option<Vec<usize>> {
+    const SMALL: usize = 16;
+    if edges.len() > SMALL {
+        return None;
+    }
+    let mut lp = Vec::with_capacity(edges.len());
+    let mut h = 0;
+    loop {
+        let (u, v) = edges[h];
+        lp.push(u);
+        let mut next = None;
+        for (i, e) in edges.iter().enumerate() {
+            if e.0 == v {
+                if next.is_some() {
+                    return None;
+                }
+                next = Some(i);
+            }
+        }
+        match next? {
+            0 => break,
+            // a walk that has not come back after every edge never will
+            _ if lp.len() >= edges.len() => return None,
+            n => h = n,
+        }
+    }
+    // back at the first edge after distinct edges: all used once?
+    (lp.len() == edges.len()).then_some(lp)
 }
 
 /// True when two cyclic sequences are equal up to rotation.
@@ -248,4 +304,91 @@ pub fn identical(a: &Solid, b: &Solid) -> bool {
                 .iter()
                 .all(|h| g.loops[1..].iter().any(|k| same_cycle(h, k)))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use steinitz_solid::{build_solid, BuildOptions, Soup};
+
+    /// A closed triangulated sphere of `8 n²` triangles: an octahedron's
+    /// faces cut into `n²` triangles each, the points pushed out to the unit
+    /// sphere and rounded to 6 decimals.
+    fn octasphere(n: usize) -> Solid {
+        let mut positions = Vec::new();
+        let mut faces = Vec::new();
+        for octant in 0..8 {
+            let s = [1, 2, 4].map(|bit| if octant & bit == 0 { 1.0 } else { -1.0 });
+            let base = positions.len();
+            let id = |a: usize, b: usize| base + a * (n + 1) + b;
+            for a in 0..=n {
+                for b in 0..=n {
+                    let c = n.saturating_sub(a + b) as f64;
+                    let p: [f64; 3] = [s[0] * a as f64, s[1] * b as f64, s[2] * c];
+                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    positions.push(p.map(|x| (x / r * 1e6).round() / 1e6));
+                }
+            }
+            for a in 0..n {
+                for b in 0..n - a {
+                    faces.push(vec![id(a, b), id(a + 1, b), id(a, b + 1)]);
+                    if a + b + 2 <= n {
+                        faces.push(vec![id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)]);
+                    }
+                }
+            }
+        }
+        let lines = vec![0; faces.len()];
+        let soup = Soup::from_f64(&positions, faces, lines, &[], false, None)
+            .unwrap()
+            .0;
+        build_solid(&soup, &BuildOptions::default()).unwrap().0
+    }
+
+    fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(f)
+    }
+
+    #[test]
+    fn large_asdrs_do_not_depend_on_the_thread_count() {
+        let solid = octasphere(34);
+        assert!(solid.vertices().len() >= PAR_MIN && solid.faces().len() >= PAR_MIN);
+        let asdrs: Vec<Asdr> = [1, 3]
+            .iter()
+            .map(|&t| in_pool(t, || Asdr::of_solid(&solid, None).unwrap()))
+            .collect();
+        assert_eq!(asdrs[0], asdrs[1]);
+        let rebuilt: Vec<Solid> = [1, 3]
+            .iter()
+            .map(|&t| in_pool(t, || asdrs[0].rebuild().unwrap()))
+            .collect();
+        for r in &rebuilt {
+            assert!(identical(r, &solid));
+            assert_eq!(r.edges(), solid.edges());
+        }
+    }
+
+    #[test]
+    fn large_rebuilds_report_the_first_bad_vertex() {
+        let solid = octasphere(34);
+        let mut asdr = Asdr::of_solid(&solid, None).unwrap();
+        // face 5000 gets the plane of a face far away: its vertices no
+        // longer lie on all their faces
+        let f = 5000;
+        asdr.fcg.nodes[f] = asdr.fcg.nodes[20].clone();
+        let first = (0..asdr.vertices.len())
+            .find(|&v| asdr.vertices[v].cycle.contains(&f))
+            .unwrap();
+        for threads in [1, 2, 4] {
+            let e = in_pool(threads, || asdr.rebuild()).unwrap_err().to_string();
+            assert!(
+                e.contains(&format!("vertex {first}:")),
+                "{threads} threads: {e}"
+            );
+        }
+    }
 }

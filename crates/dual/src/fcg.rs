@@ -1,6 +1,7 @@
 //! The face connectivity graph and the SDR.
 
 use crate::frame::{plane_in_frame, DualError};
+use rayon::prelude::*;
 use steinitz_exact::number::rational_to_string;
 use steinitz_exact::{Plane, Point, Rational};
 use steinitz_solid::Solid;
@@ -71,24 +72,20 @@ pub struct Sdr {
 impl Fcg {
     /// The FCG of `solid` in the frame with the given origin.
     pub fn of_solid(solid: &Solid, origin: &[Rational; 3]) -> Result<Fcg, DualError> {
-        let nodes = solid
-            .faces()
-            .iter()
-            .enumerate()
-            .map(|(f, face)| {
-                FcgNode::from_plane(plane_in_frame(&face.plane, origin)).ok_or_else(|| {
-                    DualError::OriginOnFacePlane {
-                        face: f,
-                        origin: format!(
-                            "({}, {}, {})",
-                            rational_to_string(&origin[0]),
-                            rational_to_string(&origin[1]),
-                            rational_to_string(&origin[2])
-                        ),
-                    }
-                })
+        let faces = solid.faces();
+        let nodes = map_in_order(faces.len(), |f| {
+            FcgNode::from_plane(plane_in_frame(&faces[f].plane, origin)).ok_or_else(|| {
+                DualError::OriginOnFacePlane {
+                    face: f,
+                    origin: format!(
+                        "({}, {}, {})",
+                        rational_to_string(&origin[0]),
+                        rational_to_string(&origin[1]),
+                        rational_to_string(&origin[2])
+                    ),
+                }
             })
-            .collect::<Result<Vec<_>, _>>()?;
+        })?;
         // sorted face pairs, counted in runs (as a sorted map would)
         let mut pairs: Vec<[usize; 2]> = solid
             .edges()
@@ -98,7 +95,11 @@ impl Fcg {
                 [a.min(b), a.max(b)]
             })
             .collect();
-        pairs.sort_unstable();
+        if pairs.len() < PAR_MIN {
+            pairs.sort_unstable();
+        } else {
+            pairs.par_sort_unstable();
+        }
         let mut arcs: Vec<FcgArc> = Vec::new();
         for faces in pairs {
             match arcs.last_mut() {
@@ -130,4 +131,35 @@ impl Sdr {
             origin,
         })
     }
+}
+
+/// Below this many items a loop runs on the calling thread only: for small
+/// solids, waking the other threads costs more than it saves.
+pub(crate) const PAR_MIN: usize = 4096;
+
+/// `f(0), …, f(n − 1)` in order, computed on all threads when `n` reaches
+/// [`PAR_MIN`]. On failure the error is the one of the smallest failing
+/// index, as the serial loop would report, whatever the thread count.
+pub(crate) fn map_in_order<T, E, F>(n: usize, f: F) -> Result<Vec<T>, E>
+where
+    T: Send,
+    E: Send,
+    F: Fn(usize) -> Result<T, E> + Sync + Send,
+{
+    if n < PAR_MIN {
+        return (0..n).map(f).collect();
+    }
+    // an indexed collect allocates the result once, at its final size
+    let out: Vec<Option<T>> = (0..n).into_par_iter().map(|i| f(i).ok()).collect();
+    if out.iter().any(Option::is_none) {
+        drop(out);
+        if let Some(e) = (0..n).into_par_iter().find_map_first(|i| f(i).err()) {
+            return Err(e);
+        }
+        // f failed once and not again: recompute serially, in order
+        return (0..n).map(f).collect();
+    }
+    // every element is `Some`; `map_while` collects in place (the same
+    // allocation), where `flatten` would copy into a new one
+    Ok(out.into_iter().map_while(|x| x).collect())
 }

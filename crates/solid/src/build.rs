@@ -5,6 +5,7 @@ use crate::inside::ray_parity;
 use crate::planarize::{planarize, PlanarizeReport};
 use crate::solid::{Face, FaceId, Solid, VertexId};
 use crate::soup::Soup;
+use rayon::prelude::*;
 use std::collections::HashMap;
 use steinitz_exact::{orient2d_in_plane, plane_through, side, Plane, Point, Rational, Side, Sign};
 
@@ -111,9 +112,8 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         .collect();
     drop(ids);
     report.welded_points = count - points.len();
-    let mut faces: Vec<Vec<usize>> = Vec::with_capacity(soup.faces.len());
-    for (f, face) in soup.faces.iter().enumerate() {
-        let mut vs: Vec<usize> = face.iter().map(|&v| remap[v]).collect();
+    let mut faces: Vec<Vec<usize>> = map_in_order(soup.faces.len(), |f| {
+        let mut vs: Vec<usize> = soup.faces[f].iter().map(|&v| remap[v]).collect();
         vs.dedup();
         while vs.len() > 1 && vs.first() == vs.last() {
             vs.pop();
@@ -125,8 +125,8 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
                 reason: format!("only {} distinct consecutive vertices", vs.len()),
             });
         }
-        faces.push(vs);
-    }
+        Ok(vs)
+    })?;
     // planes, with a nearby exact realization when faces are planar only to rounding
     let mut planes = face_planes(&points, &faces, soup)?;
     let nonplanar: Vec<usize> = (0..faces.len()).filter(|&f| planes[f].is_err()).collect();
@@ -140,7 +140,26 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
             }
         }
     }
-    let mut polys: Vec<Poly> = Vec::with_capacity(faces.len());
+    let all_planar = planes.iter().all(Result::is_ok);
+    let mut polys: Vec<Poly> = if faces.len() >= PAR_MIN && all_planar {
+        // one polygon per face, moved on all threads
+        let all: Vec<Option<Poly>> = std::mem::take(&mut faces)
+            .into_par_iter()
+            .zip(std::mem::take(&mut planes))
+            .enumerate()
+            .map(|(f, (verts, pl))| {
+                pl.ok().map(|plane| Poly {
+                    verts,
+                    plane,
+                    input: f,
+                })
+            })
+            .collect();
+        // in place (the same allocation); every element is `Some`
+        all.into_iter().map_while(|x| x).collect()
+    } else {
+        Vec::with_capacity(faces.len())
+    };
     for (f, (vs, pl)) in faces.into_iter().zip(planes).enumerate() {
         match pl {
             Ok(plane) => polys.push(Poly {
@@ -184,45 +203,65 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
             }
         }
     }
+    // regions numbered in the order of their first polygon
     let mut region_of_root = vec![usize::MAX; n];
-    let mut regions: Vec<Vec<usize>> = Vec::new();
-    for p in 0..n {
+    let mut region_of: Vec<usize> = vec![0; n];
+    let mut region_count = 0;
+    for (p, region) in region_of.iter_mut().enumerate() {
         let r = find(&mut parent, p);
         if region_of_root[r] == usize::MAX {
-            region_of_root[r] = regions.len();
-            regions.push(Vec::new());
+            region_of_root[r] = region_count;
+            region_count += 1;
         }
-        regions[region_of_root[r]].push(p);
+        *region = region_of_root[r];
     }
-    let region_of: Vec<usize> = (0..n)
-        .map(|p| region_of_root[find(&mut parent, p)])
-        .collect();
-    report.merged_faces = n - regions.len();
-    // where each polygon's half-edges start in `adjacency.half`
-    let mut base = Vec::with_capacity(polys.len());
-    let mut b = 0;
-    for p in &polys {
-        base.push(b);
-        b += p.verts.len();
+    report.merged_faces = n - region_count;
+    let mut out_faces: Vec<Face>;
+    if region_count == n && n >= PAR_MIN {
+        // no merges: region p is polygon p alone, whose loop is needed
+        // nowhere else (and a single loop is the outer one)
+        out_faces = polys
+            .par_iter_mut()
+            .map(|poly| Face {
+                plane: poly.plane.clone(),
+                loops: vec![std::mem::take(&mut poly.verts)],
+            })
+            .collect();
+    } else {
+        let mut regions: Vec<Vec<usize>> = vec![Vec::new(); region_count];
+        for (p, &r) in region_of.iter().enumerate() {
+            regions[r].push(p);
+        }
+        // where each polygon's half-edges start in `adjacency.half`
+        let mut base = Vec::with_capacity(polys.len());
+        let mut b = 0;
+        for p in &polys {
+            base.push(b);
+            b += p.verts.len();
+        }
+        out_faces = Vec::with_capacity(regions.len());
+        for (ri, members) in regions.iter().enumerate() {
+            let plane = polys[members[0]].plane.clone();
+            let loops = if members.len() == 1 {
+                // a lone polygon's loop is needed nowhere else
+                vec![std::mem::take(&mut polys[members[0]].verts)]
+            } else {
+                trace_region_loops(ri, members, &polys, &base, &adjacency, &region_of, &points)?
+            };
+            out_faces.push(order_loops(ri, plane, loops, &points)?);
+        }
     }
-    let mut out_faces: Vec<Face> = Vec::with_capacity(regions.len());
-    for (ri, members) in regions.iter().enumerate() {
-        let plane = polys[members[0]].plane.clone();
-        let loops = if members.len() == 1 {
-            // a lone polygon's loop is needed nowhere else
-            vec![std::mem::take(&mut polys[members[0]].verts)]
-        } else {
-            trace_region_loops(ri, members, &polys, &base, &adjacency, &region_of, &points)?
-        };
-        out_faces.push(order_loops(ri, plane, loops, &points)?);
-    }
-    drop(base);
-    report.face_map = vec![Vec::new(); soup.faces.len()];
-    for (p, poly) in polys.iter().enumerate() {
-        let r = region_of[p];
-        let m = &mut report.face_map[poly.input];
-        if !m.contains(&r) {
-            m.push(r);
+    if polys.len() == soup.faces.len() && n >= PAR_MIN {
+        // one polygon per input face: polygon p is face p
+        report.face_map = region_of.par_iter().map(|&r| vec![r]).collect();
+    } else {
+        report.face_map = vec![Vec::new(); soup.faces.len()];
+        for (p, poly) in polys.iter().enumerate() {
+            let r = region_of[p];
+            let m = &mut report.face_map[poly.input];
+            if !m.contains(&r) {
+                m.push(r);
+            }
         }
     }
     if opts.remove_collinear_vertices {
@@ -263,9 +302,40 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         .iter()
         .map(|&v| slots[v].take().expect("kept once"))
         .collect();
-    drop((polys, adjacency, regions, region_of, parent, region_of_root));
+    drop((polys, adjacency, region_of, parent, region_of_root));
     let solid = Solid::from_faces(vertices, out_faces)?;
     Ok((solid, report))
+}
+
+/// Below this many items a loop runs on the calling thread only: for small
+/// solids, waking the other threads costs more than it saves.
+pub(crate) const PAR_MIN: usize = 4096;
+
+/// `f(0), …, f(n − 1)` in order, computed on all threads when `n` reaches
+/// [`PAR_MIN`]. On failure the error is the one of the smallest failing
+/// index, as the serial loop would report, whatever the thread count.
+pub(crate) fn map_in_order<T, E, F>(n: usize, f: F) -> Result<Vec<T>, E>
+where
+    T: Send,
+    E: Send,
+    F: Fn(usize) -> Result<T, E> + Sync + Send,
+{
+    if n < PAR_MIN {
+        return (0..n).map(f).collect();
+    }
+    // an indexed collect allocates the result once, at its final size
+    let out: Vec<Option<T>> = (0..n).into_par_iter().map(|i| f(i).ok()).collect();
+    if out.iter().any(Option::is_none) {
+        drop(out);
+        if let Some(e) = (0..n).into_par_iter().find_map_first(|i| f(i).err()) {
+            return Err(e);
+        }
+        // f failed once and not again: recompute serially, in order
+        return (0..n).map(f).collect();
+    }
+    // every element is `Some`; `map_while` collects in place (the same
+    // allocation), where `flatten` would copy into a new one
+    Ok(out.into_iter().map_while(|x| x).collect())
 }
 
 /// A point as a welding key: equal as exact points, hashed by the bits of
@@ -338,27 +408,24 @@ fn face_planes(
     faces: &[Vec<usize>],
     soup: &Soup,
 ) -> Result<Vec<Result<Plane, usize>>, SolidError> {
-    faces
-        .iter()
-        .enumerate()
-        .map(|(f, vs)| {
-            let plane = polygon_plane(points, vs).ok_or_else(|| SolidError::ZeroAreaFace {
-                face: f,
-                line: soup.line(f),
-                reason: "all its vertices lie on one line".into(),
-            })?;
-            if vs.len() == 3 {
-                // the plane was constructed exactly through these three points
-                return Ok(Ok(plane));
-            }
-            Ok(
-                match vs.iter().find(|&&v| side(&plane, &points[v]) != Side::On) {
-                    None => Ok(plane),
-                    Some(&v) => Err(v),
-                },
-            )
-        })
-        .collect()
+    map_in_order(faces.len(), |f| {
+        let vs = &faces[f];
+        let plane = polygon_plane(points, vs).ok_or_else(|| SolidError::ZeroAreaFace {
+            face: f,
+            line: soup.line(f),
+            reason: "all its vertices lie on one line".into(),
+        })?;
+        if vs.len() == 3 {
+            // the plane was constructed exactly through these three points
+            return Ok(Ok(plane));
+        }
+        Ok(
+            match vs.iter().find(|&&v| side(&plane, &points[v]) != Side::On) {
+                None => Ok(plane),
+                Some(&v) => Err(v),
+            },
+        )
+    })
 }
 
 /// The plane of a planar polygon, oriented so that its vertex order is
@@ -387,6 +454,41 @@ pub(crate) fn polygon_plane(points: &[Point], vs: &[usize]) -> Option<Plane> {
     }
 }
 
+/// The indices of `keys` in increasing key order, equal keys in index order
+/// (what a stable sort gives, on any number of threads). The keys are
+/// `a << 32 | b` of an edge's end vertices `a ≤ b`: a counting sort on `a`,
+/// then a sort of each (small) run of equal `a` on the whole key.
+pub(crate) fn order_by_keys(keys: &[u64]) -> Vec<u32> {
+    let high = |k: u64| (k >> 32) as usize;
+    let buckets = keys.iter().map(|&k| high(k) + 1).max().unwrap_or(0);
+    let mut start = vec![0usize; buckets + 1];
+    for &k in keys {
+        start[high(k) + 1] += 1;
+    }
+    for b in 0..buckets {
+        start[b + 1] += start[b];
+    }
+    let mut order = vec![0u32; keys.len()];
+    for (i, &k) in keys.iter().enumerate() {
+        let slot = &mut start[high(k)];
+        order[*slot] = i as u32;
+        *slot += 1;
+    }
+    drop(start);
+    let same_run = |a: &u32, b: &u32| high(keys[*a as usize]) == high(keys[*b as usize]);
+    let sort_run = |run: &mut [u32]| {
+        if run.len() > 1 {
+            run.sort_by_key(|&i| keys[i as usize]);
+        }
+    };
+    if order.len() < PAR_MIN {
+        order.chunk_by_mut(same_run).for_each(sort_run);
+    } else {
+        order.par_chunk_by_mut(same_run).for_each(sort_run);
+    }
+    order
+}
+
 /// Half-edges of all polygons and their pairing across edges.
 struct Adjacency {
     /// (from, to, poly)
@@ -406,10 +508,12 @@ fn pair_edges(polys: &[Poly], soup: &Soup, first_of: &[usize]) -> Result<Adjacen
         }
     }
     let key = |h: &(usize, usize, usize)| ((h.0.min(h.1) as u64) << 32) | h.0.max(h.1) as u64;
-    let mut order: Vec<u32> = (0..half.len() as u32).collect();
-    // the keys computed once (the same comparisons, so the same order)
-    let keys: Vec<u64> = half.iter().map(key).collect();
-    order.sort_unstable_by_key(|&i| keys[i as usize]);
+    let keys: Vec<u64> = if half.len() < PAR_MIN {
+        half.iter().map(key).collect()
+    } else {
+        half.par_iter().map(key).collect()
+    };
+    let order = order_by_keys(&keys);
     let mut twin = vec![usize::MAX; half.len()];
     let mut pairs = Vec::with_capacity(half.len() / 2);
     let mut i = 0;
@@ -536,17 +640,28 @@ fn orient(
             }
         }
     }
-    for (p, poly) in polys.iter_mut().enumerate() {
-        if flip[p] == Some(true) {
+    let flip_consistent = |(poly, f): (&mut Poly, &Option<bool>)| {
+        if *f == Some(true) {
             poly.verts.reverse();
             poly.plane = poly.plane.flipped();
         }
+    };
+    if n < PAR_MIN {
+        polys.iter_mut().zip(&flip).for_each(flip_consistent);
+    } else {
+        polys.par_iter_mut().zip(&flip).for_each(flip_consistent);
     }
     // outward: signed volume per component and nesting depth
     let scaled = scaled_points(points);
     let volumes: Vec<Sign> = components
         .iter()
         .map(|c| {
+            if let Some(s) = scaled
+                .as_deref()
+                .and_then(|x| volume_sign_small_par(c, polys, x))
+            {
+                return s;
+            }
             let loops = c.iter().map(|&p| polys[p].verts.as_slice());
             volume_sign(loops, points, scaled.as_deref())
         })
@@ -574,20 +689,31 @@ fn orient(
         let positive = volumes[c] == Sign::Positive;
         reverse[c] = positive != (depth % 2 == 0);
     }
-    let mut flipped = 0;
-    for (p, poly) in polys.iter_mut().enumerate() {
-        let net = flip[p] == Some(true);
-        if reverse[component[p]] {
+    // each polygon reversed once more if its shell is; counted when
+    // reversed an odd number of times in all
+    let flip_outward = |((poly, f), &c): ((&mut Poly, &Option<bool>), &usize)| {
+        let net = *f == Some(true);
+        if reverse[c] {
             poly.verts.reverse();
             poly.plane = poly.plane.flipped();
-            if !net {
-                flipped += 1;
-            }
-        } else if net {
-            flipped += 1;
         }
-    }
-    report.flipped_faces = flipped;
+        usize::from(net != reverse[c])
+    };
+    report.flipped_faces = if n < PAR_MIN {
+        polys
+            .iter_mut()
+            .zip(&flip)
+            .zip(&component)
+            .map(flip_outward)
+            .sum()
+    } else {
+        polys
+            .par_iter_mut()
+            .zip(&flip)
+            .zip(&component)
+            .map(flip_outward)
+            .sum()
+    };
     Ok(())
 }
 
@@ -654,6 +780,15 @@ fn volume_sign_small<'a>(
     polys: impl Iterator<Item = &'a [usize]>,
     scaled: &[[i64; 3]],
 ) -> Option<Sign> {
+    six_volume_small(polys, scaled).map(sign_of_i128)
+}
+
+/// `L³` times six times the volume of the polygons (see
+/// [`volume_sign_small`]); `None` on overflow.
+fn six_volume_small<'a>(
+    polys: impl Iterator<Item = &'a [usize]>,
+    scaled: &[[i64; 3]],
+) -> Option<i128> {
     let scale = |v: usize| scaled[v].map(i128::from);
     let mut sum: i128 = 0;
     for vs in polys {
@@ -663,11 +798,35 @@ fn volume_sign_small<'a>(
             sum = sum.checked_add(steinitz_exact::predicates::det3_i128(&m))?;
         }
     }
-    Some(match sum.cmp(&0) {
+    Some(sum)
+}
+
+/// The sign of an integer.
+fn sign_of_i128(v: i128) -> Sign {
+    match v.cmp(&0) {
         std::cmp::Ordering::Less => Sign::Negative,
         std::cmp::Ordering::Equal => Sign::Zero,
         std::cmp::Ordering::Greater => Sign::Positive,
-    })
+    }
+}
+
+/// [`volume_sign_small`] of the polygons `shell` on all threads, for large
+/// shells (`None` for small ones, or when a partial sum would overflow: the
+/// caller then decides serially, and exactly either way, so the sign does
+/// not depend on how the sum was split).
+fn volume_sign_small_par(shell: &[usize], polys: &[Poly], scaled: &[[i64; 3]]) -> Option<Sign> {
+    if shell.len() < PAR_MIN {
+        return None;
+    }
+    let sums: Vec<Option<i128>> = shell
+        .par_chunks(PAR_MIN)
+        .map(|chunk| six_volume_small(chunk.iter().map(|&p| polys[p].verts.as_slice()), scaled))
+        .collect();
+    let mut sum: i128 = 0;
+    for s in sums {
+        sum = sum.checked_add(s?)?;
+    }
+    Some(sign_of_i128(sum))
 }
 
 fn gcd_i64(a: i64, b: i64) -> i64 {
@@ -987,5 +1146,112 @@ mod tests {
             Rational::from_parts(1.into(), 8u8.into())
         );
         solid.check_geometry().unwrap();
+    }
+
+    /// A closed triangulated sphere: an octahedron's faces cut into `n²`
+    /// triangles each, the points pushed out to the unit sphere and rounded
+    /// to 6 decimals (every octant with its own copies of the shared points,
+    /// so welding has work to do), as read from a file.
+    fn octasphere(n: usize) -> Soup {
+        let mut positions = Vec::new();
+        let mut faces = Vec::new();
+        for octant in 0..8 {
+            let s = [1, 2, 4].map(|bit| if octant & bit == 0 { 1.0 } else { -1.0 });
+            let base = positions.len();
+            let id = |a: usize, b: usize| base + a * (n + 1) + b;
+            for a in 0..=n {
+                for b in 0..=n {
+                    let c = n.saturating_sub(a + b) as f64;
+                    let p = [s[0] * a as f64, s[1] * b as f64, s[2] * c];
+                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    positions.push(p.map(|x| (x / r * 1e6).round() / 1e6));
+                }
+            }
+            for a in 0..n {
+                for b in 0..n - a {
+                    faces.push(vec![id(a, b), id(a + 1, b), id(a, b + 1)]);
+                    if a + b + 2 <= n {
+                        faces.push(vec![id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)]);
+                    }
+                }
+            }
+        }
+        // the grid points with a + b > n are used by no face: drop them
+        let mut keep = vec![usize::MAX; positions.len()];
+        let mut kept = Vec::new();
+        for f in &mut faces {
+            for v in f.iter_mut() {
+                if keep[*v] == usize::MAX {
+                    keep[*v] = kept.len();
+                    kept.push(positions[*v]);
+                }
+                *v = keep[*v];
+            }
+        }
+        let lines = vec![0; faces.len()];
+        Soup::from_f64(&kept, faces, lines, &[], false, None)
+            .unwrap()
+            .0
+    }
+
+    fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(f)
+    }
+
+    #[test]
+    fn large_builds_do_not_depend_on_the_thread_count() {
+        // 8 · 34² = 9248 triangles over 4626 points: above the parallel threshold
+        let n = 34;
+        let soups: Vec<Soup> = [1, 3]
+            .iter()
+            .map(|&t| in_pool(t, || octasphere(n)))
+            .collect();
+        assert!(soups[0].points.len() >= PAR_MIN && soups[0].faces.len() >= PAR_MIN);
+        assert_eq!(soups[0].points, soups[1].points);
+        let built: Vec<(Solid, BuildReport)> = [1, 3]
+            .iter()
+            .map(|&t| {
+                in_pool(t, || {
+                    build_solid(&soups[0], &BuildOptions::default()).unwrap()
+                })
+            })
+            .collect();
+        let ((a, ra), (b, rb)) = (&built[0], &built[1]);
+        assert_eq!(a.vertices().len(), 4 * n * n + 2);
+        assert_eq!(ra.welded_points, soups[0].points.len() - a.vertices().len());
+        assert_eq!(a.vertices(), b.vertices());
+        assert_eq!(a.faces(), b.faces());
+        assert_eq!(a.edges(), b.edges());
+        assert_eq!(a.shells(), b.shells());
+        assert_eq!(a.shells().len(), 1);
+        assert_eq!(a.shells()[0].genus, 0);
+        for v in 0..a.vertices().len() {
+            assert_eq!(a.face_cycle(v), b.face_cycle(v));
+        }
+        assert_eq!(ra.vertex_map, rb.vertex_map);
+        assert_eq!(ra.face_map, rb.face_map);
+        assert_eq!(ra.flipped_faces, rb.flipped_faces);
+        assert_eq!(ra.merged_faces, rb.merged_faces);
+        a.check_geometry().unwrap();
+    }
+
+    #[test]
+    fn large_builds_report_the_first_bad_face() {
+        let mut soup = octasphere(34);
+        // two faces that collapse to an edge, far apart in input order
+        for f in [777, 8000] {
+            let v = soup.faces[f][0];
+            soup.faces[f][1] = v;
+        }
+        for threads in [1, 2, 4] {
+            match in_pool(threads, || build_solid(&soup, &BuildOptions::default())) {
+                Err(SolidError::ZeroAreaFace { face, .. }) => assert_eq!(face, 777),
+                other => panic!("{threads} threads: {:?}", other.map(|_| ())),
+            }
+        }
     }
 }

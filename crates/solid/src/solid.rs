@@ -1,6 +1,8 @@
 //! The validated boundary representation.
 
+use crate::build::{order_by_keys, PAR_MIN};
 use crate::error::SolidError;
+use rayon::prelude::*;
 use steinitz_exact::{Plane, Point};
 
 /// Index of a vertex in [`Solid::vertices`].
@@ -139,14 +141,16 @@ impl Solid {
             }
         }
         // pair half-edges by sorting on the undirected key
-        let mut order: Vec<u32> = (0..half.len() as u32).collect();
         let key = |h: &(VertexId, VertexId, FaceId)| {
             let (a, b) = (h.0.min(h.1) as u64, h.0.max(h.1) as u64);
             (a << 32) | b
         };
-        // the keys computed once (the same comparisons, so the same order)
-        let keys: Vec<u64> = half.iter().map(key).collect();
-        order.sort_unstable_by_key(|&i| keys[i as usize]);
+        let keys: Vec<u64> = if half.len() < PAR_MIN {
+            half.iter().map(key).collect()
+        } else {
+            half.par_iter().map(key).collect()
+        };
+        let order = order_by_keys(&keys);
         let mut twin = vec![u32::MAX; half.len()];
         let mut edge_of = vec![u32::MAX; half.len()];
         let mut edges = Vec::with_capacity(half.len() / 2);
@@ -209,38 +213,46 @@ impl Solid {
                 first_out[a] = h as u32;
             }
         }
-        // walk around each vertex: h -> twin(prev(h)) turns counter-clockwise seen from outside
+        // walk around each vertex: h -> twin(prev(h)) turns counter-clockwise
+        // seen from outside; a valid vertex's cycle has one face per
+        // outgoing half-edge, so the cycles' places are known beforehand
         let mut cycle_start = Vec::with_capacity(nv + 1);
-        let mut face_cycles = Vec::with_capacity(half.len());
-        let mut edge_cycles = Vec::with_capacity(half.len());
         cycle_start.push(0);
-        for v in 0..nv {
-            if first_out[v] == u32::MAX {
-                return Err(SolidError::Invalid(format!(
-                    "vertex {v} is used by no face"
-                )));
+        for &c in &outgoing_count {
+            cycle_start.push(cycle_start.last().copied().unwrap_or(0) + c as usize);
+        }
+        let mut face_cycles = vec![0; half.len()];
+        let mut edge_cycles = vec![0; half.len()];
+        let walk = VertexWalk {
+            half: &half,
+            prev: &prev,
+            twin: &twin,
+            edge_of: &edge_of,
+            first_out: &first_out,
+        };
+        if nv < PAR_MIN {
+            walk.vertices(0..nv, &cycle_start, &mut face_cycles, &mut edge_cycles)?;
+        } else {
+            // vertex blocks with their own parts of the cycle arrays; the
+            // first error of the first failing block is the serial one
+            const BLOCK: usize = 4096;
+            let mut jobs = Vec::with_capacity(nv.div_ceil(BLOCK));
+            let (mut fc, mut ec) = (face_cycles.as_mut_slice(), edge_cycles.as_mut_slice());
+            for b in (0..nv).step_by(BLOCK) {
+                let vs = b..(b + BLOCK).min(nv);
+                let len = cycle_start[vs.end] - cycle_start[vs.start];
+                let (f_here, f_rest) = fc.split_at_mut(len);
+                let (e_here, e_rest) = ec.split_at_mut(len);
+                (fc, ec) = (f_rest, e_rest);
+                jobs.push((vs, f_here, e_here));
             }
-            let start = first_out[v];
-            let mut h = start;
-            let base = face_cycles.len();
-            loop {
-                face_cycles.push(half[h as usize].2);
-                let p = prev[h as usize];
-                edge_cycles.push(edge_of[p as usize] as usize);
-                h = twin[p as usize];
-                if h == start || face_cycles.len() - base > outgoing_count[v] as usize {
-                    break;
-                }
+            let errors: Vec<Option<SolidError>> = jobs
+                .into_par_iter()
+                .map(|(vs, f, e)| walk.vertices(vs, &cycle_start, f, e).err())
+                .collect();
+            if let Some(e) = errors.into_iter().flatten().next() {
+                return Err(e);
             }
-            let len = face_cycles.len() - base;
-            if len != outgoing_count[v] as usize {
-                let fans = outgoing_count[v] as usize / len.max(1);
-                return Err(SolidError::NonManifoldVertex {
-                    vertex: v,
-                    fans: fans.max(2),
-                });
-            }
-            cycle_start.push(face_cycles.len());
         }
         drop((twin, edge_of, prev, half));
         let shells = compute_shells(nv, &faces, &edges)?;
@@ -350,6 +362,68 @@ impl Solid {
     /// Consumes the solid, returning its vertices and faces.
     pub fn into_parts(self) -> (Vec<Point>, Vec<Face>) {
         (self.vertices, self.faces)
+    }
+}
+
+/// What the walks around the vertices need of the half-edge structure.
+struct VertexWalk<'a> {
+    /// (from, to, face) of each half-edge.
+    half: &'a [(VertexId, VertexId, FaceId)],
+    /// The previous half-edge in its loop.
+    prev: &'a [u32],
+    /// The other half-edge of the same edge.
+    twin: &'a [u32],
+    /// The edge of each half-edge.
+    edge_of: &'a [u32],
+    /// The first half-edge leaving each vertex (`u32::MAX` for none).
+    first_out: &'a [u32],
+}
+
+impl VertexWalk<'_> {
+    /// Walks around the vertices `vs`, writing their face and edge cycles to
+    /// `faces` and `edges` (which hold exactly their places
+    /// `cycle_start[vs.start]..cycle_start[vs.end]`); the first vertex that
+    /// is unused or where the faces form more than one fan is an error.
+    fn vertices(
+        &self,
+        vs: std::ops::Range<usize>,
+        cycle_start: &[usize],
+        faces: &mut [FaceId],
+        edges: &mut [EdgeId],
+    ) -> Result<(), SolidError> {
+        let offset = cycle_start[vs.start];
+        for v in vs {
+            if self.first_out[v] == u32::MAX {
+                return Err(SolidError::Invalid(format!(
+                    "vertex {v} is used by no face"
+                )));
+            }
+            let (a, b) = (cycle_start[v] - offset, cycle_start[v + 1] - offset);
+            let count = b - a;
+            let start = self.first_out[v];
+            let mut h = start;
+            // the number of faces met before coming back to the start
+            // (one more than `count` when the walk does not come back)
+            let mut len = count + 1;
+            for t in 0..count {
+                faces[a + t] = self.half[h as usize].2;
+                let p = self.prev[h as usize];
+                edges[a + t] = self.edge_of[p as usize] as usize;
+                h = self.twin[p as usize];
+                if h == start {
+                    len = t + 1;
+                    break;
+                }
+            }
+            if len != count {
+                let fans = count / len.max(1);
+                return Err(SolidError::NonManifoldVertex {
+                    vertex: v,
+                    fans: fans.max(2),
+                });
+            }
+        }
+        Ok(())
     }
 }
 

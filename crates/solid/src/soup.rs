@@ -1,6 +1,8 @@
 //! Polygon soups: faces as vertex index lists over exact points.
 
+use crate::build::PAR_MIN;
 use crate::error::SolidError;
+use rayon::prelude::*;
 use steinitz_exact::{CoordinateReader, Grid, Point, SnapReport};
 
 /// A list of exact points and polygons over them, as read from a mesh file.
@@ -55,7 +57,12 @@ impl Soup {
             max_abs = p.iter().fold(max_abs, |m, c| m.max(c.abs()));
         }
         let mut reader = CoordinateReader::new(grid, max_abs, precision_f32);
-        let points = positions.iter().map(|&p| reader.read_point(p)).collect();
+        let (points, report) = if positions.len() < PAR_MIN {
+            let points = positions.iter().map(|&p| reader.read_point(p)).collect();
+            (points, reader.report().clone())
+        } else {
+            read_points_parallel(&reader, positions)
+        };
         let face_lines = if face_lines.len() == faces.len() {
             face_lines
         } else {
@@ -68,7 +75,7 @@ impl Soup {
                 face_lines,
                 source_positions: Some(positions.to_vec()),
             },
-            reader.report().clone(),
+            report,
         ))
     }
 
@@ -76,4 +83,34 @@ impl Soup {
     pub fn line(&self, f: usize) -> usize {
         self.face_lines.get(f).copied().unwrap_or(0)
     }
+}
+
+/// The points `reader` gives `positions`, read in chunks on all threads,
+/// with the reader's report for all of them (counts summed, the largest
+/// displacement kept: the same report as one reader in order).
+fn read_points_parallel(
+    reader: &CoordinateReader,
+    positions: &[[f64; 3]],
+) -> (Vec<Point>, SnapReport) {
+    const CHUNK: usize = 4096;
+    let chunks: Vec<(Vec<Point>, SnapReport)> = positions
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let mut r = reader.clone();
+            let points: Vec<Point> = chunk.iter().map(|&p| r.read_point(p)).collect();
+            (points, r.report().clone())
+        })
+        .collect();
+    let mut points = Vec::with_capacity(positions.len());
+    let mut report = reader.report().clone();
+    for (part, r) in chunks {
+        points.extend(part);
+        report.exact += r.exact;
+        report.snapped += r.snapped;
+        report.max_displacement = report.max_displacement.max(r.max_displacement);
+        if r.grid.is_some() {
+            report.grid = r.grid;
+        }
+    }
+    (points, report)
 }
