@@ -48,7 +48,8 @@ fn rat_json(r: &Rational) -> Value {
     json!(rational_to_string(r))
 }
 
-fn read_int(v: &Value, path: &str) -> Result<Int, FormatError> {
+/// An exact integer from a JSON number or a string of digits; errors name `path`.
+pub fn read_int(v: &Value, path: &str) -> Result<Int, FormatError> {
     match v {
         Value::Number(n) => n
             .as_i64()
@@ -61,7 +62,8 @@ fn read_int(v: &Value, path: &str) -> Result<Int, FormatError> {
     }
 }
 
-fn read_rat(v: &Value, path: &str) -> Result<Rational, FormatError> {
+/// An exact rational from a JSON integer or a `"p/q"` / decimal string; errors name `path`.
+pub fn read_rat(v: &Value, path: &str) -> Result<Rational, FormatError> {
     match v {
         Value::Number(n) => n.as_i64().map(Rational::from).ok_or_else(|| {
             err(

@@ -1,8 +1,8 @@
 //! The native lossless JSON form of a solid (`docs/formats.md`).
 
 use serde_json::{json, Value};
-use steinitz_dual::format::{int_json, FormatError};
-use steinitz_exact::number::{parse_rational, rational_to_string};
+use steinitz_dual::format::{int_json, read_int, read_rat, FormatError};
+use steinitz_exact::number::rational_to_string;
 use steinitz_exact::{Int, Plane, Point};
 use steinitz_solid::{Face, Solid};
 
@@ -32,19 +32,6 @@ pub fn solid_to_json(solid: &Solid) -> Value {
     })
 }
 
-fn int(v: &Value, path: &str) -> Result<Int, FormatError> {
-    match v {
-        Value::Number(n) => n
-            .as_i64()
-            .map(Int::from)
-            .ok_or_else(|| err(path, "expected an integer")),
-        Value::String(s) => s
-            .parse()
-            .map_err(|_| err(path, format!("\"{s}\" is not an integer"))),
-        _ => Err(err(path, "expected an integer")),
-    }
-}
-
 /// Reads a native solid document and validates it (topology and geometry).
 pub fn solid_from_json(v: &Value) -> Result<Solid, FormatError> {
     let ver = v.get("version").and_then(Value::as_u64).unwrap_or(0);
@@ -64,15 +51,7 @@ pub fn solid_from_json(v: &Value) -> Result<Solid, FormatError> {
         let mut c = Vec::with_capacity(3);
         for (j, x) in a.iter().enumerate() {
             let path = format!("vertices[{i}][{j}]");
-            let r = match x {
-                Value::String(s) => parse_rational(s)
-                    .ok_or_else(|| err(&path, format!("\"{s}\" is not an exact rational")))?,
-                Value::Number(n) => n
-                    .as_i64()
-                    .map(steinitz_exact::Rational::from)
-                    .ok_or_else(|| err(&path, "non-integers must be written as \"p/q\" strings"))?,
-                _ => return Err(err(&path, "expected a rational")),
-            };
+            let r = read_rat(x, &path)?;
             c.push(r);
         }
         points.push(Point::from_rationals(&[
@@ -96,7 +75,7 @@ pub fn solid_from_json(v: &Value) -> Result<Solid, FormatError> {
         let k: Vec<Int> = pl
             .iter()
             .enumerate()
-            .map(|(j, x)| int(x, &format!("{path}.plane[{j}]")))
+            .map(|(j, x)| read_int(x, &format!("{path}.plane[{j}]")))
             .collect::<Result<_, _>>()?;
         let plane = Plane::new(k[0].clone(), k[1].clone(), k[2].clone(), k[3].clone())
             .ok_or_else(|| err(format!("{path}.plane"), "zero normal"))?;
