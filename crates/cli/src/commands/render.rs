@@ -71,7 +71,16 @@ pub fn picture(
     let needs_dual = a.dual || a.dual_only;
     let dual = if needs_dual {
         let asdr = steinitz_dual::Asdr::of_solid(solid, None)?;
-        Some(dual_image(&asdr))
+        let (image, scale) = dual_image(&asdr);
+        if (scale - 1.0).abs() > 1e-9 {
+            let t = view.title.take().unwrap_or_default();
+            view.title = Some(
+                format!("{t}  (dual image of the solid scaled by {scale:.4})")
+                    .trim()
+                    .to_string(),
+            );
+        }
+        Some(image)
     } else {
         None
     };
