@@ -1,6 +1,6 @@
 //! The augmented SDR and the exact reconstruction of a solid from it.
 
-use crate::fcg::{map_in_order, Fcg, FcgNode, PAR_MIN};
+use crate::fcg::{map_in_order, sorted_by_face_pair, Fcg, FcgArc, FcgNode, PAR_MIN};
 use crate::frame::DualError;
 use rayon::prelude::*;
 use steinitz_exact::{intersect_planes, side, Rational, Side};
@@ -45,7 +45,7 @@ impl Asdr {
     /// The ASDR of `solid` with the given origin (or [`crate::choose_origin`]'s).
     pub fn of_solid(solid: &Solid, origin: Option<[Rational; 3]>) -> Result<Asdr, DualError> {
         let origin = origin.unwrap_or_else(|| crate::frame::choose_origin(solid));
-        let fcg = Fcg::of_solid(solid, &origin)?;
+        let nodes = Fcg::nodes_of(solid, &origin)?;
         let cycle = |v: usize| AsdrVertex {
             cycle: solid.face_cycle(v).to_vec(),
         };
@@ -56,11 +56,11 @@ impl Asdr {
             (0..nv).into_par_iter().map(cycle).collect()
         };
         // edges grouped by sorted face pair, each group in edge order (a
-        // stable sort on the pair, as a sorted map of lists would give)
-        let mut oriented: Vec<([usize; 2], [usize; 2])> = solid
-            .edges()
-            .iter()
-            .map(|e| {
+        // stable sort on the pair, as a sorted map of lists would give);
+        // the FCG's arcs are the same groups, counted
+        let oriented = sorted_by_face_pair(
+            solid.faces().len(),
+            solid.edges().iter().map(|e| {
                 let [f, g] = e.faces;
                 let [u, v] = e.vertices;
                 if f < g {
@@ -68,14 +68,9 @@ impl Asdr {
                 } else {
                     ([g, f], [v, u])
                 }
-            })
-            .collect();
-        if oriented.len() < PAR_MIN {
-            oriented.sort_by_key(|&(pair, _)| pair);
-        } else {
-            oriented.par_sort_by_key(|&(pair, _)| pair);
-        }
-        let mut arcs: Vec<AsdrArc> = Vec::with_capacity(fcg.arcs.len());
+            }),
+        );
+        let mut arcs: Vec<AsdrArc> = Vec::with_capacity(solid.edges().len());
         for (faces, edge) in oriented {
             match arcs.last_mut() {
                 Some(last) if last.faces == faces => last.edges.push(edge),
@@ -85,6 +80,16 @@ impl Asdr {
                 }),
             }
         }
+        let fcg = Fcg {
+            nodes,
+            arcs: arcs
+                .iter()
+                .map(|a| FcgArc {
+                    faces: a.faces,
+                    edges: a.edges.len(),
+                })
+                .collect(),
+        };
         Ok(Asdr {
             origin,
             fcg,
@@ -362,6 +367,12 @@ mod tests {
             .map(|&t| in_pool(t, || Asdr::of_solid(&solid, None).unwrap()))
             .collect();
         assert_eq!(asdrs[0], asdrs[1]);
+        // the ASDR's FCG arcs come from its own grouping of the edges
+        assert_eq!(
+            asdrs[0].fcg,
+            Fcg::of_solid(&solid, &asdrs[0].origin).unwrap()
+        );
+        asdrs[0].check().unwrap();
         let rebuilt: Vec<Solid> = [1, 3]
             .iter()
             .map(|&t| in_pool(t, || asdrs[0].rebuild().unwrap()))

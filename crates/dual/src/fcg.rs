@@ -72,8 +72,32 @@ pub struct Sdr {
 impl Fcg {
     /// The FCG of `solid` in the frame with the given origin.
     pub fn of_solid(solid: &Solid, origin: &[Rational; 3]) -> Result<Fcg, DualError> {
+        let nodes = Fcg::nodes_of(solid, origin)?;
+        // sorted face pairs, counted in runs (as a sorted map would)
+        let pairs = sorted_by_face_pair(
+            solid.faces().len(),
+            solid.edges().iter().map(|e| {
+                let [a, b] = e.faces;
+                ([a.min(b), a.max(b)], ())
+            }),
+        );
+        let mut arcs: Vec<FcgArc> = Vec::new();
+        for (faces, ()) in pairs {
+            match arcs.last_mut() {
+                Some(last) if last.faces == faces => last.edges += 1,
+                _ => arcs.push(FcgArc { faces, edges: 1 }),
+            }
+        }
+        Ok(Fcg { nodes, arcs })
+    }
+
+    /// The FCG's nodes of `solid` in the frame with the given origin, one per face.
+    pub(crate) fn nodes_of(
+        solid: &Solid,
+        origin: &[Rational; 3],
+    ) -> Result<Vec<FcgNode>, DualError> {
         let faces = solid.faces();
-        let nodes = map_in_order(faces.len(), |f| {
+        map_in_order(faces.len(), |f| {
             FcgNode::from_plane(plane_in_frame(&faces[f].plane, origin)).ok_or_else(|| {
                 DualError::OriginOnFacePlane {
                     face: f,
@@ -85,29 +109,7 @@ impl Fcg {
                     ),
                 }
             })
-        })?;
-        // sorted face pairs, counted in runs (as a sorted map would)
-        let mut pairs: Vec<[usize; 2]> = solid
-            .edges()
-            .iter()
-            .map(|e| {
-                let [a, b] = e.faces;
-                [a.min(b), a.max(b)]
-            })
-            .collect();
-        if pairs.len() < PAR_MIN {
-            pairs.sort_unstable();
-        } else {
-            pairs.par_sort_unstable();
-        }
-        let mut arcs: Vec<FcgArc> = Vec::new();
-        for faces in pairs {
-            match arcs.last_mut() {
-                Some(last) if last.faces == faces => last.edges += 1,
-                _ => arcs.push(FcgArc { faces, edges: 1 }),
-            }
-        }
-        Ok(Fcg { nodes, arcs })
+        })
     }
 
     /// The FCG as a multigraph of the planar toolkit (one arc per shared edge).
@@ -131,6 +133,46 @@ impl Sdr {
             origin,
         })
     }
+}
+
+/// The items sorted by their face pair `[a, b]` (`a < b < faces`), items
+/// with equal pairs in their input order — what a stable sort on the pair
+/// gives — by a counting sort on `a` and then a stable insertion sort of
+/// each (short) run of equal `a` on `b`.
+pub(crate) fn sorted_by_face_pair<T: Copy>(
+    faces: usize,
+    items: impl ExactSizeIterator<Item = ([usize; 2], T)> + Clone,
+) -> Vec<([usize; 2], T)> {
+    let mut start = vec![0usize; faces + 1];
+    for (pair, _) in items.clone() {
+        start[pair[0] + 1] += 1;
+    }
+    for f in 0..faces {
+        start[f + 1] += start[f];
+    }
+    let Some(first) = items.clone().next() else {
+        return Vec::new();
+    };
+    let mut fill = start.clone();
+    // every slot is written once below; `first` only fills the allocation
+    let mut out = vec![first; items.len()];
+    for item in items {
+        let slot = &mut fill[item.0[0]];
+        out[*slot] = item;
+        *slot += 1;
+    }
+    drop(fill);
+    for f in 0..faces {
+        let run = &mut out[start[f]..start[f + 1]];
+        for i in 1..run.len() {
+            let mut j = i;
+            while j > 0 && run[j - 1].0[1] > run[j].0[1] {
+                run.swap(j - 1, j);
+                j -= 1;
+            }
+        }
+    }
+    out
 }
 
 /// Below this many items a loop runs on the calling thread only: for small

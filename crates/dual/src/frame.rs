@@ -1,5 +1,6 @@
 //! The frame of a dual representation: where its origin is.
 
+use rayon::prelude::*;
 use steinitz_exact::{side, Plane, Point, Rational, Side};
 use steinitz_solid::Solid;
 
@@ -85,13 +86,24 @@ fn coordinate_sums_small(points: &[Point]) -> Option<[Rational; 3]> {
 pub fn choose_origin(solid: &Solid) -> [Rational; 3] {
     let n = Rational::from(solid.vertices().len() as i64);
     let c = coordinate_sums(solid.vertices()).map(|x| x / &n);
+    let faces = solid.faces();
     let on_no_plane = |o: &[Rational; 3]| {
         let p = Point::from_rationals(o);
-        solid.faces().iter().all(|f| side(&f.plane, &p) != Side::On)
+        let off = |f: &steinitz_solid::Face| side(&f.plane, &p) != Side::On;
+        if faces.len() < crate::fcg::PAR_MIN {
+            faces.iter().all(off)
+        } else {
+            faces.par_iter().all(off)
+        }
     };
+    let large = faces.len() > ORIGIN_SEARCH_FACES;
+    // the centroid alone needs no ranking (nor the bounding box)
+    if large && on_no_plane(&c) {
+        return c;
+    }
     let (lo, hi) = steinitz_solid::measure::bounding_box(solid.vertices());
-    let mut candidates = vec![c.clone()];
-    if solid.faces().len() <= ORIGIN_SEARCH_FACES {
+    if !large {
+        let mut candidates = vec![c.clone()];
         for i in 1..6i64 {
             for j in 1..6i64 {
                 for k in 1..6i64 {
@@ -100,38 +112,34 @@ pub fn choose_origin(solid: &Solid) -> [Rational; 3] {
                 }
             }
         }
-    }
-    let planes: Vec<[f64; 4]> = solid
-        .faces()
-        .iter()
-        .map(|f| f.plane.to_f64_unit())
-        .collect();
-    let score = |o: &[Rational; 3]| {
-        let p = o
-            .clone()
-            .map(|x| steinitz_exact::number::rational_to_f64(&x));
-        let mut inside = true;
-        let mut nearest = f64::INFINITY;
-        for q in &planes {
-            let d = q[3] - (q[0] * p[0] + q[1] * p[1] + q[2] * p[2]);
-            inside &= d > 0.0;
-            nearest = nearest.min(d.abs());
-        }
-        (inside, nearest)
-    };
-    let mut scored: Vec<(bool, f64, usize)> = candidates
-        .iter()
-        .enumerate()
-        .map(|(i, o)| {
-            let (inside, nearest) = score(o);
-            (inside, nearest, i)
-        })
-        .collect();
-    // inside first, then farthest from the nearest plane, then the earlier candidate
-    scored.sort_by(|a, b| b.0.cmp(&a.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(&b.2)));
-    for &(_, _, i) in &scored {
-        if on_no_plane(&candidates[i]) {
-            return candidates[i].clone();
+        let planes: Vec<[f64; 4]> = faces.iter().map(|f| f.plane.to_f64_unit()).collect();
+        let score = |o: &[Rational; 3]| {
+            let p = o
+                .clone()
+                .map(|x| steinitz_exact::number::rational_to_f64(&x));
+            let mut inside = true;
+            let mut nearest = f64::INFINITY;
+            for q in &planes {
+                let d = q[3] - (q[0] * p[0] + q[1] * p[1] + q[2] * p[2]);
+                inside &= d > 0.0;
+                nearest = nearest.min(d.abs());
+            }
+            (inside, nearest)
+        };
+        let mut scored: Vec<(bool, f64, usize)> = candidates
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                let (inside, nearest) = score(o);
+                (inside, nearest, i)
+            })
+            .collect();
+        // inside first, then farthest from the nearest plane, then the earlier candidate
+        scored.sort_by(|a, b| b.0.cmp(&a.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(&b.2)));
+        for &(_, _, i) in &scored {
+            if on_no_plane(&candidates[i]) {
+                return candidates[i].clone();
+            }
         }
     }
     // every candidate lies on some plane: small offsets from the centroid

@@ -80,6 +80,9 @@ fn plane_through_small(a: &Point, b: &Point, c: &Point) -> Option<Option<Plane>>
 /// The common point of three planes; `None` when their normals are linearly
 /// dependent (no single common point).
 pub fn intersect_planes(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> {
+    if let Some(found) = intersect_planes_guessed(p, q, r) {
+        return found;
+    }
     // Cramer's rule, each 3×3 determinant expanded along p's row over the
     // 2×2 minors of q's and r's rows (in i128 when every coefficient is
     // below 2^53: the minors stay below 2^107).
@@ -114,6 +117,110 @@ pub fn intersect_planes(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> {
         return None;
     }
     Point::from_homogeneous(det([3, 1, 2]), det([0, 3, 2]), det([0, 1, 3]), d)
+}
+
+/// [`intersect_planes`] for planes whose coefficients are below `2^53`:
+/// the determinants exactly as `H·2^64 + L` in `i128` parts, a guess of
+/// the point with small denominators from their `f64` ratios (continued
+/// fractions), and an exact check that the guess lies on all three planes.
+/// Independent planes meet in one point only, so a checked guess is the
+/// intersection. `None` when the inputs are too large or the guess fails
+/// (the caller then computes it in big integers).
+fn intersect_planes_guessed(p: &Plane, q: &Plane, r: &Plane) -> Option<Option<Point>> {
+    let [ps, qs, rs] = [p, q, r].map(|pl| exact_ints(pl.approx()));
+    let (ps, qs, rs) = (ps?, qs?, rs?);
+    // minors below 2^107, split as m = hi·2^64 + lo with 0 ≤ lo < 2^64
+    let minor = |i: usize, j: usize| qs[i] as i128 * rs[j] as i128 - qs[j] as i128 * rs[i] as i128;
+    let det = |cols: [usize; 3]| -> (i128, i128) {
+        let [a, b, c] = cols;
+        let mut hi = 0i128;
+        let mut lo = 0i128;
+        for (k, m, sign) in [
+            (a, minor(b, c), 1),
+            (b, minor(a, c), -1),
+            (c, minor(a, b), 1),
+        ] {
+            let pk = sign * ps[k] as i128;
+            hi += pk * (m >> 64);
+            lo += pk * (m & 0xFFFF_FFFF_FFFF_FFFF);
+        }
+        // |hi| < 2^98, |lo| < 2^119: carry lo's high part into hi
+        (hi + (lo >> 64), lo & 0xFFFF_FFFF_FFFF_FFFF)
+    };
+    let d = det([0, 1, 2]);
+    if d == (0, 0) {
+        return Some(None);
+    }
+    let to_f64 = |(hi, lo): (i128, i128)| hi as f64 * 18_446_744_073_709_551_616.0 + lo as f64;
+    let df = to_f64(d);
+    let xs = [det([3, 1, 2]), det([0, 3, 2]), det([0, 1, 3])].map(|x| to_f64(x) / df);
+    // a common denominator: from the first coordinate's fraction, widened
+    // (lcm) by any coordinate that it does not make near-integral
+    const LIMIT: i128 = 1 << 60;
+    let mut w: i128 = 1;
+    for &x in &xs {
+        let t = x * w as f64;
+        if (t - t.round()).abs() <= 1e-13 * t.abs().max(1.0) {
+            continue;
+        }
+        let (_, k) = small_fraction(x)?;
+        w = w / crate::plane::gcd_u128(w as u128, k as u128) as i128 * k as i128;
+        if w > 1 << 52 {
+            return None;
+        }
+    }
+    let mut h = [0i128; 3];
+    for (hi, &x) in h.iter_mut().zip(&xs) {
+        let t = (x * w as f64).round();
+        if t.abs() >= LIMIT as f64 {
+            return None;
+        }
+        *hi = t as i128;
+    }
+    // products below 2^113, sums below 2^115
+    let on = |c: &[i64; 4]| {
+        c[0] as i128 * h[0] + c[1] as i128 * h[1] + c[2] as i128 * h[2] == c[3] as i128 * w
+    };
+    if on(&ps) && on(&qs) && on(&rs) {
+        Some(Point::from_i128([h[0], h[1], h[2], w]))
+    } else {
+        None
+    }
+}
+
+/// The fraction `h/k` (`0 < k ≤ 2^40`) that the continued fraction of `x`
+/// reaches first within `10^-13` relative of `x`; `None` when there is none
+/// or the numbers grow too large. Only a guess: callers check it exactly.
+fn small_fraction(x: f64) -> Option<(i64, i64)> {
+    const BIG: f64 = 4_503_599_627_370_496.0; // 2^52
+    if !x.is_finite() || x.abs() > BIG {
+        return None;
+    }
+    let tol = 1e-13 * x.abs().max(1.0);
+    let (mut h0, mut h1, mut k0, mut k1) = (0i64, 1i64, 1i64, 0i64);
+    let mut rest = x;
+    for _ in 0..64 {
+        let a = rest.floor();
+        if a.abs() > BIG {
+            return None;
+        }
+        let a = a as i64;
+        let h2 = a.checked_mul(h1)?.checked_add(h0)?;
+        let k2 = a.checked_mul(k1)?.checked_add(k0)?;
+        if k2 > 1 << 40 {
+            return None;
+        }
+        if (x * k2 as f64 - h2 as f64).abs() <= tol * k2 as f64 {
+            return Some((h2, k2));
+        }
+        let f = rest - a as f64;
+        if f <= 0.0 {
+            return None;
+        }
+        rest = 1.0 / f;
+        (h0, h1, k0, k1) = (h1, h2, k1, k2);
+    }
+    None
 }
 
 /// The definition of [`intersect_planes`] (Cramer's rule on full 3×3
@@ -170,6 +277,59 @@ mod tests {
         let p = intersect_planes(&x, &y, &z).unwrap();
         assert_eq!(p.to_string(), "(1, 1/2, -1/2)");
         assert!(intersect_planes(&x, &x.flipped(), &y).is_none());
+    }
+
+    #[test]
+    fn guessed_intersections_agree_with_cramer() {
+        // planes through points with 6-decimal coordinates (the guess
+        // succeeds) and arbitrary small planes (it may fail or not apply)
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = |m: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * m as u64 + 1)) as i64 - m
+        };
+        let mut guessed = 0;
+        for _ in 0..400 {
+            // a vertex of a fine mesh and four neighbours
+            let base = [next(1_000_000), next(1_000_000), next(1_000_000)];
+            let pts: Vec<Point> = (0..5)
+                .map(|_| {
+                    let c = base.map(|b| b + next(3000));
+                    Point::from_i128([c[0] as i128, c[1] as i128, c[2] as i128, 1_000_000]).unwrap()
+                })
+                .collect();
+            let through = |a: usize, b: usize| plane_through(&pts[0], &pts[a], &pts[b]);
+            let planes: Vec<Plane> = [(1, 2), (2, 3), (3, 4), (1, 4)]
+                .iter()
+                .filter_map(|&(a, b)| through(a, b))
+                .chain((0..2).filter_map(|_| {
+                    Plane::from_i128(
+                        next(1 << 40) as i128,
+                        next(9) as i128,
+                        next(1 << 20) as i128,
+                        next(1 << 45) as i128,
+                    )
+                }))
+                .collect();
+            for a in &planes {
+                for b in &planes {
+                    for c in &planes {
+                        let g = intersect_planes_guessed(a, b, c);
+                        if matches!(g, Some(Some(_))) {
+                            guessed += 1;
+                        }
+                        let exact = intersect_planes_by_cramer(a, b, c);
+                        if let Some(g) = g {
+                            assert_eq!(g, exact);
+                        }
+                        assert_eq!(intersect_planes(a, b, c), exact);
+                    }
+                }
+            }
+        }
+        assert!(guessed > 1000, "the guess succeeded only {guessed} times");
     }
 
     #[test]

@@ -101,45 +101,49 @@ impl Solid {
             return Err(SolidError::Empty);
         }
         let nv = vertices.len();
-        // half-edges: (from, to, face)
-        let total: usize = faces
-            .iter()
-            .flat_map(|f| f.loops.iter().map(Vec::len))
-            .sum();
-        let mut half: Vec<(VertexId, VertexId, FaceId)> = Vec::with_capacity(total);
-        for (f, face) in faces.iter().enumerate() {
-            if face.loops.is_empty() {
-                return Err(SolidError::Invalid(format!("face {f} has no loops")));
+        // half-edges: (from, to, face), each face's loops in order, with
+        // their predecessors within the loop
+        let mut face_start = Vec::with_capacity(faces.len() + 1);
+        face_start.push(0usize);
+        for f in &faces {
+            let n: usize = f.loops.iter().map(Vec::len).sum();
+            face_start.push(face_start[face_start.len() - 1] + n);
+        }
+        let total = face_start[faces.len()];
+        let mut half: Vec<(VertexId, VertexId, FaceId)> = vec![(0, 0, 0); total];
+        let mut prev = vec![0u32; total];
+        if faces.len() < PAR_MIN {
+            half_edges(
+                &faces,
+                0..faces.len(),
+                &face_start,
+                nv,
+                &mut half,
+                &mut prev,
+            )?;
+        } else {
+            // face blocks with their own parts of the arrays; the first
+            // error of the first failing block is the serial one
+            const BLOCK: usize = 4096;
+            let mut jobs = Vec::with_capacity(faces.len().div_ceil(BLOCK));
+            let (mut hs, mut ps) = (half.as_mut_slice(), prev.as_mut_slice());
+            for b in (0..faces.len()).step_by(BLOCK) {
+                let fs = b..(b + BLOCK).min(faces.len());
+                let len = face_start[fs.end] - face_start[fs.start];
+                let (h_here, h_rest) = hs.split_at_mut(len);
+                let (p_here, p_rest) = ps.split_at_mut(len);
+                (hs, ps) = (h_rest, p_rest);
+                jobs.push((fs, h_here, p_here));
             }
-            for l in &face.loops {
-                if l.len() < 3 {
-                    return Err(SolidError::ZeroAreaFace {
-                        face: f,
-                        line: 0,
-                        reason: format!("a loop has only {} vertices", l.len()),
-                    });
-                }
-                for i in 0..l.len() {
-                    let (a, b) = (l[i], l[(i + 1) % l.len()]);
-                    if a >= nv || b >= nv {
-                        return Err(SolidError::VertexOutOfRange {
-                            face: f,
-                            line: 0,
-                            vertex: a.max(b),
-                            count: nv,
-                        });
-                    }
-                    if a == b {
-                        return Err(SolidError::ZeroAreaFace {
-                            face: f,
-                            line: 0,
-                            reason: format!("vertex {a} repeats consecutively"),
-                        });
-                    }
-                    half.push((a, b, f));
-                }
+            let errors: Vec<Option<SolidError>> = jobs
+                .into_par_iter()
+                .map(|(fs, h, p)| half_edges(&faces, fs, &face_start, nv, h, p).err())
+                .collect();
+            if let Some(e) = errors.into_iter().flatten().next() {
+                return Err(e);
             }
         }
+        drop(face_start);
         // pair half-edges by sorting on the undirected key
         let key = |h: &(VertexId, VertexId, FaceId)| {
             let (a, b) = (h.0.min(h.1) as u64, h.0.max(h.1) as u64);
@@ -191,22 +195,8 @@ impl Solid {
             i = j;
         }
         drop((keys, order));
-        // prev pointers within loops
-        let mut prev = vec![0u32; half.len()];
         let mut outgoing_count = vec![0u32; nv];
         let mut first_out = vec![u32::MAX; nv];
-        {
-            let mut base = 0usize;
-            for face in &faces {
-                for l in &face.loops {
-                    let n = l.len();
-                    for k in 0..n {
-                        prev[base + k] = (base + (k + n - 1) % n) as u32;
-                    }
-                    base += n;
-                }
-            }
-        }
         for (h, &(a, _, _)) in half.iter().enumerate() {
             outgoing_count[a] += 1;
             if first_out[a] == u32::MAX {
@@ -486,4 +476,59 @@ fn compute_shells(nv: usize, faces: &[Face], edges: &[Edge]) -> Result<Vec<Shell
         s.genus = ((2 - chi) / 2) as usize;
     }
     Ok(shells)
+}
+
+/// The half-edges `(from, to, face)` of the faces `fs` into `half`, and
+/// each one's predecessor in its loop (a global half-edge index) into
+/// `prev`; both slices start at half-edge `face_start[fs.start]`. The first
+/// problem in face order is the error: a face without loops, a loop of
+/// fewer than three vertices, a vertex out of range, a repeated vertex.
+fn half_edges(
+    faces: &[Face],
+    fs: std::ops::Range<usize>,
+    face_start: &[usize],
+    nv: usize,
+    half: &mut [(VertexId, VertexId, FaceId)],
+    prev: &mut [u32],
+) -> Result<(), SolidError> {
+    let offset = face_start[fs.start];
+    let mut at = 0;
+    for f in fs {
+        let face = &faces[f];
+        if face.loops.is_empty() {
+            return Err(SolidError::Invalid(format!("face {f} has no loops")));
+        }
+        for l in &face.loops {
+            if l.len() < 3 {
+                return Err(SolidError::ZeroAreaFace {
+                    face: f,
+                    line: 0,
+                    reason: format!("a loop has only {} vertices", l.len()),
+                });
+            }
+            let n = l.len();
+            for i in 0..n {
+                let (a, b) = (l[i], l[(i + 1) % n]);
+                if a >= nv || b >= nv {
+                    return Err(SolidError::VertexOutOfRange {
+                        face: f,
+                        line: 0,
+                        vertex: a.max(b),
+                        count: nv,
+                    });
+                }
+                if a == b {
+                    return Err(SolidError::ZeroAreaFace {
+                        face: f,
+                        line: 0,
+                        reason: format!("vertex {a} repeats consecutively"),
+                    });
+                }
+                half[at + i] = (a, b, f);
+                prev[at + i] = (offset + at + (i + n - 1) % n) as u32;
+            }
+            at += n;
+        }
+    }
+    Ok(())
 }
