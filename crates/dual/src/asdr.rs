@@ -224,9 +224,11 @@ impl Asdr {
         })?;
         drop((flat, start));
         let translate = |p: &mut steinitz_exact::Point| *p = p.translated(&self.origin);
-        if vertices.len() < PAR_MIN {
+        // (a translation by zero changes nothing)
+        let moved = self.origin.iter().any(|r| r != &Rational::ZERO);
+        if moved && vertices.len() < PAR_MIN {
             vertices.iter_mut().for_each(translate);
-        } else {
+        } else if moved {
             vertices.par_iter_mut().for_each(translate);
         }
         let solid = Solid::from_faces(vertices, faces)?;

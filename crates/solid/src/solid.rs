@@ -532,3 +532,83 @@ fn half_edges(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{build_solid, BuildOptions, Soup};
+
+    /// A closed triangulated sphere of `8 n²` triangles (no two coplanar):
+    /// an octahedron's faces cut into `n²` triangles each, the points pushed
+    /// out to the unit sphere and rounded to 6 decimals.
+    fn big_solid() -> Solid {
+        let n = 34usize;
+        let mut positions = Vec::new();
+        let mut faces = Vec::new();
+        for octant in 0..8 {
+            let s = [1, 2, 4].map(|bit| if octant & bit == 0 { 1.0 } else { -1.0 });
+            let base = positions.len();
+            let id = |a: usize, b: usize| base + a * (n + 1) + b;
+            for a in 0..=n {
+                for b in 0..=n {
+                    let c = n.saturating_sub(a + b) as f64;
+                    let p: [f64; 3] = [s[0] * a as f64, s[1] * b as f64, s[2] * c];
+                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    positions.push(p.map(|x| (x / r * 1e6).round() / 1e6));
+                }
+            }
+            for a in 0..n {
+                for b in 0..n - a {
+                    faces.push(vec![id(a, b), id(a + 1, b), id(a, b + 1)]);
+                    if a + b + 2 <= n {
+                        faces.push(vec![id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)]);
+                    }
+                }
+            }
+        }
+        let lines = vec![0; faces.len()];
+        let soup = Soup::from_f64(&positions, faces, lines, &[], false, None)
+            .unwrap()
+            .0;
+        build_solid(&soup, &BuildOptions::default()).unwrap().0
+    }
+
+    #[test]
+    fn from_faces_rebuilds_and_reports_the_first_bad_face() {
+        let solid = big_solid();
+        assert!(solid.faces().len() >= PAR_MIN);
+        let again = Solid::from_faces(solid.vertices().to_vec(), solid.faces().to_vec()).unwrap();
+        assert_eq!(again.edges(), solid.edges());
+        for v in 0..solid.vertices().len() {
+            assert_eq!(again.face_cycle(v), solid.face_cycle(v));
+        }
+        let nv = solid.vertices().len();
+        for threads in [1, 2, 4] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            // two bad faces far apart (different blocks): the earlier is named
+            let mut faces = solid.faces().to_vec();
+            faces[7000].loops[0][1] = nv + 5;
+            faces[3000].loops[0][2] = faces[3000].loops[0][1];
+            let e = pool.install(|| Solid::from_faces(solid.vertices().to_vec(), faces.clone()));
+            assert!(
+                matches!(e, Err(SolidError::ZeroAreaFace { face: 3000, .. })),
+                "{threads} threads: {e:?}"
+            );
+            faces[3000] = solid.faces()[3000].clone();
+            let e = pool.install(|| Solid::from_faces(solid.vertices().to_vec(), faces.clone()));
+            assert!(
+                matches!(e, Err(SolidError::VertexOutOfRange { face: 7000, .. })),
+                "{threads} threads: {e:?}"
+            );
+            faces[100].loops.clear();
+            let e = pool.install(|| Solid::from_faces(solid.vertices().to_vec(), faces.clone()));
+            assert!(
+                matches!(e, Err(SolidError::Invalid(ref m)) if m.contains("face 100")),
+                "{threads} threads: {e:?}"
+            );
+        }
+    }
+}
