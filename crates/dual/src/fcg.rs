@@ -193,15 +193,16 @@ where
     }
     // an indexed collect allocates the result once, at its final size
     let out: Vec<Option<T>> = (0..n).into_par_iter().map(|i| f(i).ok()).collect();
-    if out.iter().any(Option::is_none) {
-        drop(out);
-        if let Some(e) = (0..n).into_par_iter().find_map_first(|i| f(i).err()) {
-            return Err(e);
-        }
-        // f failed once and not again: recompute serially, in order
-        return (0..n).map(f).collect();
+    // `map_while` collects in place (the same allocation), where `flatten`
+    // would copy into a new one; it stops at the first `None`
+    let out: Vec<T> = out.into_iter().map_while(|x| x).collect();
+    if out.len() == n {
+        return Ok(out);
     }
-    // every element is `Some`; `map_while` collects in place (the same
-    // allocation), where `flatten` would copy into a new one
-    Ok(out.into_iter().map_while(|x| x).collect())
+    drop(out);
+    if let Some(e) = (0..n).into_par_iter().find_map_first(|i| f(i).err()) {
+        return Err(e);
+    }
+    // f failed once and not again: recompute serially, in order
+    (0..n).map(f).collect()
 }
