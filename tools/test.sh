@@ -29,4 +29,13 @@ if [ ! -d tools/node/node_modules/gltf-validator ]; then
 fi
 
 # Release mode: the exact kernel and the data-wide tests are far faster optimized.
-cargo test --workspace --release "$@"
+log="$(mktemp)"
+trap 'rm -f "$log"' EXIT
+status=0
+cargo test --workspace --release "$@" 2>&1 | tee "$log" || status=$?
+# one closing line for the whole run (cargo prints one summary per test binary)
+passed=$(grep -E '^test result:' "$log" | sed -E 's/.* ([0-9]+) passed.*/\1/' | awk '{s+=$1} END {print s+0}')
+failed=$(grep -E '^test result:' "$log" | sed -E 's/.* ([0-9]+) failed.*/\1/' | awk '{s+=$1} END {print s+0}')
+echo
+echo "tests: ${passed} passed, ${failed} failed"
+exit "$status"
