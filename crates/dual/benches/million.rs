@@ -63,7 +63,11 @@ fn main() {
         .unwrap_or(DEFAULT_N);
     let path = off_path(n);
     let t = Instant::now();
-    let (positions, faces) = octasphere(n);
+    let (positions, faces) = steinitz_solid::primitives::octahedral_sphere(n);
+    let faces: Vec<Vec<u32>> = faces
+        .iter()
+        .map(|f| f.iter().map(|&v| v as u32).collect())
+        .collect();
     let gen_time = t.elapsed().as_secs_f64();
     let t = Instant::now();
     write_mesh(
@@ -100,47 +104,6 @@ fn off_path(n: usize) -> PathBuf {
         .and_then(|p| p.parent().and_then(Path::parent).map(Path::to_path_buf))
         .unwrap_or_else(std::env::temp_dir);
     dir.join(format!("million-sphere-n{n}.off"))
-}
-
-/// The octahedral sphere of frequency `n`: the points `(i, j, k)/|(i, j, k)|`
-/// for integers with `|i| + |j| + |k| = n`, rounded to 6 decimals, and the
-/// `8 n²` triangles of the octahedron's subdivided faces, oriented outward.
-fn octasphere(n: usize) -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
-    let n = n as i64;
-    let mut index: HashMap<[i64; 3], u32> = HashMap::new();
-    let mut positions: Vec<[f64; 3]> = Vec::new();
-    let mut vertex = |g: [i64; 3]| -> u32 {
-        *index.entry(g).or_insert_with(|| {
-            let p = g.map(|c| c as f64);
-            let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-            positions.push(p.map(|c| (c / r * 1e6).round() / 1e6));
-            positions.len() as u32 - 1
-        })
-    };
-    let mut faces = Vec::with_capacity(8 * (n * n) as usize);
-    for signs in 0..8 {
-        let s = [0, 1, 2].map(|b| if signs >> b & 1 == 1 { -1 } else { 1 });
-        let at = |a: i64, b: i64| [s[0] * a, s[1] * b, s[2] * (n - a - b)];
-        // outward when the octant's sign product is positive, reversed otherwise
-        let flip = s[0] * s[1] * s[2] < 0;
-        let mut push = |t: [[i64; 3]; 3], vertex: &mut dyn FnMut([i64; 3]) -> u32| {
-            let mut f = vec![vertex(t[0]), vertex(t[1]), vertex(t[2])];
-            if flip {
-                f.swap(1, 2);
-            }
-            faces.push(f);
-        };
-        for a in 0..n {
-            for b in 0..n - a {
-                // (a, b), (a+1, b), (a, b+1) is counter-clockwise seen from outside in the + octant
-                push([at(a, b), at(a + 1, b), at(a, b + 1)], &mut vertex);
-                if a + b + 2 <= n {
-                    push([at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)], &mut vertex);
-                }
-            }
-        }
-    }
-    (positions, faces)
 }
 
 /// A wall clock and this thread's CPU clock (`/proc/thread-self/schedstat`):

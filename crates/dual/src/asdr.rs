@@ -1,9 +1,10 @@
 //! The augmented SDR and the exact reconstruction of a solid from it.
 
-use crate::fcg::{map_in_order, sorted_by_face_pair, Fcg, FcgArc, FcgNode, PAR_MIN};
+use crate::fcg::{sorted_by_face_pair, Fcg, FcgArc, FcgNode};
 use crate::frame::DualError;
 use rayon::prelude::*;
 use steinitz_exact::{intersect_planes, side, Rational, Side};
+use steinitz_solid::parallel::{map_in_order, PAR_MIN};
 use steinitz_solid::{assemble_face, Face, Solid};
 
 /// A vertex of the ASDR: a colour with its cycle of faces.
@@ -317,47 +318,14 @@ pub fn identical(a: &Solid, b: &Solid) -> bool {
 mod tests {
     use super::*;
     use steinitz_solid::{build_solid, BuildOptions, Soup};
-
-    /// A closed triangulated sphere of `8 n²` triangles: an octahedron's
-    /// faces cut into `n²` triangles each, the points pushed out to the unit
-    /// sphere and rounded to 6 decimals.
+    /// The octahedral sphere of `8 n²` triangles, built.
     fn octasphere(n: usize) -> Solid {
-        let mut positions = Vec::new();
-        let mut faces = Vec::new();
-        for octant in 0..8 {
-            let s = [1, 2, 4].map(|bit| if octant & bit == 0 { 1.0 } else { -1.0 });
-            let base = positions.len();
-            let id = |a: usize, b: usize| base + a * (n + 1) + b;
-            for a in 0..=n {
-                for b in 0..=n {
-                    let c = n.saturating_sub(a + b) as f64;
-                    let p: [f64; 3] = [s[0] * a as f64, s[1] * b as f64, s[2] * c];
-                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-                    positions.push(p.map(|x| (x / r * 1e6).round() / 1e6));
-                }
-            }
-            for a in 0..n {
-                for b in 0..n - a {
-                    faces.push(vec![id(a, b), id(a + 1, b), id(a, b + 1)]);
-                    if a + b + 2 <= n {
-                        faces.push(vec![id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)]);
-                    }
-                }
-            }
-        }
+        let (positions, faces) = steinitz_solid::primitives::octahedral_sphere(n);
         let lines = vec![0; faces.len()];
         let soup = Soup::from_f64(&positions, faces, lines, &[], false, None)
             .unwrap()
             .0;
         build_solid(&soup, &BuildOptions::default()).unwrap().0
-    }
-
-    fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(f)
     }
 
     #[test]
@@ -366,7 +334,9 @@ mod tests {
         assert!(solid.vertices().len() >= PAR_MIN && solid.faces().len() >= PAR_MIN);
         let asdrs: Vec<Asdr> = [1, 3]
             .iter()
-            .map(|&t| in_pool(t, || Asdr::of_solid(&solid, None).unwrap()))
+            .map(|&t| {
+                steinitz_solid::parallel::with_threads(t, || Asdr::of_solid(&solid, None).unwrap())
+            })
             .collect();
         assert_eq!(asdrs[0], asdrs[1]);
         // the ASDR's FCG arcs come from its own grouping of the edges
@@ -377,7 +347,7 @@ mod tests {
         asdrs[0].check().unwrap();
         let rebuilt: Vec<Solid> = [1, 3]
             .iter()
-            .map(|&t| in_pool(t, || asdrs[0].rebuild().unwrap()))
+            .map(|&t| steinitz_solid::parallel::with_threads(t, || asdrs[0].rebuild().unwrap()))
             .collect();
         for r in &rebuilt {
             assert!(identical(r, &solid));
@@ -397,7 +367,9 @@ mod tests {
             .find(|&v| asdr.vertices[v].cycle.contains(&f))
             .unwrap();
         for threads in [1, 2, 4] {
-            let e = in_pool(threads, || asdr.rebuild()).unwrap_err().to_string();
+            let e = steinitz_solid::parallel::with_threads(threads, || asdr.rebuild())
+                .unwrap_err()
+                .to_string();
             assert!(
                 e.contains(&format!("vertex {first}:")),
                 "{threads} threads: {e}"

@@ -100,6 +100,18 @@ fn read_index(v: &Value, path: &str, bound: usize) -> Result<usize, FormatError>
     Ok(i)
 }
 
+/// The `faces` pair of an arc: two face indices below `bound`.
+fn read_face_pair(arc: &Value, path: &str, bound: usize) -> Result<[usize; 2], FormatError> {
+    let f = array(arc, "faces", path)?;
+    if f.len() != 2 {
+        return Err(err(format!("{path}.faces"), "expected 2 faces"));
+    }
+    Ok([
+        read_index(&f[0], path, bound)?,
+        read_index(&f[1], path, bound)?,
+    ])
+}
+
 fn field<'a>(v: &'a Value, key: &str, path: &str) -> Result<&'a Value, FormatError> {
     v.get(key)
         .ok_or_else(|| err(path, format!("missing field \"{key}\"")))
@@ -207,11 +219,7 @@ pub fn sdr_from_json(v: &Value) -> Result<Sdr, FormatError> {
         .enumerate()
         .map(|(i, a)| {
             let path = format!("arcs[{i}]");
-            let f = array(a, "faces", &path)?;
-            if f.len() != 2 {
-                return Err(err(format!("{path}.faces"), "expected 2 faces"));
-            }
-            let faces = [read_index(&f[0], &path, n)?, read_index(&f[1], &path, n)?];
+            let faces = read_face_pair(a, &path, n)?;
             let edges = field(a, "edges", &path)?
                 .as_u64()
                 .filter(|&e| e > 0)
@@ -268,11 +276,7 @@ pub fn asdr_from_json(v: &Value) -> Result<Asdr, FormatError> {
         .enumerate()
         .map(|(i, a)| {
             let path = format!("arcs[{i}]");
-            let f = array(a, "faces", &path)?;
-            if f.len() != 2 {
-                return Err(err(format!("{path}.faces"), "expected 2 faces"));
-            }
-            let faces = [read_index(&f[0], &path, nf)?, read_index(&f[1], &path, nf)?];
+            let faces = read_face_pair(a, &path, nf)?;
             let edges = array(a, "edges", &path)?
                 .iter()
                 .enumerate()

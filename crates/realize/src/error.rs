@@ -59,3 +59,25 @@ pub enum RealizeError {
     #[error("{0}")]
     Read(String),
 }
+
+impl RealizeError {
+    /// The realization an `Uncertified` error carries (also when wrapped in
+    /// `InFile`), with the certificate's findings; any other error back.
+    pub fn into_uncertified(self) -> Result<(String, crate::Realization), RealizeError> {
+        match self {
+            RealizeError::Uncertified {
+                details,
+                realization,
+            } => Ok((details, *realization)),
+            RealizeError::InFile { path, source } => {
+                source
+                    .into_uncertified()
+                    .map_err(|inner| RealizeError::InFile {
+                        path,
+                        source: Box::new(inner),
+                    })
+            }
+            other => Err(other),
+        }
+    }
+}

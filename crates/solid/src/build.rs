@@ -2,6 +2,7 @@
 
 use crate::error::SolidError;
 use crate::inside::ray_parity;
+use crate::parallel::{map_in_order, PAR_MIN};
 use crate::planarize::{planarize, PlanarizeReport};
 use crate::solid::{Face, FaceId, Solid, VertexId};
 use crate::soup::Soup;
@@ -305,37 +306,6 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
     drop((polys, adjacency, region_of, parent, region_of_root));
     let solid = Solid::from_faces(vertices, out_faces)?;
     Ok((solid, report))
-}
-
-/// Below this many items a loop runs on the calling thread only: for small
-/// solids, waking the other threads costs more than it saves.
-pub(crate) const PAR_MIN: usize = 4096;
-
-/// `f(0), …, f(n − 1)` in order, computed on all threads when `n` reaches
-/// [`PAR_MIN`]. On failure the error is the one of the smallest failing
-/// index, as the serial loop would report, whatever the thread count.
-pub(crate) fn map_in_order<T, E, F>(n: usize, f: F) -> Result<Vec<T>, E>
-where
-    T: Send,
-    E: Send,
-    F: Fn(usize) -> Result<T, E> + Sync + Send,
-{
-    if n < PAR_MIN {
-        return (0..n).map(f).collect();
-    }
-    // an indexed collect allocates the result once, at its final size
-    let out: Vec<Option<T>> = (0..n).into_par_iter().map(|i| f(i).ok()).collect();
-    if out.iter().any(Option::is_none) {
-        drop(out);
-        if let Some(e) = (0..n).into_par_iter().find_map_first(|i| f(i).err()) {
-            return Err(e);
-        }
-        // f failed once and not again: recompute serially, in order
-        return (0..n).map(f).collect();
-    }
-    // every element is `Some`; `map_while` collects in place (the same
-    // allocation), where `flatten` would copy into a new one
-    Ok(out.into_iter().map_while(|x| x).collect())
 }
 
 /// A point as a welding key: equal as exact points, hashed by the bits of
@@ -1147,59 +1117,13 @@ mod tests {
         );
         solid.check_geometry().unwrap();
     }
-
-    /// A closed triangulated sphere: an octahedron's faces cut into `n²`
-    /// triangles each, the points pushed out to the unit sphere and rounded
-    /// to 6 decimals (every octant with its own copies of the shared points,
-    /// so welding has work to do), as read from a file.
+    /// The octahedral sphere of `8 n²` triangles as a soup read from a file.
     fn octasphere(n: usize) -> Soup {
-        let mut positions = Vec::new();
-        let mut faces = Vec::new();
-        for octant in 0..8 {
-            let s = [1, 2, 4].map(|bit| if octant & bit == 0 { 1.0 } else { -1.0 });
-            let base = positions.len();
-            let id = |a: usize, b: usize| base + a * (n + 1) + b;
-            for a in 0..=n {
-                for b in 0..=n {
-                    let c = n.saturating_sub(a + b) as f64;
-                    let p = [s[0] * a as f64, s[1] * b as f64, s[2] * c];
-                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-                    positions.push(p.map(|x| (x / r * 1e6).round() / 1e6));
-                }
-            }
-            for a in 0..n {
-                for b in 0..n - a {
-                    faces.push(vec![id(a, b), id(a + 1, b), id(a, b + 1)]);
-                    if a + b + 2 <= n {
-                        faces.push(vec![id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)]);
-                    }
-                }
-            }
-        }
-        // the grid points with a + b > n are used by no face: drop them
-        let mut keep = vec![usize::MAX; positions.len()];
-        let mut kept = Vec::new();
-        for f in &mut faces {
-            for v in f.iter_mut() {
-                if keep[*v] == usize::MAX {
-                    keep[*v] = kept.len();
-                    kept.push(positions[*v]);
-                }
-                *v = keep[*v];
-            }
-        }
+        let (positions, faces) = crate::primitives::octahedral_sphere(n);
         let lines = vec![0; faces.len()];
-        Soup::from_f64(&kept, faces, lines, &[], false, None)
+        Soup::from_f64(&positions, faces, lines, &[], false, None)
             .unwrap()
             .0
-    }
-
-    fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(f)
     }
 
     #[test]
@@ -1208,14 +1132,14 @@ mod tests {
         let n = 34;
         let soups: Vec<Soup> = [1, 3]
             .iter()
-            .map(|&t| in_pool(t, || octasphere(n)))
+            .map(|&t| crate::parallel::with_threads(t, || octasphere(n)))
             .collect();
         assert!(soups[0].points.len() >= PAR_MIN && soups[0].faces.len() >= PAR_MIN);
         assert_eq!(soups[0].points, soups[1].points);
         let built: Vec<(Solid, BuildReport)> = [1, 3]
             .iter()
             .map(|&t| {
-                in_pool(t, || {
+                crate::parallel::with_threads(t, || {
                     build_solid(&soups[0], &BuildOptions::default()).unwrap()
                 })
             })
@@ -1248,7 +1172,9 @@ mod tests {
             soup.faces[f][1] = v;
         }
         for threads in [1, 2, 4] {
-            match in_pool(threads, || build_solid(&soup, &BuildOptions::default())) {
+            match crate::parallel::with_threads(threads, || {
+                build_solid(&soup, &BuildOptions::default())
+            }) {
                 Err(SolidError::ZeroAreaFace { face, .. }) => assert_eq!(face, 777),
                 other => panic!("{threads} threads: {:?}", other.map(|_| ())),
             }

@@ -13,6 +13,7 @@ pub mod error;
 pub mod inside;
 pub mod measure;
 pub mod motion;
+pub mod parallel;
 pub mod planarize;
 pub mod primitives;
 pub mod solid;

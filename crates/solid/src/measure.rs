@@ -1,6 +1,7 @@
 //! Exact measures of solids: volume, centroid, bounding box; area for display.
 
 use crate::solid::Solid;
+use std::ops::{Add, AddAssign, Mul, Sub};
 use steinitz_exact::{orient2d_in_plane, Int, Plane, Point, Rational, Sign};
 
 /// The measures of a solid.
@@ -66,81 +67,75 @@ pub fn loop_orientation(vertices: &[Point], l: &[usize], plane: &Plane) -> Sign 
     }
 }
 
-/// Six times the signed volume and 24 times the first moments, exactly, of
-/// the tetrahedra (origin, a, b, c) over a fan of every face loop.
-fn moments(solid: &Solid) -> (Rational, [Rational; 3]) {
-    let vs = solid.vertices();
-    let integral = vs.iter().all(Point::is_integral);
-    if integral {
-        let mut s = Int::ZERO;
-        let mut t = [Int::ZERO, Int::ZERO, Int::ZERO];
-        for face in solid.faces() {
-            for l in &face.loops {
-                let a = vs[l[0]].homogeneous();
-                for k in 1..l.len() - 1 {
-                    let b = vs[l[k]].homogeneous();
-                    let c = vs[l[k + 1]].homogeneous();
-                    let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
-                        - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-                        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
-                    for i in 0..3 {
-                        t[i] += &det * (&a[i] + &b[i] + &c[i]);
-                    }
-                    s += det;
-                }
+/// The triple product `a · (b × c)`: six times the signed volume of the
+/// tetrahedron (origin, a, b, c).
+fn triple<N>(a: &[N; 3], b: &[N; 3], c: &[N; 3]) -> N
+where
+    N: Add<Output = N> + Sub<Output = N>,
+    for<'x> &'x N: Mul<&'x N, Output = N> + Mul<N, Output = N>,
+{
+    &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
+        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0])
+}
+
+/// Six times the signed volume and 24 times the first moments of the
+/// tetrahedra (origin, a, b, c) over a fan of every loop, in the number type
+/// of `coord` (integers when every point is integral, rationals otherwise).
+fn fan_moments<'a, N>(
+    loops: impl Iterator<Item = &'a Vec<usize>>,
+    coord: impl Fn(usize) -> [N; 3],
+    zero: impl Fn() -> N,
+) -> (N, [N; 3])
+where
+    N: Add<Output = N> + Sub<Output = N> + AddAssign,
+    for<'x> &'x N: Mul<&'x N, Output = N> + Mul<N, Output = N> + Add<&'x N, Output = N>,
+{
+    let mut s = zero();
+    let mut t = [zero(), zero(), zero()];
+    for l in loops {
+        let a = coord(l[0]);
+        for k in 1..l.len() - 1 {
+            let (b, c) = (coord(l[k]), coord(l[k + 1]));
+            let det = triple(&a, &b, &c);
+            for i in 0..3 {
+                t[i] += &det * (&(&a[i] + &b[i]) + &c[i]);
             }
-        }
-        return (Rational::from(s), t.map(Rational::from));
-    }
-    let mut s = Rational::ZERO;
-    let mut t = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
-    for face in solid.faces() {
-        for l in &face.loops {
-            let a = vs[l[0]].coords();
-            for k in 1..l.len() - 1 {
-                let b = vs[l[k]].coords();
-                let c = vs[l[k + 1]].coords();
-                let det = &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
-                    - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-                    + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
-                for i in 0..3 {
-                    t[i] += &det * (&a[i] + &b[i] + &c[i]);
-                }
-                s += det;
-            }
+            s += det;
         }
     }
     (s, t)
 }
 
+/// [`fan_moments`] of the given faces, exactly, as rationals.
+fn moments<'a>(
+    solid: &'a Solid,
+    faces: impl Iterator<Item = &'a crate::solid::Face>,
+) -> (Rational, [Rational; 3]) {
+    let vs = solid.vertices();
+    let loops = faces.flat_map(|f| f.loops.iter());
+    if vs.iter().all(Point::is_integral) {
+        let coord = |v: usize| {
+            let h = vs[v].homogeneous();
+            [h[0].clone(), h[1].clone(), h[2].clone()]
+        };
+        let (s, t) = fan_moments(loops, coord, || Int::ZERO);
+        return (Rational::from(s), t.map(Rational::from));
+    }
+    fan_moments(loops, |v| vs[v].coords(), || Rational::ZERO)
+}
+
 /// The exact signed volume of each shell (negative for cavities).
 pub fn shell_volumes(solid: &Solid) -> Vec<Rational> {
-    let vs = solid.vertices();
     solid
         .shells()
         .iter()
-        .map(|sh| {
-            let mut s = Rational::ZERO;
-            for &f in &sh.faces {
-                for l in &solid.faces()[f].loops {
-                    let a = vs[l[0]].coords();
-                    for k in 1..l.len() - 1 {
-                        let b = vs[l[k]].coords();
-                        let c = vs[l[k + 1]].coords();
-                        s += &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
-                            - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-                            + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
-                    }
-                }
-            }
-            s / Rational::from(6)
-        })
+        .map(|sh| moments(solid, sh.faces.iter().map(|&f| &solid.faces()[f])).0 / Rational::from(6))
         .collect()
 }
 
 /// The exact volume of a solid.
 pub fn volume(solid: &Solid) -> Rational {
-    moments(solid).0 / Rational::from(6)
+    moments(solid, solid.faces().iter()).0 / Rational::from(6)
 }
 
 /// Surface area in floating point.
@@ -216,7 +211,7 @@ fn bounding_box_small(vertices: &[Point]) -> Option<([Rational; 3], [Rational; 3
 
 /// All measures of `solid`.
 pub fn measures(solid: &Solid) -> Measures {
-    let (s, t) = moments(solid);
+    let (s, t) = moments(solid, solid.faces().iter());
     let volume = &s / Rational::from(6);
     let centroid = if s == Rational::ZERO {
         None

@@ -45,23 +45,13 @@ fn r3(x: &Rational, y: &Rational, z: &Rational) -> Point {
 
 /// The axis-aligned box with opposite corners `lo` and `hi`.
 pub fn cuboid(lo: [Rational; 3], hi: [Rational; 3]) -> Result<Solid, PrimitiveError> {
+    let mut edges: [[Rational; 3]; 3] = Default::default();
     for i in 0..3 {
-        positive("box size", &(&hi[i] - &lo[i]))?;
+        let size = &hi[i] - &lo[i];
+        positive("box size", &size)?;
+        edges[i][i] = size;
     }
-    let c = |m: usize| {
-        let pick = |i: usize| if m >> i & 1 == 1 { &hi[i] } else { &lo[i] };
-        r3(pick(0), pick(1), pick(2))
-    };
-    let points = (0..8).map(c).collect();
-    let faces = vec![
-        vec![0, 2, 3, 1],
-        vec![4, 5, 7, 6],
-        vec![0, 1, 5, 4],
-        vec![2, 6, 7, 3],
-        vec![0, 4, 6, 2],
-        vec![1, 3, 7, 5],
-    ];
-    from_soup(points, faces)
+    parallelepiped(lo, edges)
 }
 
 /// The parallelepiped spanned by three edge vectors from `origin`.
@@ -198,6 +188,50 @@ pub fn pyramid(n: usize, r: Rational, h: Rational) -> Result<Solid, PrimitiveErr
         faces.push(vec![k, (k + 1) % n, n]);
     }
     from_soup(points, faces)
+}
+
+/// The octahedral sphere of frequency `n`: the points `(i, j, k)/|(i, j, k)|`
+/// for integers with `|i| + |j| + |k| = n`, rounded to 6 decimals, and the
+/// `8 n²` triangles of the octahedron's subdivided faces, oriented outward:
+/// `4 n² + 2` points, no two adjacent triangles coplanar (for n ≥ 2). A
+/// floating-point mesh, as a file would hold it, for tests and benchmarks of
+/// large closed surfaces.
+pub fn octahedral_sphere(n: usize) -> (Vec<[f64; 3]>, Vec<Vec<usize>>) {
+    let n = n as i64;
+    let mut index: std::collections::HashMap<[i64; 3], usize> = Default::default();
+    let mut positions: Vec<[f64; 3]> = Vec::new();
+    let mut vertex = |g: [i64; 3]| -> usize {
+        *index.entry(g).or_insert_with(|| {
+            let p = g.map(|c| c as f64);
+            let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+            positions.push(p.map(|c| (c / r * 1e6).round() / 1e6));
+            positions.len() - 1
+        })
+    };
+    let mut faces = Vec::with_capacity(8 * (n * n) as usize);
+    for signs in 0..8 {
+        let s = [0, 1, 2].map(|b| if signs >> b & 1 == 1 { -1 } else { 1 });
+        let at = |a: i64, b: i64| [s[0] * a, s[1] * b, s[2] * (n - a - b)];
+        // outward when the octant's sign product is positive, reversed otherwise
+        let flip = s[0] * s[1] * s[2] < 0;
+        let mut push = |t: [[i64; 3]; 3], vertex: &mut dyn FnMut([i64; 3]) -> usize| {
+            let mut f = vec![vertex(t[0]), vertex(t[1]), vertex(t[2])];
+            if flip {
+                f.swap(1, 2);
+            }
+            faces.push(f);
+        };
+        for a in 0..n {
+            for b in 0..n - a {
+                // (a, b), (a+1, b), (a, b+1) is counter-clockwise seen from outside in the + octant
+                push([at(a, b), at(a + 1, b), at(a, b + 1)], &mut vertex);
+                if a + b + 2 <= n {
+                    push([at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)], &mut vertex);
+                }
+            }
+        }
+    }
+    (positions, faces)
 }
 
 #[cfg(test)]

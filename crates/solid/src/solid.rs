@@ -1,7 +1,8 @@
 //! The validated boundary representation.
 
-use crate::build::{order_by_keys, PAR_MIN};
+use crate::build::order_by_keys;
 use crate::error::SolidError;
+use crate::parallel::PAR_MIN;
 use rayon::prelude::*;
 use steinitz_exact::{Plane, Point};
 
@@ -537,35 +538,9 @@ fn half_edges(
 mod tests {
     use super::*;
     use crate::{build_solid, BuildOptions, Soup};
-
-    /// A closed triangulated sphere of `8 n²` triangles (no two coplanar):
-    /// an octahedron's faces cut into `n²` triangles each, the points pushed
-    /// out to the unit sphere and rounded to 6 decimals.
+    /// The octahedral sphere of 8 · 34² = 9248 triangles (above the parallel threshold).
     fn big_solid() -> Solid {
-        let n = 34usize;
-        let mut positions = Vec::new();
-        let mut faces = Vec::new();
-        for octant in 0..8 {
-            let s = [1, 2, 4].map(|bit| if octant & bit == 0 { 1.0 } else { -1.0 });
-            let base = positions.len();
-            let id = |a: usize, b: usize| base + a * (n + 1) + b;
-            for a in 0..=n {
-                for b in 0..=n {
-                    let c = n.saturating_sub(a + b) as f64;
-                    let p: [f64; 3] = [s[0] * a as f64, s[1] * b as f64, s[2] * c];
-                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-                    positions.push(p.map(|x| (x / r * 1e6).round() / 1e6));
-                }
-            }
-            for a in 0..n {
-                for b in 0..n - a {
-                    faces.push(vec![id(a, b), id(a + 1, b), id(a, b + 1)]);
-                    if a + b + 2 <= n {
-                        faces.push(vec![id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)]);
-                    }
-                }
-            }
-        }
+        let (positions, faces) = crate::primitives::octahedral_sphere(34);
         let lines = vec![0; faces.len()];
         let soup = Soup::from_f64(&positions, faces, lines, &[], false, None)
             .unwrap()

@@ -1,7 +1,7 @@
 //! Polygon soups: faces as vertex index lists over exact points.
 
-use crate::build::PAR_MIN;
 use crate::error::SolidError;
+use crate::parallel::PAR_MIN;
 use rayon::prelude::*;
 use steinitz_exact::{CoordinateReader, Grid, Point, SnapReport};
 

@@ -31,26 +31,6 @@ fn realization_solid(r: &Realization) -> Result<Solid> {
     Ok(s)
 }
 
-/// The realization inside an "uncertified" error (possibly wrapped with its file), or the error itself.
-fn uncertified(
-    e: steinitz_realize::RealizeError,
-) -> Result<(String, Realization), steinitz_realize::RealizeError> {
-    match e {
-        steinitz_realize::RealizeError::Uncertified {
-            details,
-            realization,
-        } => Ok((details, *realization)),
-        steinitz_realize::RealizeError::InFile { path, source } => match uncertified(*source) {
-            Ok(x) => Ok(x),
-            Err(inner) => Err(steinitz_realize::RealizeError::InFile {
-                path,
-                source: Box::new(inner),
-            }),
-        },
-        other => Err(other),
-    }
-}
-
 /// Runs `realize`: exit 0 when certified (or written with --allow-uncertified), 1 when not certified.
 pub fn run(
     input: &Path,
@@ -63,7 +43,7 @@ pub fn run(
     let t = std::time::Instant::now();
     let r = match steinitz_realize::realize_mesh_file(input, method) {
         Ok(r) => r,
-        Err(e) => match uncertified(e) {
+        Err(e) => match e.into_uncertified() {
             Ok((details, r)) => {
                 eprintln!(
                     "warning: {}: the result is NOT certified: {details}",
