@@ -2,13 +2,16 @@
 //! edges) and on the plantri sets, next to networkx (same graphs, timed
 //! inside Python) and nauty's `planarg`.
 //!
-//! Run: `CARGO_TARGET_DIR=/work/target-gperf cargo bench -p steinitz-graph --bench graph_bench`
+//! Run: `cargo bench -p steinitz-graph --bench graph_bench`
 //! (`GRAPH_BENCH_SCALING=1` prints only our time per edge — planarity test,
-//! embedding, blocks, SPQR — from 5k to 1.3M edges; `GRAPH_BENCH_QUICK=1`
-//! skips the 1M-edge graph; `GRAPH_BENCH_SCALING=1 GRAPH_BENCH_LOCAL=1` times
-//! the same graphs with nodes renumbered in BFS order, to show how much of
-//! the growth per edge is cache misses of the random numbering; networkx runs on it only with
-//! `GRAPH_BENCH_NX_1M=1`, as it takes minutes there).
+//! embedding, blocks, SPQR — from 5k to 1.3M edges, next to the time per
+//! edge of a bare depth-first traversal of the same graph, the floor any
+//! DFS-based linear algorithm pays for memory access;
+//! `GRAPH_BENCH_SCALING=1 GRAPH_BENCH_LOCAL=1` times the same graphs with
+//! nodes renumbered in DFS preorder, to show how much of the growth per
+//! edge is cache misses of the generator's random node numbering;
+//! `GRAPH_BENCH_QUICK=1` skips the 1M-edge graph; networkx runs on it only
+//! with `GRAPH_BENCH_NX_1M=1`, as it takes minutes there).
 
 #[path = "../tests/planarity_common/mod.rs"]
 mod planarity_common;
@@ -114,27 +117,32 @@ fn planar_with_edges(m: usize, rng: &mut Rng) -> (usize, Vec<(usize, usize)>) {
     (n, edges)
 }
 
-/// The same graph with nodes numbered in BFS order from node 0 and the
-/// edges sorted: a control showing how much of the time at large sizes is
-/// the cache misses of the generator's random node numbering.
-fn bfs_relabelled(n: usize, edges: &[(usize, usize)]) -> Vec<(usize, usize)> {
+/// The same graph with nodes numbered in DFS preorder (neighbours in
+/// input order) and the edges sorted: a control showing how much of the time
+/// at large sizes is the cache misses of the generator's random numbering.
+fn dfs_relabelled(n: usize, edges: &[(usize, usize)]) -> Vec<(usize, usize)> {
     let g = Graph::from_arcs(n, edges.iter().copied());
     let mut new = vec![usize::MAX; n];
     let mut next = 0;
+    let mut stack = Vec::new();
     for s in 0..n {
         if new[s] != usize::MAX {
             continue;
         }
         new[s] = next;
         next += 1;
-        let mut queue = std::collections::VecDeque::from([s]);
-        while let Some(u) = queue.pop_front() {
-            for w in g.neighbours(u) {
-                if new[w] == usize::MAX {
-                    new[w] = next;
-                    next += 1;
-                    queue.push_back(w);
-                }
+        stack.push((s, 0));
+        while let Some((u, i)) = stack.last_mut() {
+            let Some(&a) = g.incident(*u).get(*i) else {
+                stack.pop();
+                continue;
+            };
+            *i += 1;
+            let w = g.arc(a).other(*u);
+            if new[w] == usize::MAX {
+                new[w] = next;
+                next += 1;
+                stack.push((w, 0));
             }
         }
     }
@@ -144,6 +152,58 @@ fn bfs_relabelled(n: usize, edges: &[(usize, usize)]) -> Vec<(usize, usize)> {
         .collect();
     out.sort_unstable();
     out
+}
+
+/// A bare depth-first traversal of `g`: flat adjacency built from the arc
+/// list, then one iterative DFS marking nodes, nothing else. Every
+/// DFS-based linear algorithm does at least this much memory traffic, so its
+/// time per edge is the floor against which the growth of ours is read:
+/// on randomly numbered graphs beyond the cache it grows as ours do.
+fn bare_traversal(g: &Graph) -> usize {
+    let n = g.node_count();
+    let mut start = vec![0u32; n + 1];
+    for a in g.arcs() {
+        start[a.ends[0] + 1] += 1;
+        start[a.ends[1] + 1] += 1;
+    }
+    for v in 0..n {
+        start[v + 1] += start[v];
+    }
+    let mut fill: Vec<u32> = start[..n].to_vec();
+    let mut adj = vec![0u32; start[n] as usize];
+    for a in g.arcs() {
+        let [u, v] = a.ends;
+        adj[fill[u] as usize] = v as u32;
+        fill[u] += 1;
+        adj[fill[v] as usize] = u as u32;
+        fill[v] += 1;
+    }
+    let mut seen = vec![false; n];
+    let mut stack: Vec<(u32, u32)> = Vec::new();
+    let mut reached = 0;
+    for root in 0..n {
+        if seen[root] {
+            continue;
+        }
+        seen[root] = true;
+        reached += 1;
+        stack.push((root as u32, start[root]));
+        while let Some(frame) = stack.last_mut() {
+            let v = frame.0 as usize;
+            if frame.1 == start[v + 1] {
+                stack.pop();
+                continue;
+            }
+            let w = adj[frame.1 as usize] as usize;
+            frame.1 += 1;
+            if !seen[w] {
+                seen[w] = true;
+                reached += 1;
+                stack.push((w as u32, start[w]));
+            }
+        }
+    }
+    reached
 }
 
 const NX_SCRIPT: &str = r#"
@@ -211,26 +271,19 @@ fn main() {
         // ours only: time per edge over a range of sizes
         let local = std::env::var("GRAPH_BENCH_LOCAL").is_ok();
         if local {
-            println!("nodes renumbered in BFS order and arcs sorted (locality control)");
+            println!("nodes renumbered in DFS preorder and arcs sorted (locality control)");
         }
+        println!("ns per edge, and in units of a bare DFS of the same graph (`dfs`):");
         let mut rng = Rng(7);
         println!(
-            "{:>9} {:>12} {:>12} {:>12} {:>12} | {:>10} {:>10} {:>10} {:>10}",
-            "edges",
-            "planar?",
-            "embed",
-            "bicon",
-            "spqr",
-            "ns/e test",
-            "ns/e emb",
-            "ns/e bic",
-            "ns/e spq"
+            "{:>9} | {:>8} {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8}",
+            "edges", "test", "embed", "blocks", "spqr", "dfs", "test", "embed", "blocks", "spqr"
         );
         let mut m = 5_000;
         while m <= 1_280_000 {
             let (n, mut edges) = planar_with_edges(m, &mut rng);
             if local {
-                edges = bfs_relabelled(n, &edges);
+                edges = dfs_relabelled(n, &edges);
             }
             let g = Graph::from_arcs(n, edges.iter().copied());
             // at least 3: the best of a single run on a shared machine is noise
@@ -239,19 +292,23 @@ fn main() {
             let (t2, _) = best_of(reps, || planar_embedding(&g).is_some());
             let (t3, _) = best_of(reps, || biconnected_components(&g).len());
             let (t4, _) = best_of(reps, || triconnected_components(&g).len());
+            let (t0, reached) = best_of(reps, || bare_traversal(&g));
+            assert_eq!(reached, n);
             let e = g.arc_count() as f64;
             let per = |t: Duration| t.as_secs_f64() * 1e9 / e;
+            let dfs = per(t0);
             println!(
-                "{:>9} {} {} {} {} | {:10.1} {:10.1} {:10.1} {:10.1}",
+                "{:>9} | {:8.1} {:8.1} {:8.1} {:8.1} {:8.1} | {:8.2} {:8.2} {:8.2} {:8.2}",
                 g.arc_count(),
-                ms(t1.as_secs_f64()),
-                ms(t2.as_secs_f64()),
-                ms(t3.as_secs_f64()),
-                ms(t4.as_secs_f64()),
                 per(t1),
                 per(t2),
                 per(t3),
-                per(t4)
+                per(t4),
+                dfs,
+                per(t1) / dfs,
+                per(t2) / dfs,
+                per(t3) / dfs,
+                per(t4) / dfs
             );
             m *= 4;
         }
@@ -276,10 +333,13 @@ fn main() {
         ),
         None => println!("planarg: NOT INSTALLED (apt-get install nauty) — planarg columns skipped"),
     }
+    println!(
+        "`ns/e dfs`: a bare depth-first traversal of the same graph, the memory-access floor of any DFS-based algorithm"
+    );
     println!();
     println!(
-        "{:>9} {:>8} | {:>12} {:>12} {:>12} {:>12} | {:>8} {:>8} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
-        "edges", "nodes", "planar?", "embed", "bicon", "spqr", "ns/e emb", "ns/e spq", "nx planar", "nx/ours", "planarg", "ours e2e", "e2e/pg"
+        "{:>9} {:>8} | {:>12} {:>12} {:>12} {:>12} | {:>8} {:>8} {:>8} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
+        "edges", "nodes", "planar?", "embed", "bicon", "spqr", "ns/e emb", "ns/e spq", "ns/e dfs", "nx planar", "nx/ours", "planarg", "ours e2e", "e2e/pg"
     );
     let mut rng = Rng(0xb0b5_eed5_1234_5678);
     let mut sizes = vec![10_000usize, 100_000];
@@ -304,6 +364,8 @@ fn main() {
         assert_eq!(emb.expect("planar").euler_genus(), 0);
         let (t_bic, blocks) = best_of(reps, || biconnected_components(&g));
         let (t_spqr, _) = best_of(reps, || triconnected_components(&g));
+        let (t_dfs, reached) = best_of(reps, || bare_traversal(&g));
+        assert_eq!(reached, n);
         let per = |t: Duration| t.as_secs_f64() * 1e9 / m as f64;
         let nx_here = have_nx && (m <= 200_000 || std::env::var("GRAPH_BENCH_NX_1M").is_ok());
         if have_nx && !nx_here {
@@ -346,7 +408,7 @@ fn main() {
         };
         let pgp_s = ms(e2e);
         println!(
-            "{:>9} {:>8} | {} {} {} {} | {:8.1} {:8.1} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
+            "{:>9} {:>8} | {} {} {} {} | {:8.1} {:8.1} {:8.1} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
             m,
             n,
             ms(t_test.as_secs_f64()),
@@ -355,6 +417,7 @@ fn main() {
             ms(t_spqr.as_secs_f64()),
             per(t_emb),
             per(t_spqr),
+            per(t_dfs),
             nx_s,
             nx_ratio,
             pg_s,

@@ -250,6 +250,52 @@ pub(crate) fn blocks_with_discovery(g: &Graph) -> (Vec<Vec<ArcId>>, Vec<u32>) {
     (s.blocks, s.disc)
 }
 
+/// The nodes of every block, each list in the order in which the nodes come
+/// in `order` (which must list every node of `g` once). `O(n + m)`: no
+/// sorting, one pass over the blocks' arcs and one over `order`.
+pub(crate) fn block_nodes_in_order(
+    g: &Graph,
+    blocks: &[Vec<ArcId>],
+    order: impl Iterator<Item = NodeId>,
+) -> Vec<Vec<NodeId>> {
+    let n = g.node_count();
+    // (node, block) memberships, each once, then grouped by node (CSR)
+    let mut stamp = vec![NONE; n];
+    let mut count = vec![0u32; n + 1];
+    let mut members: Vec<(u32, u32)> = Vec::new();
+    for (b, block) in blocks.iter().enumerate() {
+        for &a in block {
+            for v in g.arc(a).ends {
+                if stamp[v] != b {
+                    stamp[v] = b;
+                    count[v + 1] += 1;
+                    members.push((v as u32, b as u32));
+                }
+            }
+        }
+    }
+    for v in 0..n {
+        count[v + 1] += count[v];
+    }
+    let mut sizes = vec![0usize; blocks.len()];
+    let mut blocks_of = vec![0u32; members.len()];
+    for &(v, b) in &members {
+        let slot = &mut count[v as usize];
+        blocks_of[*slot as usize] = b;
+        *slot += 1;
+        sizes[b as usize] += 1;
+    }
+    // count[v] is now the end of v's range, count[v - 1] its start
+    let mut out: Vec<Vec<NodeId>> = sizes.into_iter().map(Vec::with_capacity).collect();
+    for v in order {
+        let begin = if v == 0 { 0 } else { count[v - 1] as usize };
+        for &b in &blocks_of[begin..count[v] as usize] {
+            out[b as usize].push(v);
+        }
+    }
+    out
+}
+
 /// The bridges of `g`: arcs whose removal disconnects their two ends (a
 /// block of exactly one arc), sorted.
 pub fn bridges(g: &Graph) -> Vec<ArcId> {
@@ -275,26 +321,14 @@ impl BlockCutTree {
         let s = search(g, true);
         let blocks = s.blocks;
         let n = g.node_count();
-        let mut stamp = vec![NONE; n];
-        let mut block_nodes = Vec::with_capacity(blocks.len());
+        let block_nodes = block_nodes_in_order(g, &blocks, 0..n);
         let mut edges = Vec::new();
-        for (i, block) in blocks.iter().enumerate() {
-            let mut nodes = Vec::new();
-            for &a in block {
-                for v in g.arc(a).ends {
-                    if stamp[v] != i {
-                        stamp[v] = i;
-                        nodes.push(v);
-                    }
-                }
-            }
-            nodes.sort_unstable();
-            for &v in &nodes {
+        for (i, nodes) in block_nodes.iter().enumerate() {
+            for &v in nodes {
                 if s.is_cut[v] {
                     edges.push((i, v));
                 }
             }
-            block_nodes.push(nodes);
         }
         let self_loops = (0..g.arc_count())
             .filter(|&a| {
@@ -327,6 +361,9 @@ mod tests {
         assert!(bridges(&g).is_empty());
         let t = BlockCutTree::new(&g);
         assert_eq!(t.edges, vec![(0, 2), (1, 2)]);
+        assert_eq!(t.block_nodes, vec![vec![0, 1, 2], vec![2, 3, 4]]);
+        let reversed = block_nodes_in_order(&g, &t.blocks, (0..5).rev());
+        assert_eq!(reversed, vec![vec![2, 1, 0], vec![4, 3, 2]]);
     }
 
     #[test]

@@ -534,23 +534,20 @@ pub fn is_triconnected(g: &Graph) -> bool {
 /// block of two nodes and `k` parallel arcs one P-node with `k` arcs.
 pub fn triconnected_components(g: &Graph) -> Vec<BlockSpqr> {
     let n = g.node_count();
-    let mut local = vec![usize::MAX; n];
+    // local number of each node in the block at hand (only its nodes are read)
+    let mut local = vec![0; n];
     let mut out = Vec::new();
     let (blocks, disc) = crate::biconnected::blocks_with_discovery(g);
-    for block in blocks {
-        // the block's nodes numbered in the order the block search found
-        // them: the searches of the split-component algorithm then follow
-        // the same order and walk their arrays mostly sequentially
-        let mut node_map = Vec::new();
-        for &a in &block {
-            for &x in &g.arc(a).ends {
-                if local[x] == usize::MAX {
-                    local[x] = 0;
-                    node_map.push(x);
-                }
-            }
-        }
-        node_map.sort_unstable_by_key(|&x| disc[x]);
+    // every block's nodes numbered in the order the block search found
+    // them: the searches of the split-component algorithm then follow the
+    // same order and walk their arrays mostly sequentially
+    let mut by_discovery = vec![0; n];
+    for (v, &d) in disc.iter().enumerate() {
+        by_discovery[d as usize] = v;
+    }
+    let block_nodes =
+        crate::biconnected::block_nodes_in_order(g, &blocks, by_discovery.into_iter());
+    for (block, node_map) in blocks.into_iter().zip(block_nodes) {
         for (i, &x) in node_map.iter().enumerate() {
             local[x] = i;
         }
@@ -559,9 +556,6 @@ pub fn triconnected_components(g: &Graph) -> Vec<BlockSpqr> {
             .map(|&a| g.arc(a).ends.map(|x| local[x]))
             .collect();
         let tree = tree_of_block(n, &arcs, &node_map, &block);
-        for &x in &node_map {
-            local[x] = usize::MAX;
-        }
         out.push(BlockSpqr { arcs: block, tree });
     }
     out
