@@ -261,6 +261,34 @@ fn planarg_time(bin: &str, path: &Path, reps: usize) -> Option<f64> {
         .reduce(f64::min)
 }
 
+/// How much the time per edge grew from the smallest random graph to each
+/// larger one, for every column measured at both sizes.
+fn print_growth(per_edge: &[(usize, [Option<f64>; 7])]) {
+    let Some((m0, first)) = per_edge.first() else {
+        return;
+    };
+    println!();
+    println!("time per edge relative to {m0} edges (1.00 = flat; the bare DFS is the memory floor):");
+    println!(
+        "{:>9} | {:>8} {:>8} {:>8} {:>8} | {:>8} | {:>9} {:>8}",
+        "edges", "test", "embed", "blocks", "spqr", "bare dfs", "nx planar", "planarg"
+    );
+    for (m, row) in per_edge {
+        let cells: Vec<String> = row
+            .iter()
+            .zip(first)
+            .map(|(x, x0)| match (x, x0) {
+                (Some(x), Some(x0)) => format!("{:.2}", x / x0),
+                _ => "n/a".into(),
+            })
+            .collect();
+        println!(
+            "{:>9} | {:>8} {:>8} {:>8} {:>8} | {:>8} | {:>9} {:>8}",
+            m, cells[0], cells[1], cells[2], cells[3], cells[4], cells[5], cells[6]
+        );
+    }
+}
+
 fn ms(d: f64) -> String {
     format!("{:9.2} ms", d * 1e3)
 }
@@ -346,6 +374,9 @@ fn main() {
     if !quick {
         sizes.push(1_000_000);
     }
+    // per size: edges and ns per edge of test, embed, blocks, SPQR, bare
+    // DFS, networkx planarity, planarg (for the growth summary)
+    let mut per_edge: Vec<(usize, [Option<f64>; 7])> = Vec::new();
     for &m_target in &sizes {
         let (n, edges) = planar_with_edges(m_target, &mut rng);
         let g = Graph::from_arcs(n, edges.iter().copied());
@@ -434,7 +465,21 @@ fn main() {
                 blocks.len()
             );
         }
+        let ns = |secs: f64| secs * 1e9 / m as f64;
+        per_edge.push((
+            m,
+            [
+                Some(per(t_test)),
+                Some(per(t_emb)),
+                Some(per(t_bic)),
+                Some(per(t_spqr)),
+                Some(per(t_dfs)),
+                nx.map(|x| ns(x.0)),
+                pg.map(ns),
+            ],
+        ));
     }
+    print_growth(&per_edge);
     println!();
     println!("plantri sets (all graphs of the file; times summed):");
     println!(
