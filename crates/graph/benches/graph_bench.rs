@@ -268,7 +268,9 @@ fn print_growth(per_edge: &[(usize, [Option<f64>; 7])]) {
         return;
     };
     println!();
-    println!("time per edge relative to {m0} edges (1.00 = flat; the bare DFS is the memory floor):");
+    println!(
+        "time per edge relative to {m0} edges (1.00 = flat; the bare DFS is the memory floor):"
+    );
     println!(
         "{:>9} | {:>8} {:>8} {:>8} {:>8} | {:>8} | {:>9} {:>8}",
         "edges", "test", "embed", "blocks", "spqr", "bare dfs", "nx planar", "planarg"
