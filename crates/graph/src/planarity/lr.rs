@@ -261,27 +261,24 @@ impl Lr {
         for (i, &v) in self.preorder.iter().enumerate() {
             new_v[v as usize] = i as u32;
         }
-        // edges sorted by (new src, nesting): stable distribution of the
-        // nesting order (self.out, grouped by old src) by new src
+        // edges sorted by (new src, nesting): the nesting order of every
+        // node's outgoing edges (self.out, grouped by old src), node by
+        // node in preorder
         let mut out_start = take(n + 1, 0);
-        for e in 0..m {
-            out_start[new_v[self.src[e] as usize] as usize + 1] += 1;
-        }
-        for v in 0..n {
-            out_start[v + 1] += out_start[v];
-        }
         let mut old_edge = take(m, 0);
         let mut new_e = take(m, 0);
+        let mut base = 0;
         for (i, &old) in self.preorder.iter().enumerate() {
             let (a, b) = (
                 self.out_start[old as usize] as usize,
                 self.out_start[old as usize + 1] as usize,
             );
-            let base = out_start[i] as usize;
             for (k, &e) in self.out[a..b].iter().enumerate() {
                 old_edge[base + k] = e;
                 new_e[e as usize] = (base + k) as u32;
             }
+            base += b - a;
+            out_start[i + 1] = base as u32;
         }
         let permute = |a: &[u32]| take_from(old_edge.iter().map(|&e| a[e as usize]));
         let src = take_from(
