@@ -7,14 +7,29 @@
 //! every virtual edge lying in exactly two components.
 //!
 //! Phases, each `O(n + m)`:
-//! 1. bundles of parallel arcs are split off as bonds (bucket sort);
+//! 1. bundles of parallel arcs are split off as bonds (bucket sort, run only
+//!    when a first bucket pass finds two arcs on the same pair of nodes);
 //! 2. first DFS: numbering, `LOWPT1`, `LOWPT2`, `ND`, tree arcs and fronds;
 //! 3. adjacency lists sorted by the Hopcroft–Tarjan key `φ` (bucket sort);
 //! 4. second DFS (path finder): the final numbering, path starts, `HIGHPT`;
+//!    every node is then renamed to its final number, so the path search
+//!    compares node names directly;
 //! 5. path search: type-1 and type-2 separation pairs split off components;
 //! 6. adjacent bonds are merged with bonds and polygons with polygons.
+//!
+//! Representation: `u32` ids, one record per working edge and one per node.
+//! The ordered adjacency lists are one array of slots grouped by node: slots
+//! are only ever deleted or overwritten, never inserted, so a list is its
+//! node's range minus the deleted slots and its head only moves forward.
+//! `HIGHPT` lists are singly linked with lazy deletion. Components are one
+//! flat edge array with start offsets, turned into [`Components`] at the end.
+//! The large index arrays come from [`crate::scratch`].
 
-const NIL: usize = usize::MAX;
+use crate::scratch::{give, take, take_from};
+
+const NIL: u32 = u32::MAX;
+/// The start node's final number.
+const ROOT: u32 = 1;
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum EdgeType {
@@ -41,230 +56,248 @@ pub(crate) struct Components {
     pub comps: Vec<(CompKind, Vec<usize>)>,
 }
 
+/// One working edge.
+#[derive(Clone, Copy)]
+struct Edge {
+    /// Source and target. Input order until the first DFS orients tree arcs
+    /// father → son and fronds descendant → ancestor; final numbers after
+    /// the path finder.
+    ends: [u32; 2],
+    /// The adjacency slot last given to the edge (`NIL` if none).
+    slot: u32,
+    /// The edge's entry in its target's `HIGHPT` list (`NIL` if none).
+    high: u32,
+    kind: EdgeType,
+    /// First edge of a path of the path finder.
+    start: bool,
+}
+
+/// One node (indexed by input name up to the path finder, then by final
+/// number).
+#[derive(Clone, Copy)]
+struct Node {
+    /// Number of the first DFS (0: not reached yet).
+    number: u32,
+    father: u32,
+    low1: u32,
+    low2: u32,
+    nd: u32,
+    degree: u32,
+    /// The tree arc entering the node.
+    tree_arc: u32,
+    /// Slot range of the ordered adjacency list; `first` is at or before
+    /// the first slot that is not deleted.
+    first: u32,
+    end: u32,
+    /// Slots of the range not deleted.
+    live: u32,
+    /// Head of the `HIGHPT` list.
+    high: u32,
+}
+
+const NEW_NODE: Node = Node {
+    number: 0,
+    father: NIL,
+    low1: 0,
+    low2: 0,
+    nd: 0,
+    degree: 0,
+    tree_arc: NIL,
+    first: 0,
+    end: 0,
+    live: 0,
+    high: NIL,
+};
+
 /// One entry of the triple stack: `(h, a, b)`; `a == 0` marks end-of-segment.
 #[derive(Clone, Copy)]
 struct Triple {
-    h: usize,
-    a: usize,
-    b: usize,
+    h: u32,
+    a: u32,
+    b: u32,
 }
 const EOS: Triple = Triple { h: 0, a: 0, b: 0 };
 
 /// Saved state of one `PathSearch(v)` activation.
 #[derive(Clone, Copy)]
 struct Frame {
-    v: usize,
-    vnum: usize,
-    outv: usize,
-    it: usize,
-    it_next: usize,
-    e: usize,
-    w: usize,
-    wnum: usize,
-    after_child: bool,
+    v: u32,
+    /// Current slot and end of `v`'s slot range.
+    it: u32,
+    end: u32,
+    /// Outgoing arcs of `v` not yet finished.
+    outv: u32,
+    /// Edge and its target at slot `it` when it was visited.
+    e: u32,
+    w: u32,
+}
+
+/// A `HIGHPT` list entry: the value (0 once deleted) and the next entry.
+#[derive(Clone, Copy)]
+struct HighEntry {
+    val: u32,
+    next: u32,
 }
 
 struct Tric {
     n: usize,
-    start_node: usize,
-    // per working edge
-    src: Vec<usize>,
-    tgt: Vec<usize>,
-    etype: Vec<EdgeType>,
-    start: Vec<bool>,
-    in_adj: Vec<usize>,
-    in_high: Vec<usize>,
-    // per node
-    number: Vec<usize>,
-    lowpt1: Vec<usize>,
-    lowpt2: Vec<usize>,
-    father: Vec<usize>,
-    nd: Vec<usize>,
-    degree: Vec<usize>,
-    tree_arc: Vec<usize>,
-    newnum: Vec<usize>,
-    nodeat: Vec<usize>,
-    // ordered adjacency lists: doubly linked slots
-    adj_head: Vec<usize>,
-    adj_tail: Vec<usize>,
-    adj_len: Vec<usize>,
-    slot_edge: Vec<usize>,
-    slot_next: Vec<usize>,
-    slot_prev: Vec<usize>,
-    slot_owner: Vec<usize>,
-    // HIGHPT lists: doubly linked entries holding source numbers
-    hp_head: Vec<usize>,
-    hp_tail: Vec<usize>,
-    hp_val: Vec<usize>,
-    hp_next: Vec<usize>,
-    hp_prev: Vec<usize>,
-    hp_owner: Vec<usize>,
-    // stacks and output
-    estack: Vec<usize>,
+    edges: Vec<Edge>,
+    nodes: Vec<Node>,
+    /// The edge in each adjacency slot (`NIL` once deleted).
+    slots: Vec<u32>,
+    highs: Vec<HighEntry>,
+    estack: Vec<u32>,
     tstack: Vec<Triple>,
-    comps: Vec<(CompKind, Vec<usize>)>,
-    mark: Vec<usize>,
+    /// Edges of all split components, one after the other.
+    comp_edges: Vec<u32>,
+    /// Kind and start in `comp_edges` of each split component.
+    comps: Vec<(CompKind, u32)>,
+    /// Last component that counted the node (see `finish_tric_or_poly`).
+    mark: Vec<u32>,
+}
+
+/// An empty scratch vector with room for `cap` elements.
+fn take_empty(cap: usize) -> Vec<u32> {
+    let mut v = take(cap, 0);
+    v.clear();
+    v
 }
 
 /// Computes the triconnected components of a biconnected loop-free
-/// multigraph with `n ≥ 3` nodes. The caller guarantees the preconditions.
+/// multigraph with `n ≥ 3` nodes. The caller guarantees the preconditions;
+/// ids are `u32`, so the graph must have fewer than 2^29 arcs.
 pub(crate) fn triconnected_components(n: usize, arcs: &[[usize; 2]]) -> Components {
     let m = arcs.len();
+    assert!(m < 1 << 29 && n < 1 << 29, "graph too large for 32-bit ids");
+    let mut edges = Vec::with_capacity(m + m / 2 + 8);
+    edges.extend(arcs.iter().map(|&[u, v]| Edge {
+        ends: [u as u32, v as u32],
+        slot: NIL,
+        high: NIL,
+        kind: EdgeType::Unseen,
+        start: false,
+    }));
     let mut t = Tric {
         n,
-        start_node: 0,
-        src: Vec::with_capacity(2 * m),
-        tgt: Vec::with_capacity(2 * m),
-        etype: Vec::with_capacity(2 * m),
-        start: Vec::with_capacity(2 * m),
-        in_adj: Vec::with_capacity(2 * m),
-        in_high: Vec::with_capacity(2 * m),
-        number: vec![0; n],
-        lowpt1: vec![0; n],
-        lowpt2: vec![0; n],
-        father: vec![NIL; n],
-        nd: vec![0; n],
-        degree: vec![0; n],
-        tree_arc: vec![NIL; n],
-        newnum: vec![0; n],
-        nodeat: vec![NIL; n + 1],
-        adj_head: vec![NIL; n],
-        adj_tail: vec![NIL; n],
-        adj_len: vec![0; n],
-        slot_edge: Vec::new(),
-        slot_next: Vec::new(),
-        slot_prev: Vec::new(),
-        slot_owner: Vec::new(),
-        hp_head: vec![NIL; n],
-        hp_tail: vec![NIL; n],
-        hp_val: Vec::new(),
-        hp_next: Vec::new(),
-        hp_prev: Vec::new(),
-        hp_owner: Vec::new(),
-        estack: Vec::new(),
+        edges,
+        nodes: vec![NEW_NODE; n],
+        slots: Vec::new(),
+        highs: Vec::new(),
+        estack: take_empty(m),
         tstack: Vec::new(),
+        comp_edges: take_empty(2 * m),
         comps: Vec::new(),
-        mark: vec![NIL; n],
+        mark: Vec::new(),
     };
-    for &[u, v] in arcs {
-        t.new_edge(u, v);
-    }
     t.split_multi_edges(m);
     t.dfs1();
     t.build_acceptable_adjacency();
-    t.path_finder();
+    let nodeat = t.path_finder_and_rename();
     t.tstack.push(EOS);
     t.path_search();
-    let rest: Vec<usize> = std::mem::take(&mut t.estack);
-    if !rest.is_empty() {
-        t.finish_tric_or_poly(rest);
+    if !t.estack.is_empty() {
+        let begin = t.comp_edges.len();
+        t.comp_edges.extend_from_slice(&t.estack);
+        t.finish_tric_or_poly(begin);
     }
     // Input arcs keep their input orientation; virtual edges keep theirs.
-    let ends = (0..t.src.len())
-        .map(|e| if e < m { arcs[e] } else { [t.src[e], t.tgt[e]] })
+    let ends = arcs
+        .iter()
+        .copied()
+        .chain(
+            t.edges[m..]
+                .iter()
+                .map(|e| e.ends.map(|x| nodeat[x as usize] as usize)),
+        )
         .collect();
-    let comps = merge_bonds_and_polygons(t.src.len(), m, t.comps);
+    let comps = t.merge_bonds_and_polygons(m);
+    for v in [nodeat, t.slots, t.estack, t.comp_edges, t.mark] {
+        give(v);
+    }
     Components { ends, comps }
 }
 
-/// Joins bonds with bonds and polygons with polygons across shared virtual
-/// edges (which disappear), giving the unique triconnected components.
-fn merge_bonds_and_polygons(
-    edge_count: usize,
-    real: usize,
-    comps: Vec<(CompKind, Vec<usize>)>,
-) -> Vec<(CompKind, Vec<usize>)> {
-    let k = comps.len();
-    let mut first = vec![NIL; edge_count];
-    let mut second = vec![NIL; edge_count];
-    for (i, (_, edges)) in comps.iter().enumerate() {
-        for &e in edges {
-            if first[e] == NIL {
-                first[e] = i;
-            } else {
-                second[e] = i;
-            }
-        }
-    }
-    let mut parent: Vec<usize> = (0..k).collect();
-    fn find(parent: &mut [usize], mut x: usize) -> usize {
-        while parent[x] != x {
-            parent[x] = parent[parent[x]];
-            x = parent[x];
-        }
-        x
-    }
-    let mut dropped = vec![false; edge_count];
-    for e in real..edge_count {
-        let (i, j) = (first[e], second[e]);
-        if i == NIL || j == NIL {
-            continue;
-        }
-        let (ki, kj) = (comps[i].0, comps[j].0);
-        if ki == kj && ki != CompKind::Triconnected {
-            let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
-            if ri != rj {
-                parent[ri] = rj;
-            }
-            dropped[e] = true;
-        }
-    }
-    let mut root_index = vec![NIL; k];
-    let mut out: Vec<(CompKind, Vec<usize>)> = Vec::new();
-    for (i, (kind, _)) in comps.iter().enumerate() {
-        let r = find(&mut parent, i);
-        if root_index[r] == NIL {
-            root_index[r] = out.len();
-            out.push((*kind, Vec::new()));
-        }
-    }
-    for (i, (_, edges)) in comps.into_iter().enumerate() {
-        let r = find(&mut parent, i);
-        let target = &mut out[root_index[r]].1;
-        target.extend(edges.into_iter().filter(|&e| !dropped[e]));
-    }
-    out
-}
-
 impl Tric {
-    fn new_edge(&mut self, u: usize, v: usize) -> usize {
-        self.src.push(u);
-        self.tgt.push(v);
-        self.etype.push(EdgeType::Unseen);
-        self.start.push(false);
-        self.in_adj.push(NIL);
-        self.in_high.push(NIL);
-        self.src.len() - 1
+    fn new_edge(&mut self, u: u32, v: u32) -> u32 {
+        self.edges.push(Edge {
+            ends: [u, v],
+            slot: NIL,
+            high: NIL,
+            kind: EdgeType::Unseen,
+            start: false,
+        });
+        (self.edges.len() - 1) as u32
+    }
+
+    /// Whether two of the first `m` edges join the same pair of nodes:
+    /// edges grouped by their smaller end, larger ends marked per group.
+    fn has_parallel(&self, m: usize) -> bool {
+        let n = self.n;
+        let mut start = take(n + 1, 0);
+        for e in &self.edges[..m] {
+            start[e.ends[0].min(e.ends[1]) as usize + 1] += 1;
+        }
+        for i in 0..n {
+            start[i + 1] += start[i];
+        }
+        let mut larger = take(m, 0);
+        for e in &self.edges[..m] {
+            let lo = e.ends[0].min(e.ends[1]) as usize;
+            larger[start[lo] as usize] = e.ends[0].max(e.ends[1]);
+            start[lo] += 1;
+        }
+        // start[lo] is now the end of group lo.
+        let mut seen = take(n, NIL);
+        let mut found = false;
+        let mut begin = 0;
+        'groups: for (lo, &end) in start[..n].iter().enumerate() {
+            for &hi in &larger[begin..end as usize] {
+                if seen[hi as usize] == lo as u32 {
+                    found = true;
+                    break 'groups;
+                }
+                seen[hi as usize] = lo as u32;
+            }
+            begin = end as usize;
+        }
+        for v in [start, larger, seen] {
+            give(v);
+        }
+        found
     }
 
     /// Every bundle of `k ≥ 2` parallel input arcs becomes a bond with a new
     /// virtual edge, which replaces the bundle in the working graph.
     fn split_multi_edges(&mut self, m: usize) {
+        if !self.has_parallel(m) {
+            return;
+        }
         let n = self.n;
-        let key = |t: &Tric, e: usize| {
-            let (u, v) = (t.src[e], t.tgt[e]);
+        let key = |t: &Tric, e: u32| {
+            let [u, v] = t.edges[e as usize].ends;
             (u.min(v), u.max(v))
         };
         // Two-pass counting sort by (min, max).
-        let mut order: Vec<usize> = (0..m).collect();
+        let mut order = take_from(0..m as u32);
+        let mut next = take(m, 0);
+        let mut count = take(n + 1, 0);
         for pass in 0..2 {
-            let mut count = vec![0usize; n + 1];
+            count.fill(0);
             for &e in &order {
                 let k = key(self, e);
                 let d = if pass == 0 { k.1 } else { k.0 };
-                count[d + 1] += 1;
+                count[d as usize + 1] += 1;
             }
             for i in 0..n {
                 count[i + 1] += count[i];
             }
-            let mut next = vec![0usize; m];
             for &e in &order {
                 let k = key(self, e);
-                let d = if pass == 0 { k.1 } else { k.0 };
-                next[count[d]] = e;
+                let d = (if pass == 0 { k.1 } else { k.0 }) as usize;
+                next[count[d] as usize] = e;
                 count[d] += 1;
             }
-            order = next;
+            std::mem::swap(&mut order, &mut next);
         }
         let mut i = 0;
         while i < m {
@@ -274,17 +307,20 @@ impl Tric {
                 j += 1;
             }
             if j - i >= 2 {
-                let e0 = order[i];
-                let virt = self.new_edge(self.src[e0], self.tgt[e0]);
-                let mut edges = Vec::with_capacity(j - i + 1);
-                edges.push(virt);
+                let [u, v] = self.edges[order[i] as usize].ends;
+                let virt = self.new_edge(u, v);
+                let begin = self.comp_edges.len() as u32;
+                self.comp_edges.push(virt);
                 for &e in &order[i..j] {
-                    self.etype[e] = EdgeType::Removed;
-                    edges.push(e);
+                    self.edges[e as usize].kind = EdgeType::Removed;
+                    self.comp_edges.push(e);
                 }
-                self.comps.push((CompKind::Bond, edges));
+                self.comps.push((CompKind::Bond, begin));
             }
             i = j;
+        }
+        for v in [order, next, count] {
+            give(v);
         }
     }
 
@@ -292,284 +328,291 @@ impl Tric {
     /// tree arcs are oriented father → son, fronds descendant → ancestor.
     fn dfs1(&mut self) {
         let n = self.n;
-        let e_count = self.src.len();
         // CSR incidence of the non-removed edges.
-        let mut off = vec![0usize; n + 1];
-        for e in 0..e_count {
-            if self.etype[e] != EdgeType::Removed {
-                off[self.src[e] + 1] += 1;
-                off[self.tgt[e] + 1] += 1;
+        let mut off = take(n + 1, 0);
+        for e in &self.edges {
+            if e.kind != EdgeType::Removed {
+                off[e.ends[0] as usize + 1] += 1;
+                off[e.ends[1] as usize + 1] += 1;
             }
         }
         for i in 0..n {
             off[i + 1] += off[i];
         }
-        let mut fill = off.clone();
-        let mut inc = vec![0usize; off[n]];
-        for e in 0..e_count {
-            if self.etype[e] != EdgeType::Removed {
-                for x in [self.src[e], self.tgt[e]] {
-                    inc[fill[x]] = e;
-                    fill[x] += 1;
+        let mut cur = take_from(off[..n].iter().copied());
+        let mut inc = take(off[n] as usize, 0);
+        for (i, e) in self.edges.iter().enumerate() {
+            if e.kind != EdgeType::Removed {
+                for x in e.ends {
+                    inc[cur[x as usize] as usize] = i as u32;
+                    cur[x as usize] += 1;
                 }
             }
         }
-        for v in 0..n {
-            self.degree[v] = off[v + 1] - off[v];
+        for (v, node) in self.nodes.iter_mut().enumerate() {
+            node.degree = off[v + 1] - off[v];
+            cur[v] = off[v];
         }
-        let s = self.start_node;
-        let mut count = 0usize;
-        let mut stack: Vec<(usize, usize)> = Vec::new();
-        count += 1;
-        self.enter_dfs1(s, NIL, count);
-        stack.push((s, off[s]));
-        while let Some(top) = stack.last_mut() {
-            let v = top.0;
-            if top.1 < off[v + 1] {
-                let e = inc[top.1];
-                top.1 += 1;
-                if self.etype[e] != EdgeType::Unseen {
+        // The DFS stack is the father chain; `cur` is each node's position.
+        let mut count = 1;
+        let mut v = 0u32;
+        self.enter_dfs1(v, NIL, count);
+        loop {
+            let vi = v as usize;
+            if cur[vi] < off[vi + 1] {
+                let e = inc[cur[vi] as usize];
+                cur[vi] += 1;
+                let edge = &mut self.edges[e as usize];
+                if edge.kind != EdgeType::Unseen {
                     continue;
                 }
-                let w = if self.src[e] == v {
-                    self.tgt[e]
+                let w = if edge.ends[0] == v {
+                    edge.ends[1]
                 } else {
-                    self.src[e]
+                    edge.ends[0]
                 };
-                if self.number[w] == 0 {
-                    self.etype[e] = EdgeType::Tree;
-                    self.src[e] = v;
-                    self.tgt[e] = w;
-                    self.tree_arc[w] = e;
+                edge.ends = [v, w];
+                if self.nodes[w as usize].number == 0 {
+                    edge.kind = EdgeType::Tree;
+                    self.nodes[w as usize].tree_arc = e;
                     count += 1;
                     self.enter_dfs1(w, v, count);
-                    stack.push((w, off[w]));
+                    v = w;
                 } else {
-                    self.etype[e] = EdgeType::Frond;
-                    self.src[e] = v;
-                    self.tgt[e] = w;
-                    let nw = self.number[w];
-                    if nw < self.lowpt1[v] {
-                        self.lowpt2[v] = self.lowpt1[v];
-                        self.lowpt1[v] = nw;
-                    } else if nw > self.lowpt1[v] {
-                        self.lowpt2[v] = self.lowpt2[v].min(nw);
+                    edge.kind = EdgeType::Frond;
+                    let nw = self.nodes[w as usize].number;
+                    let x = &mut self.nodes[vi];
+                    if nw < x.low1 {
+                        x.low2 = x.low1;
+                        x.low1 = nw;
+                    } else if nw > x.low1 {
+                        x.low2 = x.low2.min(nw);
                     }
                 }
                 continue;
             }
-            stack.pop();
-            let w = v;
-            let v = self.father[w];
-            if v == NIL {
-                continue;
+            let w = self.nodes[vi];
+            if w.father == NIL {
+                break;
             }
-            let (l1w, l2w) = (self.lowpt1[w], self.lowpt2[w]);
-            if l1w < self.lowpt1[v] {
-                self.lowpt2[v] = self.lowpt1[v].min(l2w);
-                self.lowpt1[v] = l1w;
-            } else if l1w == self.lowpt1[v] {
-                self.lowpt2[v] = self.lowpt2[v].min(l2w);
+            v = w.father;
+            let x = &mut self.nodes[v as usize];
+            if w.low1 < x.low1 {
+                x.low2 = x.low1.min(w.low2);
+                x.low1 = w.low1;
+            } else if w.low1 == x.low1 {
+                x.low2 = x.low2.min(w.low2);
             } else {
-                self.lowpt2[v] = self.lowpt2[v].min(l1w);
+                x.low2 = x.low2.min(w.low1);
             }
-            self.nd[v] += self.nd[w];
+            x.nd += w.nd;
+        }
+        for v in [off, cur, inc] {
+            give(v);
         }
     }
 
-    fn enter_dfs1(&mut self, v: usize, father: usize, num: usize) {
-        self.number[v] = num;
-        self.father[v] = father;
-        self.lowpt1[v] = num;
-        self.lowpt2[v] = num;
-        self.nd[v] = 1;
+    fn enter_dfs1(&mut self, v: u32, father: u32, num: u32) {
+        let x = &mut self.nodes[v as usize];
+        x.number = num;
+        x.father = father;
+        x.low1 = num;
+        x.low2 = num;
+        x.nd = 1;
     }
 
-    /// Orders every node's outgoing arcs by `φ` (bucket sort).
+    /// Orders every node's outgoing arcs by `φ` (bucket sort by `φ`, then a
+    /// stable one by source into the slot array).
     fn build_acceptable_adjacency(&mut self) {
         let n = self.n;
         let max = 3 * n + 2;
-        let e_count = self.src.len();
-        let mut phi = vec![0usize; e_count];
-        let mut count = vec![0usize; max + 2];
-        for (e, slot) in phi.iter_mut().enumerate() {
-            let p = match self.etype[e] {
-                EdgeType::Frond => 3 * self.number[self.tgt[e]] + 1,
+        let mut phi = take(self.edges.len(), 0);
+        let mut count = take(max + 2, 0);
+        for (e, edge) in self.edges.iter().enumerate() {
+            let [v, w] = edge.ends.map(|x| x as usize);
+            let p = match edge.kind {
+                EdgeType::Frond => 3 * self.nodes[w].number + 1,
                 EdgeType::Tree => {
-                    let w = self.tgt[e];
-                    if self.lowpt2[w] < self.number[self.src[e]] {
-                        3 * self.lowpt1[w]
+                    let w = &self.nodes[w];
+                    if w.low2 < self.nodes[v].number {
+                        3 * w.low1
                     } else {
-                        3 * self.lowpt1[w] + 2
+                        3 * w.low1 + 2
                     }
                 }
                 _ => continue,
             };
-            *slot = p;
-            count[p + 1] += 1;
+            phi[e] = p;
+            count[p as usize + 1] += 1;
+            self.nodes[v].live += 1;
         }
         for i in 0..=max {
             count[i + 1] += count[i];
         }
-        let total = count[max + 1];
-        let mut sorted = vec![0usize; total];
-        for e in 0..e_count {
-            if matches!(self.etype[e], EdgeType::Tree | EdgeType::Frond) {
-                sorted[count[phi[e]]] = e;
-                count[phi[e]] += 1;
+        let total = count[max + 1] as usize;
+        let mut sorted = take(total, 0);
+        for (e, edge) in self.edges.iter().enumerate() {
+            if matches!(edge.kind, EdgeType::Tree | EdgeType::Frond) {
+                let p = phi[e] as usize;
+                sorted[count[p] as usize] = e as u32;
+                count[p] += 1;
             }
         }
-        self.slot_edge = Vec::with_capacity(total);
+        let mut first = 0;
+        for node in &mut self.nodes {
+            node.first = first;
+            node.end = first;
+            first += node.live;
+        }
+        self.slots = take(total, 0);
         for &e in &sorted {
-            let v = self.src[e];
-            let s = self.slot_edge.len();
-            self.slot_edge.push(e);
-            self.slot_next.push(NIL);
-            self.slot_prev.push(self.adj_tail[v]);
-            self.slot_owner.push(v);
-            if self.adj_tail[v] == NIL {
-                self.adj_head[v] = s;
-            } else {
-                self.slot_next[self.adj_tail[v]] = s;
-            }
-            self.adj_tail[v] = s;
-            self.adj_len[v] += 1;
-            self.in_adj[e] = s;
+            let node = &mut self.nodes[self.edges[e as usize].ends[0] as usize];
+            self.slots[node.end as usize] = e;
+            self.edges[e as usize].slot = node.end;
+            node.end += 1;
+        }
+        for v in [phi, count, sorted] {
+            give(v);
         }
     }
 
-    /// Unlinks slot `s` from its node's adjacency list.
-    fn adj_del_slot(&mut self, s: usize) {
-        if s == NIL || self.slot_edge[s] == NIL {
+    /// Second DFS (iterative) along the ordered lists: final numbers, path
+    /// starts, `HIGHPT`. Then every node and edge end is renamed to its
+    /// final number (LOWPT values too); returns the input name of each
+    /// final number.
+    fn path_finder_and_rename(&mut self) -> Vec<u32> {
+        let n = self.n;
+        let mut newnum = take(n, 0);
+        let mut cur = take_from(self.nodes.iter().map(|x| x.first));
+        let mut tail = take(n, NIL);
+        let mut num_count = n as u32;
+        let mut new_path = true;
+        let mut v = 0usize;
+        newnum[v] = num_count + 1 - self.nodes[v].nd;
+        loop {
+            if cur[v] == self.nodes[v].end {
+                let p = self.nodes[v].father;
+                if p == NIL {
+                    break;
+                }
+                v = p as usize;
+                num_count -= 1;
+                cur[v] += 1;
+                continue;
+            }
+            let e = self.slots[cur[v] as usize];
+            let edge = &mut self.edges[e as usize];
+            let w = edge.ends[1] as usize;
+            if new_path {
+                new_path = false;
+                edge.start = true;
+            }
+            if edge.kind == EdgeType::Tree {
+                newnum[w] = num_count + 1 - self.nodes[w].nd;
+                v = w;
+            } else {
+                let id = self.highs.len() as u32;
+                self.highs.push(HighEntry {
+                    val: newnum[v],
+                    next: NIL,
+                });
+                edge.high = id;
+                if tail[w] == NIL {
+                    self.nodes[w].high = id;
+                } else {
+                    self.highs[tail[w] as usize].next = id;
+                }
+                tail[w] = id;
+                new_path = true;
+                cur[v] += 1;
+            }
+        }
+        let mut old2new = take(n + 1, 0);
+        for (x, &nv) in self.nodes.iter().zip(newnum.iter()) {
+            old2new[x.number as usize] = nv;
+        }
+        let mut nodes = vec![NEW_NODE; n + 1];
+        let mut nodeat = take(n + 1, NIL);
+        for (v, x) in self.nodes.iter().enumerate() {
+            let nv = newnum[v] as usize;
+            nodes[nv] = Node {
+                father: if x.father == NIL {
+                    NIL
+                } else {
+                    newnum[x.father as usize]
+                },
+                low1: old2new[x.low1 as usize],
+                low2: old2new[x.low2 as usize],
+                ..*x
+            };
+            nodeat[nv] = v as u32;
+        }
+        self.nodes = nodes;
+        for e in &mut self.edges {
+            e.ends = e.ends.map(|x| newnum[x as usize]);
+        }
+        self.mark = take(n + 1, NIL);
+        for v in [newnum, cur, tail, old2new] {
+            give(v);
+        }
+        nodeat
+    }
+
+    /// Deletes adjacency slot `s` (if not deleted yet).
+    fn adj_del_slot(&mut self, s: u32) {
+        let e = self.slots[s as usize];
+        if e == NIL {
             return;
         }
-        let v = self.slot_owner[s];
-        let (p, q) = (self.slot_prev[s], self.slot_next[s]);
-        if p == NIL {
-            self.adj_head[v] = q;
-        } else {
-            self.slot_next[p] = q;
-        }
-        if q == NIL {
-            self.adj_tail[v] = p;
-        } else {
-            self.slot_prev[q] = p;
-        }
-        self.slot_edge[s] = NIL;
-        self.adj_len[v] -= 1;
+        // Every edge put into a slot leaves the slot's node.
+        let owner = self.edges[e as usize].ends[0];
+        debug_assert!(
+            (self.nodes[owner as usize].first..self.nodes[owner as usize].end).contains(&s)
+        );
+        self.slots[s as usize] = NIL;
+        self.nodes[owner as usize].live -= 1;
     }
 
     /// Removes edge `e` from the adjacency list it sits in (if it still does).
-    fn adj_del_edge(&mut self, e: usize) {
-        let s = self.in_adj[e];
-        if s != NIL && self.slot_edge[s] == e {
+    fn adj_del_edge(&mut self, e: u32) {
+        let s = self.edges[e as usize].slot;
+        if s != NIL && self.slots[s as usize] == e {
             self.adj_del_slot(s);
         }
     }
 
-    fn hp_push(&mut self, w: usize, val: usize, front: bool) -> usize {
-        let id = self.hp_val.len();
-        self.hp_val.push(val);
-        self.hp_owner.push(w);
-        if front {
-            self.hp_prev.push(NIL);
-            self.hp_next.push(self.hp_head[w]);
-            if self.hp_head[w] == NIL {
-                self.hp_tail[w] = id;
-            } else {
-                self.hp_prev[self.hp_head[w]] = id;
-            }
-            self.hp_head[w] = id;
-        } else {
-            self.hp_next.push(NIL);
-            self.hp_prev.push(self.hp_tail[w]);
-            if self.hp_tail[w] == NIL {
-                self.hp_head[w] = id;
-            } else {
-                self.hp_next[self.hp_tail[w]] = id;
-            }
-            self.hp_tail[w] = id;
-        }
+    /// Puts `val` at the front of `w`'s `HIGHPT` list.
+    fn high_push_front(&mut self, w: u32, val: u32) -> u32 {
+        let id = self.highs.len() as u32;
+        let node = &mut self.nodes[w as usize];
+        self.highs.push(HighEntry {
+            val,
+            next: node.high,
+        });
+        node.high = id;
         id
     }
 
     /// Removes edge `e` from the HIGHPT list of its target, if it is there.
-    fn del_high(&mut self, e: usize) {
-        let id = self.in_high[e];
-        if id == NIL {
-            return;
-        }
-        self.in_high[e] = NIL;
-        let w = self.hp_owner[id];
-        if w == NIL {
-            return;
-        }
-        let (p, q) = (self.hp_prev[id], self.hp_next[id]);
-        if p == NIL {
-            self.hp_head[w] = q;
-        } else {
-            self.hp_next[p] = q;
-        }
-        if q == NIL {
-            self.hp_tail[w] = p;
-        } else {
-            self.hp_prev[q] = p;
-        }
-        self.hp_owner[id] = NIL;
-    }
-
-    fn high(&self, v: usize) -> usize {
-        let h = self.hp_head[v];
-        if h == NIL {
-            0
-        } else {
-            self.hp_val[h]
+    fn del_high(&mut self, e: u32) {
+        let id = self.edges[e as usize].high;
+        if id != NIL {
+            self.edges[e as usize].high = NIL;
+            self.highs[id as usize].val = 0;
         }
     }
 
-    /// Second DFS (iterative) along the ordered lists: final numbers
-    /// `NEWNUM`, path starts, `HIGHPT`; LOWPT values are renumbered.
-    fn path_finder(&mut self) {
-        let n = self.n;
-        let mut num_count = n;
-        let mut new_path = true;
-        let s = self.start_node;
-        self.newnum[s] = num_count + 1 - self.nd[s];
-        let mut stack: Vec<(usize, usize)> = vec![(s, self.adj_head[s])];
-        while let Some(&(v, slot)) = stack.last() {
-            if slot == NIL {
-                stack.pop();
-                if let Some(top) = stack.last_mut() {
-                    num_count -= 1;
-                    top.1 = self.slot_next[top.1];
-                }
-                continue;
+    /// First value of `v`'s `HIGHPT` list (0 if empty).
+    fn high(&mut self, v: u32) -> u32 {
+        let node = &mut self.nodes[v as usize];
+        while node.high != NIL {
+            let h = self.highs[node.high as usize];
+            if h.val != 0 {
+                return h.val;
             }
-            let e = self.slot_edge[slot];
-            let w = self.tgt[e];
-            if new_path {
-                new_path = false;
-                self.start[e] = true;
-            }
-            if self.etype[e] == EdgeType::Tree {
-                self.newnum[w] = num_count + 1 - self.nd[w];
-                stack.push((w, self.adj_head[w]));
-            } else {
-                let val = self.newnum[v];
-                self.in_high[e] = self.hp_push(w, val, false);
-                new_path = true;
-                stack.last_mut().expect("frame").1 = self.slot_next[slot];
-            }
+            node.high = h.next;
         }
-        let mut old2new = vec![0usize; n + 1];
-        for v in 0..n {
-            old2new[self.number[v]] = self.newnum[v];
-        }
-        for v in 0..n {
-            self.nodeat[self.newnum[v]] = v;
-            self.lowpt1[v] = old2new[self.lowpt1[v]];
-            self.lowpt2[v] = old2new[self.lowpt2[v]];
-        }
+        0
     }
 
     fn top(&self) -> Triple {
@@ -580,137 +623,122 @@ impl Tric {
         self.tstack.pop().unwrap_or(EOS)
     }
 
-    fn first_out_target(&self, w: usize) -> usize {
-        let h = self.adj_head[w];
-        if h == NIL {
-            0
-        } else {
-            self.newnum[self.tgt[self.slot_edge[h]]]
+    /// Target of `w`'s first outgoing arc (0 if none).
+    fn first_out_target(&mut self, w: u32) -> u32 {
+        let node = &mut self.nodes[w as usize];
+        while node.first < node.end {
+            let e = self.slots[node.first as usize];
+            if e != NIL {
+                return self.edges[e as usize].ends[1];
+            }
+            node.first += 1;
         }
+        0
     }
 
     /// Degree-2 test of Gutwenger–Mutzel: `w` has degree 2 and its first
     /// outgoing arc leads down the tree.
-    fn deg2_down(&self, w: usize, wnum: usize) -> bool {
-        self.degree[w] == 2 && self.first_out_target(w) > wnum
+    fn deg2_down(&mut self, w: u32) -> bool {
+        self.nodes[w as usize].degree == 2 && self.first_out_target(w) > w
     }
 
-    /// Records a split component whose kind (polygon or triconnected) is
-    /// decided by its shape: a cycle has as many nodes as edges.
-    fn finish_tric_or_poly(&mut self, edges: Vec<usize>) {
-        let id = self.comps.len();
+    /// Records the split component `comp_edges[begin..]`, whose kind
+    /// (polygon or triconnected) is decided by its shape: a cycle has as
+    /// many nodes as edges.
+    fn finish_tric_or_poly(&mut self, begin: usize) {
+        let id = self.comps.len() as u32;
         let mut nodes = 0usize;
-        for &e in &edges {
-            for x in [self.src[e], self.tgt[e]] {
-                if self.mark[x] != id {
-                    self.mark[x] = id;
+        for &e in &self.comp_edges[begin..] {
+            for x in self.edges[e as usize].ends {
+                if self.mark[x as usize] != id {
+                    self.mark[x as usize] = id;
                     nodes += 1;
                 }
             }
         }
-        let kind = if nodes == edges.len() {
+        let kind = if nodes == self.comp_edges.len() - begin {
             CompKind::Polygon
         } else {
             CompKind::Triconnected
         };
-        self.comps.push((kind, edges));
+        self.comps.push((kind, begin as u32));
     }
 
-    fn new_frame(&self, v: usize) -> Frame {
+    /// Records a split component with the given edges.
+    fn push_comp(&mut self, kind: CompKind, edges: [u32; 3]) {
+        self.comps.push((kind, self.comp_edges.len() as u32));
+        self.comp_edges.extend_from_slice(&edges);
+    }
+
+    fn new_frame(&self, v: u32) -> Frame {
+        let x = &self.nodes[v as usize];
         Frame {
             v,
-            vnum: self.newnum[v],
-            outv: self.adj_len[v],
-            it: self.adj_head[v],
-            it_next: NIL,
+            it: x.first,
+            end: x.end,
+            outv: x.live,
             e: NIL,
             w: NIL,
-            wnum: 0,
-            after_child: false,
+        }
+    }
+
+    /// Pops the triples with `a` above `a_new` and pushes one `(h, a_new, b)`
+    /// with their largest `h` and the last `b`; pushes `(h, a_new, b)` with
+    /// the given `h` and `b` when there is none.
+    fn join_triples(&mut self, a_new: u32, h: u32, b: u32) {
+        if self.top().a > a_new {
+            let mut y = 0;
+            let mut b;
+            loop {
+                let t = self.tpop();
+                y = y.max(t.h);
+                b = t.b;
+                if self.top().a <= a_new {
+                    break;
+                }
+            }
+            self.tstack.push(Triple { h: y, a: a_new, b });
+        } else {
+            self.tstack.push(Triple { h, a: a_new, b });
         }
     }
 
     /// The path search (iterative form of the recursive `PathSearch(v)`).
     fn path_search(&mut self) {
-        let mut stack = vec![self.new_frame(self.start_node)];
-        while let Some(&fr) = stack.last() {
-            if fr.after_child {
-                let mut f = fr;
+        let mut stack: Vec<Frame> = Vec::new();
+        let mut f = self.new_frame(ROOT);
+        loop {
+            while f.it < f.end && self.slots[f.it as usize] == NIL {
+                f.it += 1;
+            }
+            if f.it == f.end {
+                let Some(parent) = stack.pop() else {
+                    break;
+                };
+                f = parent;
                 self.after_tree_arc(&mut f);
-                f.after_child = false;
-                f.it = f.it_next;
-                *stack.last_mut().expect("frame") = f;
+                f.it += 1;
                 continue;
             }
-            if fr.it == NIL {
-                stack.pop();
-                if let Some(p) = stack.last_mut() {
-                    p.after_child = true;
-                }
-                continue;
-            }
-            let mut f = fr;
-            let it = f.it;
-            f.it_next = self.slot_next[it];
-            let e = self.slot_edge[it];
-            let w = self.tgt[e];
-            let wnum = self.newnum[w];
+            let e = self.slots[f.it as usize];
+            let edge = self.edges[e as usize];
+            let (v, w) = (f.v, edge.ends[1]);
             f.e = e;
             f.w = w;
-            f.wnum = wnum;
-            let vnum = f.vnum;
-            if self.etype[e] == EdgeType::Tree {
-                if self.start[e] {
-                    let l1 = self.lowpt1[w];
-                    if self.top().a > l1 {
-                        let mut y = 0;
-                        let mut b;
-                        loop {
-                            let t = self.tpop();
-                            y = y.max(t.h);
-                            b = t.b;
-                            if self.top().a <= l1 {
-                                break;
-                            }
-                        }
-                        self.tstack.push(Triple { h: y, a: l1, b });
-                    } else {
-                        self.tstack.push(Triple {
-                            h: wnum + self.nd[w] - 1,
-                            a: l1,
-                            b: vnum,
-                        });
-                    }
+            if edge.kind == EdgeType::Tree {
+                if edge.start {
+                    let x = self.nodes[w as usize];
+                    self.join_triples(x.low1, w + x.nd - 1, v);
                     self.tstack.push(EOS);
                 }
-                *stack.last_mut().expect("frame") = f;
-                let child = self.new_frame(w);
-                stack.push(child);
+                stack.push(f);
+                f = self.new_frame(w);
             } else {
-                if self.start[e] {
-                    if self.top().a > wnum {
-                        let mut y = 0;
-                        let mut b;
-                        loop {
-                            let t = self.tpop();
-                            y = y.max(t.h);
-                            b = t.b;
-                            if self.top().a <= wnum {
-                                break;
-                            }
-                        }
-                        self.tstack.push(Triple { h: y, a: wnum, b });
-                    } else {
-                        self.tstack.push(Triple {
-                            h: vnum,
-                            a: wnum,
-                            b: vnum,
-                        });
-                    }
+                if edge.start {
+                    self.join_triples(w, v, v);
                 }
                 self.estack.push(e);
-                f.it = f.it_next;
-                *stack.last_mut().expect("frame") = f;
+                f.it += 1;
             }
         }
     }
@@ -719,33 +747,31 @@ impl Tric {
     /// type-2 pairs, then a type-1 pair, then triple-stack maintenance.
     fn after_tree_arc(&mut self, f: &mut Frame) {
         let v = f.v;
-        let vnum = f.vnum;
         let it = f.it;
         let mut w = f.w;
-        let mut wnum = f.wnum;
-        self.estack.push(self.tree_arc[w]);
+        self.estack.push(self.nodes[w as usize].tree_arc);
 
         // Type-2 separation pairs.
-        while vnum != 1 && (self.top().a == vnum || self.deg2_down(w, wnum)) {
+        while v != ROOT && (self.top().a == v || self.deg2_down(w)) {
             let Triple { a, b, .. } = self.top();
-            if a == vnum && self.father[self.nodeat[b]] == self.nodeat[a] {
+            if a == v && self.nodes[b as usize].father == a {
                 self.tpop();
                 continue;
             }
             let mut e_ab = NIL;
             let mut evirt;
             let x;
-            if self.deg2_down(w, wnum) {
+            if self.deg2_down(w) {
                 let e1 = self.estack.pop().expect("estack");
                 let e2 = self.estack.pop().expect("estack");
                 self.adj_del_edge(e2);
-                x = self.tgt[e2];
+                x = self.edges[e2 as usize].ends[1];
                 evirt = self.new_edge(v, x);
-                self.degree[x] -= 1;
-                self.degree[v] -= 1;
-                self.comps.push((CompKind::Polygon, vec![e1, e2, evirt]));
+                self.nodes[x as usize].degree -= 1;
+                self.nodes[v as usize].degree -= 1;
+                self.push_comp(CompKind::Polygon, [e1, e2, evirt]);
                 if let Some(&top) = self.estack.last() {
-                    if self.src[top] == x && self.tgt[top] == v {
+                    if self.edges[top as usize].ends == [x, v] {
                         e_ab = top;
                         self.estack.pop();
                         self.adj_del_edge(e_ab);
@@ -754,122 +780,205 @@ impl Tric {
                 }
             } else {
                 let h = self.tpop().h;
-                let mut comp = Vec::new();
+                let begin = self.comp_edges.len();
                 while let Some(&xy) = self.estack.last() {
-                    let (xs, xt) = (self.src[xy], self.tgt[xy]);
-                    let (ns, nt) = (self.newnum[xs], self.newnum[xt]);
-                    if !(a <= ns && ns <= h && a <= nt && nt <= h) {
+                    let [xs, xt] = self.edges[xy as usize].ends;
+                    if !(a <= xs && xs <= h && a <= xt && xt <= h) {
                         break;
                     }
                     self.estack.pop();
-                    if (ns == a && nt == b) || (nt == a && ns == b) {
+                    if (xs == a && xt == b) || (xt == a && xs == b) {
                         e_ab = xy;
                         self.adj_del_edge(xy);
                         self.del_high(xy);
                     } else {
-                        if self.in_adj[xy] != it {
+                        if self.edges[xy as usize].slot != it {
                             self.adj_del_edge(xy);
                             self.del_high(xy);
                         }
-                        comp.push(xy);
-                        self.degree[xs] -= 1;
-                        self.degree[xt] -= 1;
+                        self.comp_edges.push(xy);
+                        self.nodes[xs as usize].degree -= 1;
+                        self.nodes[xt as usize].degree -= 1;
                     }
                 }
-                evirt = self.new_edge(self.nodeat[a], self.nodeat[b]);
-                comp.push(evirt);
-                self.finish_tric_or_poly(comp);
-                x = self.nodeat[b];
+                evirt = self.new_edge(a, b);
+                self.comp_edges.push(evirt);
+                self.finish_tric_or_poly(begin);
+                x = b;
             }
             if e_ab != NIL {
                 let ev2 = self.new_edge(v, x);
-                self.comps.push((CompKind::Bond, vec![e_ab, evirt, ev2]));
+                self.push_comp(CompKind::Bond, [e_ab, evirt, ev2]);
                 evirt = ev2;
-                self.degree[x] -= 1;
-                self.degree[v] -= 1;
+                self.nodes[x as usize].degree -= 1;
+                self.nodes[v as usize].degree -= 1;
             }
             self.estack.push(evirt);
-            self.slot_edge[it] = evirt;
-            self.in_adj[evirt] = it;
-            self.degree[x] += 1;
-            self.degree[v] += 1;
-            self.father[x] = v;
-            self.tree_arc[x] = evirt;
-            self.etype[evirt] = EdgeType::Tree;
+            self.slots[it as usize] = evirt;
+            let ev = &mut self.edges[evirt as usize];
+            ev.slot = it;
+            ev.kind = EdgeType::Tree;
+            self.nodes[x as usize].degree += 1;
+            self.nodes[v as usize].degree += 1;
+            self.nodes[x as usize].father = v;
+            self.nodes[x as usize].tree_arc = evirt;
             w = x;
-            wnum = self.newnum[w];
         }
 
         // Type-1 separation pair (lowpt1(w), v).
-        let l1num = self.lowpt1[w];
-        if self.lowpt2[w] >= vnum
-            && l1num < vnum
-            && (self.father[v] != self.start_node || f.outv >= 2)
-        {
-            let mut comp = Vec::new();
-            let (mut xx, mut y) = (0usize, 0usize);
-            let hi = wnum + self.nd[w];
+        let wn = self.nodes[w as usize];
+        let l1 = wn.low1;
+        if wn.low2 >= v && l1 < v && (self.nodes[v as usize].father != ROOT || f.outv >= 2) {
+            let begin = self.comp_edges.len();
+            let (mut xx, mut y) = (0u32, 0u32);
+            let hi = w + wn.nd;
             while let Some(&xy) = self.estack.last() {
-                xx = self.newnum[self.src[xy]];
-                y = self.newnum[self.tgt[xy]];
-                if !((wnum <= xx && xx < hi) || (wnum <= y && y < hi)) {
+                [xx, y] = self.edges[xy as usize].ends;
+                if !((w <= xx && xx < hi) || (w <= y && y < hi)) {
                     break;
                 }
                 self.estack.pop();
-                comp.push(xy);
+                self.comp_edges.push(xy);
                 self.del_high(xy);
-                self.degree[self.nodeat[xx]] -= 1;
-                self.degree[self.nodeat[y]] -= 1;
+                self.nodes[xx as usize].degree -= 1;
+                self.nodes[y as usize].degree -= 1;
             }
-            let l1 = self.nodeat[l1num];
             let mut evirt = self.new_edge(v, l1);
-            comp.push(evirt);
-            self.finish_tric_or_poly(comp);
-            if (xx == vnum && y == l1num) || (y == vnum && xx == l1num) {
+            self.comp_edges.push(evirt);
+            self.finish_tric_or_poly(begin);
+            if (xx == v && y == l1) || (y == v && xx == l1) {
                 if let Some(eh) = self.estack.pop() {
-                    if self.in_adj[eh] != it {
+                    if self.edges[eh as usize].slot != it {
                         self.adj_del_edge(eh);
                     }
                     let ev2 = self.new_edge(v, l1);
-                    self.comps.push((CompKind::Bond, vec![eh, evirt, ev2]));
-                    self.in_high[ev2] = self.in_high[eh];
-                    self.in_high[eh] = NIL;
+                    self.push_comp(CompKind::Bond, [eh, evirt, ev2]);
+                    self.edges[ev2 as usize].high = self.edges[eh as usize].high;
+                    self.edges[eh as usize].high = NIL;
                     evirt = ev2;
-                    self.degree[v] -= 1;
-                    self.degree[l1] -= 1;
+                    self.nodes[v as usize].degree -= 1;
+                    self.nodes[l1 as usize].degree -= 1;
                 }
             }
-            if l1 != self.father[v] {
+            if l1 != self.nodes[v as usize].father {
                 self.estack.push(evirt);
-                self.slot_edge[it] = evirt;
-                self.in_adj[evirt] = it;
-                if self.in_high[evirt] == NIL && self.high(l1) < vnum {
-                    self.in_high[evirt] = self.hp_push(l1, vnum, true);
+                self.slots[it as usize] = evirt;
+                self.edges[evirt as usize].slot = it;
+                if self.edges[evirt as usize].high == NIL && self.high(l1) < v {
+                    self.edges[evirt as usize].high = self.high_push_front(l1, v);
                 }
-                self.degree[v] += 1;
-                self.degree[l1] += 1;
+                self.nodes[v as usize].degree += 1;
+                self.nodes[l1 as usize].degree += 1;
             } else {
                 self.adj_del_slot(it);
                 let ev2 = self.new_edge(l1, v);
-                let eh = self.tree_arc[v];
-                self.comps.push((CompKind::Bond, vec![evirt, ev2, eh]));
-                self.tree_arc[v] = ev2;
-                self.etype[ev2] = EdgeType::Tree;
-                let s = self.in_adj[eh];
-                self.in_adj[ev2] = s;
-                self.slot_edge[s] = ev2;
+                let eh = self.nodes[v as usize].tree_arc;
+                self.push_comp(CompKind::Bond, [evirt, ev2, eh]);
+                self.nodes[v as usize].tree_arc = ev2;
+                let s = self.edges[eh as usize].slot;
+                let e2 = &mut self.edges[ev2 as usize];
+                e2.kind = EdgeType::Tree;
+                e2.slot = s;
+                self.slots[s as usize] = ev2;
             }
         }
 
-        if self.start[f.e] {
+        if self.edges[f.e as usize].start {
             while self.top().a != 0 {
                 self.tpop();
             }
             self.tpop();
         }
-        while self.top().a != 0 && self.top().b != vnum && self.high(v) > self.top().h {
+        loop {
+            let t = self.top();
+            if t.a == 0 || t.b == v || self.high(v) <= t.h {
+                break;
+            }
             self.tpop();
         }
         f.outv -= 1;
+    }
+
+    /// Joins bonds with bonds and polygons with polygons across shared
+    /// virtual edges (which disappear), giving the unique triconnected
+    /// components; `real` is the number of input arcs.
+    fn merge_bonds_and_polygons(&self, real: usize) -> Vec<(CompKind, Vec<usize>)> {
+        /// Marks a virtual edge that disappears in a merge.
+        const DROPPED: u32 = NIL - 1;
+        let k = self.comps.len();
+        let edge_count = self.edges.len();
+        let range = |i: usize| {
+            let end = self
+                .comps
+                .get(i + 1)
+                .map_or(self.comp_edges.len(), |c| c.1 as usize);
+            self.comps[i].1 as usize..end
+        };
+        let mut first = take(edge_count, NIL);
+        let mut second = take(edge_count, NIL);
+        for i in 0..k {
+            for &e in &self.comp_edges[range(i)] {
+                if first[e as usize] == NIL {
+                    first[e as usize] = i as u32;
+                } else {
+                    second[e as usize] = i as u32;
+                }
+            }
+        }
+        let mut parent = take_from(0..k as u32);
+        fn find(parent: &mut [u32], mut x: u32) -> u32 {
+            while parent[x as usize] != x {
+                parent[x as usize] = parent[parent[x as usize] as usize];
+                x = parent[x as usize];
+            }
+            x
+        }
+        for e in real..edge_count {
+            let (i, j) = (first[e], second[e]);
+            if i == NIL || j == NIL {
+                continue;
+            }
+            let (ki, kj) = (self.comps[i as usize].0, self.comps[j as usize].0);
+            if ki == kj && ki != CompKind::Triconnected {
+                let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+                if ri != rj {
+                    parent[ri as usize] = rj;
+                }
+                first[e] = DROPPED;
+            }
+        }
+        // Merged components in order of their first split component.
+        let mut root_index = take(k, NIL);
+        let mut target = take(k, 0);
+        let mut sizes: Vec<(CompKind, usize)> = Vec::new();
+        for (i, t) in target.iter_mut().enumerate() {
+            let r = find(&mut parent, i as u32) as usize;
+            if root_index[r] == NIL {
+                root_index[r] = sizes.len() as u32;
+                sizes.push((self.comps[i].0, 0));
+            }
+            *t = root_index[r];
+            let kept = self.comp_edges[range(i)]
+                .iter()
+                .filter(|&&e| first[e as usize] != DROPPED)
+                .count();
+            sizes[root_index[r] as usize].1 += kept;
+        }
+        let mut out: Vec<(CompKind, Vec<usize>)> = sizes
+            .iter()
+            .map(|&(kind, size)| (kind, Vec::with_capacity(size)))
+            .collect();
+        for (i, &t) in target.iter().enumerate() {
+            out[t as usize].1.extend(
+                self.comp_edges[range(i)]
+                    .iter()
+                    .filter(|&&e| first[e as usize] != DROPPED)
+                    .map(|&e| e as usize),
+            );
+        }
+        for v in [first, second, parent, root_index, target] {
+            give(v);
+        }
+        out
     }
 }
