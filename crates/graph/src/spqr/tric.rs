@@ -4,7 +4,8 @@
 //! Input: a biconnected loop-free multigraph on nodes `0..n` (`n ≥ 3`) given as
 //! an arc list. Output: its triconnected components (bonds, polygons and
 //! triconnected simple graphs) over the input arcs and new virtual edges,
-//! every virtual edge lying in exactly two components.
+//! every virtual edge lying in exactly two components (virtual edges
+//! dropped when bonds or polygons merge lie in none).
 //!
 //! Phases, each `O(n + m)`:
 //! 1. bundles of parallel arcs are split off as bonds (bucket sort, run only
@@ -28,6 +29,8 @@
 use crate::scratch::{give, take, take_from};
 
 const NIL: u32 = u32::MAX;
+/// Longest adjacency list ordered by insertion rather than bucket sort.
+const SHORT_LIST: usize = 24;
 /// The start node's final number.
 const ROOT: u32 = 1;
 
@@ -68,8 +71,6 @@ struct Edge {
     /// The edge's entry in its target's `HIGHPT` list (`NIL` if none).
     high: u32,
     kind: EdgeType,
-    /// First edge of a path of the path finder.
-    start: bool,
 }
 
 /// One node (indexed by input name up to the path finder, then by final
@@ -85,8 +86,9 @@ struct Node {
     degree: u32,
     /// The tree arc entering the node.
     tree_arc: u32,
-    /// Slot range of the ordered adjacency list; `first` is at or before
-    /// the first slot that is not deleted.
+    /// Slot range `begin..end` of the ordered adjacency list; `first` is
+    /// at or before the first slot that is not deleted.
+    begin: u32,
     first: u32,
     end: u32,
     /// Slots of the range not deleted.
@@ -103,6 +105,7 @@ const NEW_NODE: Node = Node {
     nd: 0,
     degree: 0,
     tree_arc: NIL,
+    begin: 0,
     first: 0,
     end: 0,
     live: 0,
@@ -122,14 +125,24 @@ const EOS: Triple = Triple { h: 0, a: 0, b: 0 };
 #[derive(Clone, Copy)]
 struct Frame {
     v: u32,
-    /// Current slot and end of `v`'s slot range.
+    /// Current slot and `v`'s slot range.
     it: u32,
+    begin: u32,
     end: u32,
     /// Outgoing arcs of `v` not yet finished.
     outv: u32,
-    /// Edge and its target at slot `it` when it was visited.
-    e: u32,
+    /// Target of the edge at slot `it` when it was visited.
     w: u32,
+}
+
+impl Frame {
+    /// Whether the edge visited at `it` starts a path: the path finder
+    /// starts one at its first edge and after every frond, and the last
+    /// edge it walks in a subtree is a frond (every leaf has one), so
+    /// exactly the edges of a node's later slots and the root's first.
+    fn starts_path(&self) -> bool {
+        self.it != self.begin || self.v == ROOT
+    }
 }
 
 /// A `HIGHPT` list entry: the value (0 once deleted) and the next entry.
@@ -141,10 +154,12 @@ struct HighEntry {
 
 struct Tric {
     n: usize,
+    /// Longest adjacency list ordered by insertion (see `order_by_phi`).
+    short_list: usize,
     edges: Vec<Edge>,
     nodes: Vec<Node>,
-    /// The edge in each adjacency slot (`NIL` once deleted).
-    slots: Vec<u32>,
+    /// The edge in each adjacency slot (`NIL` once deleted) and its target.
+    slots: Pairs,
     highs: Vec<HighEntry>,
     estack: Vec<u32>,
     tstack: Vec<Triple>,
@@ -154,6 +169,28 @@ struct Tric {
     comps: Vec<(CompKind, u32)>,
     /// Last component that counted the node (see `finish_tric_or_poly`).
     mark: Vec<u32>,
+}
+
+/// `[u32; 2]` pairs kept in one scratch buffer.
+struct Pairs(Vec<u32>);
+
+impl Pairs {
+    fn len(&self) -> usize {
+        self.0.len() / 2
+    }
+}
+
+impl std::ops::Index<usize> for Pairs {
+    type Output = [u32; 2];
+    fn index(&self, i: usize) -> &[u32; 2] {
+        self.0[2 * i..2 * i + 2].try_into().expect("a pair")
+    }
+}
+
+impl std::ops::IndexMut<usize> for Pairs {
+    fn index_mut(&mut self, i: usize) -> &mut [u32; 2] {
+        (&mut self.0[2 * i..2 * i + 2]).try_into().expect("a pair")
+    }
 }
 
 /// An empty scratch vector with room for `cap` elements.
@@ -167,6 +204,12 @@ fn take_empty(cap: usize) -> Vec<u32> {
 /// multigraph with `n ≥ 3` nodes. The caller guarantees the preconditions;
 /// ids are `u32`, so the graph must have fewer than 2^29 arcs.
 pub(crate) fn triconnected_components(n: usize, arcs: &[[usize; 2]]) -> Components {
+    components_with(n, arcs, SHORT_LIST)
+}
+
+/// [`triconnected_components`] with adjacency lists of more than
+/// `short_list` arcs bucket sorted (tests try other limits).
+fn components_with(n: usize, arcs: &[[usize; 2]], short_list: usize) -> Components {
     let m = arcs.len();
     assert!(m < 1 << 29 && n < 1 << 29, "graph too large for 32-bit ids");
     let mut edges = Vec::with_capacity(m + m / 2 + 8);
@@ -175,13 +218,13 @@ pub(crate) fn triconnected_components(n: usize, arcs: &[[usize; 2]]) -> Componen
         slot: NIL,
         high: NIL,
         kind: EdgeType::Unseen,
-        start: false,
     }));
     let mut t = Tric {
         n,
+        short_list,
         edges,
         nodes: vec![NEW_NODE; n],
-        slots: Vec::new(),
+        slots: Pairs(Vec::new()),
         highs: Vec::new(),
         estack: take_empty(m),
         tstack: Vec::new(),
@@ -191,7 +234,6 @@ pub(crate) fn triconnected_components(n: usize, arcs: &[[usize; 2]]) -> Componen
     };
     t.split_multi_edges(m);
     t.dfs1();
-    t.build_acceptable_adjacency();
     let nodeat = t.path_finder_and_rename();
     t.tstack.push(EOS);
     t.path_search();
@@ -211,7 +253,7 @@ pub(crate) fn triconnected_components(n: usize, arcs: &[[usize; 2]]) -> Componen
         )
         .collect();
     let comps = t.merge_bonds_and_polygons(m);
-    for v in [nodeat, t.slots, t.estack, t.comp_edges, t.mark] {
+    for v in [nodeat, t.slots.0, t.estack, t.comp_edges, t.mark] {
         give(v);
     }
     Components { ends, comps }
@@ -224,7 +266,6 @@ impl Tric {
             slot: NIL,
             high: NIL,
             kind: EdgeType::Unseen,
-            start: false,
         });
         (self.edges.len() - 1) as u32
     }
@@ -326,6 +367,9 @@ impl Tric {
 
     /// First DFS (iterative): NUMBER, FATHER, LOWPT1/2, ND, DEGREE, edge types;
     /// tree arcs are oriented father → son, fronds descendant → ancestor.
+    /// Each node's outgoing arcs are gathered, with their key `φ`, at the
+    /// front of its incidence range, which becomes its slot range; then
+    /// they are ordered by `φ` ([`Tric::order_by_phi`]).
     fn dfs1(&mut self) {
         let n = self.n;
         // CSR incidence of the non-removed edges.
@@ -340,48 +384,66 @@ impl Tric {
             off[i + 1] += off[i];
         }
         let mut cur = take_from(off[..n].iter().copied());
-        let mut inc = take(off[n] as usize, 0);
+        // Each incidence: the edge and its other end.
+        let mut inc = Pairs(take(2 * off[n] as usize, 0));
         for (i, e) in self.edges.iter().enumerate() {
             if e.kind != EdgeType::Removed {
-                for x in e.ends {
-                    inc[cur[x as usize] as usize] = i as u32;
-                    cur[x as usize] += 1;
-                }
+                let [x, y] = e.ends;
+                inc[cur[x as usize] as usize] = [i as u32, y];
+                cur[x as usize] += 1;
+                inc[cur[y as usize] as usize] = [i as u32, x];
+                cur[y as usize] += 1;
             }
         }
         for (v, node) in self.nodes.iter_mut().enumerate() {
             node.degree = off[v + 1] - off[v];
             cur[v] = off[v];
         }
+        let mut phi = take(off[n] as usize, 0);
         // The DFS stack is the father chain; `cur` is each node's position.
+        // The numbers are also kept apart, where the frond tests read them
+        // from fewer cache lines.
+        let mut number = take(n, 0);
         let mut count = 1;
         let mut v = 0u32;
+        number[0] = count;
         self.enter_dfs1(v, NIL, count);
         loop {
             let vi = v as usize;
-            if cur[vi] < off[vi + 1] {
-                let e = inc[cur[vi] as usize];
-                cur[vi] += 1;
-                let edge = &mut self.edges[e as usize];
-                if edge.kind != EdgeType::Unseen {
-                    continue;
-                }
-                let w = if edge.ends[0] == v {
-                    edge.ends[1]
-                } else {
-                    edge.ends[0]
-                };
-                edge.ends = [v, w];
-                if self.nodes[w as usize].number == 0 {
+            let k = cur[vi];
+            if k < off[vi + 1] {
+                cur[vi] = k + 1;
+                let [e, w] = inc[k as usize];
+                let nw = number[w as usize];
+                let x = self.nodes[vi];
+                // Outgoing arcs found so far never outnumber the incidences
+                // read, so they overwrite only incidences already read.
+                let s = off[vi] + x.live;
+                // The working graph is simple and every non-tree edge joins
+                // a node to an ancestor, so an edge is new unless it is the
+                // tree arc from the father or was a frond from below.
+                if nw == 0 {
+                    let edge = &mut self.edges[e as usize];
+                    edge.ends = [v, w];
                     edge.kind = EdgeType::Tree;
-                    self.nodes[w as usize].tree_arc = e;
+                    inc[s as usize] = [e, w];
+                    self.nodes[vi].live += 1;
                     count += 1;
+                    number[w as usize] = count;
                     self.enter_dfs1(w, v, count);
+                    let y = &mut self.nodes[w as usize];
+                    y.tree_arc = e;
+                    // The slot of the tree arc entering w, for its φ below.
+                    y.first = s;
                     v = w;
-                } else {
+                } else if nw < number[vi] && e != x.tree_arc {
+                    let edge = &mut self.edges[e as usize];
+                    edge.ends = [v, w];
                     edge.kind = EdgeType::Frond;
-                    let nw = self.nodes[w as usize].number;
+                    inc[s as usize] = [e, w];
+                    phi[s as usize] = 3 * nw + 1;
                     let x = &mut self.nodes[vi];
+                    x.live += 1;
                     if nw < x.low1 {
                         x.low2 = x.low1;
                         x.low1 = nw;
@@ -397,6 +459,11 @@ impl Tric {
             }
             v = w.father;
             let x = &mut self.nodes[v as usize];
+            phi[w.first as usize] = if w.low2 < x.number {
+                3 * w.low1
+            } else {
+                3 * w.low1 + 2
+            };
             if w.low1 < x.low1 {
                 x.low2 = x.low1.min(w.low2);
                 x.low1 = w.low1;
@@ -407,7 +474,14 @@ impl Tric {
             }
             x.nd += w.nd;
         }
-        for v in [off, cur, inc] {
+        for (v, node) in self.nodes.iter_mut().enumerate() {
+            node.begin = off[v];
+            node.first = off[v];
+            node.end = off[v] + node.live;
+        }
+        self.slots = inc;
+        self.order_by_phi(&mut phi);
+        for v in [off, cur, number, phi] {
             give(v);
         }
     }
@@ -421,76 +495,123 @@ impl Tric {
         x.nd = 1;
     }
 
-    /// Orders every node's outgoing arcs by `φ` (bucket sort by `φ`, then a
-    /// stable one by source into the slot array).
-    fn build_acceptable_adjacency(&mut self) {
-        let n = self.n;
-        let max = 3 * n + 2;
-        let mut phi = take(self.edges.len(), 0);
-        let mut count = take(max + 2, 0);
-        for (e, edge) in self.edges.iter().enumerate() {
-            let [v, w] = edge.ends.map(|x| x as usize);
-            let p = match edge.kind {
-                EdgeType::Frond => 3 * self.nodes[w].number + 1,
-                EdgeType::Tree => {
-                    let w = &self.nodes[w];
-                    if w.low2 < self.nodes[v].number {
-                        3 * w.low1
-                    } else {
-                        3 * w.low1 + 2
-                    }
+    /// Orders every node's slots by `φ` (`phi`, per slot), ties by edge id
+    /// (the slots come in edge order): lists of at most `short_list` slots
+    /// by insertion, the longer ones all together by a bucket sort, so the
+    /// time stays linear. Then packs the slot ranges together and records
+    /// every edge's slot and every frond's `HIGHPT` entry (the one numbered
+    /// like its slot).
+    fn order_by_phi(&mut self, phi: &mut [u32]) {
+        let mut long = Vec::new();
+        for (v, x) in self.nodes.iter().enumerate() {
+            let (b, e) = (x.begin as usize, x.end as usize);
+            if e - b > self.short_list {
+                long.push(v as u32);
+                continue;
+            }
+            for i in b + 1..e {
+                let (key, slot) = (phi[i], self.slots[i]);
+                let mut j = i;
+                while j > b && phi[j - 1] > key {
+                    phi[j] = phi[j - 1];
+                    self.slots[j] = self.slots[j - 1];
+                    j -= 1;
                 }
-                _ => continue,
-            };
-            phi[e] = p;
-            count[p as usize + 1] += 1;
-            self.nodes[v].live += 1;
+                phi[j] = key;
+                self.slots[j] = slot;
+            }
+        }
+        if !long.is_empty() {
+            self.bucket_sort_slots(&long, phi);
+        }
+        // The ranges are packed to the front (each moves down, never over
+        // slots not moved yet).
+        let mut packed = 0;
+        for x in &mut self.nodes {
+            let begin = packed;
+            for s in x.begin..x.end {
+                let slot = self.slots[s as usize];
+                self.slots[packed as usize] = slot;
+                let edge = &mut self.edges[slot[0] as usize];
+                edge.slot = packed;
+                // Fronds have φ ≡ 1 (mod 3), tree arcs not.
+                if phi[s as usize] % 3 == 1 {
+                    edge.high = packed;
+                }
+                packed += 1;
+            }
+            x.begin = begin;
+            x.first = begin;
+            x.end = packed;
+        }
+        self.slots.0.truncate(2 * packed as usize);
+        let unused = HighEntry { val: 0, next: NIL };
+        let total = self.slots.len();
+        self.highs = Vec::with_capacity(total + total / 4);
+        self.highs.resize(total, unused);
+    }
+
+    /// Stable bucket sort by `φ` of the slots of the nodes `long` (and of
+    /// their `phi` entries), each keeping its slot range.
+    fn bucket_sort_slots(&mut self, long: &[u32], phi: &mut [u32]) {
+        let max = 3 * self.n + 2;
+        let mut count = take(max + 2, 0);
+        let mut total = 0;
+        for &v in long {
+            let x = self.nodes[v as usize];
+            for s in x.begin..x.end {
+                count[phi[s as usize] as usize + 1] += 1;
+            }
+            total += (x.end - x.begin) as usize;
         }
         for i in 0..=max {
             count[i + 1] += count[i];
         }
-        let total = count[max + 1] as usize;
-        let mut sorted = take(total, 0);
-        for (e, edge) in self.edges.iter().enumerate() {
-            if matches!(edge.kind, EdgeType::Tree | EdgeType::Frond) {
-                let p = phi[e] as usize;
-                sorted[count[p] as usize] = e as u32;
+        // By φ (stable), then back into each owner's range in that order.
+        let mut by_phi = take(total, 0);
+        for &v in long {
+            let x = self.nodes[v as usize];
+            for s in x.begin..x.end {
+                let p = phi[s as usize] as usize;
+                by_phi[count[p] as usize] = s;
                 count[p] += 1;
             }
         }
-        let mut first = 0;
-        for node in &mut self.nodes {
-            node.first = first;
-            node.end = first;
-            first += node.live;
+        let old: Vec<([u32; 2], u32)> = by_phi
+            .iter()
+            .map(|&s| (self.slots[s as usize], phi[s as usize]))
+            .collect();
+        let mut fill = take(self.n, 0);
+        for &v in long {
+            fill[v as usize] = self.nodes[v as usize].begin;
         }
-        self.slots = take(total, 0);
-        for &e in &sorted {
-            let node = &mut self.nodes[self.edges[e as usize].ends[0] as usize];
-            self.slots[node.end as usize] = e;
-            self.edges[e as usize].slot = node.end;
-            node.end += 1;
+        for (slot, p) in old {
+            let owner = self.edges[slot[0] as usize].ends[0] as usize;
+            self.slots[fill[owner] as usize] = slot;
+            phi[fill[owner] as usize] = p;
+            fill[owner] += 1;
         }
-        for v in [phi, count, sorted] {
+        for v in [count, by_phi, fill] {
             give(v);
         }
     }
 
-    /// Second DFS (iterative) along the ordered lists: final numbers, path
-    /// starts, `HIGHPT`. Then every node and edge end is renamed to its
-    /// final number (LOWPT values too); returns the input name of each
+    /// Second DFS (iterative) along the ordered lists: final numbers and
+    /// `HIGHPT` (path starts are told by slot position, see
+    /// [`Frame::starts_path`]). Then every node and edge end is renamed to
+    /// its final number (LOWPT values too); returns the input name of each
     /// final number.
     fn path_finder_and_rename(&mut self) -> Vec<u32> {
         let n = self.n;
         let mut newnum = take(n, 0);
-        let mut cur = take_from(self.nodes.iter().map(|x| x.first));
+        let mut cur = take_from(self.nodes.iter().map(|x| x.begin));
         let mut tail = take(n, NIL);
         let mut num_count = n as u32;
-        let mut new_path = true;
         let mut v = 0usize;
         newnum[v] = num_count + 1 - self.nodes[v].nd;
         loop {
-            if cur[v] == self.nodes[v].end {
+            let s = cur[v] as usize;
+            if s == self.nodes[v].end as usize {
                 let p = self.nodes[v].father;
                 if p == NIL {
                     break;
@@ -500,30 +621,21 @@ impl Tric {
                 cur[v] += 1;
                 continue;
             }
-            let e = self.slots[cur[v] as usize];
-            let edge = &mut self.edges[e as usize];
-            let w = edge.ends[1] as usize;
-            if new_path {
-                new_path = false;
-                edge.start = true;
-            }
-            if edge.kind == EdgeType::Tree {
+            let w = self.slots[s][1] as usize;
+            // A tree arc leads to a node not numbered yet, a frond up.
+            if newnum[w] == 0 {
                 newnum[w] = num_count + 1 - self.nodes[w].nd;
+                self.slots[s][1] = newnum[w];
                 v = w;
             } else {
-                let id = self.highs.len() as u32;
-                self.highs.push(HighEntry {
-                    val: newnum[v],
-                    next: NIL,
-                });
-                edge.high = id;
+                self.slots[s][1] = newnum[w];
+                self.highs[s].val = newnum[v];
                 if tail[w] == NIL {
-                    self.nodes[w].high = id;
+                    self.nodes[w].high = s as u32;
                 } else {
-                    self.highs[tail[w] as usize].next = id;
+                    self.highs[tail[w] as usize].next = s as u32;
                 }
-                tail[w] = id;
-                new_path = true;
+                tail[w] = s as u32;
                 cur[v] += 1;
             }
         }
@@ -560,7 +672,7 @@ impl Tric {
 
     /// Deletes adjacency slot `s` (if not deleted yet).
     fn adj_del_slot(&mut self, s: u32) {
-        let e = self.slots[s as usize];
+        let e = self.slots[s as usize][0];
         if e == NIL {
             return;
         }
@@ -569,14 +681,21 @@ impl Tric {
         debug_assert!(
             (self.nodes[owner as usize].first..self.nodes[owner as usize].end).contains(&s)
         );
-        self.slots[s as usize] = NIL;
+        self.slots[s as usize][0] = NIL;
         self.nodes[owner as usize].live -= 1;
+    }
+
+    /// Puts edge `e` into slot `s` (of `e`'s source).
+    fn set_slot(&mut self, s: u32, e: u32) {
+        let edge = &mut self.edges[e as usize];
+        edge.slot = s;
+        self.slots[s as usize] = [e, edge.ends[1]];
     }
 
     /// Removes edge `e` from the adjacency list it sits in (if it still does).
     fn adj_del_edge(&mut self, e: u32) {
         let s = self.edges[e as usize].slot;
-        if s != NIL && self.slots[s as usize] == e {
+        if s != NIL && self.slots[s as usize][0] == e {
             self.adj_del_slot(s);
         }
     }
@@ -627,9 +746,9 @@ impl Tric {
     fn first_out_target(&mut self, w: u32) -> u32 {
         let node = &mut self.nodes[w as usize];
         while node.first < node.end {
-            let e = self.slots[node.first as usize];
+            let [e, w] = self.slots[node.first as usize];
             if e != NIL {
-                return self.edges[e as usize].ends[1];
+                return w;
             }
             node.first += 1;
         }
@@ -675,9 +794,9 @@ impl Tric {
         Frame {
             v,
             it: x.first,
+            begin: x.begin,
             end: x.end,
             outv: x.live,
-            e: NIL,
             w: NIL,
         }
     }
@@ -708,7 +827,7 @@ impl Tric {
         let mut stack: Vec<Frame> = Vec::new();
         let mut f = self.new_frame(ROOT);
         loop {
-            while f.it < f.end && self.slots[f.it as usize] == NIL {
+            while f.it < f.end && self.slots[f.it as usize][0] == NIL {
                 f.it += 1;
             }
             if f.it == f.end {
@@ -720,13 +839,13 @@ impl Tric {
                 f.it += 1;
                 continue;
             }
-            let e = self.slots[f.it as usize];
-            let edge = self.edges[e as usize];
-            let (v, w) = (f.v, edge.ends[1]);
-            f.e = e;
+            let [e, w] = self.slots[f.it as usize];
+            let v = f.v;
             f.w = w;
-            if edge.kind == EdgeType::Tree {
-                if edge.start {
+            // Unvisited slots hold their original arcs: tree arcs go down
+            // to higher numbers, fronds up.
+            if w > v {
+                if f.starts_path() {
                     let x = self.nodes[w as usize];
                     self.join_triples(x.low1, w + x.nd - 1, v);
                     self.tstack.push(EOS);
@@ -734,7 +853,7 @@ impl Tric {
                 stack.push(f);
                 f = self.new_frame(w);
             } else {
-                if edge.start {
+                if f.starts_path() {
                     self.join_triples(w, v, v);
                 }
                 self.estack.push(e);
@@ -814,10 +933,8 @@ impl Tric {
                 self.nodes[v as usize].degree -= 1;
             }
             self.estack.push(evirt);
-            self.slots[it as usize] = evirt;
-            let ev = &mut self.edges[evirt as usize];
-            ev.slot = it;
-            ev.kind = EdgeType::Tree;
+            self.set_slot(it, evirt);
+            self.edges[evirt as usize].kind = EdgeType::Tree;
             self.nodes[x as usize].degree += 1;
             self.nodes[v as usize].degree += 1;
             self.nodes[x as usize].father = v;
@@ -862,8 +979,7 @@ impl Tric {
             }
             if l1 != self.nodes[v as usize].father {
                 self.estack.push(evirt);
-                self.slots[it as usize] = evirt;
-                self.edges[evirt as usize].slot = it;
+                self.set_slot(it, evirt);
                 if self.edges[evirt as usize].high == NIL && self.high(l1) < v {
                     self.edges[evirt as usize].high = self.high_push_front(l1, v);
                 }
@@ -876,14 +992,12 @@ impl Tric {
                 self.push_comp(CompKind::Bond, [evirt, ev2, eh]);
                 self.nodes[v as usize].tree_arc = ev2;
                 let s = self.edges[eh as usize].slot;
-                let e2 = &mut self.edges[ev2 as usize];
-                e2.kind = EdgeType::Tree;
-                e2.slot = s;
-                self.slots[s as usize] = ev2;
+                self.edges[ev2 as usize].kind = EdgeType::Tree;
+                self.set_slot(s, ev2);
             }
         }
 
-        if self.edges[f.e as usize].start {
+        if f.starts_path() {
             while self.top().a != 0 {
                 self.tpop();
             }
@@ -980,5 +1094,122 @@ impl Tric {
             give(v);
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Xorshift generator for the random graphs.
+    pub(super) struct Rng(pub u64);
+
+    impl Rng {
+        fn below(&mut self, k: usize) -> usize {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 % k as u64) as usize
+        }
+    }
+
+    /// A random biconnected loop-free multigraph: a cycle with ears
+    /// (paths between two distinct nodes), sometimes a hub joined to many
+    /// nodes (long adjacency lists), some parallel arcs, nodes and arcs
+    /// shuffled. `big` gives longer cycles and more ears.
+    pub(super) fn random_block(r: &mut Rng, big: bool) -> (usize, Vec<[usize; 2]>) {
+        let c = 2 + r.below(if big { 60 } else { 6 });
+        let mut n = c;
+        let mut arcs: Vec<[usize; 2]> = (0..c).map(|i| [i, (i + 1) % c]).collect();
+        if c == 2 {
+            arcs.push([0, 1]);
+        }
+        for _ in 0..r.below(if big { 200 } else { 12 }) {
+            let (a, b) = (r.below(n), r.below(n));
+            if a == b {
+                continue;
+            }
+            let mut prev = a;
+            for _ in 0..r.below(3) {
+                arcs.push([prev, n]);
+                prev = n;
+                n += 1;
+            }
+            arcs.push([prev, b]);
+        }
+        if r.below(4) == 0 {
+            let hub = r.below(n);
+            for x in 0..n {
+                if x != hub && r.below(3) != 0 {
+                    arcs.push([hub, x]);
+                }
+            }
+        }
+        for _ in 0..r.below(4) {
+            let e = arcs[r.below(arcs.len())];
+            arcs.push(if r.below(2) == 0 { e } else { [e[1], e[0]] });
+        }
+        let mut perm: Vec<usize> = (0..n).collect();
+        for i in (1..n).rev() {
+            perm.swap(i, r.below(i + 1));
+        }
+        for i in (1..arcs.len()).rev() {
+            arcs.swap(i, r.below(i + 1));
+        }
+        let arcs = arcs.iter().map(|e| [perm[e[0]], perm[e[1]]]).collect();
+        (n, arcs)
+    }
+
+    /// Every input arc lies in exactly one component and every virtual
+    /// edge in two (or none, when a merge dropped it); input arcs keep
+    /// their ends.
+    fn check_edge_counts(arcs: &[[usize; 2]], c: &Components) {
+        let mut times = vec![0; c.ends.len()];
+        for (_, edges) in &c.comps {
+            for &e in edges {
+                times[e] += 1;
+            }
+        }
+        for (e, &k) in times.iter().enumerate() {
+            if e < arcs.len() {
+                assert_eq!(k, 1, "arc {e}");
+            } else {
+                assert!(k == 0 || k == 2, "virtual edge {e} in {k} components");
+            }
+        }
+        assert_eq!(&c.ends[..arcs.len()], arcs);
+    }
+
+    #[test]
+    fn bucket_sorted_lists_give_the_same_components() {
+        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut long_lists = 0;
+        for i in 0..3000 {
+            let (n, arcs) = random_block(&mut r, i % 3 == 0);
+            if n < 3 {
+                continue;
+            }
+            let usual = triconnected_components(n, &arcs);
+            check_edge_counts(&arcs, &usual);
+            for short_list in [0, 1, 2] {
+                let c = components_with(n, &arcs, short_list);
+                assert_eq!(c.ends, usual.ends, "{n} {arcs:?}");
+                assert_eq!(c.comps, usual.comps, "{n} {arcs:?}");
+            }
+            long_lists += usize::from(arcs.len() > 2 * SHORT_LIST + n);
+        }
+        assert!(long_lists > 100, "only {long_lists} graphs with a hub");
+    }
+
+    #[test]
+    fn wheel_is_one_triconnected_component() {
+        // hub 0 with rim 1..=k: a list longer than SHORT_LIST at the hub
+        let k = 3 * SHORT_LIST;
+        let mut arcs: Vec<[usize; 2]> = (1..=k).map(|i| [0, i]).collect();
+        arcs.extend((1..=k).map(|i| [i, i % k + 1]));
+        let c = triconnected_components(k + 1, &arcs);
+        assert_eq!(c.comps.len(), 1);
+        assert_eq!(c.comps[0].0, CompKind::Triconnected);
+        assert_eq!(c.comps[0].1.len(), 2 * k);
     }
 }
