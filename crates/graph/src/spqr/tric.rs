@@ -9,9 +9,11 @@
 //!
 //! Phases, each `O(n + m)`:
 //! 1. bundles of parallel arcs are split off as bonds (bucket sort, run only
-//!    when a first bucket pass finds two arcs on the same pair of nodes);
+//!    when the incidence lists show two arcs on the same pair of nodes);
 //! 2. first DFS: numbering, `LOWPT1`, `LOWPT2`, `ND`, tree arcs and fronds;
-//! 3. adjacency lists sorted by the Hopcroft–Tarjan key `φ` (bucket sort);
+//! 3. adjacency lists, gathered by the first DFS, sorted by the
+//!    Hopcroft–Tarjan key `φ` (insertion sort for short lists, one bucket
+//!    sort for all the long ones);
 //! 4. second DFS (path finder): the final numbering, path starts, `HIGHPT`;
 //!    every node is then renamed to its final number, so the path search
 //!    compares node names directly;
@@ -232,8 +234,14 @@ fn components_with(n: usize, arcs: &[[usize; 2]], short_list: usize) -> Componen
         comps: Vec::new(),
         mark: Vec::new(),
     };
-    t.split_multi_edges(m);
-    t.dfs1();
+    let (mut off, mut inc) = t.incidence();
+    if t.has_parallel(&off, &inc) {
+        give(off);
+        give(inc.0);
+        t.split_multi_edges(m);
+        (off, inc) = t.incidence();
+    }
+    t.dfs1(off, inc);
     let nodeat = t.path_finder_and_rename();
     t.tstack.push(EOS);
     t.path_search();
@@ -270,49 +278,9 @@ impl Tric {
         (self.edges.len() - 1) as u32
     }
 
-    /// Whether two of the first `m` edges join the same pair of nodes:
-    /// edges grouped by their smaller end, larger ends marked per group.
-    fn has_parallel(&self, m: usize) -> bool {
-        let n = self.n;
-        let mut start = take(n + 1, 0);
-        for e in &self.edges[..m] {
-            start[e.ends[0].min(e.ends[1]) as usize + 1] += 1;
-        }
-        for i in 0..n {
-            start[i + 1] += start[i];
-        }
-        let mut larger = take(m, 0);
-        for e in &self.edges[..m] {
-            let lo = e.ends[0].min(e.ends[1]) as usize;
-            larger[start[lo] as usize] = e.ends[0].max(e.ends[1]);
-            start[lo] += 1;
-        }
-        // start[lo] is now the end of group lo.
-        let mut seen = take(n, NIL);
-        let mut found = false;
-        let mut begin = 0;
-        'groups: for (lo, &end) in start[..n].iter().enumerate() {
-            for &hi in &larger[begin..end as usize] {
-                if seen[hi as usize] == lo as u32 {
-                    found = true;
-                    break 'groups;
-                }
-                seen[hi as usize] = lo as u32;
-            }
-            begin = end as usize;
-        }
-        for v in [start, larger, seen] {
-            give(v);
-        }
-        found
-    }
-
     /// Every bundle of `k ≥ 2` parallel input arcs becomes a bond with a new
     /// virtual edge, which replaces the bundle in the working graph.
     fn split_multi_edges(&mut self, m: usize) {
-        if !self.has_parallel(m) {
-            return;
-        }
         let n = self.n;
         let key = |t: &Tric, e: u32| {
             let [u, v] = t.edges[e as usize].ends;
@@ -365,14 +333,11 @@ impl Tric {
         }
     }
 
-    /// First DFS (iterative): NUMBER, FATHER, LOWPT1/2, ND, DEGREE, edge types;
-    /// tree arcs are oriented father → son, fronds descendant → ancestor.
-    /// Each node's outgoing arcs are gathered, with their key `φ`, at the
-    /// front of its incidence range, which becomes its slot range; then
-    /// they are ordered by `φ` ([`Tric::order_by_phi`]).
-    fn dfs1(&mut self) {
+    /// The incidence lists of the edges not removed: start of each node's
+    /// range (and the end of the last), and per incidence the edge and its
+    /// other end, in edge order.
+    fn incidence(&self) -> (Vec<u32>, Pairs) {
         let n = self.n;
-        // CSR incidence of the non-removed edges.
         let mut off = take(n + 1, 0);
         for e in &self.edges {
             if e.kind != EdgeType::Removed {
@@ -384,7 +349,6 @@ impl Tric {
             off[i + 1] += off[i];
         }
         let mut cur = take_from(off[..n].iter().copied());
-        // Each incidence: the edge and its other end.
         let mut inc = Pairs(take(2 * off[n] as usize, 0));
         for (i, e) in self.edges.iter().enumerate() {
             if e.kind != EdgeType::Removed {
@@ -395,9 +359,35 @@ impl Tric {
                 cur[y as usize] += 1;
             }
         }
+        give(cur);
+        (off, inc)
+    }
+
+    /// Whether some node has two incidences with the same other end.
+    fn has_parallel(&self, off: &[u32], inc: &Pairs) -> bool {
+        let mut seen = take(self.n, NIL);
+        let found = (0..self.n).any(|v| {
+            (off[v]..off[v + 1]).any(|k| {
+                let w = inc[k as usize][1] as usize;
+                let again = seen[w] == v as u32;
+                seen[w] = v as u32;
+                again
+            })
+        });
+        give(seen);
+        found
+    }
+
+    /// First DFS (iterative): NUMBER, FATHER, LOWPT1/2, ND, DEGREE, edge types;
+    /// tree arcs are oriented father → son, fronds descendant → ancestor.
+    /// Each node's outgoing arcs are gathered, with their key `φ`, at the
+    /// front of its incidence range, which becomes its slot range; then
+    /// they are ordered by `φ` ([`Tric::order_by_phi`]).
+    fn dfs1(&mut self, off: Vec<u32>, mut inc: Pairs) {
+        let n = self.n;
+        let mut cur = take_from(off[..n].iter().copied());
         for (v, node) in self.nodes.iter_mut().enumerate() {
             node.degree = off[v + 1] - off[v];
-            cur[v] = off[v];
         }
         let mut phi = take(off[n] as usize, 0);
         // The DFS stack is the father chain; `cur` is each node's position.
@@ -1028,14 +1018,17 @@ impl Tric {
                 .map_or(self.comp_edges.len(), |c| c.1 as usize);
             self.comps[i].1 as usize..end
         };
-        let mut first = take(edge_count, NIL);
-        let mut second = take(edge_count, NIL);
+        // The two components of each virtual edge `real + i` at index `i`.
+        let mut first = take(edge_count - real, NIL);
+        let mut second = take(edge_count - real, NIL);
         for i in 0..k {
             for &e in &self.comp_edges[range(i)] {
-                if first[e as usize] == NIL {
-                    first[e as usize] = i as u32;
-                } else {
-                    second[e as usize] = i as u32;
+                if let Some(v) = (e as usize).checked_sub(real) {
+                    if first[v] == NIL {
+                        first[v] = i as u32;
+                    } else {
+                        second[v] = i as u32;
+                    }
                 }
             }
         }
@@ -1047,8 +1040,8 @@ impl Tric {
             }
             x
         }
-        for e in real..edge_count {
-            let (i, j) = (first[e], second[e]);
+        for v in 0..edge_count - real {
+            let (i, j) = (first[v], second[v]);
             if i == NIL || j == NIL {
                 continue;
             }
@@ -1058,9 +1051,10 @@ impl Tric {
                 if ri != rj {
                     parent[ri as usize] = rj;
                 }
-                first[e] = DROPPED;
+                first[v] = DROPPED;
             }
         }
+        let kept = |e: &&u32| (**e as usize) < real || first[**e as usize - real] != DROPPED;
         // Merged components in order of their first split component.
         let mut root_index = take(k, NIL);
         let mut target = take(k, 0);
@@ -1072,11 +1066,8 @@ impl Tric {
                 sizes.push((self.comps[i].0, 0));
             }
             *t = root_index[r];
-            let kept = self.comp_edges[range(i)]
-                .iter()
-                .filter(|&&e| first[e as usize] != DROPPED)
-                .count();
-            sizes[root_index[r] as usize].1 += kept;
+            sizes[root_index[r] as usize].1 +=
+                self.comp_edges[range(i)].iter().filter(kept).count();
         }
         let mut out: Vec<(CompKind, Vec<usize>)> = sizes
             .iter()
@@ -1086,7 +1077,7 @@ impl Tric {
             out[t as usize].1.extend(
                 self.comp_edges[range(i)]
                     .iter()
-                    .filter(|&&e| first[e as usize] != DROPPED)
+                    .filter(kept)
                     .map(|&e| e as usize),
             );
         }
