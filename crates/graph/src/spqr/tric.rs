@@ -29,6 +29,7 @@
 //! The large index arrays come from [`crate::scratch`].
 
 use crate::scratch::{give, take, take_from};
+use std::cell::RefCell;
 
 const NIL: u32 = u32::MAX;
 /// Longest adjacency list ordered by insertion rather than bucket sort.
@@ -195,6 +196,41 @@ impl std::ops::IndexMut<usize> for Pairs {
     }
 }
 
+/// Record vectors kept on this thread between calls, for the reason
+/// [`crate::scratch`] keeps `u32` buffers (no page faults on reuse).
+#[derive(Default)]
+struct Kept {
+    edges: Vec<Edge>,
+    nodes: Vec<Node>,
+    renamed: Vec<Node>,
+    highs: Vec<HighEntry>,
+    frames: Vec<Frame>,
+    triples: Vec<Triple>,
+}
+
+thread_local! {
+    static KEPT: RefCell<Kept> = RefCell::new(Kept::default());
+}
+
+/// Largest record vector kept, in bytes (the six stay below 768 MiB).
+const KEEP_BYTES: usize = 1 << 27;
+
+/// The kept vector `which` (empty).
+fn kept<T>(which: impl FnOnce(&mut Kept) -> &mut Vec<T>) -> Vec<T> {
+    KEPT.with(|k| {
+        let mut v = std::mem::take(which(&mut k.borrow_mut()));
+        v.clear();
+        v
+    })
+}
+
+/// Keeps `v` as the vector `which` unless it is too large.
+fn keep<T>(v: Vec<T>, which: impl FnOnce(&mut Kept) -> &mut Vec<T>) {
+    if v.capacity() * std::mem::size_of::<T>() <= KEEP_BYTES {
+        KEPT.with(|k| *which(&mut k.borrow_mut()) = v);
+    }
+}
+
 /// An empty scratch vector with room for `cap` elements.
 fn take_empty(cap: usize) -> Vec<u32> {
     let mut v = take(cap, 0);
@@ -214,7 +250,10 @@ pub(crate) fn triconnected_components(n: usize, arcs: &[[usize; 2]]) -> Componen
 fn components_with(n: usize, arcs: &[[usize; 2]], short_list: usize) -> Components {
     let m = arcs.len();
     assert!(m < 1 << 29 && n < 1 << 29, "graph too large for 32-bit ids");
-    let mut edges = Vec::with_capacity(m + m / 2 + 8);
+    let mut edges = kept(|k| &mut k.edges);
+    edges.reserve(m + m / 2 + 8);
+    let mut nodes = kept(|k| &mut k.nodes);
+    nodes.resize(n, NEW_NODE);
     edges.extend(arcs.iter().map(|&[u, v]| Edge {
         ends: [u as u32, v as u32],
         slot: NIL,
@@ -225,11 +264,11 @@ fn components_with(n: usize, arcs: &[[usize; 2]], short_list: usize) -> Componen
         n,
         short_list,
         edges,
-        nodes: vec![NEW_NODE; n],
+        nodes,
         slots: Pairs(Vec::new()),
         highs: Vec::new(),
         estack: take_empty(m),
-        tstack: Vec::new(),
+        tstack: kept(|k| &mut k.triples),
         comp_edges: take_empty(2 * m),
         comps: Vec::new(),
         mark: Vec::new(),
@@ -264,6 +303,10 @@ fn components_with(n: usize, arcs: &[[usize; 2]], short_list: usize) -> Componen
     for v in [nodeat, t.slots.0, t.estack, t.comp_edges, t.mark] {
         give(v);
     }
+    keep(t.edges, |k| &mut k.edges);
+    keep(t.nodes, |k| &mut k.renamed);
+    keep(t.highs, |k| &mut k.highs);
+    keep(t.tstack, |k| &mut k.triples);
     Components { ends, comps }
 }
 
@@ -537,7 +580,8 @@ impl Tric {
         self.slots.0.truncate(2 * packed as usize);
         let unused = HighEntry { val: 0, next: NIL };
         let total = self.slots.len();
-        self.highs = Vec::with_capacity(total + total / 4);
+        self.highs = kept(|k| &mut k.highs);
+        self.highs.reserve(total + total / 4);
         self.highs.resize(total, unused);
     }
 
@@ -633,7 +677,8 @@ impl Tric {
         for (x, &nv) in self.nodes.iter().zip(newnum.iter()) {
             old2new[x.number as usize] = nv;
         }
-        let mut nodes = vec![NEW_NODE; n + 1];
+        let mut nodes = kept(|k| &mut k.renamed);
+        nodes.resize(n + 1, NEW_NODE);
         let mut nodeat = take(n + 1, NIL);
         for (v, x) in self.nodes.iter().enumerate() {
             let nv = newnum[v] as usize;
@@ -649,7 +694,7 @@ impl Tric {
             };
             nodeat[nv] = v as u32;
         }
-        self.nodes = nodes;
+        keep(std::mem::replace(&mut self.nodes, nodes), |k| &mut k.nodes);
         for e in &mut self.edges {
             e.ends = e.ends.map(|x| newnum[x as usize]);
         }
@@ -814,7 +859,7 @@ impl Tric {
 
     /// The path search (iterative form of the recursive `PathSearch(v)`).
     fn path_search(&mut self) {
-        let mut stack: Vec<Frame> = Vec::new();
+        let mut stack = kept(|k| &mut k.frames);
         let mut f = self.new_frame(ROOT);
         loop {
             while f.it < f.end && self.slots[f.it as usize][0] == NIL {
@@ -850,6 +895,7 @@ impl Tric {
                 f.it += 1;
             }
         }
+        keep(stack, |k| &mut k.frames);
     }
 
     /// What `PathSearch(v)` does after returning from the tree arc at `f.it`:
