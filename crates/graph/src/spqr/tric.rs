@@ -14,7 +14,8 @@
 //! 3. adjacency lists, gathered by the first DFS, sorted by the
 //!    Hopcroft–Tarjan key `φ` (insertion sort for short lists, one bucket
 //!    sort for all the long ones);
-//! 4. second DFS (path finder): the final numbering, path starts, `HIGHPT`;
+//! 4. second DFS (path finder): the final numbering and `HIGHPT` (where
+//!    paths start follows from the slot order, see `Frame::starts_path`);
 //!    every node is then renamed to its final number, so the path search
 //!    compares node names directly;
 //! 5. path search: type-1 and type-2 separation pairs split off components;
@@ -26,7 +27,8 @@
 //! node's range minus the deleted slots and its head only moves forward.
 //! `HIGHPT` lists are singly linked with lazy deletion. Components are one
 //! flat edge array with start offsets, turned into [`Components`] at the end.
-//! The large index arrays come from [`crate::scratch`].
+//! The large index arrays come from [`crate::scratch`]; the record vectors
+//! are kept per thread between calls as well.
 
 use crate::scratch::{give, take, take_from};
 use std::cell::RefCell;
@@ -90,11 +92,13 @@ struct Node {
     /// The tree arc entering the node.
     tree_arc: u32,
     /// Slot range `begin..end` of the ordered adjacency list; `first` is
-    /// at or before the first slot that is not deleted.
+    /// at or before the first slot that is not deleted (during the first
+    /// DFS: the slot of the tree arc entering the node).
     begin: u32,
     first: u32,
     end: u32,
-    /// Slots of the range not deleted.
+    /// Slots of the range not deleted (during the first DFS: outgoing
+    /// arcs found so far).
     live: u32,
     /// Head of the `HIGHPT` list.
     high: u32,
@@ -170,8 +174,6 @@ struct Tric {
     comp_edges: Vec<u32>,
     /// Kind and start in `comp_edges` of each split component.
     comps: Vec<(CompKind, u32)>,
-    /// Last component that counted the node (see `finish_tric_or_poly`).
-    mark: Vec<u32>,
 }
 
 /// `[u32; 2]` pairs kept in one scratch buffer.
@@ -271,7 +273,6 @@ fn components_with(n: usize, arcs: &[[usize; 2]], short_list: usize) -> Componen
         tstack: kept(|k| &mut k.triples),
         comp_edges: take_empty(2 * m),
         comps: Vec::new(),
-        mark: Vec::new(),
     };
     let (mut off, mut inc) = t.incidence();
     if t.has_parallel(&off, &inc) {
@@ -300,7 +301,7 @@ fn components_with(n: usize, arcs: &[[usize; 2]], short_list: usize) -> Componen
         )
         .collect();
     let comps = t.merge_bonds_and_polygons(m);
-    for v in [nodeat, t.slots.0, t.estack, t.comp_edges, t.mark] {
+    for v in [nodeat, t.slots.0, t.estack, t.comp_edges] {
         give(v);
     }
     keep(t.edges, |k| &mut k.edges);
@@ -698,7 +699,6 @@ impl Tric {
         for e in &mut self.edges {
             e.ends = e.ends.map(|x| newnum[x as usize]);
         }
-        self.mark = take(n + 1, NIL);
         for v in [newnum, cur, tail, old2new] {
             give(v);
         }
@@ -797,20 +797,22 @@ impl Tric {
     }
 
     /// Records the split component `comp_edges[begin..]`, whose kind
-    /// (polygon or triconnected) is decided by its shape: a cycle has as
-    /// many nodes as edges.
+    /// (polygon or triconnected) is decided by its shape: every node of a
+    /// cycle has degree 2, every node of a triconnected simple graph at
+    /// least 3, so the degree of one end of the first edge (whose other
+    /// edges the search stacked soon after it) tells them apart.
     fn finish_tric_or_poly(&mut self, begin: usize) {
-        let id = self.comps.len() as u32;
-        let mut nodes = 0usize;
-        for &e in &self.comp_edges[begin..] {
-            for x in self.edges[e as usize].ends {
-                if self.mark[x as usize] != id {
-                    self.mark[x as usize] = id;
-                    nodes += 1;
-                }
+        let edges = &self.comp_edges[begin..];
+        let x = self.edges[edges[0] as usize].ends[0];
+        let mut degree = 0;
+        for &e in edges {
+            let [a, b] = self.edges[e as usize].ends;
+            degree += u32::from(a == x) + u32::from(b == x);
+            if degree > 2 {
+                break;
             }
         }
-        let kind = if nodes == self.comp_edges.len() - begin {
+        let kind = if degree == 2 {
             CompKind::Polygon
         } else {
             CompKind::Triconnected
