@@ -18,6 +18,10 @@ pub enum DualError {
     /// A representation is internally inconsistent.
     #[error("{0}")]
     Inconsistent(String),
+    /// The representation does not determine the solid by itself (an SDR
+    /// whose face graph has several embeddings); the reason says why.
+    #[error("{0}; rebuild from the ASDR instead (steinitz dual --augmented)")]
+    NotDetermined(String),
     /// The rebuilt solid is invalid.
     #[error("the representation does not describe a valid solid: {0}")]
     Solid(#[from] steinitz_solid::SolidError),

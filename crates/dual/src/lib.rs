@@ -12,11 +12,17 @@
 //!   colours. The ASDR determines the solid, which [`Asdr::rebuild`]
 //!   reconstructs exactly (vertices are intersections of face planes).
 //!
+//! The SDR alone determines the solid when its face graph is polyhedral
+//! and no two faces share two edges (every convex polyhedron):
+//! [`Sdr::rebuild`] finds the vertices as the faces of the face graph's
+//! unique plane embedding.
+//!
 //! Equality of solids in one frame is decided by [`canonical::canonical_form`].
 
 pub mod asdr;
 pub mod canonical;
 pub mod congruence;
+mod face_graph_rebuild;
 pub mod fcg;
 pub mod format;
 pub mod frame;
