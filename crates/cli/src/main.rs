@@ -77,9 +77,10 @@ enum Command {
         #[command(flatten)]
         opts: InputOptions,
     },
-    /// Rebuilds the solid from an ASDR file, exactly.
+    /// Rebuilds the solid from an ASDR file, or from an SDR file when its
+    /// face graph determines the solid (polyhedral, no two faces sharing two edges), exactly.
     Rebuild {
-        /// The .asdr.json file.
+        /// The .asdr.json or .sdr.json file.
         input: PathBuf,
         /// Output solid file.
         #[arg(short, long)]

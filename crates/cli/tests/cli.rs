@@ -169,6 +169,49 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
 }
 
 #[test]
+fn rebuild_from_the_sdr_alone_where_the_face_graph_determines_the_solid() {
+    let dir = scratch("sdr-rebuild");
+    let cube = data("convex/truncated_cube.off");
+    let sdr = dir.join("t.sdr.json");
+    let back = dir.join("t.off");
+    assert!(
+        run(&["dual", cube.to_str().unwrap(), "-o", sdr.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let o = run(&[
+        "rebuild",
+        sdr.to_str().unwrap(),
+        "-o",
+        back.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run(&["equal", cube.to_str().unwrap(), back.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    // a face with a hole: refused with the reason, nothing written
+    let holed = data("openscad/hole_in_face.off");
+    let refused = dir.join("h.off");
+    assert!(
+        run(&["dual", holed.to_str().unwrap(), "-o", sdr.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let o = run(&[
+        "rebuild",
+        sdr.to_str().unwrap(),
+        "-o",
+        refused.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("not unique") && stderr(&o).contains("--augmented"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!refused.exists());
+}
+
+#[test]
 fn dual_rebuild_equal_round_trip() {
     let dir = scratch("round");
     let src = data("openscad/hole_in_face.off");

@@ -1,8 +1,9 @@
 //! Solids in and out of files, in every supported format.
 //!
 //! [`load`] reads a mesh file (OFF, OBJ, STL, PLY — through `steinitz-io`),
-//! a native exact solid (`.json`, format `steinitz-solid`) or an ASDR
-//! (`.json`, format `steinitz-asdr`) and returns a validated [`Solid`]
+//! a native exact solid (`.json`, format `steinitz-solid`), an ASDR
+//! (`.json`, format `steinitz-asdr`) or an SDR whose face graph determines
+//! the solid (format `steinitz-sdr`) and returns a validated [`Solid`]
 //! together with what happened on the way (coordinates snapped, faces
 //! merged or planarized). [`save`] writes a solid in any of those formats,
 //! atomically. Errors always name the file.
@@ -223,10 +224,21 @@ fn load_json(path: &Path) -> Result<Loaded, FileError> {
                 file_counts: n,
             })
         }
-        steinitz_dual::format::SDR_FORMAT => Err(FileError::Unsupported {
-            file: name(path),
-            reason: "an SDR has no vertex colours; rebuilding a solid from the face graph alone is not implemented yet — use the ASDR (steinitz dual --augmented)".into(),
-        }),
+        steinitz_dual::format::SDR_FORMAT => {
+            let sdr = steinitz_dual::format::sdr_from_json(&v).map_err(json_err(path))?;
+            let solid = sdr.rebuild().map_err(|e| FileError::Json {
+                file: name(path),
+                reason: e.to_string(),
+            })?;
+            let n = (solid.vertices().len(), solid.faces().len());
+            Ok(Loaded {
+                solid,
+                kind: Kind::Sdr,
+                snap: None,
+                build: None,
+                file_counts: n,
+            })
+        }
         other => Err(FileError::Json {
             file: name(path),
             reason: format!("unknown \"format\": \"{other}\" (expected steinitz-solid, steinitz-asdr or steinitz-sdr)"),

@@ -1,10 +1,13 @@
 //! For every file in ../shared/data: solid → ASDR → JSON → ASDR → solid gives
-//! an identical solid, and the SDR survives its JSON form.
+//! an identical solid, and the SDR survives its JSON form; where the face
+//! graph determines the solid (every convex one), the SDR alone rebuilds it.
 
 mod common;
 
 use steinitz_dual::asdr::identical;
+use steinitz_dual::canonical::canonical_form;
 use steinitz_dual::format::{asdr_from_json, asdr_to_json, sdr_from_json, sdr_to_json};
+use steinitz_dual::DualError;
 use steinitz_dual::{Asdr, Sdr};
 use steinitz_files::{load, save, LoadOptions};
 
@@ -35,6 +38,56 @@ fn every_shared_solid_rebuilds_identically_from_its_asdr() {
         assert_eq!(shared, l.solid.edges().len());
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn solids_with_a_determining_face_graph_rebuild_from_the_sdr_alone() {
+    let (mut rebuilt, mut refused, mut convex_files) = (0, 0, 0);
+    let mut failures = Vec::new();
+    for path in common::mesh_files() {
+        let convex = path.parent().is_some_and(|d| d.ends_with("convex"));
+        convex_files += usize::from(convex);
+        let l = load(&path, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+        let sdr = Sdr::of_solid(&l.solid, None).unwrap();
+        let text = serde_json::to_string(&sdr_to_json(&sdr)).unwrap();
+        let sdr = sdr_from_json(&serde_json::from_str(&text).unwrap()).unwrap();
+        match sdr.rebuild() {
+            Ok(s) if canonical_form(&s) == canonical_form(&l.solid) => rebuilt += 1,
+            Ok(_) => failures.push(format!("{}: rebuilt solid differs", path.display())),
+            Err(DualError::NotDetermined(why)) if !convex => {
+                refused += 1;
+                assert!(!why.is_empty());
+            }
+            Err(e) => failures.push(format!("{}: {e}", path.display())),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    eprintln!("SDR alone: {rebuilt} rebuilt ({convex_files} convex), {refused} refused");
+    assert!(convex_files >= 100, "the convex data set is there");
+    assert!(rebuilt >= convex_files);
+}
+
+#[test]
+fn sdr_files_load_when_the_face_graph_determines_the_solid() {
+    let dir = common::scratch("sdr-files");
+    let out = dir.join("x.sdr.json");
+    let cube = load(
+        &common::data_dir().join("convex/cube.off"),
+        &LoadOptions::default(),
+    )
+    .unwrap();
+    save(&out, &cube.solid, None).unwrap();
+    let again = load(&out, &LoadOptions::default()).unwrap();
+    assert_eq!(canonical_form(&again.solid), canonical_form(&cube.solid));
+    // a face with a hole: the face graph has a separating node
+    let holed = common::data_dir().join("openscad/hole_in_face.off");
+    let l = load(&holed, &LoadOptions::default()).unwrap();
+    save(&out, &l.solid, None).unwrap();
+    let e = load(&out, &LoadOptions::default()).unwrap_err().to_string();
+    assert!(
+        e.contains("x.sdr.json") && e.contains("rebuild from the ASDR"),
+        "{e}"
+    );
 }
 
 #[test]

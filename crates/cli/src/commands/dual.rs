@@ -47,12 +47,23 @@ pub fn run(
 /// Runs `rebuild`.
 pub fn rebuild(input: &Path, output: &Path) -> Result<ExitCode> {
     let v = steinitz_files::read_json(input)?;
-    let asdr = steinitz_dual::format::asdr_from_json(&v)
-        .map_err(|e| anyhow!("{}: {e}", input.display()))?;
-    let solid = asdr
-        .rebuild()
-        .map_err(|e| anyhow!("{}: {e}", input.display()))?;
-    steinitz_files::save(output, &solid, Some("rebuilt by steinitz from an ASDR"))?;
+    let from_sdr = v["format"] == steinitz_dual::format::SDR_FORMAT;
+    let solid = if from_sdr {
+        let sdr = steinitz_dual::format::sdr_from_json(&v)
+            .map_err(|e| anyhow!("{}: {e}", input.display()))?;
+        sdr.rebuild()
+    } else {
+        let asdr = steinitz_dual::format::asdr_from_json(&v)
+            .map_err(|e| anyhow!("{}: {e}", input.display()))?;
+        asdr.rebuild()
+    }
+    .map_err(|e| anyhow!("{}: {e}", input.display()))?;
+    let source = if from_sdr { "an SDR" } else { "an ASDR" };
+    steinitz_files::save(
+        output,
+        &solid,
+        Some(&format!("rebuilt by steinitz from {source}")),
+    )?;
     eprintln!(
         "rebuilt {} vertices, {} edges, {} faces into {}",
         solid.vertices().len(),
