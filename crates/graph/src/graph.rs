@@ -115,13 +115,20 @@ impl Graph {
             .map(move |&a| self.arcs[a].other(n))
     }
 
-    /// True when the graph has no self-loops and no parallel arcs.
+    /// True when the graph has no self-loops and no parallel arcs. `O(n + m)`.
     pub fn is_simple(&self) -> bool {
-        let mut seen = std::collections::HashSet::with_capacity(self.arcs.len());
-        self.arcs.iter().all(|a| {
-            let [u, v] = a.ends;
-            u != v && seen.insert((u.min(v), u.max(v)))
-        })
+        // last[w] == u: some arc of u already reached w
+        let mut last = vec![usize::MAX; self.node_count()];
+        for (u, incident) in self.adjacency.iter().enumerate() {
+            for &a in incident {
+                let w = self.arcs[a].other(u);
+                if w == u || last[w] == u {
+                    return false;
+                }
+                last[w] = u;
+            }
+        }
+        true
     }
 
     /// The simple graph underlying this one (self-loops dropped, parallel

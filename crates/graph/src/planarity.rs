@@ -69,8 +69,8 @@ impl Planarity {
 /// lifting an embedding need not look the arc up), the further parallel arcs of edge
 /// `e` in `multi[multi_start[e]..multi_start[e + 1]]` (both empty when the
 /// graph has no parallel arcs), and the self-loops.
-struct Simple {
-    edges: Vec<(u32, u32)>,
+pub(crate) struct Simple {
+    pub(crate) edges: Vec<(u32, u32)>,
     rep: Vec<(ArcId, NodeId)>,
     multi_start: Vec<u32>,
     multi: Vec<ArcId>,
@@ -88,7 +88,7 @@ impl Simple {
     }
 }
 
-fn simple_of(g: &Graph) -> Simple {
+pub(crate) fn simple_of(g: &Graph) -> Simple {
     let n = g.node_count();
     // stamp[v] == u: the edge u-v was already created (as edge_to[v]) while scanning u
     let mut stamp = vec![usize::MAX; n];

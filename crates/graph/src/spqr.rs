@@ -509,20 +509,13 @@ pub fn is_triconnected(g: &Graph) -> bool {
     if n < 4 {
         return false;
     }
-    // Underlying simple graph by sorting the end pairs.
-    let mut pairs: Vec<(NodeId, NodeId)> = g
-        .arcs()
-        .iter()
-        .filter(|a| a.ends[0] != a.ends[1])
-        .map(|a| (a.ends[0].min(a.ends[1]), a.ends[0].max(a.ends[1])))
-        .collect();
-    pairs.sort_unstable();
-    pairs.dedup();
-    let s = Graph::from_arcs(n, pairs.iter().copied());
+    // the underlying simple graph, in linear time
+    let pairs = crate::planarity::simple_of(g).edges;
+    let s = Graph::from_arcs(n, pairs.iter().map(|&(u, v)| (u as usize, v as usize)));
     if check_biconnected(&s).is_err() {
         return false;
     }
-    let arcs: Vec<[usize; 2]> = pairs.iter().map(|&(u, v)| [u, v]).collect();
+    let arcs: Vec<[usize; 2]> = s.arcs().iter().map(|a| a.ends).collect();
     let c = tric::triconnected_components(n, &arcs);
     c.comps.len() == 1 && c.comps[0].0 == CompKind::Triconnected
 }
