@@ -17,7 +17,8 @@ use crate::asdr::{Asdr, AsdrArc, AsdrVertex};
 use crate::fcg::Sdr;
 use crate::frame::DualError;
 use steinitz_graph::embedding::{dart, Embedding};
-use steinitz_graph::planarity::{is_polyhedral, planar_embedding};
+use steinitz_graph::planarity::planar_embedding;
+use steinitz_graph::spqr::is_triconnected;
 use steinitz_solid::Solid;
 
 impl Sdr {
@@ -28,20 +29,20 @@ impl Sdr {
     /// vertex numbering (compare with [`crate::canonical::canonical_form`]).
     pub fn rebuild(&self) -> Result<Solid, DualError> {
         let embedding = self.face_graph_embedding()?;
-        let mut first_error = None;
-        for candidate in [embedding.mirror(), embedding] {
-            let result = self.augmented_by(&candidate).rebuild().and_then(|solid| {
+        let mut asdr = Asdr {
+            origin: self.origin.clone(),
+            fcg: self.fcg.clone(),
+            vertices: Vec::new(),
+            arcs: Vec::new(),
+        };
+        let mut try_colours = |e: &Embedding| {
+            (asdr.vertices, asdr.arcs) = self.colours_of(e);
+            asdr.rebuild().and_then(|solid| {
                 solid.check_geometry()?;
                 Ok(solid)
-            });
-            match result {
-                Ok(solid) => return Ok(solid),
-                Err(e) => {
-                    first_error.get_or_insert(e);
-                }
-            }
-        }
-        Err(first_error.expect("two candidates were tried"))
+            })
+        };
+        try_colours(&embedding).or_else(|first| try_colours(&embedding.mirror()).map_err(|_| first))
     }
 
     /// The plane embedding of the face graph, when it is unique up to mirror
@@ -53,24 +54,26 @@ impl Sdr {
                 a.faces[0], a.faces[1], a.edges
             )));
         }
+        // simple now: FCG arcs are distinct pairs of distinct faces
         let graph = self.fcg.to_graph();
-        if !is_polyhedral(&graph) {
-            return Err(DualError::NotDetermined(
+        let not_unique = || {
+            DualError::NotDetermined(
                 "the face graph is not planar and 3-connected, so its embedding — the vertices — is not unique"
                     .into(),
-            ));
-        }
-        planar_embedding(&graph).ok_or_else(|| {
-            DualError::Inconsistent(
-                "the face graph is polyhedral but has no plane embedding".into(),
             )
-        })
+        };
+        let embedding = planar_embedding(&graph).ok_or_else(not_unique)?;
+        if !is_triconnected(&graph) {
+            return Err(not_unique());
+        }
+        Ok(embedding)
     }
 
-    /// The ASDR whose vertices are the faces of `embedding` (an embedding of
-    /// [`crate::Fcg::to_graph`], one arc per FCG arc), taken as the face
-    /// cycles counter-clockwise from outside.
-    fn augmented_by(&self, embedding: &Embedding) -> Asdr {
+    /// The vertex colours of the ASDR whose vertices are the faces of
+    /// `embedding` (an embedding of [`crate::Fcg::to_graph`], one arc per FCG
+    /// arc), taken as the face cycles counter-clockwise from outside, and the
+    /// coloured arcs that go with them.
+    fn colours_of(&self, embedding: &Embedding) -> (Vec<AsdrVertex>, Vec<AsdrArc>) {
         let cycles = embedding.faces();
         // the vertex (embedding face) each dart runs along
         let mut vertex_of = vec![0; embedding.dart_count()];
@@ -102,12 +105,7 @@ impl Sdr {
                 }
             })
             .collect();
-        Asdr {
-            origin: self.origin.clone(),
-            fcg: self.fcg.clone(),
-            vertices,
-            arcs,
-        }
+        (vertices, arcs)
     }
 }
 
