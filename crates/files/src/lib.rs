@@ -194,6 +194,26 @@ fn json_err(path: &Path) -> impl Fn(FormatError) -> FileError + '_ {
     }
 }
 
+/// The solid rebuilt from a dual representation read from `path`.
+fn rebuilt(
+    path: &Path,
+    kind: Kind,
+    solid: Result<Solid, steinitz_dual::DualError>,
+) -> Result<Loaded, FileError> {
+    let solid = solid.map_err(|e| FileError::Json {
+        file: name(path),
+        reason: e.to_string(),
+    })?;
+    let file_counts = (solid.vertices().len(), solid.faces().len());
+    Ok(Loaded {
+        solid,
+        kind,
+        snap: None,
+        build: None,
+        file_counts,
+    })
+}
+
 fn load_json(path: &Path) -> Result<Loaded, FileError> {
     let v = read_json(path)?;
     let format = v.get("format").and_then(|f| f.as_str()).unwrap_or("");
@@ -211,33 +231,11 @@ fn load_json(path: &Path) -> Result<Loaded, FileError> {
         }
         steinitz_dual::format::ASDR_FORMAT => {
             let asdr = asdr_from_json(&v).map_err(json_err(path))?;
-            let solid = asdr.rebuild().map_err(|e| FileError::Json {
-                file: name(path),
-                reason: e.to_string(),
-            })?;
-            let n = (solid.vertices().len(), solid.faces().len());
-            Ok(Loaded {
-                solid,
-                kind: Kind::Asdr,
-                snap: None,
-                build: None,
-                file_counts: n,
-            })
+            rebuilt(path, Kind::Asdr, asdr.rebuild())
         }
         steinitz_dual::format::SDR_FORMAT => {
             let sdr = steinitz_dual::format::sdr_from_json(&v).map_err(json_err(path))?;
-            let solid = sdr.rebuild().map_err(|e| FileError::Json {
-                file: name(path),
-                reason: e.to_string(),
-            })?;
-            let n = (solid.vertices().len(), solid.faces().len());
-            Ok(Loaded {
-                solid,
-                kind: Kind::Sdr,
-                snap: None,
-                build: None,
-                file_counts: n,
-            })
+            rebuilt(path, Kind::Sdr, sdr.rebuild())
         }
         other => Err(FileError::Json {
             file: name(path),
@@ -262,15 +260,16 @@ pub fn save(path: &Path, solid: &Solid, comment: Option<&str>) -> Result<Kind, F
             write_text(path, &text)?;
         }
         Kind::Asdr | Kind::Sdr => {
-            let asdr =
-                steinitz_dual::Asdr::of_solid(solid, None).map_err(|e| werr(e.to_string()))?;
+            let dual_err = |e: steinitz_dual::DualError| werr(e.to_string());
+            // the SDR needs no vertex colours
             let v = if kind == Kind::Asdr {
-                steinitz_dual::format::asdr_to_json(&asdr)
+                steinitz_dual::format::asdr_to_json(
+                    &steinitz_dual::Asdr::of_solid(solid, None).map_err(dual_err)?,
+                )
             } else {
-                steinitz_dual::format::sdr_to_json(&steinitz_dual::Sdr {
-                    origin: asdr.origin.clone(),
-                    fcg: asdr.fcg.clone(),
-                })
+                steinitz_dual::format::sdr_to_json(
+                    &steinitz_dual::Sdr::of_solid(solid, None).map_err(dual_err)?,
+                )
             };
             write_text(
                 path,

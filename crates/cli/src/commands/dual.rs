@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use steinitz_dual::format::{asdr_to_json, sdr_to_json};
 use steinitz_dual::motion::vector_to_string;
 use steinitz_dual::{Asdr, Sdr};
+use steinitz_files::Kind;
 
 /// Runs `dual`.
 pub fn run(
@@ -18,47 +19,43 @@ pub fn run(
 ) -> Result<ExitCode> {
     let l = super::load(input, opts)?;
     let origin = origin.map(crate::args::vector).transpose()?;
-    let asdr = Asdr::of_solid(&l.solid, origin)?;
-    let v = if augmented {
-        asdr_to_json(&asdr)
+    // the SDR needs no vertex colours
+    let (v, fcg, origin, colours) = if augmented {
+        let asdr = Asdr::of_solid(&l.solid, origin)?;
+        let colours = format!(", {} vertex colours", asdr.vertices.len());
+        (asdr_to_json(&asdr), asdr.fcg, asdr.origin, colours)
     } else {
-        sdr_to_json(&Sdr {
-            origin: asdr.origin.clone(),
-            fcg: asdr.fcg.clone(),
-        })
+        let sdr = Sdr::of_solid(&l.solid, origin)?;
+        (sdr_to_json(&sdr), sdr.fcg, sdr.origin, String::new())
     };
     steinitz_files::write_text(output, &serde_json::to_string_pretty(&v)?)?;
     eprintln!(
         "wrote {} ({}): {} faces, {} arcs{}, origin {}",
         output.display(),
         if augmented { "ASDR" } else { "SDR" },
-        asdr.fcg.nodes.len(),
-        asdr.fcg.arcs.len(),
-        if augmented {
-            format!(", {} vertex colours", asdr.vertices.len())
-        } else {
-            String::new()
-        },
-        vector_to_string(&asdr.origin)
+        fcg.nodes.len(),
+        fcg.arcs.len(),
+        colours,
+        vector_to_string(&origin)
     );
     Ok(ExitCode::SUCCESS)
 }
 
-/// Runs `rebuild`.
+/// Runs `rebuild`: the solid of an ASDR, or of an SDR whose face graph
+/// determines it, through the same loader every command uses.
 pub fn rebuild(input: &Path, output: &Path) -> Result<ExitCode> {
-    let v = steinitz_files::read_json(input)?;
-    let from_sdr = v["format"] == steinitz_dual::format::SDR_FORMAT;
-    let solid = if from_sdr {
-        let sdr = steinitz_dual::format::sdr_from_json(&v)
-            .map_err(|e| anyhow!("{}: {e}", input.display()))?;
-        sdr.rebuild()
-    } else {
-        let asdr = steinitz_dual::format::asdr_from_json(&v)
-            .map_err(|e| anyhow!("{}: {e}", input.display()))?;
-        asdr.rebuild()
-    }
-    .map_err(|e| anyhow!("{}: {e}", input.display()))?;
-    let source = if from_sdr { "an SDR" } else { "an ASDR" };
+    let l = super::load(input, &InputOptions::default())?;
+    let source = match l.kind {
+        Kind::Asdr => "an ASDR",
+        Kind::Sdr => "an SDR",
+        other => {
+            return Err(anyhow!(
+                "{}: a {other} file, not an SDR or ASDR (use `steinitz convert` for solids)",
+                input.display()
+            ))
+        }
+    };
+    let solid = l.solid;
     steinitz_files::save(
         output,
         &solid,
