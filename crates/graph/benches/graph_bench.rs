@@ -23,7 +23,7 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 use steinitz_graph::biconnected::biconnected_components;
 use steinitz_graph::canonical::canonical_code;
-use steinitz_graph::formats::{read_graphs, to_graph6};
+use steinitz_graph::formats::{read_graphs, to_graph6, to_sparse6};
 use steinitz_graph::planarity::{is_planar, planar_embedding};
 use steinitz_graph::spqr::triconnected_components;
 use steinitz_graph::Graph;
@@ -45,67 +45,6 @@ fn best_of<T>(reps: usize, mut f: impl FnMut() -> T) -> (Duration, T) {
 
 fn tmp(name: &str) -> PathBuf {
     std::env::temp_dir().join(format!("steinitz_bench_{}_{name}", std::process::id()))
-}
-
-/// sparse6 encoding of a simple graph (edges `u < v`), for nauty's tools.
-fn to_sparse6(n: usize, edges: &[(usize, usize)]) -> String {
-    let mut out: Vec<u8> = vec![b':'];
-    if n < 63 {
-        out.push(n as u8 + 63);
-    } else if n < 258048 {
-        out.push(126);
-        for s in [12, 6, 0] {
-            out.push(((n >> s) & 63) as u8 + 63);
-        }
-    } else {
-        out.extend([126, 126]);
-        for s in [30, 24, 18, 12, 6, 0] {
-            out.push(((n >> s) & 63) as u8 + 63);
-        }
-    }
-    let mut k = 0;
-    while (1usize << k) < n {
-        k += 1;
-    }
-    let k = k.max(1);
-    let mut sorted: Vec<(usize, usize)> =
-        edges.iter().map(|&(u, v)| (v.max(u), u.min(v))).collect();
-    sorted.sort_unstable();
-    let mut bits: Vec<bool> = Vec::with_capacity(sorted.len() * (k + 1) * 2);
-    let push = |bits: &mut Vec<bool>, b: bool, x: usize| {
-        bits.push(b);
-        for i in (0..k).rev() {
-            bits.push((x >> i) & 1 == 1);
-        }
-    };
-    let mut cur = 0usize;
-    for &(v, u) in &sorted {
-        if v == cur {
-            push(&mut bits, false, u);
-        } else if v == cur + 1 {
-            push(&mut bits, true, u);
-            cur = v;
-        } else {
-            push(&mut bits, true, v);
-            push(&mut bits, false, u);
-            cur = v;
-        }
-    }
-    assert!(
-        k >= 6 || bits.len().is_multiple_of(6),
-        "padding rule not implemented for small n"
-    );
-    while !bits.len().is_multiple_of(6) {
-        bits.push(true);
-    }
-    for chunk in bits.chunks(6) {
-        let mut x = 0u8;
-        for &b in chunk {
-            x = (x << 1) | u8::from(b);
-        }
-        out.push(x + 63);
-    }
-    String::from_utf8(out).expect("ASCII")
 }
 
 /// A random planar graph with about `m` edges: random triangulation (point
@@ -415,7 +354,7 @@ fn main() {
         };
         let pg = planarg.and_then(|bin| {
             let path = tmp("pg.s6");
-            std::fs::write(&path, to_sparse6(n, &edges) + "\n").expect("temp file");
+            std::fs::write(&path, to_sparse6(&g) + "\n").expect("temp file");
             let r = planarg_time(bin, &path, reps.min(3));
             let _ = std::fs::remove_file(&path);
             r

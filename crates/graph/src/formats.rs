@@ -368,11 +368,8 @@ pub fn parse_graph6(s: &str) -> Result<Graph, String> {
     Ok(g)
 }
 
-/// The graph6 string of the simple graph underlying `g` (loops dropped,
-/// parallel arcs merged).
-pub fn to_graph6(g: &Graph) -> String {
-    let n = g.node_count();
-    let mut out = Vec::new();
+/// Appends the graph6 / sparse6 encoding of a node count `n`.
+fn push_size(out: &mut Vec<u8>, n: usize) {
     if n < 63 {
         out.push(n as u8 + 63);
     } else if n < 258048 {
@@ -386,6 +383,14 @@ pub fn to_graph6(g: &Graph) -> String {
             out.push(((n >> s) & 63) as u8 + 63);
         }
     }
+}
+
+/// The graph6 string of the simple graph underlying `g` (loops dropped,
+/// parallel arcs merged).
+pub fn to_graph6(g: &Graph) -> String {
+    let n = g.node_count();
+    let mut out = Vec::new();
+    push_size(&mut out, n);
     let bits = n * n.saturating_sub(1) / 2;
     let mut data = vec![0u8; bits.div_ceil(6)];
     for a in g.arcs() {
@@ -400,6 +405,53 @@ pub fn to_graph6(g: &Graph) -> String {
     String::from_utf8(out).expect("graph6 is ASCII")
 }
 
+/// The sparse6 string of `g` (every arc, loops and parallel arcs included,
+/// as sparse6 allows), e.g. for nauty's tools on graphs too big for graph6.
+pub fn to_sparse6(g: &Graph) -> String {
+    let n = g.node_count();
+    let mut out = vec![b':'];
+    push_size(&mut out, n);
+    // bits per node number
+    let k = (usize::BITS - n.saturating_sub(1).leading_zeros()).max(1) as usize;
+    let mut arcs: Vec<(usize, usize)> = g
+        .arcs()
+        .iter()
+        .map(|a| (a.ends[0].max(a.ends[1]), a.ends[0].min(a.ends[1])))
+        .collect();
+    arcs.sort_unstable();
+    let mut bits: Vec<bool> = Vec::with_capacity(arcs.len() * (k + 1) * 2);
+    let push = |bits: &mut Vec<bool>, b: bool, x: usize| {
+        bits.push(b);
+        bits.extend((0..k).rev().map(|i| (x >> i) & 1 == 1));
+    };
+    let mut cur = 0;
+    for &(v, u) in &arcs {
+        if v == cur {
+            push(&mut bits, false, u);
+        } else if v == cur + 1 {
+            push(&mut bits, true, u);
+            cur = v;
+        } else {
+            push(&mut bits, true, v);
+            push(&mut bits, false, u);
+            cur = v;
+        }
+    }
+    // padding: 1-bits, except where they would read as one more arc
+    let pad = (6 - bits.len() % 6) % 6;
+    if k < 6 && n == 1 << k && pad > k && cur == n - 2 {
+        bits.push(false);
+    }
+    while !bits.len().is_multiple_of(6) {
+        bits.push(true);
+    }
+    out.extend(
+        bits.chunks(6)
+            .map(|c| c.iter().fold(0u8, |x, &b| (x << 1) | u8::from(b)) + 63),
+    );
+    String::from_utf8(out).expect("sparse6 is ASCII")
+}
+
 /// The `n m u1 v1 ...` line of `g` (arcs in id order).
 pub fn to_edge_list_line(g: &Graph) -> String {
     let mut s = format!("{} {}", g.node_count(), g.arc_count());
@@ -412,6 +464,32 @@ pub fn to_edge_list_line(g: &Graph) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sparse6_as_nauty_writes_it() {
+        // the example of nauty's format description: n = 7, edges 0-1 0-2 1-2 5-6
+        let g = Graph::from_arcs(7, [(0, 1), (0, 2), (1, 2), (5, 6)]);
+        assert_eq!(to_sparse6(&g), ":Fa@x^");
+        // every graph on 2 and 4 nodes, as `nauty-geng -q N | nauty-copyg -s`
+        // wrote them (graph6, sparse6); n = 2 and 4 take the padding rule
+        for (g6, s6) in [
+            ("A?", ":A"),
+            ("A_", ":An"),
+            ("C?", ":C"),
+            ("CC", ":Cw"),
+            ("CE", ":CwN"),
+            ("CF", ":CwI"),
+            ("CQ", ":Con"),
+            ("CU", ":Co`"),
+            ("CT", ":Coa"),
+            ("CV", ":Co`V"),
+            ("C]", ":CoKN"),
+            ("C^", ":CoKI"),
+            ("C~", ":CcKI"),
+        ] {
+            assert_eq!(to_sparse6(&parse_graph6(g6).unwrap()), s6, "{g6}");
+        }
+    }
 
     #[test]
     fn graph6_round_trip() {
