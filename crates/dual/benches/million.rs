@@ -23,7 +23,7 @@ use std::time::Instant;
 
 use steinitz_dual::asdr::identical;
 use steinitz_dual::Asdr;
-use steinitz_io::{read_mesh, write_mesh, Format, MeshOut, Precision};
+use steinitz_io::{read_mesh, write_mesh, Format, MeshOut};
 use steinitz_solid::{build_solid, BuildOptions, Soup};
 
 /// Environment variable that makes this executable run the measured phases on a file.
@@ -171,23 +171,8 @@ fn run_phases(path: &Path) {
     let read = t.elapsed();
 
     let t = Clock::start();
-    let faces: Vec<Vec<usize>> = raw
-        .faces
-        .iter()
-        .map(|f| f.iter().map(|&i| i as usize).collect())
-        .collect();
-    let (soup, snap) = Soup::from_f64(
-        &raw.positions,
-        faces,
-        raw.face_lines,
-        &raw.vertex_lines,
-        raw.precision == Precision::F32,
-        None,
-    )
-    .expect("exact coordinates");
-    drop(raw.positions);
-    drop(raw.faces);
-    drop(raw.vertex_lines);
+    let (soup, snap) = Soup::from_mesh(&raw, None).expect("exact coordinates");
+    drop(raw);
     let exact = t.elapsed();
 
     let t = Clock::start();

@@ -14,20 +14,7 @@ use steinitz_solid::motion::Motion;
 use steinitz_solid::{build_solid, BuildOptions, Face, Solid, Soup};
 
 fn build(raw: &steinitz_io::RawMesh) -> Result<Solid, String> {
-    let faces = raw
-        .faces
-        .iter()
-        .map(|f| f.iter().map(|&i| i as usize).collect())
-        .collect();
-    let (soup, _) = Soup::from_f64(
-        &raw.positions,
-        faces,
-        raw.face_lines.clone(),
-        &raw.vertex_lines,
-        matches!(raw.precision, steinitz_io::Precision::F32),
-        None,
-    )
-    .map_err(|e| e.to_string())?;
+    let (soup, _) = Soup::from_mesh(raw, None).map_err(|e| e.to_string())?;
     build_solid(&soup, &BuildOptions::default())
         .map(|r| r.0)
         .map_err(|e| e.to_string())

@@ -924,20 +924,7 @@ mod tests {
             "/../../../shared/data/openscad/lshape.off"
         );
         let raw = steinitz_io::read_mesh(std::path::Path::new(path)).unwrap();
-        let faces = raw
-            .faces
-            .iter()
-            .map(|f| f.iter().map(|&i| i as usize).collect())
-            .collect();
-        let (soup, _) = steinitz_solid::Soup::from_f64(
-            &raw.positions,
-            faces,
-            raw.face_lines.clone(),
-            &raw.vertex_lines,
-            false,
-            None,
-        )
-        .unwrap();
+        let (soup, _) = steinitz_solid::Soup::from_mesh(&raw, None).unwrap();
         let l = steinitz_solid::build_solid(&soup, &Default::default())
             .unwrap()
             .0;

@@ -19,20 +19,7 @@ fn data_dir() -> PathBuf {
 }
 
 fn build(raw: &steinitz_io::RawMesh, path: &Path) -> Solid {
-    let faces = raw
-        .faces
-        .iter()
-        .map(|f| f.iter().map(|&i| i as usize).collect())
-        .collect();
-    let (soup, _) = Soup::from_f64(
-        &raw.positions,
-        faces,
-        raw.face_lines.clone(),
-        &raw.vertex_lines,
-        matches!(raw.precision, steinitz_io::Precision::F32),
-        None,
-    )
-    .unwrap();
+    let (soup, _) = Soup::from_mesh(raw, None).unwrap();
     build_solid(&soup, &BuildOptions::default())
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .0

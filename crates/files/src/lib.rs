@@ -13,7 +13,7 @@ pub mod native;
 use std::path::{Path, PathBuf};
 use steinitz_dual::format::{asdr_from_json, FormatError};
 use steinitz_exact::{Grid, SnapReport};
-use steinitz_io::{Format, MeshOut, Precision};
+use steinitz_io::{Format, MeshOut};
 use steinitz_solid::{build_solid, BuildOptions, BuildReport, Solid, SolidError, Soup};
 
 /// What kind of file a solid came from or goes to.
@@ -144,28 +144,12 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<Loaded, FileError> {
     }
     let raw = steinitz_io::read_mesh(path)?;
     let file_counts = (raw.positions.len(), raw.faces.len());
-    let faces: Vec<Vec<usize>> = raw
-        .faces
-        .iter()
-        .map(|f| f.iter().map(|&i| i as usize).collect())
-        .collect();
     let solid_err = |source| FileError::Solid {
         file: name(path),
         source,
     };
-    let (soup, snap) = Soup::from_f64(
-        &raw.positions,
-        faces,
-        raw.face_lines.clone(),
-        &raw.vertex_lines,
-        raw.precision == Precision::F32,
-        opts.grid.clone(),
-    )
-    .map_err(solid_err)?;
-    let (solid, report) = build_solid(&soup, &opts.build).map_err(|e| FileError::Solid {
-        file: name(path),
-        source: e,
-    })?;
+    let (soup, snap) = Soup::from_mesh(&raw, opts.grid.clone()).map_err(solid_err)?;
+    let (solid, report) = build_solid(&soup, &opts.build).map_err(solid_err)?;
     Ok(Loaded {
         solid,
         kind: Kind::Mesh(raw.format),

@@ -12,20 +12,7 @@ fn main() {
                 continue;
             }
         };
-        let faces = raw
-            .faces
-            .iter()
-            .map(|f| f.iter().map(|&i| i as usize).collect())
-            .collect();
-        let (soup, snap) = Soup::from_f64(
-            &raw.positions,
-            faces,
-            raw.face_lines.clone(),
-            &raw.vertex_lines,
-            false,
-            None,
-        )
-        .unwrap();
+        let (soup, snap) = Soup::from_mesh(&raw, None).unwrap();
         match build_solid(&soup, &BuildOptions::default()) {
             Ok((s, r)) => println!(
                 "{path}: V{} E{} F{} shells {} snapped {} planarized {:?} tri {} in {:?}",

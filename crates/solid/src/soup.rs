@@ -35,6 +35,28 @@ impl Soup {
         }
     }
 
+    /// The soup of a mesh as read from a file, made exact as
+    /// [`Soup::from_f64`] does (with the file's face and vertex lines for
+    /// error messages and its source precision).
+    pub fn from_mesh(
+        raw: &steinitz_io::RawMesh,
+        grid: Option<Grid>,
+    ) -> Result<(Soup, SnapReport), SolidError> {
+        let faces = raw
+            .faces
+            .iter()
+            .map(|f| f.iter().map(|&i| i as usize).collect())
+            .collect();
+        Soup::from_f64(
+            &raw.positions,
+            faces,
+            raw.face_lines.clone(),
+            &raw.vertex_lines,
+            raw.precision == steinitz_io::Precision::F32,
+            grid,
+        )
+    }
+
     /// The soup of floating-point file coordinates made exact: short
     /// decimals exactly, other values snapped to `grid` (by default a grid
     /// chosen from the bounding box; see [`steinitz_exact::decimal`]).

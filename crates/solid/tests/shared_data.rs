@@ -11,20 +11,7 @@ fn data_dir() -> PathBuf {
 
 fn load(path: &Path) -> (Solid, steinitz_solid::BuildReport) {
     let raw = steinitz_io::read_mesh(path).unwrap();
-    let faces = raw
-        .faces
-        .iter()
-        .map(|f| f.iter().map(|&i| i as usize).collect())
-        .collect();
-    let (soup, _) = Soup::from_f64(
-        &raw.positions,
-        faces,
-        raw.face_lines.clone(),
-        &raw.vertex_lines,
-        matches!(raw.precision, steinitz_io::Precision::F32),
-        None,
-    )
-    .unwrap();
+    let (soup, _) = Soup::from_mesh(&raw, None).unwrap();
     build_solid(&soup, &BuildOptions::default())
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
