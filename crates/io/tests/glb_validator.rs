@@ -4,8 +4,10 @@
 //! `npm install --prefix tools/node gltf-validator` from the repository
 //! root; without them this test fails and says so.
 
+mod glb_check;
+
+use glb_check::validate;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use steinitz_io::{glb_bytes, read_mesh, write_glb, write_mesh, Format, GlbMesh, MeshOut};
 
@@ -56,29 +58,6 @@ fn scratch() -> PathBuf {
     let dir = std::env::temp_dir().join(format!("steinitz-io-glb-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir
-}
-
-/// Runs the validator script; returns one JSON report per file.
-fn validate(files: &[&Path]) -> Vec<serde_json::Value> {
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/validate_glb.mjs");
-    let install =
-        "install it with `npm install --prefix tools/node gltf-validator` from the repository root";
-    let out = Command::new("node")
-        .arg(script)
-        .args(files)
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run node ({e}): install Node.js, then {install}"));
-    assert!(
-        out.status.success(),
-        "validator script failed ({}): {}\n{install}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
 }
 
 #[test]

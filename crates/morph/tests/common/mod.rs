@@ -3,7 +3,6 @@
 
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use steinitz_morph::{Along, Morph, Origin, Schedule, Shape, SurfacePoint};
 
@@ -301,25 +300,11 @@ pub fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-/// Runs the Khronos glTF validator (through the io crate's script) on the files.
+/// The Khronos glTF validator runner of the io crate's tests.
+#[path = "../../../io/tests/glb_check/mod.rs"]
+mod glb_check;
+/// Runs the Khronos glTF validator on the files (one JSON report each); a
+/// function, not a re-export, as not every test binary here uses it.
 pub fn validate_glb(files: &[&Path]) -> Vec<serde_json::Value> {
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../io/tests/validate_glb.mjs");
-    let install =
-        "install it with `npm install --prefix tools/node gltf-validator` from the repository root";
-    let out = Command::new("node")
-        .arg(script)
-        .args(files)
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run node ({e}): install Node.js, then {install}"));
-    assert!(
-        out.status.success(),
-        "validator script failed ({}): {}\n{install}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
+    glb_check::validate(files)
 }
