@@ -62,6 +62,22 @@ pub fn read_int(v: &Value, path: &str) -> Result<Int, FormatError> {
     }
 }
 
+/// A plane from a JSON array of its 4 integer coefficients `[A, B, C, D]`
+/// (`A x + B y + C z = D`, normalized by [`Plane::new`]); errors name `path`.
+pub fn read_plane(v: &Value, path: &str) -> Result<Plane, FormatError> {
+    let a = v
+        .as_array()
+        .filter(|a| a.len() == 4)
+        .ok_or_else(|| err(path, "expected 4 integers"))?;
+    let k: Vec<Int> = a
+        .iter()
+        .enumerate()
+        .map(|(j, x)| read_int(x, &format!("{path}[{j}]")))
+        .collect::<Result<_, _>>()?;
+    Plane::new(k[0].clone(), k[1].clone(), k[2].clone(), k[3].clone())
+        .ok_or_else(|| err(path, "zero normal"))
+}
+
 /// An exact rational from a JSON integer or a `"p/q"` / decimal string; errors name `path`.
 pub fn read_rat(v: &Value, path: &str) -> Result<Rational, FormatError> {
     match v {
@@ -174,17 +190,7 @@ fn read_nodes(v: &Value) -> Result<Vec<FcgNode>, FormatError> {
             let node = FcgNode::from_dual(dual, inside)
                 .ok_or_else(|| err(format!("{path}.dual"), "the dual point is the origin"))?;
             if let Some(p) = f.get("plane") {
-                let a = p
-                    .as_array()
-                    .filter(|a| a.len() == 4)
-                    .ok_or_else(|| err(format!("{path}.plane"), "expected 4 integers"))?;
-                let k: Vec<Int> = a
-                    .iter()
-                    .enumerate()
-                    .map(|(j, x)| read_int(x, &format!("{path}.plane[{j}]")))
-                    .collect::<Result<_, _>>()?;
-                let plane = Plane::new(k[0].clone(), k[1].clone(), k[2].clone(), k[3].clone())
-                    .ok_or_else(|| err(format!("{path}.plane"), "zero normal"))?;
+                let plane = read_plane(p, &format!("{path}.plane"))?;
                 if plane != node.plane {
                     return Err(err(
                         format!("{path}.plane"),

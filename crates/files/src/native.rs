@@ -1,9 +1,9 @@
 //! The native lossless JSON form of a solid (`docs/formats.md`).
 
 use serde_json::{json, Value};
-use steinitz_dual::format::{int_json, read_int, read_rat, FormatError};
+use steinitz_dual::format::{int_json, read_plane, read_rat, FormatError};
 use steinitz_exact::number::rational_to_string;
-use steinitz_exact::{Int, Plane, Point};
+use steinitz_exact::Point;
 use steinitz_solid::{Face, Solid};
 
 /// The `format` field of a native solid file.
@@ -67,18 +67,10 @@ pub fn solid_from_json(v: &Value) -> Result<Solid, FormatError> {
     let mut faces = Vec::with_capacity(fs.len());
     for (i, f) in fs.iter().enumerate() {
         let path = format!("faces[{i}]");
-        let pl = f
-            .get("plane")
-            .and_then(Value::as_array)
-            .filter(|a| a.len() == 4)
-            .ok_or_else(|| err(format!("{path}.plane"), "expected 4 integers"))?;
-        let k: Vec<Int> = pl
-            .iter()
-            .enumerate()
-            .map(|(j, x)| read_int(x, &format!("{path}.plane[{j}]")))
-            .collect::<Result<_, _>>()?;
-        let plane = Plane::new(k[0].clone(), k[1].clone(), k[2].clone(), k[3].clone())
-            .ok_or_else(|| err(format!("{path}.plane"), "zero normal"))?;
+        let plane = read_plane(
+            f.get("plane").unwrap_or(&Value::Null),
+            &format!("{path}.plane"),
+        )?;
         let loops_v = f
             .get("loops")
             .and_then(Value::as_array)
