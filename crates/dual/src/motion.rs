@@ -6,7 +6,7 @@
 //! therefore sends `P` to `P / (1 + P·t)`. Rotating the solid by an
 //! orthogonal matrix `R` about the origin rotates the dual points by `R`.
 
-use crate::fcg::{FcgNode, Sdr};
+use crate::fcg::{Fcg, FcgNode, Sdr};
 use crate::frame::DualError;
 use steinitz_exact::number::rational_to_string;
 use steinitz_exact::{Point, Rational};
@@ -41,6 +41,17 @@ fn node_moved(n: &FcgNode, delta: &[Rational; 3], face: usize) -> Result<FcgNode
 }
 
 impl Sdr {
+    /// This SDR's arcs with other nodes and origin (the old nodes are not copied).
+    fn with_nodes(&self, origin: [Rational; 3], nodes: Vec<FcgNode>) -> Sdr {
+        Sdr {
+            origin,
+            fcg: Fcg {
+                nodes,
+                arcs: self.fcg.arcs.clone(),
+            },
+        }
+    }
+
     /// The SDR of the same solid seen from a frame whose origin is moved by `delta`.
     pub fn with_origin_moved(&self, delta: &[Rational; 3]) -> Result<Sdr, DualError> {
         let nodes = self
@@ -51,9 +62,7 @@ impl Sdr {
             .map(|(f, n)| node_moved(n, delta, f))
             .collect::<Result<Vec<_>, _>>()?;
         let origin = [0, 1, 2].map(|i| &self.origin[i] + &delta[i]);
-        let mut fcg = self.fcg.clone();
-        fcg.nodes = nodes;
-        Ok(Sdr { origin, fcg })
+        Ok(self.with_nodes(origin, nodes))
     }
 
     /// The SDR of the solid moved by `t`, in the same frame: `P / (1 + P·t)`.
@@ -66,12 +75,7 @@ impl Sdr {
             .enumerate()
             .map(|(f, n)| node_moved(n, &minus, f))
             .collect::<Result<Vec<_>, _>>()?;
-        let mut fcg = self.fcg.clone();
-        fcg.nodes = nodes;
-        Ok(Sdr {
-            origin: self.origin.clone(),
-            fcg,
-        })
+        Ok(self.with_nodes(self.origin.clone(), nodes))
     }
 
     /// The SDR of the solid scaled by `s > 0` about the frame's origin: `P ↦ P / s`.
@@ -91,12 +95,7 @@ impl Sdr {
                     .expect("nonzero dual")
             })
             .collect();
-        let mut fcg = self.fcg.clone();
-        fcg.nodes = nodes;
-        Ok(Sdr {
-            origin: self.origin.clone(),
-            fcg,
-        })
+        Ok(self.with_nodes(self.origin.clone(), nodes))
     }
 
     /// The SDR of the solid rotated about the frame's origin by the exactly
@@ -117,12 +116,7 @@ impl Sdr {
                 FcgNode::from_dual(dual, n.origin_inside).expect("rotation keeps the dual nonzero")
             })
             .collect();
-        let mut fcg = self.fcg.clone();
-        fcg.nodes = nodes;
-        Ok(Sdr {
-            origin: self.origin.clone(),
-            fcg,
-        })
+        Ok(self.with_nodes(self.origin.clone(), nodes))
     }
 }
 

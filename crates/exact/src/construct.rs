@@ -43,21 +43,10 @@ fn plane_through_small(a: &Point, b: &Point, c: &Point) -> Option<Option<Plane>>
     let [ha, hb, hc] = [a, b, c].map(|p| small_ints(p.homogeneous_approx(), lim));
     let (ha, hb, hc) = (ha?, hb?, hc?);
     let [ha, hb, hc] = [ha, hb, hc].map(|h| h.map(i128::from));
-    if ha[3] == 1 && hb[3] == 1 && hc[3] == 1 {
-        let u = [hb[0] - ha[0], hb[1] - ha[1], hb[2] - ha[2]];
-        let v = [hc[0] - ha[0], hc[1] - ha[1], hc[2] - ha[2]];
-        let n = [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ];
-        let d = n[0] * ha[0] + n[1] * ha[1] + n[2] * ha[2];
-        return Some(Plane::from_i128(n[0], n[1], n[2], d));
-    }
     if ha[3] == hb[3] && hb[3] == hc[3] {
-        // one denominator w: with X = w·p the plane is (w n)·x = n·X_a for
-        // n = (X_b − X_a) × (X_c − X_a), a positive multiple of the
-        // minors' plane (same bounds as the integral case, w below 2^39)
+        // one denominator w (1 for integer points): with X = w·p the plane
+        // is (w n)·x = n·X_a for n = (X_b − X_a) × (X_c − X_a), a positive
+        // multiple of the minors' plane (w below 2^39)
         let w = ha[3];
         let u = [hb[0] - ha[0], hb[1] - ha[1], hb[2] - ha[2]];
         let v = [hc[0] - ha[0], hc[1] - ha[1], hc[2] - ha[2]];
