@@ -1,7 +1,6 @@
 //! Rebuilding a solid from its SDR alone (face planes and face graph) next
 //! to rebuilding it from its ASDR (with vertex colours), on the octahedral
-//! sphere of `8 n²` triangles (coordinates rounded to 6 decimals, read
-//! exactly), and the phases of the SDR rebuild that the ASDR does not need.
+//! sphere of `8 n²` triangles (6-decimal coordinates, read exactly), and the phases of the SDR rebuild that the ASDR does not need.
 //!
 //! Run: `cargo bench -p steinitz-dual --bench sdr_rebuild` (optional
 //! argument: `n`, default 354, about a million faces).
@@ -11,24 +10,14 @@ use steinitz_dual::canonical::canonical_form;
 use steinitz_dual::{Asdr, Sdr};
 use steinitz_graph::planarity::planar_embedding;
 use steinitz_graph::spqr::is_triconnected;
-use steinitz_solid::primitives::octahedral_sphere;
-use steinitz_solid::{build_solid, BuildOptions, Soup};
+use steinitz_solid::primitives::octahedral_sphere_solid;
 
 fn main() {
     let n = std::env::args()
         .skip(1)
         .find_map(|a| a.parse::<usize>().ok())
         .unwrap_or(354);
-    let (positions, faces) = octahedral_sphere(n);
-    let positions: Vec<[f64; 3]> = positions
-        .iter()
-        .map(|p| p.map(|c| (c * 1e6).round() / 1e6))
-        .collect();
-    let (nf, nv) = (faces.len(), positions.len());
-    let (soup, _) = Soup::from_f64(&positions, faces, vec![0; nf], &vec![0; nv], false, None)
-        .expect("exact coordinates");
-    let (solid, _) = build_solid(&soup, &BuildOptions::default()).expect("a valid solid");
-    drop(soup);
+    let solid = octahedral_sphere_solid(n);
     let sdr = Sdr::of_solid(&solid, None).expect("SDR");
     let asdr = Asdr::of_solid(&solid, Some(sdr.origin.clone())).expect("ASDR");
     println!(

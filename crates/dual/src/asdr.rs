@@ -317,20 +317,9 @@ pub fn identical(a: &Solid, b: &Solid) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use steinitz_solid::{build_solid, BuildOptions, Soup};
-    /// The octahedral sphere of `8 n²` triangles, built.
-    fn octasphere(n: usize) -> Solid {
-        let (positions, faces) = steinitz_solid::primitives::octahedral_sphere(n);
-        let lines = vec![0; faces.len()];
-        let soup = Soup::from_f64(&positions, faces, lines, &[], false, None)
-            .unwrap()
-            .0;
-        build_solid(&soup, &BuildOptions::default()).unwrap().0
-    }
-
     #[test]
     fn large_asdrs_do_not_depend_on_the_thread_count() {
-        let solid = octasphere(34);
+        let solid = steinitz_solid::primitives::octahedral_sphere_solid(34);
         assert!(solid.vertices().len() >= PAR_MIN && solid.faces().len() >= PAR_MIN);
         let asdrs: Vec<Asdr> = [1, 3]
             .iter()
@@ -357,7 +346,7 @@ mod tests {
 
     #[test]
     fn large_rebuilds_report_the_first_bad_vertex() {
-        let solid = octasphere(34);
+        let solid = steinitz_solid::primitives::octahedral_sphere_solid(34);
         let mut asdr = Asdr::of_solid(&solid, None).unwrap();
         // face 5000 gets the plane of a face far away: its vertices no
         // longer lie on all their faces

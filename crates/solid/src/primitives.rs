@@ -190,6 +190,18 @@ pub fn pyramid(n: usize, r: Rational, h: Rational) -> Result<Solid, PrimitiveErr
     from_soup(points, faces)
 }
 
+/// The [`octahedral_sphere`] of frequency `n` read as a file would be
+/// (its decimals exactly) and built into a solid.
+pub fn octahedral_sphere_solid(n: usize) -> Solid {
+    let (positions, faces) = octahedral_sphere(n);
+    let lines = vec![0; faces.len()];
+    let (soup, _) = Soup::from_f64(&positions, faces, lines, &[], false, None)
+        .expect("6-decimal coordinates are exact");
+    build_solid(&soup, &BuildOptions::default())
+        .expect("the octahedral sphere is a closed surface")
+        .0
+}
+
 /// The octahedral sphere of frequency `n`: the points `(i, j, k)/|(i, j, k)|`
 /// for integers with `|i| + |j| + |k| = n`, rounded to 6 decimals, and the
 /// `8 n²` triangles of the octahedron's subdivided faces, oriented outward:

@@ -537,20 +537,10 @@ fn half_edges(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{build_solid, BuildOptions, Soup};
-    /// The octahedral sphere of 8 · 34² = 9248 triangles (above the parallel threshold).
-    fn big_solid() -> Solid {
-        let (positions, faces) = crate::primitives::octahedral_sphere(34);
-        let lines = vec![0; faces.len()];
-        let soup = Soup::from_f64(&positions, faces, lines, &[], false, None)
-            .unwrap()
-            .0;
-        build_solid(&soup, &BuildOptions::default()).unwrap().0
-    }
-
     #[test]
     fn from_faces_rebuilds_and_reports_the_first_bad_face() {
-        let solid = big_solid();
+        // 8 · 34² = 9248 triangles: above the parallel threshold
+        let solid = crate::primitives::octahedral_sphere_solid(34);
         assert!(solid.faces().len() >= PAR_MIN);
         let again = Solid::from_faces(solid.vertices().to_vec(), solid.faces().to_vec()).unwrap();
         assert_eq!(again.edges(), solid.edges());
