@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
 use steinitz_io::{write_glb, Format, GlbMesh, MeshOut};
+use steinitz_render::vecmath::{cross, norm, sub};
 use steinitz_render::{render_png, RenderFace, RenderMesh, View};
 
 use crate::error::MorphError;
@@ -20,22 +21,6 @@ fn picture_error(path: &Path, reason: impl ToString) -> MorphError {
         path: path.to_path_buf(),
         reason: reason.to_string(),
     }
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn norm(a: [f64; 3]) -> f64 {
-    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
 }
 
 fn unit(a: [f64; 3]) -> [f64; 3] {

@@ -47,7 +47,7 @@ mod raster;
 pub mod samples;
 mod solid;
 mod triangulate;
-mod vecmath;
+pub mod vecmath;
 mod view;
 
 pub use error::RenderError;

@@ -1,17 +1,17 @@
 //! Tiny 3-vector helpers on `[f64; 3]` (display geometry only).
 
 /// `a - b`.
-pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// Dot product.
-pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Cross product.
-pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -20,12 +20,12 @@ pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 /// Euclidean length.
-pub(crate) fn norm(a: [f64; 3]) -> f64 {
+pub fn norm(a: [f64; 3]) -> f64 {
     dot(a, a).sqrt()
 }
 
 /// `a / |a|`, or `None` for a (near) zero or non-finite vector.
-pub(crate) fn normalize(a: [f64; 3]) -> Option<[f64; 3]> {
+pub fn normalize(a: [f64; 3]) -> Option<[f64; 3]> {
     let n = norm(a);
     if n.is_finite() && n > 1e-300 {
         Some([a[0] / n, a[1] / n, a[2] / n])
@@ -35,7 +35,7 @@ pub(crate) fn normalize(a: [f64; 3]) -> Option<[f64; 3]> {
 }
 
 /// Newell's normal of a closed polygon (twice the vector area); robust for non-convex loops.
-pub(crate) fn newell_normal(points: impl Iterator<Item = [f64; 3]> + Clone) -> [f64; 3] {
+pub fn newell_normal(points: impl Iterator<Item = [f64; 3]> + Clone) -> [f64; 3] {
     let mut n = [0.0; 3];
     let first = points.clone().next();
     let mut iter = points.peekable();
