@@ -72,7 +72,7 @@ fn dfs_relabelled(n: usize, edges: &[(usize, usize)]) -> Vec<(usize, usize)> {
         next += 1;
         stack.push((s, 0));
         while let Some((u, i)) = stack.last_mut() {
-            let Some(&a) = g.incident(*u).get(*i) else {
+            let Some(a) = g.incident(*u).nth(*i) else {
                 stack.pop();
                 continue;
             };
@@ -151,18 +151,20 @@ try:
     import networkx as nx
 except ImportError:
     print("MISSING"); sys.exit(0)
-tp = tb = 0.0
+tp = tb = tg = 0.0
 for line in open(sys.argv[1]):
     t = list(map(int, line.split()))
+    tc = time.perf_counter()
     g = nx.Graph(); g.add_nodes_from(range(t[0])); g.add_edges_from(zip(t[2::2], t[3::2]))
     t0 = time.perf_counter(); nx.check_planarity(g); t1 = time.perf_counter()
     list(nx.biconnected_components(g)); t2 = time.perf_counter()
-    tp += t1 - t0; tb += t2 - t1
-print(tp, tb)
+    tp += t1 - t0; tb += t2 - t1; tg += t0 - tc
+print(tp, tb, tg)
 "#;
 
-/// networkx (check_planarity, biconnected_components) seconds summed over the file's graphs.
-fn networkx_times(path: &Path) -> Option<(f64, f64)> {
+/// networkx seconds summed over the file's graphs: check_planarity,
+/// biconnected_components, and building the graph from its edge list.
+fn networkx_times(path: &Path) -> Option<(f64, f64, f64)> {
     let out = Command::new("python3")
         .arg("-c")
         .arg(NX_SCRIPT)
@@ -174,7 +176,7 @@ fn networkx_times(path: &Path) -> Option<(f64, f64)> {
         .split_whitespace()
         .filter_map(|x| x.parse().ok())
         .collect();
-    (t.len() == 2).then(|| (t[0], t[1]))
+    (t.len() == 3).then(|| (t[0], t[1], t[2]))
 }
 
 fn planarg_bin() -> Option<&'static str> {
@@ -320,7 +322,14 @@ fn main() {
     let mut per_edge: Vec<(usize, [Option<f64>; 7])> = Vec::new();
     for &m_target in &sizes {
         let (n, edges) = planar_with_edges(m_target, &mut rng);
-        let g = Graph::from_arcs(n, edges.iter().copied());
+        // Building the graph from the arc list, with the flat adjacency the
+        // searches read (kept by the graph, as networkx keeps its adjacency
+        // dicts): timed apart, like networkx's graph construction.
+        let (t_build, g) = best_of(3, || {
+            let g = Graph::from_arcs(n, edges.iter().copied());
+            g.degree(0);
+            g
+        });
         let m = g.arc_count();
         let reps = if m <= 20_000 {
             10
@@ -371,7 +380,7 @@ fn main() {
             t.as_secs_f64()
         };
         let (nx_s, nx_ratio) = match nx {
-            Some((p, _)) => (ms(p), format!("{:7.0}x", p / t_emb.as_secs_f64())),
+            Some((p, ..)) => (ms(p), format!("{:7.0}x", p / t_emb.as_secs_f64())),
             None => ("n/a".into(), "n/a".into()),
         };
         let (pg_s, pg_ratio) = match pg {
@@ -396,14 +405,23 @@ fn main() {
             pgp_s,
             pg_ratio
         );
-        if let Some((_, b)) = nx {
+        if let Some((_, b, build)) = nx {
             println!(
-                "{:>9}   networkx biconnected_components {} vs ours {} ({:.0}x); {} blocks",
+                "{:>9}   networkx biconnected_components {} vs ours {} ({:.0}x); {} blocks; \
+                 graph construction from the edge list: networkx {}, ours {}",
                 "",
                 ms(b),
                 ms(t_bic.as_secs_f64()),
                 b / t_bic.as_secs_f64(),
-                blocks.len()
+                blocks.len(),
+                ms(build),
+                ms(t_build.as_secs_f64())
+            );
+        } else {
+            println!(
+                "{:>9}   ours: graph construction from the arc list {}",
+                "",
+                ms(t_build.as_secs_f64())
             );
         }
         let ns = |secs: f64| secs * 1e9 / m as f64;

@@ -13,6 +13,7 @@
 
 use crate::cache::prefetch;
 use crate::graph::{ArcId, Graph, NodeId};
+use crate::scratch;
 
 const NONE: usize = usize::MAX;
 /// "No node / arc / block" in the `u32` arrays of the search.
@@ -43,37 +44,6 @@ struct Search {
     disc: Vec<u32>,
 }
 
-/// Adjacency of the loop-free part of `g` as one flat array of
-/// `(neighbour, arc)` pairs, node by node in insertion order, built from the
-/// arc list in two sequential passes (no per-node allocation, `u32` wide so
-/// that the search touches half the memory).
-fn flat_adjacency(g: &Graph) -> (Vec<u32>, Vec<(u32, u32)>) {
-    let n = g.node_count();
-    let mut start = vec![0u32; n + 1];
-    for a in g.arcs() {
-        let [u, v] = a.ends;
-        if u != v {
-            start[u + 1] += 1;
-            start[v + 1] += 1;
-        }
-    }
-    for v in 0..n {
-        start[v + 1] += start[v];
-    }
-    let mut fill: Vec<u32> = start[..n].to_vec();
-    let mut adj = vec![(0u32, 0u32); start[n] as usize];
-    for (id, a) in g.arcs().iter().enumerate() {
-        let [u, v] = a.ends;
-        if u != v {
-            adj[fill[u] as usize] = (v as u32, id as u32);
-            fill[u] += 1;
-            adj[fill[v] as usize] = (u as u32, id as u32);
-            fill[v] += 1;
-        }
-    }
-    (start, adj)
-}
-
 /// What the search needs of a node, together so that visiting a node in a
 /// random order costs one cache miss.
 #[derive(Clone, Copy)]
@@ -94,7 +64,8 @@ struct NodeRecord {
 fn search(g: &Graph, want_blocks: bool) -> Search {
     let n = g.node_count();
     let m = g.arc_count();
-    let (start, adj) = flat_adjacency(g);
+    let flat = g.adjacency();
+    let (start, adj) = (&flat.start, &flat.entries);
     let mut rec: Vec<NodeRecord> = (0..n)
         .map(|v| NodeRecord {
             start: start[v],
@@ -103,18 +74,14 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
             low: 0,
         })
         .collect();
-    drop(start);
     let mut is_cut = vec![false; n];
     // block_of[a]: index (in discovery order) of the block of arc a
-    let mut block_of = if want_blocks {
-        vec![NIL; m]
-    } else {
-        Vec::new()
-    };
+    let mut block_of = scratch::take(if want_blocks { m } else { 0 }, NIL);
     let mut block_count = 0u32;
-    let mut arc_stack: Vec<u32> = Vec::new();
+    let mut arc_stack = scratch::take(m, 0);
+    arc_stack.clear();
     // Frame: node, arc to the parent (NIL at a root), next and end adjacency index.
-    let mut frames: Vec<(u32, u32, u32, u32)> = Vec::new();
+    let mut frames: Vec<(u32, u32, u32, u32)> = Vec::with_capacity(n);
     let mut time = 0u32;
     for root in 0..n {
         if rec[root].disc != NIL {
@@ -130,7 +97,8 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
             if idx < end {
                 frame.2 += 1;
                 let (w, a) = adj[idx as usize];
-                if a == parent_arc {
+                if a == parent_arc || w == v {
+                    // the tree arc just come down, or a self-loop (in no block)
                     continue;
                 }
                 let wr = &mut rec[w as usize];
@@ -191,6 +159,8 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
     } else {
         Vec::new()
     };
+    scratch::give(block_of);
+    scratch::give(arc_stack);
     let disc = rec.iter().map(|r| r.disc).collect();
     Search {
         blocks,

@@ -1,5 +1,7 @@
 //! The undirected multigraph that every algorithm of this crate works on.
 
+use std::sync::OnceLock;
+
 /// Index of a node; nodes are numbered `0..graph.node_count()` and never renumbered.
 pub type NodeId = usize;
 /// Index of an arc; arcs are numbered `0..graph.arc_count()` in insertion order and never renumbered.
@@ -26,20 +28,90 @@ impl Arc {
 /// An undirected multigraph: parallel arcs and self-loops are allowed and kept
 /// apart, each with its own stable [`ArcId`].
 ///
-/// Invariant: `adjacency[n]` lists, in insertion order, every arc incident to
-/// `n` (a self-loop is listed twice).
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+/// Invariants: every arc names nodes `< node_count`, and both counts fit in
+/// `u32` (the searches index with `u32`; a graph with 2³² arc ends would not
+/// fit in memory anyway). The adjacency, once built, lists for each node in
+/// insertion order every incident arc (a self-loop twice) with the node at
+/// its other end; it is built on the first query and dropped by any change.
+#[derive(Clone, Default)]
 pub struct Graph {
+    node_count: usize,
     arcs: Vec<Arc>,
-    adjacency: Vec<Vec<ArcId>>,
+    adjacency: OnceLock<Adjacency>,
+}
+
+/// The incidences of all nodes as one flat array (compressed sparse rows):
+/// what the linear-time searches read, in `u32` so that they touch half the
+/// memory.
+#[derive(Clone, Debug)]
+pub(crate) struct Adjacency {
+    /// `start[v]..start[v + 1]` is node `v`'s range in `entries`.
+    pub(crate) start: Vec<u32>,
+    /// `(neighbour, arc)` for every arc end.
+    pub(crate) entries: Vec<(u32, u32)>,
+}
+
+impl Adjacency {
+    /// Two sequential passes over the arc list: count, then place.
+    fn of(node_count: usize, arcs: &[Arc]) -> Adjacency {
+        let mut start = vec![0u32; node_count + 1];
+        for a in arcs {
+            start[a.ends[0] + 1] += 1;
+            start[a.ends[1] + 1] += 1;
+        }
+        for v in 0..node_count {
+            start[v + 1] += start[v];
+        }
+        let mut fill: Vec<u32> = start[..node_count].to_vec();
+        let mut entries = vec![(0u32, 0u32); start[node_count] as usize];
+        for (id, a) in arcs.iter().enumerate() {
+            let [u, v] = a.ends;
+            entries[fill[u] as usize] = (v as u32, id as u32);
+            fill[u] += 1;
+            entries[fill[v] as usize] = (u as u32, id as u32);
+            fill[v] += 1;
+        }
+        Adjacency { start, entries }
+    }
+
+    /// Node `v`'s `(neighbour, arc)` entries.
+    pub(crate) fn of_node(&self, v: NodeId) -> &[(u32, u32)] {
+        &self.entries[self.start[v] as usize..self.start[v + 1] as usize]
+    }
+}
+
+impl PartialEq for Graph {
+    /// Same node count and the same arcs with the same ids.
+    fn eq(&self, other: &Self) -> bool {
+        self.node_count == other.node_count && self.arcs == other.arcs
+    }
+}
+
+impl Eq for Graph {}
+
+impl std::fmt::Debug for Graph {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Graph")
+            .field("node_count", &self.node_count)
+            .field("arcs", &self.arcs)
+            .finish()
+    }
 }
 
 impl Graph {
     /// A graph with `n` nodes and no arcs.
+    ///
+    /// # Panics
+    /// If `n` does not fit in `u32`.
     pub fn new(n: usize) -> Self {
+        assert!(
+            u32::try_from(n).is_ok(),
+            "{n} nodes: at most 2^32 - 1 are supported"
+        );
         Graph {
+            node_count: n,
             arcs: Vec::new(),
-            adjacency: vec![Vec::new(); n],
+            adjacency: OnceLock::new(),
         }
     }
 
@@ -57,8 +129,13 @@ impl Graph {
 
     /// Adds a node and returns its id.
     pub fn add_node(&mut self) -> NodeId {
-        self.adjacency.push(Vec::new());
-        self.adjacency.len() - 1
+        assert!(
+            u32::try_from(self.node_count + 1).is_ok(),
+            "at most 2^32 - 1 nodes are supported"
+        );
+        self.adjacency.take();
+        self.node_count += 1;
+        self.node_count - 1
     }
 
     /// Adds an arc between `u` and `v` and returns its id.
@@ -67,20 +144,22 @@ impl Graph {
     /// If `u` or `v` is not a node of the graph.
     pub fn add_arc(&mut self, u: NodeId, v: NodeId) -> ArcId {
         assert!(
-            u < self.adjacency.len() && v < self.adjacency.len(),
+            u < self.node_count && v < self.node_count,
             "arc ({u}, {v}) names a node outside 0..{}",
-            self.adjacency.len()
+            self.node_count
         );
-        let id = self.arcs.len();
+        assert!(
+            u32::try_from(2 * (self.arcs.len() + 1)).is_ok(),
+            "at most 2^31 - 1 arcs are supported"
+        );
+        self.adjacency.take();
         self.arcs.push(Arc { ends: [u, v] });
-        self.adjacency[u].push(id);
-        self.adjacency[v].push(id);
-        id
+        self.arcs.len() - 1
     }
 
     /// Number of nodes.
     pub fn node_count(&self) -> usize {
-        self.adjacency.len()
+        self.node_count
     }
 
     /// Number of arcs, parallel arcs counted separately.
@@ -98,34 +177,48 @@ impl Graph {
         &self.arcs
     }
 
+    /// The flat adjacency, built on first use (`O(n + m)`).
+    pub(crate) fn adjacency(&self) -> &Adjacency {
+        self.adjacency
+            .get_or_init(|| Adjacency::of(self.node_count, &self.arcs))
+    }
+
     /// The arcs incident to `n`, in insertion order (self-loops twice).
-    pub fn incident(&self, n: NodeId) -> &[ArcId] {
-        &self.adjacency[n]
+    pub fn incident(
+        &self,
+        n: NodeId,
+    ) -> impl ExactSizeIterator<Item = ArcId> + DoubleEndedIterator + Clone + '_ {
+        self.adjacency().of_node(n).iter().map(|&(_, a)| a as ArcId)
     }
 
     /// Number of arc ends at `n` (a self-loop counts twice).
     pub fn degree(&self, n: NodeId) -> usize {
-        self.adjacency[n].len()
+        self.adjacency().of_node(n).len()
     }
 
-    /// The neighbours of `n`, one entry per incident arc end.
-    pub fn neighbours(&self, n: NodeId) -> impl Iterator<Item = NodeId> + '_ {
-        self.adjacency[n]
+    /// The neighbours of `n`, one entry per incident arc end (in the order
+    /// of [`Graph::incident`]).
+    pub fn neighbours(
+        &self,
+        n: NodeId,
+    ) -> impl ExactSizeIterator<Item = NodeId> + DoubleEndedIterator + Clone + '_ {
+        self.adjacency()
+            .of_node(n)
             .iter()
-            .map(move |&a| self.arcs[a].other(n))
+            .map(|&(w, _)| w as NodeId)
     }
 
     /// True when the graph has no self-loops and no parallel arcs. `O(n + m)`.
     pub fn is_simple(&self) -> bool {
         // last[w] == u: some arc of u already reached w
-        let mut last = vec![usize::MAX; self.node_count()];
-        for (u, incident) in self.adjacency.iter().enumerate() {
-            for &a in incident {
-                let w = self.arcs[a].other(u);
-                if w == u || last[w] == u {
+        let mut last = vec![u32::MAX; self.node_count()];
+        let adjacency = self.adjacency();
+        for u in 0..self.node_count() {
+            for &(w, _) in adjacency.of_node(u) {
+                if w as usize == u || last[w as usize] == u as u32 {
                     return false;
                 }
-                last[w] = u;
+                last[w as usize] = u as u32;
             }
         }
         true
@@ -195,5 +288,20 @@ mod tests {
         assert!(s.is_simple());
         assert!(g.is_connected());
         assert!(!Graph::new(2).is_connected());
+    }
+
+    #[test]
+    fn adjacency_follows_changes_and_is_not_part_of_equality() {
+        let mut g = Graph::from_arcs(3, [(0, 1), (2, 2), (1, 2)]);
+        let fresh = g.clone();
+        assert_eq!(g.incident(2).collect::<Vec<_>>(), vec![1, 1, 2]);
+        assert_eq!(g.neighbours(2).collect::<Vec<_>>(), vec![2, 2, 1]);
+        assert_eq!(g, fresh, "building the adjacency does not change the graph");
+        let a = g.add_arc(2, 0);
+        assert_eq!(g.incident(2).collect::<Vec<_>>(), vec![1, 1, 2, a]);
+        assert_eq!(g.degree(0), 2);
+        let v = g.add_node();
+        assert_eq!((v, g.degree(v), g.node_count()), (3, 0, 4));
+        assert_ne!(g, fresh);
     }
 }

@@ -70,8 +70,6 @@ pub fn block_count_bf(g: &Graph) -> usize {
     for x in 0..g.node_count() {
         let inc: Vec<usize> = g
             .incident(x)
-            .iter()
-            .copied()
             .filter(|&a| g.arc(a).ends[0] != g.arc(a).ends[1])
             .collect();
         for i in 0..inc.len() {
