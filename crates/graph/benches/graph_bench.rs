@@ -336,8 +336,9 @@ fn main() {
         } else if m <= 200_000 {
             5
         } else {
-            // best of 3, not 1: a single run on a shared machine is mostly noise
-            3
+            // best of 5, not 1: on a shared machine single runs at this size
+            // vary by half (memory bound: other tenants' traffic slows it)
+            5
         };
         let (t_test, planar) = best_of(reps, || is_planar(&g));
         assert!(planar);
