@@ -16,9 +16,12 @@ use std::fmt;
 pub const MAP_CANON_ARC_LIMIT: usize = 100_000;
 /// Largest node count for which the report tries the general canonical form.
 pub const GRAPH_CANON_NODE_LIMIT: usize = 2_000;
-/// Largest arc count for which a Kuratowski subgraph is extracted
-/// (O(k log m) planarity tests).
-pub const KURATOWSKI_ARC_LIMIT: usize = 20_000;
+/// Largest arc count for which a Kuratowski subgraph is extracted (by
+/// deletion, a few dozen planarity tests on the whole graph and more on
+/// shrinking parts: about 2 s for a random planar graph of 1M arcs plus 3
+/// crossing arcs, 12 s for a 700 × 700 grid whose certificate must run
+/// along its border; `cargo bench -p steinitz-graph --bench kuratowski_bench`).
+pub const KURATOWSKI_ARC_LIMIT: usize = 1 << 20;
 
 /// Counts of the SPQR trees of all blocks together.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
