@@ -44,14 +44,17 @@ struct Search {
     disc: Vec<u32>,
 }
 
-/// What the search needs of a node, together so that visiting a node in a
-/// random order costs one cache miss.
-#[derive(Clone, Copy)]
-struct NodeRecord {
-    /// Its adjacency range in the flat array.
-    start: u32,
+/// A node on the search's path from the root: what the search reads and
+/// updates of it while it is there, kept in the frame so that it stays in
+/// the cache (only the discovery times are looked up at random).
+struct Frame {
+    node: u32,
+    /// The tree arc from its parent (`NIL` at a root).
+    parent_arc: u32,
+    /// Next and end of its range of adjacency entries.
+    next: u32,
     end: u32,
-    /// Discovery time (`NIL` until discovered) and lowpoint.
+    /// Its discovery time and lowpoint.
     disc: u32,
     low: u32,
 }
@@ -66,78 +69,79 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
     let m = g.arc_count();
     let flat = g.adjacency();
     let (start, adj) = (&flat.start, &flat.entries);
-    let mut rec: Vec<NodeRecord> = (0..n)
-        .map(|v| NodeRecord {
-            start: start[v],
-            end: start[v + 1],
-            disc: NIL,
-            low: 0,
-        })
-        .collect();
+    // discovery time of every node, NIL until discovered
+    let mut disc = vec![NIL; n];
     let mut is_cut = vec![false; n];
     // block_of[a]: index (in discovery order) of the block of arc a
     let mut block_of = scratch::take(if want_blocks { m } else { 0 }, NIL);
     let mut block_count = 0u32;
     let mut arc_stack = scratch::take(m, 0);
     arc_stack.clear();
-    // Frame: node, arc to the parent (NIL at a root), next and end adjacency index.
-    let mut frames: Vec<(u32, u32, u32, u32)> = Vec::with_capacity(n);
+    let mut frames: Vec<Frame> = Vec::with_capacity(n);
     let mut time = 0u32;
     for root in 0..n {
-        if rec[root].disc != NIL {
+        if disc[root] != NIL {
             continue;
         }
-        rec[root].disc = time;
-        rec[root].low = time;
-        time += 1;
+        disc[root] = time;
         let mut root_children = 0usize;
-        frames.push((root as u32, NIL, rec[root].start, rec[root].end));
+        frames.push(Frame {
+            node: root as u32,
+            parent_arc: NIL,
+            next: start[root],
+            end: start[root + 1],
+            disc: time,
+            low: time,
+        });
+        time += 1;
         while let Some(frame) = frames.last_mut() {
-            let (v, parent_arc, idx, end) = *frame;
-            if idx < end {
-                frame.2 += 1;
-                let (w, a) = adj[idx as usize];
-                if a == parent_arc || w == v {
+            if frame.next < frame.end {
+                let e = adj[frame.next as usize];
+                frame.next += 1;
+                if e.arc == frame.parent_arc || e.neighbour == frame.node {
                     // the tree arc just come down, or a self-loop (in no block)
                     continue;
                 }
-                let wr = &mut rec[w as usize];
-                let dw = wr.disc;
+                let w = e.neighbour as usize;
+                let dw = disc[w];
                 if dw == NIL {
-                    wr.disc = time;
-                    wr.low = time;
-                    let (ws, we) = (wr.start, wr.end);
-                    time += 1;
-                    arc_stack.push(a);
-                    if v as usize == root {
+                    disc[w] = time;
+                    arc_stack.push(e.arc);
+                    if frame.node as usize == root {
                         root_children += 1;
                     }
-                    // w's neighbours are read next: fetch their records together
-                    for &(x, _) in &adj[ws as usize..we as usize] {
-                        prefetch(&rec[x as usize]);
+                    // w's entries are read next, and where they lead: start
+                    // fetching the neighbours' entries and discovery times
+                    for x in &adj[e.neighbour_start as usize..e.neighbour_end as usize] {
+                        prefetch(&adj[x.neighbour_start as usize]);
+                        prefetch(&disc[x.neighbour as usize]);
                     }
-                    frames.push((w, a, ws, we));
-                } else {
-                    let vr = &mut rec[v as usize];
-                    if dw < vr.disc {
-                        // Back arc to an ancestor (or a parallel arc to the parent).
-                        arc_stack.push(a);
-                        vr.low = vr.low.min(dw);
-                    }
+                    frames.push(Frame {
+                        node: e.neighbour,
+                        parent_arc: e.arc,
+                        next: e.neighbour_start,
+                        end: e.neighbour_end,
+                        disc: time,
+                        low: time,
+                    });
+                    time += 1;
+                } else if dw < frame.disc {
+                    // Back arc to an ancestor (or a parallel arc to the parent).
+                    arc_stack.push(e.arc);
+                    frame.low = frame.low.min(dw);
                 }
                 continue;
             }
-            frames.pop();
-            let Some(&(p, ..)) = frames.last() else {
+            let Frame {
+                parent_arc, low, ..
+            } = frames.pop().expect("the loop saw a frame");
+            let Some(parent) = frames.last_mut() else {
                 continue;
             };
-            let (p, v) = (p as usize, v as usize);
-            let low_v = rec[v].low;
-            let pr = &mut rec[p];
-            pr.low = pr.low.min(low_v);
-            if low_v >= pr.disc {
-                if p != root {
-                    is_cut[p] = true;
+            parent.low = parent.low.min(low);
+            if low >= parent.disc {
+                if parent.node as usize != root {
+                    is_cut[parent.node as usize] = true;
                 }
                 while let Some(a) = arc_stack.pop() {
                     if want_blocks {
@@ -161,7 +165,6 @@ fn search(g: &Graph, want_blocks: bool) -> Search {
     };
     scratch::give(block_of);
     scratch::give(arc_stack);
-    let disc = rec.iter().map(|r| r.disc).collect();
     Search {
         blocks,
         is_cut,

@@ -342,8 +342,8 @@ fn shorten_paths(g: &Graph, paths: &mut [BranchPath]) {
         'search: while head < reached.len() {
             let v = reached[head] as usize;
             head += 1;
-            for &(w, arc) in adjacency.of_node(v) {
-                let w = w as usize;
+            for e in adjacency.of_node(v) {
+                let (w, arc) = (e.neighbour as usize, e.arc);
                 if used[w] || parent[w].0 != u32::MAX {
                     continue;
                 }
