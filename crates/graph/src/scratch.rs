@@ -11,6 +11,11 @@
 
 use std::cell::RefCell;
 
+/// Buffers below this many elements (64 KiB) are neither kept nor looked
+/// for: the allocator serves them from memory already mapped, and for the
+/// many small graphs of a plantri file the pool's bookkeeping cost a third
+/// of the planarity test.
+const MIN_KEPT: usize = 1 << 14;
 /// Most buffers kept per thread.
 const MAX_BUFFERS: usize = 48;
 /// Most `u32` elements kept per thread (256 MiB).
@@ -23,6 +28,9 @@ thread_local! {
 /// An empty vector with room for `cap` elements: a kept buffer when one is
 /// large enough (the smallest such), else newly allocated.
 fn take_empty(cap: usize) -> Vec<u32> {
+    if cap < MIN_KEPT {
+        return Vec::with_capacity(cap);
+    }
     let kept = POOL.with(|p| {
         let mut p = p.borrow_mut();
         let best = p
@@ -59,7 +67,7 @@ pub(crate) fn take_from(items: impl ExactSizeIterator<Item = u32>) -> Vec<u32> {
 /// Gives a buffer back for later [`take`]s on this thread (dropped instead
 /// when the pool is full; a smaller kept buffer may make room for it).
 pub(crate) fn give(v: Vec<u32>) {
-    if v.capacity() == 0 {
+    if v.capacity() < MIN_KEPT {
         return;
     }
     POOL.with(|p| {
@@ -83,13 +91,13 @@ mod tests {
 
     #[test]
     fn buffers_come_back_filled_as_asked() {
-        let mut a = take(1000, 7);
-        assert!(a.iter().all(|&x| x == 7) && a.len() == 1000);
+        let mut a = take(MIN_KEPT + 1000, 7);
+        assert!(a.iter().all(|&x| x == 7) && a.len() == MIN_KEPT + 1000);
         a[3] = 1;
         let cap = a.capacity();
         give(a);
-        let b = take(500, 9);
-        assert_eq!(b.len(), 500);
+        let b = take(MIN_KEPT + 500, 9);
+        assert_eq!(b.len(), MIN_KEPT + 500);
         assert!(b.iter().all(|&x| x == 9));
         assert_eq!(b.capacity(), cap, "the kept buffer is reused");
         let c = take_from([1u32, 2, 3].into_iter());
