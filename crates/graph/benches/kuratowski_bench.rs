@@ -8,33 +8,13 @@
 #[path = "../tests/planarity_common/mod.rs"]
 mod planarity_common;
 
-use planarity_common::{random_triangulation, Rng};
+use planarity_common::{grid_with_corner_chords, random_triangulation, subdivided_kuratowski, Rng};
 use std::time::Instant;
 use steinitz_graph::formats::read_graphs;
 use steinitz_graph::planarity::{is_planar, planarity, verify_kuratowski, Planarity};
 use steinitz_graph::Graph;
 
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
-
-/// A `w × h` grid with the two diagonals of the outer square added as
-/// chords: non-planar, and its only Kuratowski subgraphs run along the grid.
-fn grid_with_corner_chords(w: usize, h: usize) -> Graph {
-    let id = |x: usize, y: usize| y * w + x;
-    let mut arcs = Vec::new();
-    for y in 0..h {
-        for x in 0..w {
-            if x + 1 < w {
-                arcs.push((id(x, y), id(x + 1, y)));
-            }
-            if y + 1 < h {
-                arcs.push((id(x, y), id(x, y + 1)));
-            }
-        }
-    }
-    arcs.push((id(0, 0), id(w - 1, h - 1)));
-    arcs.push((id(w - 1, 0), id(0, h - 1)));
-    Graph::from_arcs(w * h, arcs)
-}
 
 /// A random planar graph with about `m` edges plus `extra` random edges.
 fn planar_plus(m: usize, extra: usize, rng: &mut Rng) -> Graph {
@@ -51,28 +31,9 @@ fn planar_plus(m: usize, extra: usize, rng: &mut Rng) -> Graph {
     Graph::from_arcs(n, arcs)
 }
 
-/// K5 or K3,3 with every edge subdivided into a path of `len` arcs.
-fn subdivided(k5: bool, len: usize) -> Graph {
-    let pairs: Vec<(usize, usize)> = if k5 {
-        (0..5)
-            .flat_map(|u| (u + 1..5).map(move |v| (u, v)))
-            .collect()
-    } else {
-        (0..3).flat_map(|u| (3..6).map(move |v| (u, v))).collect()
-    };
-    let branch = if k5 { 5 } else { 6 };
-    let mut arcs = Vec::new();
-    let mut next = branch;
-    for (u, v) in pairs {
-        let mut prev = u;
-        for _ in 1..len {
-            arcs.push((prev, next));
-            prev = next;
-            next += 1;
-        }
-        arcs.push((prev, v));
-    }
-    Graph::from_arcs(next, arcs)
+/// A graph from a `(node count, edges)` pair.
+fn graph((n, edges): (usize, Vec<(usize, usize)>)) -> Graph {
+    Graph::from_arcs(n, edges)
 }
 
 fn run(name: &str, g: &Graph) {
@@ -128,15 +89,21 @@ fn main() {
         }
         Err(e) => println!("shared data not found ({e}); skipped"),
     }
-    run("K5, edges subdivided 2000×", &subdivided(true, 2000));
-    run("K3,3, edges subdivided 2000×", &subdivided(false, 2000));
+    run(
+        "K5, edges subdivided 2000×",
+        &graph(subdivided_kuratowski(true, 2000)),
+    );
+    run(
+        "K3,3, edges subdivided 2000×",
+        &graph(subdivided_kuratowski(false, 2000)),
+    );
     run(
         "grid 100×100 + corner chords",
-        &grid_with_corner_chords(100, 100),
+        &graph(grid_with_corner_chords(100, 100)),
     );
     run(
         "grid 300×300 + corner chords",
-        &grid_with_corner_chords(300, 300),
+        &graph(grid_with_corner_chords(300, 300)),
     );
     let mut rng = Rng(0x6b75_7261_746f_7773);
     run(
@@ -154,7 +121,7 @@ fn main() {
         );
         run(
             "grid 700×700 + corner chords",
-            &grid_with_corner_chords(700, 700),
+            &graph(grid_with_corner_chords(700, 700)),
         );
     }
 }

@@ -94,3 +94,49 @@ pub fn edge_line(n: usize, edges: &[(usize, usize)]) -> String {
     }
     s
 }
+
+/// A `w × h` grid with both diagonals of its outer square added as chords,
+/// which cross outside: non-planar from 3 × 3 on (2 × 2 gives K4), and every
+/// Kuratowski subgraph uses both chords and runs along the grid.
+/// `(node count, edges)`.
+pub fn grid_with_corner_chords(w: usize, h: usize) -> (usize, Vec<(usize, usize)>) {
+    let id = |x: usize, y: usize| y * w + x;
+    let mut edges = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            if x + 1 < w {
+                edges.push((id(x, y), id(x + 1, y)));
+            }
+            if y + 1 < h {
+                edges.push((id(x, y), id(x, y + 1)));
+            }
+        }
+    }
+    edges.push((id(0, 0), id(w - 1, h - 1)));
+    edges.push((id(w - 1, 0), id(0, h - 1)));
+    (w * h, edges)
+}
+
+/// K5 (nodes 0..5) or K3,3 (parts 0..3 and 3..6) with every edge subdivided
+/// into a path of `len >= 1` edges. `(node count, edges)`.
+pub fn subdivided_kuratowski(k5: bool, len: usize) -> (usize, Vec<(usize, usize)>) {
+    let pairs: Vec<(usize, usize)> = if k5 {
+        (0..5)
+            .flat_map(|u| (u + 1..5).map(move |v| (u, v)))
+            .collect()
+    } else {
+        (0..3).flat_map(|u| (3..6).map(move |v| (u, v))).collect()
+    };
+    let mut next = if k5 { 5 } else { 6 };
+    let mut edges = Vec::new();
+    for (u, v) in pairs {
+        let mut prev = u;
+        for _ in 1..len {
+            edges.push((prev, next));
+            prev = next;
+            next += 1;
+        }
+        edges.push((prev, v));
+    }
+    (next, edges)
+}
