@@ -71,6 +71,8 @@ impl Planarity {
 /// graph has no parallel arcs), and the self-loops.
 pub(crate) struct Simple {
     pub(crate) edges: Vec<(u32, u32)>,
+    /// True when the graph itself is simple: then edge `e` is arc `e`.
+    arcs_are_edges: bool,
     rep: Vec<(ArcId, NodeId)>,
     multi_start: Vec<u32>,
     multi: Vec<ArcId>,
@@ -89,6 +91,27 @@ impl Simple {
 }
 
 pub(crate) fn simple_of(g: &Graph) -> Simple {
+    if g.is_simple() {
+        let arcs = g.arcs();
+        return Simple {
+            edges: arcs
+                .iter()
+                .map(|a| {
+                    let [u, v] = a.ends;
+                    (u.min(v) as u32, u.max(v) as u32)
+                })
+                .collect(),
+            arcs_are_edges: true,
+            rep: arcs
+                .iter()
+                .enumerate()
+                .map(|(id, a)| (id, a.ends[0]))
+                .collect(),
+            multi_start: Vec::new(),
+            multi: Vec::new(),
+            loops: Vec::new(),
+        };
+    }
     let n = g.node_count();
     // stamp[v] == u: the edge u-v was already created (as edge_to[v]) while scanning u
     let mut stamp = vec![usize::MAX; n];
@@ -156,10 +179,21 @@ pub(crate) fn simple_of(g: &Graph) -> Simple {
     }
     Simple {
         edges,
+        arcs_are_edges: false,
         rep,
         multi_start,
         multi,
         loops,
+    }
+}
+
+/// The left–right test for `g`'s simple graph `s`, on `g`'s own adjacency
+/// when `g` is simple.
+fn lr_for<'g>(g: &'g Graph, s: &Simple) -> Lr<'g> {
+    if s.arcs_are_edges {
+        Lr::on_graph(g.node_count(), &s.edges, g.adjacency())
+    } else {
+        Lr::new(g.node_count(), &s.edges)
     }
 }
 
@@ -170,14 +204,13 @@ fn simple_is_planar(n: usize, edges: &[(u32, u32)]) -> bool {
 
 /// True when `g` is planar (boolean only; cheaper than [`planarity`]).
 pub fn is_planar(g: &Graph) -> bool {
-    let s = simple_of(g);
-    simple_is_planar(g.node_count(), &s.edges)
+    lr_for(g, &simple_of(g)).run_test()
 }
 
 /// A plane embedding of `g`, or `None` when `g` is not planar.
 pub fn planar_embedding(g: &Graph) -> Option<Embedding> {
     let s = simple_of(g);
-    let mut lr = Lr::new(g.node_count(), &s.edges);
+    let mut lr = lr_for(g, &s);
     if !lr.run_test() {
         return None;
     }
@@ -187,7 +220,7 @@ pub fn planar_embedding(g: &Graph) -> Option<Embedding> {
 /// The planarity test: a plane embedding or a Kuratowski subgraph.
 pub fn planarity(g: &Graph) -> Planarity {
     let s = simple_of(g);
-    let mut lr = Lr::new(g.node_count(), &s.edges);
+    let mut lr = lr_for(g, &s);
     if lr.run_test() {
         Planarity::Planar(lift_embedding(g, &s, lr))
     } else {
@@ -196,7 +229,7 @@ pub fn planarity(g: &Graph) -> Planarity {
 }
 
 /// Turns the rotation system of the simple graph into one of the multigraph.
-fn lift_embedding(g: &Graph, s: &Simple, lr: Lr) -> Embedding {
+fn lift_embedding(g: &Graph, s: &Simple, lr: Lr<'_>) -> Embedding {
     let rot = lr.embed();
     let n = g.node_count();
     let mut start = Vec::with_capacity(n + 1);

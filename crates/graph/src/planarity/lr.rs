@@ -4,6 +4,7 @@
 //! flat arrays, so the whole test runs in O(n + m) time and memory.
 
 use crate::cache::prefetch;
+use crate::graph::{Adjacency, Entry};
 use crate::scratch::{give, take, take_from};
 
 /// "No edge / no value" marker for the `u32` arrays.
@@ -49,26 +50,55 @@ pub(crate) struct SimpleRotation {
     pub(crate) darts: Vec<u32>,
 }
 
-/// What the orientation DFS needs of a node, in one cache line's quarter.
-#[derive(Clone, Copy)]
-struct NodeRecord {
-    start: u32,
-    end: u32,
-    height: u32,
-    parent_edge: u32,
+/// The adjacency the orientation DFS walks: the graph's own when the graph
+/// is simple (its arcs are then the edges, in the same order), else one
+/// built for the edge list. Either way every entry names the range of the
+/// node it leads to, so that going down to a node costs one cache miss (its
+/// entries) rather than two (a record saying where they are, then them).
+enum Adj<'g> {
+    Graph(&'g Adjacency),
+    Built {
+        start: Vec<u32>,
+        entries: Vec<Entry>,
+    },
+}
+
+impl Adj<'_> {
+    fn start(&self) -> &[u32] {
+        match self {
+            Adj::Graph(a) => &a.start,
+            Adj::Built { start, .. } => start,
+        }
+    }
+
+    fn entries(&self) -> &[Entry] {
+        match self {
+            Adj::Graph(a) => &a.entries,
+            Adj::Built { entries, .. } => entries,
+        }
+    }
+
+    /// Hands a built adjacency's index array back to the scratch pool.
+    fn recycle(&mut self) {
+        let done = Adj::Built {
+            start: Vec::new(),
+            entries: Vec::new(),
+        };
+        if let Adj::Built { start, .. } = std::mem::replace(self, done) {
+            give(start);
+        }
+    }
 }
 
 /// State of one run of the test on a simple graph with `n` nodes.
-pub(crate) struct Lr {
+pub(crate) struct Lr<'g> {
     n: usize,
     /// Both ends of every edge; after orientation `src -> dst` is the DFS direction.
     src: Vec<u32>,
     dst: Vec<u32>,
-    /// CSR adjacency (undirected): the `(edge, neighbour)` pairs of node
-    /// `v` are `adj[adj_start[v]..adj_start[v+1]]` (one cache line holds
-    /// both, which matters on the random node order of the first DFS).
-    adj_start: Vec<u32>,
-    adj: Vec<(u32, u32)>,
+    /// Undirected adjacency, until the renumbering: an entry's `arc` is the
+    /// edge, its `neighbour` the node at the other end.
+    adj: Adj<'g>,
     height: Vec<u32>,
     parent_edge: Vec<u32>,
     lowpt: Vec<u32>,
@@ -91,35 +121,56 @@ pub(crate) struct Lr {
     side: Vec<i8>,
 }
 
-impl Lr {
+impl<'g> Lr<'g> {
     /// Prepares the test for the simple graph with `n` nodes and `edges`
     /// (no loops, no duplicates — the caller guarantees it).
-    pub(crate) fn new(n: usize, edges: &[(u32, u32)]) -> Lr {
-        let m = edges.len();
+    pub(crate) fn new(n: usize, edges: &[(u32, u32)]) -> Lr<'static> {
         let mut deg = take(n + 1, 0);
         for &(u, v) in edges {
             deg[u as usize] += 1;
             deg[v as usize] += 1;
         }
-        let mut adj_start = take(n + 1, 0);
+        let mut start = take(n + 1, 0);
         for v in 0..n {
-            adj_start[v + 1] = adj_start[v] + deg[v];
+            start[v + 1] = start[v] + deg[v];
         }
         give(deg);
-        let mut fill = take_from(adj_start[..n].iter().copied());
-        let mut adj = vec![(0u32, 0u32); 2 * m];
+        let mut fill = take_from(start[..n].iter().copied());
+        let blank = Entry {
+            neighbour: 0,
+            arc: 0,
+            neighbour_start: 0,
+            neighbour_end: 0,
+        };
+        let mut entries = vec![blank; 2 * edges.len()];
         for (e, &(u, v)) in edges.iter().enumerate() {
-            adj[fill[u as usize] as usize] = (e as u32, v);
-            fill[u as usize] += 1;
-            adj[fill[v as usize] as usize] = (e as u32, u);
-            fill[v as usize] += 1;
+            for (at, other) in [(u, v), (v, u)] {
+                let entry = &mut entries[fill[at as usize] as usize];
+                entry.arc = e as u32;
+                entry.neighbour = other;
+                fill[at as usize] += 1;
+            }
         }
         give(fill);
+        for entry in &mut entries {
+            entry.neighbour_start = start[entry.neighbour as usize];
+            entry.neighbour_end = start[entry.neighbour as usize + 1];
+        }
+        Lr::with_adjacency(n, edges, Adj::Built { start, entries })
+    }
+
+    /// Prepares the test for a simple graph given with its own adjacency:
+    /// `edges[a]` must be the ends of the graph's arc `a`.
+    pub(crate) fn on_graph(n: usize, edges: &[(u32, u32)], adjacency: &'g Adjacency) -> Lr<'g> {
+        Lr::with_adjacency(n, edges, Adj::Graph(adjacency))
+    }
+
+    fn with_adjacency(n: usize, edges: &[(u32, u32)], adj: Adj<'g>) -> Lr<'g> {
+        let m = edges.len();
         Lr {
             n,
             src: take_from(edges.iter().map(|e| e.0)),
             dst: take_from(edges.iter().map(|e| e.1)),
-            adj_start,
             adj,
             height: take(n, NONE),
             parent_edge: take(n, NONE),
@@ -154,52 +205,48 @@ impl Lr {
     /// Phase 1: DFS orientation, heights, lowpoints and nesting depths.
     ///
     /// The nodes come in the caller's (often random) order, so every node
-    /// visited is a cache miss; its adjacency range, height and parent edge
-    /// are kept in one 16-byte record so that one miss fetches them all.
+    /// reached is a cache miss. Each adjacency entry names the range of the
+    /// node it leads to, so going down costs one miss (its entries); the
+    /// heights read for every neighbour are a 4-byte array, fetched ahead.
     fn orient(&mut self) {
-        let mut rec: Vec<NodeRecord> = (0..self.n)
-            .map(|v| NodeRecord {
-                start: self.adj_start[v],
-                end: self.adj_start[v + 1],
-                height: NONE,
-                parent_edge: NONE,
-            })
-            .collect();
         // frame: node, next adjacency index, end of its adjacency, its height, its parent edge
-        let mut frames: Vec<(u32, u32, u32, u32, u32)> = Vec::new();
+        let mut frames: Vec<(u32, u32, u32, u32, u32)> = Vec::with_capacity(self.n);
         for s in 0..self.n {
-            if rec[s].height != NONE {
+            if self.height[s] != NONE {
                 continue;
             }
-            rec[s].height = 0;
+            self.height[s] = 0;
             self.roots.push(s as u32);
             self.preorder.push(s as u32);
-            frames.push((s as u32, rec[s].start, rec[s].end, 0, NONE));
+            let (ss, se) = (self.adj.start()[s], self.adj.start()[s + 1]);
+            frames.push((s as u32, ss, se, 0, NONE));
             while let Some(&(v, i, end, hv, pe)) = frames.last() {
                 if i < end {
                     let top = frames.len() - 1;
                     frames[top].1 = i + 1;
-                    let (e, w) = self.adj[i as usize];
+                    let entry = self.adj.entries()[i as usize];
+                    let (e, w) = (entry.arc, entry.neighbour);
                     if e == pe {
                         continue;
                     }
-                    let wr = &mut rec[w as usize];
-                    let hw = wr.height;
+                    let hw = self.height[w as usize];
                     let eu = e as usize;
                     if hw == NONE {
                         // tree edge; finished when w is
-                        wr.height = hv + 1;
-                        wr.parent_edge = e;
-                        let (ws, we) = (wr.start, wr.end);
+                        self.height[w as usize] = hv + 1;
+                        self.parent_edge[w as usize] = e;
+                        let (ws, we) = (entry.neighbour_start, entry.neighbour_end);
                         self.src[eu] = v;
                         self.dst[eu] = w;
                         self.lowpt[eu] = hv;
                         self.lowpt2[eu] = hv;
                         self.preorder.push(w);
-                        // the records of all of w's neighbours are about
-                        // to be read: start fetching them together
-                        for &(_, x) in &self.adj[ws as usize..we as usize] {
-                            prefetch(&rec[x as usize]);
+                        // w's entries are read next, and where they lead:
+                        // start fetching the neighbours' entries and heights
+                        let entries = self.adj.entries();
+                        for x in &entries[ws as usize..we as usize] {
+                            prefetch(&entries[x.neighbour_start as usize]);
+                            prefetch(&self.height[x.neighbour as usize]);
                         }
                         frames.push((w, ws, we, hv + 1, e));
                     } else if hw < hv {
@@ -220,10 +267,6 @@ impl Lr {
                     }
                 }
             }
-        }
-        for (v, r) in rec.iter().enumerate() {
-            self.height[v] = r.height;
-            self.parent_edge[v] = r.parent_edge;
         }
     }
 
@@ -321,8 +364,7 @@ impl Lr {
             std::mem::take(&mut self.preorder),
         ));
         give(std::mem::replace(&mut self.old_edge, old_edge));
-        self.adj = Vec::new();
-        give(std::mem::take(&mut self.adj_start));
+        self.adj.recycle();
     }
 
     /// Bucket-sorts the outgoing edges of every node by (signed) nesting depth.
@@ -671,13 +713,13 @@ impl Lr {
     }
 }
 
-impl Drop for Lr {
+impl Drop for Lr<'_> {
     /// Hands the index arrays back to the thread's scratch pool.
     fn drop(&mut self) {
+        self.adj.recycle();
         for v in [
             &mut self.src,
             &mut self.dst,
-            &mut self.adj_start,
             &mut self.height,
             &mut self.parent_edge,
             &mut self.lowpt,
