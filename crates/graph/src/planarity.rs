@@ -90,6 +90,8 @@ impl Simple {
     }
 }
 
+/// The simple graph under `g`. When `g` is simple already its edges are its
+/// arcs, in order; otherwise parallel arcs are merged and loops set apart.
 pub(crate) fn simple_of(g: &Graph) -> Simple {
     if g.is_simple() {
         let arcs = g.arcs();
