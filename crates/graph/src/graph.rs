@@ -28,9 +28,9 @@ impl Arc {
 /// An undirected multigraph: parallel arcs and self-loops are allowed and kept
 /// apart, each with its own stable [`ArcId`].
 ///
-/// Invariants: every arc names nodes `< node_count`, and both counts fit in
-/// `u32` (the searches index with `u32`; a graph with 2³² arc ends would not
-/// fit in memory anyway). The adjacency, once built, lists for each node in
+/// Invariants: every arc names nodes `< node_count`, and the node count and
+/// the number of arc ends (twice the arcs) fit in `u32` (the searches index
+/// with `u32`; a graph with 2³² arc ends would not fit in memory anyway). The adjacency, once built, lists for each node in
 /// insertion order every incident arc (a self-loop twice) with the node at
 /// its other end; it is built on the first query and dropped by any change.
 #[derive(Clone, Default)]

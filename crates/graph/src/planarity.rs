@@ -463,11 +463,11 @@ fn minimal_nonplanar(n: usize, edges: &[(u32, u32)]) -> Vec<u32> {
         let kept = delete_runs(nodes, &local, min_run, &mut buf);
         // no run of the set length could go: finish chain by chain
         chain_by_chain = kept.len() == chains.len();
-        let mut slots: Vec<Option<Chain>> = chains.into_iter().map(Some).collect();
-        chains = kept
-            .iter()
-            .map(|&i| slots[i as usize].take().expect("each position kept once"))
-            .collect();
+        // `kept` is increasing: keep exactly those positions, in order
+        let mut keep = vec![false; chains.len()];
+        kept.iter().for_each(|&i| keep[i as usize] = true);
+        let mut keep = keep.into_iter();
+        chains.retain(|_| keep.next() == Some(true));
         if min_run == 1 {
             return chains.into_iter().flat_map(|c| c.edges).collect();
         }

@@ -73,16 +73,17 @@ fn random_planar_graphs_with_crossing_edges() {
     for round in 0..20 {
         let n = 50 + rng.below(2000);
         let mut edges = random_triangulation(n, n, &mut rng);
-        // edges of a triangulation cannot take another edge without crossing
-        for _ in 0..1 + round % 4 {
+        // a triangulation takes no further edge without a crossing
+        let mut present: std::collections::HashSet<(usize, usize)> =
+            edges.iter().copied().collect();
+        let mut added = 0;
+        while added < 1 + round % 4 {
             let (u, v) = (rng.below(n), rng.below(n));
-            if u != v {
+            if u != v && present.insert((u.min(v), u.max(v))) {
                 edges.push((u.min(v), u.max(v)));
+                added += 1;
             }
         }
-        let g = Graph::from_arcs(n, edges);
-        if g.is_simple() {
-            certificate(&g);
-        }
+        certificate(&Graph::from_arcs(n, edges));
     }
 }
