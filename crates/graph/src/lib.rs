@@ -16,6 +16,7 @@ pub mod planarity;
 pub mod reduce;
 pub mod report;
 mod scratch;
+mod sorting;
 pub mod spqr;
 
 pub use graph::{Arc, ArcId, Graph, NodeId};

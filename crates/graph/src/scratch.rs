@@ -27,7 +27,7 @@ thread_local! {
 
 /// An empty vector with room for `cap` elements: a kept buffer when one is
 /// large enough (the smallest such), else newly allocated.
-fn take_empty(cap: usize) -> Vec<u32> {
+pub(crate) fn take_empty(cap: usize) -> Vec<u32> {
     if cap < MIN_KEPT {
         return Vec::with_capacity(cap);
     }

@@ -5,7 +5,8 @@
 
 use crate::cache::prefetch;
 use crate::graph::{Adjacency, Entry};
-use crate::scratch::{give, take, take_from};
+use crate::scratch::{give, take, take_empty, take_from};
+use crate::sorting::sort_ranges;
 
 /// "No edge / no value" marker for the `u32` arrays.
 const NONE: u32 = u32::MAX;
@@ -90,27 +91,35 @@ impl Adj<'_> {
     }
 }
 
-/// State of one run of the test on a simple graph with `n` nodes.
+/// State of one run of the test on a simple graph with `n` nodes and `m` edges.
+///
+/// The orientation DFS walks the nodes in the caller's numbering. Everything
+/// after it works in a new numbering chosen for locality: nodes in DFS
+/// preorder, edges grouped by DFS tail in that order and sorted by nesting
+/// depth within each node, so that the testing and embedding DFS walk
+/// memory mostly sequentially (a large win on big graphs).
 pub(crate) struct Lr<'g> {
     n: usize,
-    /// Both ends of every edge; after orientation `src -> dst` is the DFS direction.
+    m: usize,
+    /// Undirected adjacency in the caller's numbering, for the orientation:
+    /// an entry's `arc` is the edge, its `neighbour` the node at the other end.
+    adj: Adj<'g>,
+    /// Per edge of the new numbering: DFS tail and head, lowpoint (a
+    /// height), nesting depth.
     src: Vec<u32>,
     dst: Vec<u32>,
-    /// Undirected adjacency, until the renumbering: an entry's `arc` is the
-    /// edge, its `neighbour` the node at the other end.
-    adj: Adj<'g>,
+    lowpt: Vec<u32>,
+    nesting: Vec<i32>,
+    /// Per node of the new numbering: height in the DFS forest, tree edge
+    /// from the parent (`NONE` at a root).
     height: Vec<u32>,
     parent_edge: Vec<u32>,
-    lowpt: Vec<u32>,
-    lowpt2: Vec<u32>,
-    nesting: Vec<i32>,
-    /// Outgoing (oriented) edges of every node sorted by nesting depth, CSR.
+    /// The outgoing edges of node `v` are `out_start[v]..out_start[v + 1]`;
+    /// `out` lists them in the embedding's order (phase 3).
     out_start: Vec<u32>,
     out: Vec<u32>,
     roots: Vec<u32>,
-    /// Nodes in DFS preorder (filled by the orientation).
-    preorder: Vec<u32>,
-    /// After [`Lr::renumber`]: original id of each node and edge.
+    /// The caller's id of each node and edge of the new numbering.
     old_vertex: Vec<u32>,
     old_edge: Vec<u32>,
     // testing phase
@@ -119,6 +128,62 @@ pub(crate) struct Lr<'g> {
     lowpt_edge: Vec<u32>,
     refs: Vec<u32>,
     side: Vec<i8>,
+}
+
+/// What the orientation leaves for the renumbering. Every node (in
+/// preorder) owns as many slots as it has adjacency entries, and each edge
+/// is written into a slot of its DFS tail: the writes of one node stay
+/// together instead of scattering over arrays indexed by the caller's edge
+/// ids.
+struct Oriented {
+    /// Per slot: `[edge, preorder number of the DFS head, lowpoint, nesting depth]`.
+    slots: Vec<u32>,
+    /// Per node in preorder: its first slot and the slots it used.
+    slot_start: Vec<u32>,
+    slot_count: Vec<u32>,
+}
+
+/// Adjacency ranges up to this long are ordered by insertion (see
+/// [`sort_ranges`]).
+const SHORT_RANGE: usize = 32;
+
+/// A node on the orientation DFS path. Its height is its index in the path.
+struct Frame {
+    /// Next and end index into the node's adjacency entries.
+    next: u32,
+    end: u32,
+    /// The node's preorder number.
+    pre: u32,
+    /// The node's first and next free slot.
+    first_slot: u32,
+    next_slot: u32,
+    /// The tree edge from the parent (`NONE` at a root), its slot, and its
+    /// lowpoint and second lowpoint so far.
+    parent_edge: u32,
+    parent_slot: u32,
+    low: u32,
+    low2: u32,
+}
+
+impl Frame {
+    /// Folds the lowpoints of an edge leaving this node into those of the
+    /// node's parent edge.
+    fn absorb(&mut self, low: u32, low2: u32) {
+        if low < self.low {
+            self.low2 = self.low.min(low2);
+            self.low = low;
+        } else if low > self.low {
+            self.low2 = self.low2.min(low);
+        } else {
+            self.low2 = self.low2.min(low2);
+        }
+    }
+}
+
+/// Nesting depth of an edge with lowpoints `low`, `low2` leaving a node at
+/// height `h`: twice the lowpoint, plus one when the edge is chordal.
+fn nesting_depth(low: u32, low2: u32, h: u32) -> u32 {
+    2 * low + u32::from(low2 < h)
 }
 
 impl<'g> Lr<'g> {
@@ -156,31 +221,29 @@ impl<'g> Lr<'g> {
             entry.neighbour_start = start[entry.neighbour as usize];
             entry.neighbour_end = start[entry.neighbour as usize + 1];
         }
-        Lr::with_adjacency(n, edges, Adj::Built { start, entries })
+        Lr::with_adjacency(n, edges.len(), Adj::Built { start, entries })
     }
 
     /// Prepares the test for a simple graph given with its own adjacency:
     /// `edges[a]` must be the ends of the graph's arc `a`.
     pub(crate) fn on_graph(n: usize, edges: &[(u32, u32)], adjacency: &'g Adjacency) -> Lr<'g> {
-        Lr::with_adjacency(n, edges, Adj::Graph(adjacency))
+        Lr::with_adjacency(n, edges.len(), Adj::Graph(adjacency))
     }
 
-    fn with_adjacency(n: usize, edges: &[(u32, u32)], adj: Adj<'g>) -> Lr<'g> {
-        let m = edges.len();
+    fn with_adjacency(n: usize, m: usize, adj: Adj<'g>) -> Lr<'g> {
         Lr {
             n,
-            src: take_from(edges.iter().map(|e| e.0)),
-            dst: take_from(edges.iter().map(|e| e.1)),
+            m,
             adj,
-            height: take(n, NONE),
-            parent_edge: take(n, NONE),
-            lowpt: take(m, 0),
-            lowpt2: take(m, 0),
-            nesting: vec![0; m],
+            src: Vec::new(),
+            dst: Vec::new(),
+            lowpt: Vec::new(),
+            nesting: Vec::new(),
+            height: Vec::new(),
+            parent_edge: Vec::new(),
             out_start: Vec::new(),
             out: Vec::new(),
             roots: Vec::new(),
-            preorder: take(0, 0),
             old_vertex: Vec::new(),
             old_edge: Vec::new(),
             stack: Vec::new(),
@@ -193,217 +256,189 @@ impl<'g> Lr<'g> {
 
     /// Runs orientation and testing; true when the graph is planar.
     pub(crate) fn run_test(&mut self) -> bool {
-        let m = self.src.len();
-        if self.n >= 3 && m > 3 * self.n - 6 {
+        if self.n >= 3 && self.m > 3 * self.n - 6 {
             return false;
         }
-        self.orient();
-        self.renumber();
+        let oriented = self.orient();
+        self.renumber(oriented);
         self.test()
     }
 
-    /// Phase 1: DFS orientation, heights, lowpoints and nesting depths.
+    /// Phase 1: the DFS orientation with heights, lowpoints and nesting
+    /// depths. Fills `roots`, `height` and `old_vertex` in preorder; the
+    /// edges go into slots (see [`Oriented`]).
     ///
     /// The nodes come in the caller's (often random) order, so every node
     /// reached is a cache miss. Each adjacency entry names the range of the
     /// node it leads to, so going down costs one miss (its entries); the
-    /// heights read for every neighbour are a 4-byte array, fetched ahead.
-    fn orient(&mut self) {
-        // frame: node, next adjacency index, end of its adjacency, its height, its parent edge
-        let mut frames: Vec<(u32, u32, u32, u32, u32)> = Vec::with_capacity(self.n);
-        for s in 0..self.n {
-            if self.height[s] != NONE {
+    /// heights read for every neighbour are a 4-byte array, fetched ahead;
+    /// the lowpoints of the tree edges on the path live in its frames.
+    fn orient(&mut self) -> Oriented {
+        let n = self.n;
+        let entries = self.adj.entries();
+        let start = self.adj.start();
+        // height by the caller's node id, NONE until reached
+        let mut reached = take(n, NONE);
+        let mut slots = take(4 * entries.len(), 0);
+        let mut slot_start = take_empty(n);
+        let mut slot_count = take(n, 0);
+        let mut height = take_empty(n);
+        let mut preorder = take_empty(n);
+        let mut free_slot = 0u32;
+        let mut frames: Vec<Frame> = Vec::new();
+        for s in 0..n {
+            if reached[s] != NONE {
                 continue;
             }
-            self.height[s] = 0;
-            self.roots.push(s as u32);
-            self.preorder.push(s as u32);
-            let (ss, se) = (self.adj.start()[s], self.adj.start()[s + 1]);
-            frames.push((s as u32, ss, se, 0, NONE));
-            while let Some(&(v, i, end, hv, pe)) = frames.last() {
-                if i < end {
-                    let top = frames.len() - 1;
-                    frames[top].1 = i + 1;
-                    let entry = self.adj.entries()[i as usize];
+            reached[s] = 0;
+            let mut enter = Some((s as u32, start[s], start[s + 1], NONE, NONE));
+            loop {
+                if let Some((v, first, end, edge, slot)) = enter.take() {
+                    let h = frames.len() as u32;
+                    let pre = preorder.len() as u32;
+                    if h == 0 {
+                        self.roots.push(pre);
+                    }
+                    preorder.push(v);
+                    height.push(h);
+                    slot_start.push(free_slot);
+                    frames.push(Frame {
+                        next: first,
+                        end,
+                        pre,
+                        first_slot: free_slot,
+                        next_slot: free_slot,
+                        parent_edge: edge,
+                        parent_slot: slot,
+                        low: h.wrapping_sub(1),
+                        low2: h.wrapping_sub(1),
+                    });
+                    free_slot += end - first;
+                }
+                let hv = match frames.len() {
+                    0 => break,
+                    len => (len - 1) as u32,
+                };
+                let top = &mut frames[hv as usize];
+                if top.next < top.end {
+                    let entry = entries[top.next as usize];
+                    top.next += 1;
                     let (e, w) = (entry.arc, entry.neighbour);
-                    if e == pe {
+                    if e == top.parent_edge {
                         continue;
                     }
-                    let hw = self.height[w as usize];
-                    let eu = e as usize;
+                    let hw = reached[w as usize];
                     if hw == NONE {
-                        // tree edge; finished when w is
-                        self.height[w as usize] = hv + 1;
-                        self.parent_edge[w as usize] = e;
-                        let (ws, we) = (entry.neighbour_start, entry.neighbour_end);
-                        self.src[eu] = v;
-                        self.dst[eu] = w;
-                        self.lowpt[eu] = hv;
-                        self.lowpt2[eu] = hv;
-                        self.preorder.push(w);
+                        // tree edge; its slot is written when w is finished
+                        reached[w as usize] = hv + 1;
+                        let slot = top.next_slot;
+                        top.next_slot += 1;
                         // w's entries are read next, and where they lead:
                         // start fetching the neighbours' entries and heights
-                        let entries = self.adj.entries();
+                        let (ws, we) = (entry.neighbour_start, entry.neighbour_end);
                         for x in &entries[ws as usize..we as usize] {
                             prefetch(&entries[x.neighbour_start as usize]);
-                            prefetch(&self.height[x.neighbour as usize]);
+                            prefetch(&reached[x.neighbour as usize]);
                         }
-                        frames.push((w, ws, we, hv + 1, e));
+                        enter = Some((w, ws, we, e, slot));
                     } else if hw < hv {
                         // back edge to an ancestor (in a DFS of a simple
                         // graph every non-tree edge joins ancestor and
                         // descendant; hw > hv means the descendant w
-                        // already oriented it towards v)
-                        self.src[eu] = v;
-                        self.dst[eu] = w;
-                        self.lowpt[eu] = hw;
-                        self.lowpt2[eu] = hv;
-                        self.finish_orient_edge(eu, hv, pe);
+                        // already oriented it towards v); its second
+                        // lowpoint is hv, so it is not chordal
+                        let slot = 4 * top.next_slot as usize;
+                        top.next_slot += 1;
+                        top.absorb(hw, hv);
+                        let head = frames[hw as usize].pre;
+                        slots[slot..slot + 4].copy_from_slice(&[e, head, hw, 2 * hw]);
                     }
                 } else {
-                    frames.pop();
-                    if let Some(&(_, _, _, hp, pp)) = frames.last() {
-                        self.finish_orient_edge(pe as usize, hp, pp);
+                    let done = frames.pop().expect("non-empty");
+                    slot_count[done.pre as usize] = done.next_slot - done.first_slot;
+                    if let Some(parent) = frames.last_mut() {
+                        parent.absorb(done.low, done.low2);
+                        let nd = nesting_depth(done.low, done.low2, hv - 1);
+                        let slot = 4 * done.parent_slot as usize;
+                        slots[slot..slot + 4].copy_from_slice(&[
+                            done.parent_edge,
+                            done.pre,
+                            done.low,
+                            nd,
+                        ]);
                     }
                 }
             }
         }
-    }
-
-    /// Nesting depth of `e = (v, w)` and the lowpoint update of v's parent
-    /// edge `pe` (`hv` the height of v).
-    fn finish_orient_edge(&mut self, e: usize, hv: u32, pe: u32) {
-        let mut nd = 2 * self.lowpt[e] as i32;
-        if self.lowpt2[e] < hv {
-            nd += 1; // chordal
-        }
-        self.nesting[e] = nd;
-        if pe == NONE {
-            return;
-        }
-        let pe = pe as usize;
-        let (le, l2e) = (self.lowpt[e], self.lowpt2[e]);
-        if le < self.lowpt[pe] {
-            self.lowpt2[pe] = self.lowpt[pe].min(l2e);
-            self.lowpt[pe] = le;
-        } else if le > self.lowpt[pe] {
-            self.lowpt2[pe] = self.lowpt2[pe].min(le);
-        } else {
-            self.lowpt2[pe] = self.lowpt2[pe].min(l2e);
+        give(reached);
+        self.height = height;
+        self.old_vertex = preorder;
+        Oriented {
+            slots,
+            slot_start,
+            slot_count,
         }
     }
 
-    /// Renumbers nodes in DFS preorder and edges in the order of the sorted
-    /// outgoing lists, so that the testing and embedding DFS walk memory
-    /// mostly sequentially (a large win on big graphs). Keeps the maps back.
-    fn renumber(&mut self) {
-        self.sort_out_edges(false);
-        let n = self.n;
-        let m = self.src.len();
-        let mut new_v = take(n, 0);
-        for (i, &v) in self.preorder.iter().enumerate() {
-            new_v[v as usize] = i as u32;
-        }
-        // edges sorted by (new src, nesting): the nesting order of every
-        // node's outgoing edges (self.out, grouped by old src), node by
-        // node in preorder
-        let mut out_start = take(n + 1, 0);
+    /// Moves the oriented edges from their slots into the arrays of the new
+    /// numbering: each node's edges sorted by (nesting depth, caller's edge
+    /// id), nodes in preorder. Hands the adjacency back.
+    fn renumber(&mut self, oriented: Oriented) {
+        let (n, m) = (self.n, self.m);
+        let Oriented {
+            mut slots,
+            slot_start,
+            slot_count,
+        } = oriented;
+        let (cells, _) = slots.as_chunks_mut::<4>();
+        let ranges = (0..n).map(|v| {
+            let first = slot_start[v] as usize;
+            first..first + slot_count[v] as usize
+        });
+        sort_ranges(
+            cells,
+            ranges,
+            |c| (c[3] as usize, c[0] as usize),
+            (2 * n + 2, m),
+            SHORT_RANGE,
+        );
+        let mut src = take(m, 0);
+        let mut dst = take(m, 0);
+        let mut lowpt = take(m, 0);
+        let mut nesting = vec![0i32; m];
         let mut old_edge = take(m, 0);
-        let mut new_e = take(m, 0);
-        let mut base = 0;
-        for (i, &old) in self.preorder.iter().enumerate() {
-            let (a, b) = (
-                self.out_start[old as usize] as usize,
-                self.out_start[old as usize + 1] as usize,
-            );
-            for (k, &e) in self.out[a..b].iter().enumerate() {
-                old_edge[base + k] = e;
-                new_e[e as usize] = (base + k) as u32;
-            }
-            base += b - a;
-            out_start[i + 1] = base as u32;
-        }
-        let permute = |a: &[u32]| take_from(old_edge.iter().map(|&e| a[e as usize]));
-        let src = take_from(
-            old_edge
-                .iter()
-                .map(|&e| new_v[self.src[e as usize] as usize]),
-        );
-        let dst = take_from(
-            old_edge
-                .iter()
-                .map(|&e| new_v[self.dst[e as usize] as usize]),
-        );
-        let lowpt = permute(&self.lowpt);
-        give(std::mem::replace(&mut self.lowpt, lowpt));
-        let lowpt2 = permute(&self.lowpt2);
-        give(std::mem::replace(&mut self.lowpt2, lowpt2));
-        self.nesting = old_edge.iter().map(|&e| self.nesting[e as usize]).collect();
-        give(std::mem::replace(&mut self.src, src));
-        give(std::mem::replace(&mut self.dst, dst));
-        let mut height = take(n, 0);
+        let mut out_start = take(n + 1, 0);
         let mut parent_edge = take(n, NONE);
-        for (i, &old) in self.preorder.iter().enumerate() {
-            height[i] = self.height[old as usize];
-            let pe = self.parent_edge[old as usize];
-            if pe != NONE {
-                parent_edge[i] = new_e[pe as usize];
+        let mut k = 0;
+        for v in 0..n {
+            out_start[v] = k as u32;
+            let first = slot_start[v] as usize;
+            for &[e, head, low, nd] in &cells[first..first + slot_count[v] as usize] {
+                src[k] = v as u32;
+                dst[k] = head;
+                lowpt[k] = low;
+                nesting[k] = nd as i32;
+                old_edge[k] = e;
+                // back edges lead to ancestors, earlier in preorder
+                if head as usize > v {
+                    parent_edge[head as usize] = k as u32;
+                }
+                k += 1;
             }
         }
-        give(std::mem::replace(&mut self.height, height));
-        give(std::mem::replace(&mut self.parent_edge, parent_edge));
-        for r in &mut self.roots {
-            *r = new_v[*r as usize];
+        debug_assert_eq!(k, m, "every edge oriented once");
+        out_start[n] = k as u32;
+        for buffer in [slots, slot_start, slot_count] {
+            give(buffer);
         }
-        give(new_v);
-        give(new_e);
-        give(std::mem::replace(&mut self.out_start, out_start));
-        give(std::mem::replace(&mut self.out, take_from(0..m as u32)));
-        give(std::mem::replace(
-            &mut self.old_vertex,
-            std::mem::take(&mut self.preorder),
-        ));
-        give(std::mem::replace(&mut self.old_edge, old_edge));
+        self.src = src;
+        self.dst = dst;
+        self.lowpt = lowpt;
+        self.nesting = nesting;
+        self.old_edge = old_edge;
+        self.out_start = out_start;
+        self.parent_edge = parent_edge;
         self.adj.recycle();
-    }
-
-    /// Bucket-sorts the outgoing edges of every node by (signed) nesting depth.
-    fn sort_out_edges(&mut self, signed: bool) {
-        let m = self.src.len();
-        let offset = if signed { 2 * self.n as i32 + 2 } else { 0 };
-        let buckets = (2 * offset + 2 * self.n as i32 + 4) as usize;
-        let mut count = take(buckets + 1, 0);
-        for e in 0..m {
-            count[(self.nesting[e] + offset) as usize + 1] += 1;
-        }
-        for b in 0..buckets {
-            count[b + 1] += count[b];
-        }
-        let mut sorted = take(m, 0);
-        for e in 0..m {
-            let b = (self.nesting[e] + offset) as usize;
-            sorted[count[b] as usize] = e as u32;
-            count[b] += 1;
-        }
-        give(count);
-        let mut out_start = take(self.n + 1, 0);
-        for e in 0..m {
-            out_start[self.src[e] as usize + 1] += 1;
-        }
-        for v in 0..self.n {
-            out_start[v + 1] += out_start[v];
-        }
-        let mut fill = take_from(out_start[..self.n].iter().copied());
-        let mut out = take(m, 0);
-        for &e in &sorted {
-            let s = self.src[e as usize] as usize;
-            out[fill[s] as usize] = e;
-            fill[s] += 1;
-        }
-        give(sorted);
-        give(fill);
-        give(std::mem::replace(&mut self.out_start, out_start));
-        give(std::mem::replace(&mut self.out, out));
     }
 
     fn lowest(&self, p: &ConflictPair) -> u32 {
@@ -429,7 +464,8 @@ impl<'g> Lr<'g> {
             while let Some(&(v, i)) = frames.last() {
                 let vu = v as usize;
                 if i < self.out_start[vu + 1] {
-                    let ei = self.out[i as usize] as usize;
+                    // after the renumbering, v's i-th edge is edge i
+                    let ei = i as usize;
                     self.stack_bottom[ei] = self.stack.len() as u32;
                     let w = self.dst[ei] as usize;
                     if self.parent_edge[w] == ei as u32 {
@@ -604,13 +640,24 @@ impl<'g> Lr<'g> {
 
     /// Phase 3, after a successful [`Lr::run_test`]: the rotation system.
     pub(crate) fn embed(mut self) -> SimpleRotation {
-        let m = self.src.len();
+        let m = self.m;
         let mut chain = Vec::new();
         for e in 0..m {
             let s = self.sign(e, &mut chain) as i32;
             self.nesting[e] *= s;
         }
-        self.sort_out_edges(true);
+        // each node's edges by signed nesting depth, ties by edge id
+        let offset = 2 * self.n as i32 + 2;
+        let mut out = take_from(0..m as u32);
+        let (nesting, out_start) = (&self.nesting, &self.out_start);
+        sort_ranges(
+            &mut out,
+            (0..self.n).map(|v| out_start[v] as usize..out_start[v + 1] as usize),
+            |&e| ((nesting[e as usize] + offset) as usize, e as usize),
+            (2 * offset as usize, m),
+            SHORT_RANGE,
+        );
+        self.out = out;
         // doubly linked cyclic lists of darts: dart 2e at src, 2e+1 at dst
         let mut cw = take(2 * m, NONE);
         let mut ccw = take(2 * m, NONE);
@@ -723,11 +770,9 @@ impl Drop for Lr<'_> {
             &mut self.height,
             &mut self.parent_edge,
             &mut self.lowpt,
-            &mut self.lowpt2,
             &mut self.out_start,
             &mut self.out,
             &mut self.roots,
-            &mut self.preorder,
             &mut self.old_vertex,
             &mut self.old_edge,
             &mut self.stack_bottom,

@@ -31,6 +31,7 @@
 //! are kept per thread between calls as well.
 
 use crate::scratch::{give, take, take_from};
+use crate::sorting::sort_ranges;
 use std::cell::RefCell;
 
 const NIL: u32 = u32::MAX;
@@ -530,41 +531,30 @@ impl Tric {
     }
 
     /// Orders every node's slots by `φ` (`phi`, per slot), ties by edge id
-    /// (the slots come in edge order): lists of at most `short_list` slots
-    /// by insertion, the longer ones all together by a bucket sort, so the
-    /// time stays linear. Then packs the slot ranges together and records
+    /// (the slots come in edge order), in linear time
+    /// ([`sort_ranges`]: lists of at most `short_list` slots by
+    /// insertion). Then packs the slot ranges together and records
     /// every edge's slot and every frond's `HIGHPT` entry (the one numbered
     /// like its slot).
     fn order_by_phi(&mut self, phi: &mut [u32]) {
-        let mut long = Vec::new();
-        for (v, x) in self.nodes.iter().enumerate() {
-            let (b, e) = (x.begin as usize, x.end as usize);
-            if e - b > self.short_list {
-                long.push(v as u32);
-                continue;
-            }
-            for i in b + 1..e {
-                let (key, slot) = (phi[i], self.slots[i]);
-                let mut j = i;
-                while j > b && phi[j - 1] > key {
-                    phi[j] = phi[j - 1];
-                    self.slots[j] = self.slots[j - 1];
-                    j -= 1;
-                }
-                phi[j] = key;
-                self.slots[j] = slot;
-            }
-        }
-        if !long.is_empty() {
-            self.bucket_sort_slots(&long, phi);
-        }
-        // The ranges are packed to the front (each moves down, never over
-        // slots not moved yet).
+        // Sorted as slot indices: ties keep the slot order.
+        let mut order = take_from(0..self.slots.len() as u32);
+        let nodes = &self.nodes;
+        sort_ranges(
+            &mut order,
+            nodes.iter().map(|x| x.begin as usize..x.end as usize),
+            |&s| (phi[s as usize] as usize, s as usize),
+            (3 * self.n + 3, self.slots.len()),
+            self.short_list,
+        );
+        // The ranges are packed to the front in the new order, through a
+        // copy of the slots (a slot may move down over one not read yet).
+        let unpacked = Pairs(take_from(self.slots.0.iter().copied()));
         let mut packed = 0;
         for x in &mut self.nodes {
             let begin = packed;
-            for s in x.begin..x.end {
-                let slot = self.slots[s as usize];
+            for &s in &order[x.begin as usize..x.end as usize] {
+                let slot = unpacked[s as usize];
                 self.slots[packed as usize] = slot;
                 let edge = &mut self.edges[slot[0] as usize];
                 edge.slot = packed;
@@ -578,57 +568,14 @@ impl Tric {
             x.first = begin;
             x.end = packed;
         }
+        give(order);
+        give(unpacked.0);
         self.slots.0.truncate(2 * packed as usize);
         let unused = HighEntry { val: 0, next: NIL };
         let total = self.slots.len();
         self.highs = kept(|k| &mut k.highs);
         self.highs.reserve(total + total / 4);
         self.highs.resize(total, unused);
-    }
-
-    /// Stable bucket sort by `φ` of the slots of the nodes `long` (and of
-    /// their `phi` entries), each keeping its slot range.
-    fn bucket_sort_slots(&mut self, long: &[u32], phi: &mut [u32]) {
-        let max = 3 * self.n + 2;
-        let mut count = take(max + 2, 0);
-        let mut total = 0;
-        for &v in long {
-            let x = self.nodes[v as usize];
-            for s in x.begin..x.end {
-                count[phi[s as usize] as usize + 1] += 1;
-            }
-            total += (x.end - x.begin) as usize;
-        }
-        for i in 0..=max {
-            count[i + 1] += count[i];
-        }
-        // By φ (stable), then back into each owner's range in that order.
-        let mut by_phi = take(total, 0);
-        for &v in long {
-            let x = self.nodes[v as usize];
-            for s in x.begin..x.end {
-                let p = phi[s as usize] as usize;
-                by_phi[count[p] as usize] = s;
-                count[p] += 1;
-            }
-        }
-        let old: Vec<([u32; 2], u32)> = by_phi
-            .iter()
-            .map(|&s| (self.slots[s as usize], phi[s as usize]))
-            .collect();
-        let mut fill = take(self.n, 0);
-        for &v in long {
-            fill[v as usize] = self.nodes[v as usize].begin;
-        }
-        for (slot, p) in old {
-            let owner = self.edges[slot[0] as usize].ends[0] as usize;
-            self.slots[fill[owner] as usize] = slot;
-            phi[fill[owner] as usize] = p;
-            fill[owner] += 1;
-        }
-        for v in [count, by_phi, fill] {
-            give(v);
-        }
     }
 
     /// Second DFS (iterative) along the ordered lists: final numbers and
