@@ -65,14 +65,14 @@ impl Planarity {
 }
 
 /// The simple graph under a multigraph: `edges[e] = (u, v)` with `u < v`,
-/// `rep[e]` the first arc it stands for (with that arc's first end, so that
-/// lifting an embedding need not look the arc up), the further parallel arcs of edge
+/// the first arc it stands for with that arc's first end ([`Simple::rep`]), the further parallel arcs of edge
 /// `e` in `multi[multi_start[e]..multi_start[e + 1]]` (both empty when the
 /// graph has no parallel arcs), and the self-loops.
 pub(crate) struct Simple {
     pub(crate) edges: Vec<(u32, u32)>,
     /// True when the graph itself is simple: then edge `e` is arc `e`.
     arcs_are_edges: bool,
+    /// Empty when the graph is simple: arc `e` then stands for itself.
     rep: Vec<(ArcId, NodeId)>,
     multi_start: Vec<u32>,
     multi: Vec<ArcId>,
@@ -80,6 +80,15 @@ pub(crate) struct Simple {
 }
 
 impl Simple {
+    /// The first arc edge `e` stands for, and that arc's first end.
+    fn rep(&self, g: &Graph, e: usize) -> (ArcId, NodeId) {
+        if self.arcs_are_edges {
+            (e, g.arc(e).ends[0])
+        } else {
+            self.rep[e]
+        }
+    }
+
     /// The parallel arcs of edge `e` other than its representative.
     fn parallels(&self, e: usize) -> &[ArcId] {
         if self.multi_start.is_empty() {
@@ -104,11 +113,7 @@ pub(crate) fn simple_of(g: &Graph) -> Simple {
                 })
                 .collect(),
             arcs_are_edges: true,
-            rep: arcs
-                .iter()
-                .enumerate()
-                .map(|(id, a)| (id, a.ends[0]))
-                .collect(),
+            rep: Vec::new(),
             multi_start: Vec::new(),
             multi: Vec::new(),
             loops: Vec::new(),
@@ -193,7 +198,7 @@ pub(crate) fn simple_of(g: &Graph) -> Simple {
 /// when `g` is simple.
 fn lr_for<'g>(g: &'g Graph, s: &Simple) -> Lr<'g> {
     if s.arcs_are_edges {
-        Lr::on_graph(g.node_count(), &s.edges, g.adjacency())
+        Lr::on_graph(g.node_count(), s.edges.len(), g.adjacency())
     } else {
         Lr::new(g.node_count(), &s.edges)
     }
@@ -206,6 +211,10 @@ fn simple_is_planar(n: usize, edges: &[(u32, u32)]) -> bool {
 
 /// True when `g` is planar (boolean only; cheaper than [`planarity`]).
 pub fn is_planar(g: &Graph) -> bool {
+    if g.is_simple() {
+        // the test reads only the graph's adjacency
+        return Lr::on_graph(g.node_count(), g.arc_count(), g.adjacency()).run_test();
+    }
     lr_for(g, &simple_of(g)).run_test()
 }
 
@@ -247,7 +256,7 @@ fn lift_embedding(g: &Graph, s: &Simple, lr: Lr<'_>) -> Embedding {
         for &sd in &rot.darts[rot.start[i] as usize..rot.start[i + 1] as usize] {
             let e = (sd / 2) as usize;
             let at_tail = sd % 2 == 0;
-            let ((rep, rep_first), more) = (s.rep[e], s.parallels(e));
+            let ((rep, rep_first), more) = (s.rep(g, e), s.parallels(e));
             // at the DFS tail the parallel arcs go in order, at the head
             // reversed, so consecutive copies bound digon faces.
             let mut push = |a: ArcId, first: NodeId| {
@@ -281,7 +290,7 @@ fn lift_embedding(g: &Graph, s: &Simple, lr: Lr<'_>) -> Embedding {
 fn extract_kuratowski(g: &Graph, s: &Simple) -> Kuratowski {
     let n = g.node_count();
     let minimal = minimal_nonplanar(n, &s.edges);
-    let arcs: Vec<ArcId> = minimal.iter().map(|&e| s.rep[e as usize].0).collect();
+    let arcs: Vec<ArcId> = minimal.iter().map(|&e| s.rep(g, e as usize).0).collect();
     let (branch_nodes, mut paths) = branch_paths(g, &arcs);
     shorten_paths(g, &mut paths);
     let mut arcs: Vec<ArcId> = paths.into_iter().flat_map(|p| p.arcs).collect();

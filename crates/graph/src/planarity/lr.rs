@@ -224,10 +224,10 @@ impl<'g> Lr<'g> {
         Lr::with_adjacency(n, edges.len(), Adj::Built { start, entries })
     }
 
-    /// Prepares the test for a simple graph given with its own adjacency:
-    /// `edges[a]` must be the ends of the graph's arc `a`.
-    pub(crate) fn on_graph(n: usize, edges: &[(u32, u32)], adjacency: &'g Adjacency) -> Lr<'g> {
-        Lr::with_adjacency(n, edges.len(), Adj::Graph(adjacency))
+    /// Prepares the test for a simple graph with `n` nodes and `m` arcs,
+    /// given by its own adjacency (whose arcs are then the edges).
+    pub(crate) fn on_graph(n: usize, m: usize, adjacency: &'g Adjacency) -> Lr<'g> {
+        Lr::with_adjacency(n, m, Adj::Graph(adjacency))
     }
 
     fn with_adjacency(n: usize, m: usize, adj: Adj<'g>) -> Lr<'g> {
