@@ -331,10 +331,13 @@ fn main() {
             g
         });
         let m = g.arc_count();
+        // Small graphs get many runs: at 10k a call takes 0.1-2 ms, and the
+        // best of 10 still varied by 1.8x between runs on this machine,
+        // which made the time-per-edge ratios below mostly noise.
         let reps = if m <= 20_000 {
-            10
+            200
         } else if m <= 200_000 {
-            5
+            20
         } else {
             // best of 5, not 1: on a shared machine single runs at this size
             // vary by half (memory bound: other tenants' traffic slows it)
