@@ -813,6 +813,42 @@ mod tests {
         }
     }
 
+    /// K2,k and K3,k up to k = 257: in a DFS one apex gets all but one or
+    /// two of the other side as children, more outgoing edges than the LR
+    /// test sorts by insertion, so both of its orders take the counting-sort
+    /// path there.
+    #[test]
+    fn apexes_with_more_children_than_the_insertion_sort_takes() {
+        // side 0..k and `apexes` apexes joined to all of it, numbers scrambled
+        let bipartite = |k: usize, apexes: usize| {
+            let n = k + apexes;
+            let id = |v: usize| (v * 7919) % n;
+            let mut g = Graph::new(n);
+            for i in 0..k {
+                for a in k..n {
+                    g.add_arc(id(a), id(i));
+                }
+            }
+            g
+        };
+        for k in [3, 31, 32, 33, 34, 35, 100, 257] {
+            let g = bipartite(k, 2);
+            let e = planar_embedding(&g).expect("K2,k is planar");
+            assert!(e.matches_graph(&g), "k = {k}");
+            assert_eq!(e.euler_genus(), 0, "k = {k}");
+            assert_eq!(
+                e.faces().len(),
+                k,
+                "k = {k}: one 4-cycle face between consecutive paths"
+            );
+            let g = bipartite(k, 3);
+            match planarity(&g) {
+                Planarity::NonPlanar(c) => assert!(verify_kuratowski(&g, &c), "k = {k}"),
+                Planarity::Planar(_) => panic!("K3,{k} is not planar"),
+            }
+        }
+    }
+
     #[test]
     fn multigraph_embedding_keeps_every_arc() {
         let g = Graph::from_arcs(4, [(0, 1), (1, 0), (1, 2), (2, 2), (2, 0), (0, 1), (3, 3)]);
