@@ -151,24 +151,37 @@ try:
     import networkx as nx
 except ImportError:
     print("MISSING"); sys.exit(0)
+reps_planarity, reps_blocks = int(sys.argv[2]), int(sys.argv[3])
 tp = tb = tg = 0.0
 for line in open(sys.argv[1]):
     t = list(map(int, line.split()))
-    tc = time.perf_counter()
-    g = nx.Graph(); g.add_nodes_from(range(t[0])); g.add_edges_from(zip(t[2::2], t[3::2]))
-    t0 = time.perf_counter(); nx.check_planarity(g); t1 = time.perf_counter()
-    list(nx.biconnected_components(g)); t2 = time.perf_counter()
-    tp += t1 - t0; tb += t2 - t1; tg += t0 - tc
+    bp = bb = bg = float("inf")
+    for r in range(max(reps_planarity, reps_blocks)):
+        tc = time.perf_counter()
+        g = nx.Graph(); g.add_nodes_from(range(t[0])); g.add_edges_from(zip(t[2::2], t[3::2]))
+        t0 = time.perf_counter()
+        bg = min(bg, t0 - tc)
+        if r < reps_planarity:
+            nx.check_planarity(g); t1 = time.perf_counter()
+            bp = min(bp, t1 - t0)
+        if r < reps_blocks:
+            t1 = time.perf_counter(); list(nx.biconnected_components(g)); t2 = time.perf_counter()
+            bb = min(bb, t2 - t1)
+    tp += bp; tb += bb; tg += bg
 print(tp, tb, tg)
 "#;
 
 /// networkx seconds summed over the file's graphs: check_planarity,
-/// biconnected_components, and building the graph from its edge list.
-fn networkx_times(path: &Path) -> Option<(f64, f64, f64)> {
+/// biconnected_components, and building the graph from its edge list, each
+/// the best of its repetitions per graph (planarity `reps.0` times, blocks
+/// `reps.1` times), as ours are the best of several runs.
+fn networkx_times(path: &Path, reps: (usize, usize)) -> Option<(f64, f64, f64)> {
     let out = Command::new("python3")
         .arg("-c")
         .arg(NX_SCRIPT)
         .arg(path)
+        .arg(reps.0.to_string())
+        .arg(reps.1.to_string())
         .output()
         .ok()?;
     let s = String::from_utf8_lossy(&out.stdout);
@@ -292,7 +305,7 @@ fn main() {
         .map(|o| o.status.success())
         .unwrap_or(false);
     println!(
-        "graph_bench: planar toolkit speed (best of several runs; peers timed on the same graphs)"
+        "graph_bench: planar toolkit speed (best of several runs; peers timed on the same graphs, networkx best of 3 per graph, its planarity once at 1M)"
     );
     if !have_nx {
         println!("networkx: NOT INSTALLED (pip install networkx) — networkx columns skipped");
@@ -359,7 +372,8 @@ fn main() {
         let nx = if nx_here {
             let path = tmp("nx.txt");
             std::fs::write(&path, edge_line(n, &edges) + "\n").expect("temp file");
-            let r = networkx_times(&path);
+            // planarity once at 1M, where it takes a minute
+            let r = networkx_times(&path, (if m > 200_000 { 1 } else { 3 }, 3));
             let _ = std::fs::remove_file(&path);
             r
         } else {
@@ -482,7 +496,7 @@ fn main() {
                 writeln!(f, "{}", edge_line(g.node_count(), &e)).expect("write");
             }
             drop(f);
-            let r = networkx_times(&p);
+            let r = networkx_times(&p, (3, 3));
             let _ = std::fs::remove_file(&p);
             r
         } else {
