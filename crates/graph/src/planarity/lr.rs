@@ -291,6 +291,8 @@ impl<'g> Lr<'g> {
                 continue;
             }
             reached[s] = 0;
+            // the node to enter next: (node, its entry range, the tree
+            // edge down to it and that edge's slot)
             let mut enter = Some((s as u32, start[s], start[s + 1], NONE, NONE));
             loop {
                 if let Some((v, first, end, edge, slot)) = enter.take() {
@@ -310,6 +312,8 @@ impl<'g> Lr<'g> {
                         next_slot: free_slot,
                         parent_edge: edge,
                         parent_slot: slot,
+                        // a tree edge starts with the parent's height as
+                        // both lowpoints (unused at a root)
                         low: h.wrapping_sub(1),
                         low2: h.wrapping_sub(1),
                     });
