@@ -411,6 +411,11 @@ fn graph_info_json_per_graph() {
             assert!(v.get(k).is_some(), "missing {k}");
         }
         assert_eq!(v["polyhedral"], true);
+        // Whitney: one embedding and its mirror image
+        assert_eq!(
+            (&v["embedding_unique"], &v["embeddings"]),
+            (&Value::Bool(true), &Value::from("2"))
+        );
         codes.insert(v["canonical"].as_str().unwrap().to_string());
     }
     assert_eq!(codes.len(), 7);

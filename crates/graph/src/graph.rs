@@ -282,24 +282,33 @@ impl Graph {
 
     /// True when every node can reach every other (the empty graph is connected).
     pub fn is_connected(&self) -> bool {
+        self.components().1 <= 1
+    }
+
+    /// The connected components: for every node the index of its component
+    /// (numbered in the order of their smallest nodes), and how many there are.
+    pub fn components(&self) -> (Vec<usize>, usize) {
         let n = self.node_count();
-        if n == 0 {
-            return true;
-        }
-        let mut seen = vec![false; n];
-        let mut stack = vec![0];
-        seen[0] = true;
-        let mut count = 1;
-        while let Some(u) = stack.pop() {
-            for w in self.neighbours(u) {
-                if !seen[w] {
-                    seen[w] = true;
-                    count += 1;
-                    stack.push(w);
+        let mut component = vec![usize::MAX; n];
+        let mut count = 0;
+        let mut stack = Vec::new();
+        for s in 0..n {
+            if component[s] != usize::MAX {
+                continue;
+            }
+            component[s] = count;
+            stack.push(s);
+            while let Some(u) = stack.pop() {
+                for w in self.neighbours(u) {
+                    if component[w] == usize::MAX {
+                        component[w] = count;
+                        stack.push(w);
+                    }
                 }
             }
+            count += 1;
         }
-        count == n
+        (component, count)
     }
 }
 

@@ -10,6 +10,7 @@ pub mod biconnected;
 mod cache;
 pub mod canonical;
 pub mod embedding;
+pub mod embedding_count;
 pub mod formats;
 pub mod graph;
 pub mod planarity;
@@ -24,6 +25,7 @@ pub use graph::{Arc, ArcId, Graph, NodeId};
 // Planarity, embeddings, canonical forms, file formats and the report.
 pub use canonical::{canonical_code, map_canonical_code, MapCanon};
 pub use embedding::{DartId, Embedding};
+pub use embedding_count::{embedding_count, has_unique_embedding};
 pub use formats::{read_graphs, GraphRecord};
 pub use planarity::{
     is_planar, is_polyhedral, planarity, verify_kuratowski, Kuratowski, KuratowskiKind, Planarity,

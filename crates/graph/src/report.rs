@@ -4,6 +4,7 @@
 
 use crate::biconnected::{articulation_points, biconnected_components};
 use crate::canonical::{graph_canonical_form, polyhedral_canon, GRAPH_CANON_BUDGET};
+use crate::embedding_count::{embedding_factors, unique_given};
 use crate::graph::{Graph, NodeId};
 use crate::planarity::{planarity, Planarity};
 use crate::spqr::{is_triconnected, triconnected_components, SpqrKind};
@@ -70,6 +71,13 @@ pub struct GraphReport {
     pub rigid_part_sizes: Vec<usize>,
     /// Faces of the plane embedding (connected planar graphs only).
     pub faces: Option<usize>,
+    /// Planar graphs only: every connected component has one plane
+    /// embedding up to mirror image (Whitney: every 3-connected one does).
+    pub embedding_unique: Option<bool>,
+    /// Planar graphs only: the number of plane embeddings (rotation systems,
+    /// an embedding and its mirror image counted apart), in decimal; absent
+    /// above 2¹²⁸ (see the notes; [`crate::embedding_count`] gives any size).
+    pub embeddings: Option<String>,
     /// `"K5"` or `"K33"` for non-planar graphs (when extracted).
     pub kuratowski: Option<String>,
     /// Number of arcs of that Kuratowski subgraph.
@@ -117,7 +125,8 @@ pub fn report(g: &Graph) -> GraphReport {
     let mut spqr = SpqrCounts::default();
     let mut pairs: HashSet<(NodeId, NodeId)> = HashSet::new();
     let mut rigid_part_sizes = Vec::new();
-    for b in triconnected_components(g) {
+    let trees = triconnected_components(g);
+    for b in &trees {
         let s = b.tree.summary();
         spqr.blocks += 1;
         spqr.s_nodes += s.s_nodes;
@@ -168,6 +177,18 @@ pub fn report(g: &Graph) -> GraphReport {
         }
     };
     let polyhedral = simple && planar && triconnected;
+    let (mut embedding_unique, mut embeddings) = (None, None);
+    if planar {
+        let factors = embedding_factors(g, &trees);
+        embedding_unique = Some(unique_given(g, &factors));
+        let count = factors
+            .iter()
+            .try_fold(1u128, |p, &(_, x)| p.checked_mul(u128::from(x)));
+        match count {
+            Some(c) => embeddings = Some(c.to_string()),
+            None => notes.push("more than 2^128 plane embeddings: count not printed".to_string()),
+        }
+    }
     let mut automorphisms = None;
     let mut canonical = None;
     let mut canonical_kind = None;
@@ -211,6 +232,8 @@ pub fn report(g: &Graph) -> GraphReport {
         spqr,
         rigid_part_sizes,
         faces,
+        embedding_unique,
+        embeddings,
         kuratowski,
         kuratowski_arcs,
         automorphisms,
@@ -241,6 +264,15 @@ impl fmt::Display for GraphReport {
                 Some(fc) => writeln!(f, " ({fc} faces)")?,
                 None => writeln!(f)?,
             },
+        }
+        if let Some(unique) = self.embedding_unique {
+            let count = self.embeddings.as_deref().unwrap_or("more than 2^128");
+            let what = if unique {
+                "unique up to mirror image"
+            } else {
+                "not unique"
+            };
+            writeln!(f, "plane embeddings        {count} ({what})")?;
         }
         writeln!(f, "biconnected             {}", yes(self.biconnected))?;
         writeln!(f, "triconnected            {}", yes(self.triconnected))?;
@@ -312,8 +344,29 @@ mod tests {
         assert_eq!(r.automorphisms, Some(48));
         assert_eq!(r.canonical_kind.as_deref(), Some("polyhedral-map"));
         assert_eq!(r.spqr.r_nodes, 1);
+        assert_eq!(r.embedding_unique, Some(true));
+        assert_eq!(r.embeddings.as_deref(), Some("2"));
         let text = r.to_string();
         assert!(text.contains("polyhedral              yes"), "{text}");
+        assert!(
+            text.contains("plane embeddings        2 (unique up to mirror image)"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn embedding_counts_beyond_128_bits_are_left_to_the_library() {
+        // a bond of 40 parallel arcs has 39! > 2^128 embeddings
+        let bond = Graph::from_arcs(2, [(0, 1); 40]);
+        let r = report(&bond);
+        assert_eq!(r.embedding_unique, Some(false));
+        assert_eq!(r.embeddings, None);
+        assert!(r.notes.iter().any(|n| n.contains("2^128")), "{:?}", r.notes);
+        let exact = crate::embedding_count(&bond).expect("planar");
+        assert_eq!(
+            exact.to_string(),
+            "20397882081197443358640281739902897356800000000"
+        );
     }
 
     #[test]
@@ -321,6 +374,7 @@ mod tests {
         let k33 = Graph::from_arcs(6, (0..3).flat_map(|u| (3..6).map(move |v| (u, v))));
         let r = report(&k33);
         assert!(!r.planar && !r.polyhedral && r.triconnected);
+        assert_eq!((r.embedding_unique, r.embeddings.as_deref()), (None, None));
         assert_eq!(r.kuratowski.as_deref(), Some("K33"));
         assert_eq!(r.canonical_kind.as_deref(), Some("graph"));
         let path = Graph::from_arcs(4, [(0, 1), (1, 2), (2, 3)]);
@@ -329,5 +383,7 @@ mod tests {
         assert_eq!(r.articulation_points, 2);
         assert_eq!(r.biconnected_components, 3);
         assert_eq!(r.faces, Some(1));
+        assert_eq!(r.embedding_unique, Some(true));
+        assert_eq!(r.embeddings.as_deref(), Some("1"));
     }
 }
