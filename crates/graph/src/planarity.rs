@@ -65,9 +65,10 @@ impl Planarity {
 }
 
 /// The simple graph under a multigraph: `edges[e] = (u, v)` with `u < v`,
-/// the first arc it stands for with that arc's first end ([`Simple::rep`]), the further parallel arcs of edge
-/// `e` in `multi[multi_start[e]..multi_start[e + 1]]` (both empty when the
-/// graph has no parallel arcs), and the self-loops.
+/// the first arc it stands for with that arc's first end
+/// ([`Simple::rep`]), the further parallel arcs of edge `e` in
+/// `multi[multi_start[e]..multi_start[e + 1]]` (both empty when the graph
+/// has no parallel arcs), and the self-loops.
 pub(crate) struct Simple {
     pub(crate) edges: Vec<(u32, u32)>,
     /// True when the graph itself is simple: then edge `e` is arc `e`.
