@@ -261,6 +261,7 @@ impl fmt::Display for GraphReport {
         match (&self.kuratowski, self.kuratowski_arcs) {
             (Some(k), Some(a)) => writeln!(f, " (Kuratowski subgraph: subdivided {k}, {a} arcs)")?,
             _ => match self.faces {
+                Some(1) => writeln!(f, " (1 face)")?,
                 Some(fc) => writeln!(f, " ({fc} faces)")?,
                 None => writeln!(f)?,
             },
