@@ -136,6 +136,24 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
             "{name}: an output was written"
         );
     }
+    // a missing file: named, with the system's reason said once, by every reader
+    let missing = dir.join("missing.off");
+    for args in [
+        vec!["info", missing.to_str().unwrap()],
+        vec![
+            "convert",
+            missing.to_str().unwrap(),
+            dir.join("out.obj").to_str().unwrap(),
+        ],
+        vec!["graph", "info", missing.to_str().unwrap()],
+    ] {
+        let o = run(&args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("missing.off"), "{args:?}: {err}");
+        assert_eq!(err.matches("os error").count(), 1, "{args:?}: {err}");
+        assert_eq!(err.matches("missing.off").count(), 1, "{args:?}: {err}");
+    }
     // info reports an invalid solid as such
     let (v, code) = info_json(&dir.join("open.off"));
     assert_eq!(code, 1);
