@@ -184,6 +184,25 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
         "{}",
         stderr(&o)
     );
+    // broken JSON: the line and column, said once
+    let p = write(
+        &dir,
+        "broken.asdr.json",
+        "{\"format\": \"steinitz-asdr\",\n  \"version\" 1}\n",
+    );
+    let o = run(&[
+        "rebuild",
+        p.to_str().unwrap(),
+        "-o",
+        dir.join("r.off").to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("broken.asdr.json: line 2, column 13: expected `:`"),
+        "{err}"
+    );
+    assert_eq!(err.matches("line").count(), 1, "{err}");
 }
 
 #[test]

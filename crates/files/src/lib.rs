@@ -165,9 +165,19 @@ pub fn read_json(path: &Path) -> Result<serde_json::Value, FileError> {
         file: name(path),
         source: e,
     })?;
-    serde_json::from_str(&text).map_err(|e| FileError::Json {
-        file: name(path),
-        reason: format!("line {}: {e}", e.line()),
+    serde_json::from_str(&text).map_err(|e| {
+        // serde_json ends its message with the place; say it once, first
+        let message = e.to_string();
+        let place = format!(" at line {} column {}", e.line(), e.column());
+        FileError::Json {
+            file: name(path),
+            reason: format!(
+                "line {}, column {}: {}",
+                e.line(),
+                e.column(),
+                message.strip_suffix(&place).unwrap_or(&message)
+            ),
+        }
     })
 }
 
