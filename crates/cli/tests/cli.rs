@@ -466,6 +466,105 @@ fn graph_info_json_per_graph() {
     assert_eq!(first["planar"], false);
 }
 
+/// The graphs of a data file and what `steinitz graph embed` prints for each.
+fn embed_json(rel: &str) -> (Vec<steinitz_graph::formats::GraphRecord>, Vec<Value>) {
+    let file = data(rel);
+    let graphs = steinitz_graph::formats::read_graphs(&file).unwrap();
+    let o = run(&["graph", "embed", file.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out: Vec<Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(out.len(), graphs.len(), "{rel}");
+    (graphs, out)
+}
+
+#[test]
+fn graph_embed_prints_embeddings_and_verified_certificates() {
+    use steinitz_graph::canonical::map_canonical_code;
+    use steinitz_graph::embedding::{dart, Embedding};
+    use steinitz_graph::formats::parse_plantri_line;
+    use steinitz_graph::planarity::{verify_kuratowski, Kuratowski, KuratowskiKind};
+    let ids = |v: &Value| -> Vec<usize> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap() as usize)
+            .collect()
+    };
+    // polyhedral graphs: Whitney says the embedding is the file's up to mirror image
+    let file = data("graphs/polyhedral_n07.txt");
+    let o = run(&["graph", "embed", "--plantri", file.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&file).unwrap();
+    let ours: Vec<String> = stdout(&o).lines().map(str::to_string).collect();
+    assert_eq!(ours.len(), text.lines().count());
+    for (given, line) in text.lines().zip(&ours) {
+        let (_, a) = parse_plantri_line(given).unwrap();
+        let (_, b) = parse_plantri_line(line).unwrap();
+        assert_eq!(
+            map_canonical_code(&a, true),
+            map_canonical_code(&b, true),
+            "{given} vs {line}"
+        );
+    }
+    // planar graphs that are not 3-connected: the rotations form a plane embedding
+    let (graphs, out) = embed_json("graphs/planar_not3conn_random.txt");
+    for (r, v) in graphs.iter().zip(&out) {
+        let g = &r.graph;
+        assert_eq!(
+            (v["line"].as_u64(), &v["planar"]),
+            (Some(r.line as u64), &Value::Bool(true))
+        );
+        let rotation: Vec<Vec<usize>> = v["rotation_arcs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+            .map(|(node, arcs)| {
+                ids(arcs)
+                    .into_iter()
+                    .map(|a| dart(a, usize::from(g.arc(a).ends[0] != node)))
+                    .collect()
+            })
+            .collect();
+        let e = Embedding::new(g, rotation).unwrap();
+        assert!(e.is_planar(), "line {}", r.line);
+        let faces = v["faces"].as_array().unwrap();
+        assert_eq!(faces.len(), e.faces().len(), "line {}", r.line);
+        let sides: usize = faces.iter().map(|f| f.as_array().unwrap().len()).sum();
+        assert_eq!(sides, 2 * g.arc_count(), "line {}", r.line);
+    }
+    // non-planar graphs: every certificate checks out against the graph
+    let (graphs, out) = embed_json("graphs/nonplanar_random.txt");
+    for (r, v) in graphs.iter().zip(&out) {
+        assert_eq!(v["planar"], false);
+        let k = Kuratowski {
+            kind: match v["kuratowski"].as_str().unwrap() {
+                "K5" => KuratowskiKind::K5,
+                "K33" => KuratowskiKind::K33,
+                other => panic!("{other}"),
+            },
+            arcs: ids(&v["arcs"]),
+            branch_nodes: ids(&v["branch_nodes"]),
+        };
+        assert!(verify_kuratowski(&r.graph, &k), "line {}", r.line);
+        let ends: Vec<[usize; 2]> = k.arcs.iter().map(|&a| r.graph.arc(a).ends).collect();
+        assert_eq!(v["edges"], serde_json::json!(ends));
+    }
+    // plantri lines only for what plantri can say, and then nothing is printed
+    let file = data("graphs/nonplanar_random.txt");
+    let o = run(&["graph", "embed", "--plantri", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).is_empty());
+    assert!(
+        stderr(&o).contains("nonplanar_random.txt:1: not planar (a K"),
+        "{}",
+        stderr(&o)
+    );
+}
+
 #[test]
 fn demo_runs_and_rebuilds_identically() {
     let dir = scratch("demo");

@@ -13,7 +13,7 @@
 //!   `>>graph6<<` header (also allowed at the start of the first line).
 
 use crate::embedding::Embedding;
-use crate::graph::Graph;
+use crate::graph::{Graph, NodeId};
 use std::path::Path;
 use thiserror::Error;
 
@@ -294,7 +294,12 @@ pub fn parse_plantri_line(line: &str) -> Result<(Graph, Embedding), String> {
         .ok_or("empty line")?
         .parse()
         .map_err(|_| "first token is not the node count".to_string())?;
-    let body = parts.next().ok_or("missing the neighbour lists")?;
+    // a single node has one empty list, which leaves no second token
+    let body = match parts.next() {
+        Some(body) => body,
+        None if n == 1 => "",
+        None => return Err("missing the neighbour lists".into()),
+    };
     if parts.next().is_some() {
         return Err("more than two tokens".into());
     }
@@ -452,6 +457,44 @@ pub fn to_sparse6(g: &Graph) -> String {
     String::from_utf8(out).expect("sparse6 is ASCII")
 }
 
+/// The plantri ASCII line of a plane embedding: the node count, then each
+/// node's neighbours in rotation order as letters (`a`..`z`, `A`..`Z`),
+/// the lists separated by commas. [`parse_plantri_line`] reads it back to
+/// the same rotations. Plantri's letters name at most 52 nodes, and its
+/// lists no parallel arcs or loops: other embeddings are refused, saying
+/// why.
+pub fn to_plantri_line(e: &Embedding) -> Result<String, String> {
+    let n = e.node_count();
+    if n == 0 {
+        return Err("no nodes; plantri lists at least one".into());
+    }
+    if n > 52 {
+        return Err(format!("{n} nodes; plantri's letters name at most 52"));
+    }
+    let letter = |v: NodeId| {
+        let v = v as u8;
+        char::from(if v < 26 { b'a' + v } else { b'A' + v - 26 })
+    };
+    let mut lists = Vec::with_capacity(n);
+    for v in 0..n {
+        let order = e.neighbour_order(v);
+        for (i, &w) in order.iter().enumerate() {
+            if w == v {
+                return Err(format!(
+                    "node {v} has a loop; plantri lists only simple graphs"
+                ));
+            }
+            if order[..i].contains(&w) {
+                return Err(format!(
+                    "nodes {v} and {w} are joined twice; plantri lists only simple graphs"
+                ));
+            }
+        }
+        lists.push(order.into_iter().map(letter).collect::<String>());
+    }
+    Ok(format!("{n} {}", lists.join(",")))
+}
+
 /// The `n m u1 v1 ...` line of `g` (arcs in id order).
 pub fn to_edge_list_line(g: &Graph) -> String {
     let mut s = format!("{} {}", g.node_count(), g.arc_count());
@@ -501,6 +544,32 @@ mod tests {
         // K4 is "C~" in graph6
         let k4 = Graph::from_arcs(4, [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]);
         assert_eq!(to_graph6(&k4), "C~");
+    }
+
+    #[test]
+    fn plantri_lines_only_for_what_plantri_can_say() {
+        use crate::planarity::planar_embedding;
+        // a 4-cycle with a chord, back and forth
+        let (g, e) = parse_plantri_line("4 bcd,ac,bda,ac").unwrap();
+        assert_eq!(g.arc_count(), 5);
+        assert_eq!(to_plantri_line(&e).unwrap(), "4 bcd,ac,bda,ac");
+        // one node: an empty list and no second token
+        let (g, e) = parse_plantri_line("1").unwrap();
+        assert_eq!((g.node_count(), g.arc_count()), (1, 0));
+        assert_eq!(to_plantri_line(&e).unwrap(), "1 ");
+        assert!(parse_plantri_line("2").is_err());
+        // 53 nodes on a path: planar, but past plantri's letters
+        let path = Graph::from_arcs(53, (0..52).map(|v| (v, v + 1)));
+        let why = to_plantri_line(&planar_embedding(&path).unwrap()).unwrap_err();
+        assert!(why.contains("53 nodes"), "{why}");
+        // parallel arcs and loops
+        let double = Graph::from_arcs(2, [(0, 1), (0, 1)]);
+        let why = to_plantri_line(&planar_embedding(&double).unwrap()).unwrap_err();
+        assert!(why.contains("joined twice"), "{why}");
+        let looped = Graph::from_arcs(2, [(0, 1), (1, 1)]);
+        let why = to_plantri_line(&planar_embedding(&looped).unwrap()).unwrap_err();
+        assert!(why.contains("loop"), "{why}");
+        assert!(to_plantri_line(&planar_embedding(&Graph::new(0)).unwrap()).is_err());
     }
 
     #[test]

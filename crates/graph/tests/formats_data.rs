@@ -2,7 +2,7 @@
 //! error messages that name file, line and reason.
 
 use steinitz_graph::formats::{
-    detect_format, parse_graphs, read_graphs, to_edge_list_line, to_graph6, Format,
+    detect_format, parse_graphs, read_graphs, to_edge_list_line, to_graph6, to_plantri_line, Format,
 };
 
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
@@ -37,10 +37,17 @@ fn every_data_file_reads_with_the_right_format_and_count() {
             let n: usize = name[name.len() - 6..name.len() - 4].parse().unwrap();
             let expected = counts[kind][n.to_string()]["count"].as_u64().unwrap();
             assert_eq!(recs.len() as u64, expected, "{name}");
-            for r in &recs {
+            // the plantri lines are reproduced exactly from the embeddings
+            for (r, line) in recs.iter().zip(text.lines()) {
                 assert_eq!(r.graph.node_count(), n);
                 let e = r.embedding.as_ref().unwrap();
                 assert!(e.matches_graph(&r.graph));
+                assert_eq!(
+                    to_plantri_line(e).as_deref(),
+                    Ok(line.trim()),
+                    "{name}:{}",
+                    r.line
+                );
             }
         } else {
             assert_eq!(detect_format(&text), Ok(Format::EdgeListLines), "{name}");

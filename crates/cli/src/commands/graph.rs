@@ -1,9 +1,15 @@
-//! `steinitz graph info`: connectivity, planarity, SPQR tree, canonical form.
+//! `steinitz graph info`: connectivity, planarity, SPQR tree, canonical
+//! form; `steinitz graph embed`: the plane embedding or the Kuratowski
+//! subgraph itself.
 
-use anyhow::Result;
+use anyhow::{bail, Result};
 use clap::Subcommand;
+use serde_json::{json, Value};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use steinitz_graph::embedding::Embedding;
+use steinitz_graph::formats::{read_graphs, to_plantri_line, GraphRecord};
+use steinitz_graph::planarity::{planarity, Planarity};
 
 /// Graph commands.
 #[derive(Subcommand)]
@@ -16,13 +22,24 @@ pub enum GraphCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Prints each graph's plane embedding (rotation system and faces) or,
+    /// when it is not planar, its Kuratowski subgraph: one JSON object per
+    /// graph per line.
+    Embed {
+        /// The graph file.
+        file: PathBuf,
+        /// Plantri ASCII lines instead (planar simple graphs of at most 52
+        /// nodes; any other graph is an error and nothing is printed).
+        #[arg(long)]
+        plantri: bool,
+    },
 }
 
 /// Runs a graph command.
 pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
     match cmd {
         GraphCommand::Info { file, json } => {
-            let records = steinitz_graph::formats::read_graphs(&file)?;
+            let records = read_graphs(&file)?;
             for (i, r) in records.iter().enumerate() {
                 let rep = steinitz_graph::report::report(&r.graph);
                 if json {
@@ -38,5 +55,73 @@ pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        GraphCommand::Embed { file, plantri } => {
+            let records = read_graphs(&file)?;
+            // every line is made before any is printed: all or nothing
+            let mut lines = Vec::with_capacity(records.len());
+            for r in &records {
+                let outcome = planarity(&r.graph);
+                lines.push(if plantri {
+                    plantri_line(&file, r, &outcome)?
+                } else {
+                    serde_json::to_string(&embedding_json(r, &outcome))?
+                });
+            }
+            for line in lines {
+                println!("{line}");
+            }
+            Ok(ExitCode::SUCCESS)
+        }
     }
+}
+
+/// The plantri line of a planar graph, or why there is none.
+fn plantri_line(file: &std::path::Path, r: &GraphRecord, outcome: &Planarity) -> Result<String> {
+    let place = format!("{}:{}", file.display(), r.line);
+    match outcome {
+        Planarity::Planar(e) => match to_plantri_line(e) {
+            Ok(line) => Ok(line),
+            Err(why) => bail!("{place}: cannot be written in plantri ASCII: {why}"),
+        },
+        Planarity::NonPlanar(k) => bail!(
+            "{place}: not planar (a {} subgraph of {} arcs); `steinitz graph embed` without --plantri prints it",
+            k.kind,
+            k.arcs.len()
+        ),
+    }
+}
+
+/// The JSON object of one graph: rotations and faces, or the certificate.
+fn embedding_json(r: &GraphRecord, outcome: &Planarity) -> Value {
+    let g = &r.graph;
+    match outcome {
+        Planarity::Planar(e) => json!({
+            "line": r.line,
+            "planar": true,
+            "rotation": (0..e.node_count()).map(|v| e.neighbour_order(v)).collect::<Vec<_>>(),
+            "rotation_arcs": rotation_arcs(e),
+            "faces": e.faces().iter().map(|f| f.iter().map(|&d| e.tail(d)).collect::<Vec<_>>()).collect::<Vec<_>>(),
+        }),
+        Planarity::NonPlanar(k) => json!({
+            "line": r.line,
+            "planar": false,
+            "kuratowski": k.kind.to_string(),
+            "branch_nodes": k.branch_nodes,
+            "arcs": k.arcs,
+            "edges": k.arcs.iter().map(|&a| g.arc(a).ends).collect::<Vec<_>>(),
+        }),
+    }
+}
+
+/// Each node's arcs in rotation order (arc ids in the file's order), which
+/// tells parallel arcs apart where the neighbour lists cannot.
+fn rotation_arcs(e: &Embedding) -> Vec<Vec<usize>> {
+    (0..e.node_count())
+        .map(|v| {
+            e.rotation(v)
+                .iter()
+                .map(|&d| steinitz_graph::embedding::dart_arc(d))
+                .collect()
+        })
+        .collect()
 }
