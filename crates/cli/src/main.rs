@@ -167,14 +167,21 @@ enum Command {
     },
     /// Realizes a genus-0 solid's vertex graph as a convex polyhedron, with an exact certificate.
     Realize {
-        /// Input mesh (its vertex numbering is kept).
+        /// Input: a mesh (.off .obj .stl .ply), or a graph file (edge list,
+        /// plantri ASCII, graph6) holding a polyhedral graph. Vertex numbers
+        /// are kept.
         input: PathBuf,
         /// Output: a mesh file, or .json for the exact coordinates.
         #[arg(short, long)]
         output: PathBuf,
-        /// shapiro-tal (triangulations) or tutte-lift (any polyhedral graph).
-        #[arg(long, default_value = "shapiro-tal")]
-        method: String,
+        /// shapiro-tal (triangulations; the default for meshes and for
+        /// graphs whose faces are all triangles) or tutte-lift (any
+        /// polyhedral graph; the default for other graphs).
+        #[arg(long)]
+        method: Option<String>,
+        /// For a graph file with several graphs: which one (1 = the first).
+        #[arg(long)]
+        graph: Option<usize>,
         /// Print the report as one JSON object.
         #[arg(long)]
         json: bool,
@@ -300,9 +307,17 @@ fn main() -> ExitCode {
             input,
             output,
             method,
+            graph,
             json,
             allow_uncertified,
-        } => commands::realize::run(&input, &output, &method, json, allow_uncertified),
+        } => commands::realize::run(
+            &input,
+            &output,
+            method.as_deref(),
+            graph,
+            json,
+            allow_uncertified,
+        ),
         Command::Morph {
             a,
             b,

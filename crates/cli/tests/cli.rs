@@ -464,6 +464,19 @@ fn graph_info_json_per_graph() {
     ]);
     let first: Value = serde_json::from_str(stdout(&o).lines().next().unwrap()).unwrap();
     assert_eq!(first["planar"], false);
+    assert!(first["why_not_polyhedral"].is_string());
+    // polyhedral graphs have no reason, others name what is in the way
+    assert!(lines.iter().all(|v| v["why_not_polyhedral"].is_null()));
+    let o = run(&[
+        "graph",
+        "info",
+        data("graphs/planar_not3conn_random.txt").to_str().unwrap(),
+    ]);
+    assert!(
+        stdout(&o).contains("polyhedral              no: node"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 /// The graphs of a data file and what `steinitz graph embed` prints for each.
@@ -580,6 +593,87 @@ fn demo_runs_and_rebuilds_identically() {
         "pocket_block_dual.png",
     ] {
         assert!(dir.join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn realize_turns_graph_files_into_certified_convex_polyhedra() {
+    use std::collections::BTreeSet;
+    let dir = scratch("realize-graph");
+    let edges_of_mesh = |path: &Path| -> BTreeSet<(usize, usize)> {
+        let mesh = steinitz_io::read_mesh(path).unwrap();
+        let mut set = BTreeSet::new();
+        for f in &mesh.faces {
+            for k in 0..f.len() {
+                let (u, v) = (f[k] as usize, f[(k + 1) % f.len()] as usize);
+                set.insert((u.min(v), u.max(v)));
+            }
+        }
+        set
+    };
+    // a triangulation (Shapiro–Tal) and a polyhedral graph with larger faces
+    // (Tutte lifting): certified, and the solid's edges are the graph's arcs
+    for (file, index, method) in [
+        ("graphs/triangulations_n11.txt", 5, "shapiro-tal"),
+        ("graphs/polyhedral_n08.txt", 100, "tutte-lift"),
+    ] {
+        let input = data(file);
+        let out = dir.join(format!("g{index}.off"));
+        let o = run(&[
+            "realize",
+            input.to_str().unwrap(),
+            "--graph",
+            &index.to_string(),
+            "-o",
+            out.to_str().unwrap(),
+            "--json",
+        ]);
+        assert!(o.status.success(), "{file}: {}", stderr(&o));
+        let v: Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+        assert_eq!(
+            (&v["certified"], v["method"].as_str()),
+            (&Value::Bool(true), Some(method))
+        );
+        let g = &steinitz_graph::formats::read_graphs(&input).unwrap()[index - 1].graph;
+        let arcs: BTreeSet<(usize, usize)> = g
+            .arcs()
+            .iter()
+            .map(|a| (a.ends[0].min(a.ends[1]), a.ends[0].max(a.ends[1])))
+            .collect();
+        assert_eq!(edges_of_mesh(&out), arcs, "{file}");
+    }
+    // several graphs and no choice, a choice out of range, a graph that is not polyhedral
+    let out = dir.join("never.off");
+    for (file, extra, needle) in [
+        (
+            "graphs/polyhedral_n08.txt",
+            None,
+            "choose one with --graph N (1 to 257)",
+        ),
+        (
+            "graphs/polyhedral_n08.txt",
+            Some("258"),
+            "holds 257 graph(s)",
+        ),
+        (
+            "graphs/planar_not3conn_random.txt",
+            Some("1"),
+            "planar_not3conn_random.txt:1: graph is not polyhedral: node",
+        ),
+    ] {
+        let mut args = vec![
+            "realize".to_string(),
+            data(file).to_str().unwrap().to_string(),
+        ];
+        if let Some(k) = extra {
+            args.extend(["--graph".to_string(), k.to_string()]);
+        }
+        args.extend(["-o".to_string(), out.to_str().unwrap().to_string()]);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
+        assert!(!out.exists());
     }
 }
 

@@ -763,7 +763,77 @@ pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
 /// Steinitz' criterion for the graph of a convex polyhedron: simple,
 /// planar and 3-connected (at least 4 nodes).
 pub fn is_polyhedral(g: &Graph) -> bool {
-    g.node_count() >= 4 && g.is_simple() && is_planar(g) && crate::spqr::is_triconnected(g)
+    polyhedral_check(g).is_ok()
+}
+
+/// Why a graph is not the graph of a convex polyhedron, naming the part of
+/// it that is in the way.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum NotPolyhedral {
+    /// Fewer than 4 nodes.
+    #[error("it has {0} node(s); a polyhedron has at least 4")]
+    TooFewNodes(usize),
+    /// A self-loop at this node.
+    #[error("node {0} has a loop")]
+    Loop(NodeId),
+    /// Two nodes joined by more than one arc.
+    #[error("nodes {0} and {1} are joined by more than one arc")]
+    ParallelArcs(NodeId, NodeId),
+    /// Not connected: this node cannot be reached from node 0.
+    #[error("it is not connected: node {0} cannot be reached from node 0")]
+    Disconnected(NodeId),
+    /// Removing this node disconnects the graph.
+    #[error("node {0} is an articulation point")]
+    ArticulationPoint(NodeId),
+    /// Removing these two nodes disconnects the graph.
+    #[error("nodes {0} and {1} are a separation pair")]
+    SeparationPair(NodeId, NodeId),
+    /// 3-connected but not planar.
+    #[error("it is not planar")]
+    NotPlanar,
+}
+
+/// Steinitz' criterion, with the reason when it fails: at least 4 nodes,
+/// simple, 3-connected, planar — checked in that order, so the reason is
+/// the first that applies. `O(n + m)`.
+pub fn polyhedral_check(g: &Graph) -> Result<(), NotPolyhedral> {
+    let n = g.node_count();
+    if n < 4 {
+        return Err(NotPolyhedral::TooFewNodes(n));
+    }
+    if !g.is_simple() {
+        let mut seen = std::collections::HashSet::new();
+        for a in g.arcs() {
+            let [u, v] = a.ends;
+            if u == v {
+                return Err(NotPolyhedral::Loop(u));
+            }
+            if !seen.insert((u.min(v), u.max(v))) {
+                return Err(NotPolyhedral::ParallelArcs(u.min(v), u.max(v)));
+            }
+        }
+    }
+    if !crate::spqr::is_triconnected(g) {
+        return Err(match crate::spqr::check_biconnected(g) {
+            Err(crate::spqr::SpqrError::NotConnected(v)) => NotPolyhedral::Disconnected(v),
+            Err(crate::spqr::SpqrError::NotBiconnected(v)) => NotPolyhedral::ArticulationPoint(v),
+            _ => match crate::spqr::separation_pairs(g).first() {
+                Some(&(u, v)) => NotPolyhedral::SeparationPair(u, v),
+                // a biconnected simple graph without one is a cycle: node 0
+                // and any node not next to it split it
+                None => {
+                    let far = (1..n)
+                        .find(|&w| !g.neighbours(0).any(|x| x == w))
+                        .expect("a cycle of 4 or more nodes");
+                    NotPolyhedral::SeparationPair(0, far)
+                }
+            },
+        });
+    }
+    if !is_planar(g) {
+        return Err(NotPolyhedral::NotPlanar);
+    }
+    Ok(())
 }
 
 #[cfg(test)]

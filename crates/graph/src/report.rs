@@ -58,6 +58,9 @@ pub struct GraphReport {
     pub triconnected: bool,
     /// Simple, planar and 3-connected: the graph of a convex polyhedron (Steinitz).
     pub polyhedral: bool,
+    /// When not polyhedral: the first reason, naming the node(s) in the way
+    /// (see [`crate::planarity::NotPolyhedral`]).
+    pub why_not_polyhedral: Option<String>,
     /// Number of articulation points.
     pub articulation_points: usize,
     /// Number of biconnected components (a bridge counts as one).
@@ -177,6 +180,13 @@ pub fn report(g: &Graph) -> GraphReport {
         }
     };
     let polyhedral = simple && planar && triconnected;
+    let why_not_polyhedral = if polyhedral {
+        None
+    } else {
+        crate::planarity::polyhedral_check(g)
+            .err()
+            .map(|why| why.to_string())
+    };
     let (mut embedding_unique, mut embeddings) = (None, None);
     if planar {
         let factors = embedding_factors(g, &trees);
@@ -226,6 +236,7 @@ pub fn report(g: &Graph) -> GraphReport {
         biconnected,
         triconnected,
         polyhedral,
+        why_not_polyhedral,
         articulation_points: cuts.len(),
         biconnected_components: blocks.len(),
         separation_pairs: pairs.len(),
@@ -277,7 +288,10 @@ impl fmt::Display for GraphReport {
         }
         writeln!(f, "biconnected             {}", yes(self.biconnected))?;
         writeln!(f, "triconnected            {}", yes(self.triconnected))?;
-        writeln!(f, "polyhedral              {}", yes(self.polyhedral))?;
+        match &self.why_not_polyhedral {
+            Some(why) => writeln!(f, "polyhedral              no: {why}")?,
+            None => writeln!(f, "polyhedral              {}", yes(self.polyhedral))?,
+        }
         writeln!(f, "articulation points     {}", self.articulation_points)?;
         writeln!(f, "biconnected components  {}", self.biconnected_components)?;
         writeln!(f, "separation pairs        {}", self.separation_pairs)?;

@@ -143,7 +143,7 @@ pub struct BlockSpqr {
 }
 
 /// Checks the preconditions of [`spqr_tree`].
-fn check_biconnected(g: &Graph) -> Result<(), SpqrError> {
+pub(crate) fn check_biconnected(g: &Graph) -> Result<(), SpqrError> {
     let n = g.node_count();
     if n < 2 {
         return Err(SpqrError::TooFewNodes(n));

@@ -2,9 +2,12 @@
 
 use steinitz_graph::formats::read_graphs;
 use steinitz_graph::planarity::{
-    is_planar, is_polyhedral, planarity, verify_kuratowski, KuratowskiKind, Planarity,
+    is_planar, is_polyhedral, planarity, polyhedral_check, verify_kuratowski, KuratowskiKind,
+    NotPolyhedral, Planarity,
 };
 use steinitz_graph::Graph;
+
+mod spqr_support;
 
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
 
@@ -94,7 +97,58 @@ fn planar_not3conn_random_graphs_are_planar_not_polyhedral() {
             !is_polyhedral(&r.graph),
             "{what}: not 3-connected yet polyhedral"
         );
+        // the reason names nodes whose removal really disconnects the graph
+        let cut: Vec<usize> = match polyhedral_check(&r.graph) {
+            Err(NotPolyhedral::ArticulationPoint(v)) => vec![v],
+            Err(NotPolyhedral::SeparationPair(u, v)) => vec![u, v],
+            other => panic!("{what}: {other:?}"),
+        };
+        assert!(
+            spqr_support::components_without(&r.graph, &cut) > 1,
+            "{what}: still connected without {cut:?}"
+        );
     }
+}
+
+#[test]
+fn polyhedral_check_names_what_is_in_the_way() {
+    use NotPolyhedral::*;
+    let k = |n: usize, arcs: &[(usize, usize)]| {
+        polyhedral_check(&Graph::from_arcs(n, arcs.iter().copied()))
+    };
+    let k4 = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+    assert_eq!(k(4, &k4), Ok(()));
+    assert_eq!(k(3, &[(0, 1), (1, 2), (2, 0)]), Err(TooFewNodes(3)));
+    assert_eq!(k(4, &[k4.as_slice(), &[(2, 2)]].concat()), Err(Loop(2)));
+    assert_eq!(
+        k(4, &[k4.as_slice(), &[(3, 1)]].concat()),
+        Err(ParallelArcs(1, 3))
+    );
+    // K4 and a separate triangle
+    let apart = [k4.as_slice(), &[(4, 5), (5, 6), (6, 4)]].concat();
+    assert_eq!(k(7, &apart), Err(Disconnected(4)));
+    // two K4 sharing node 3
+    let shared = [
+        k4.as_slice(),
+        &[(3, 4), (3, 5), (3, 6), (4, 5), (4, 6), (5, 6)],
+    ]
+    .concat();
+    assert_eq!(k(7, &shared), Err(ArticulationPoint(3)));
+    // a 5-cycle: split by node 0 and a node not next to it
+    let Err(SeparationPair(0, w)) = k(5, &[(0, 1), (1, 2), (2, 3), (3, 4), (4, 0)]) else {
+        panic!("a cycle has separation pairs")
+    };
+    assert!(w == 2 || w == 3);
+    // two K4 glued along the edge 2-3
+    let glued = [k4.as_slice(), &[(2, 4), (3, 4), (2, 5), (3, 5), (4, 5)]].concat();
+    assert_eq!(k(6, &glued), Err(SeparationPair(2, 3)));
+    // K3,3 and K5 are 3-connected, not planar
+    let k33: Vec<(usize, usize)> = (0..3).flat_map(|u| (3..6).map(move |v| (u, v))).collect();
+    assert_eq!(k(6, &k33), Err(NotPlanar));
+    let k5: Vec<(usize, usize)> = (0..5)
+        .flat_map(|u| (u + 1..5).map(move |v| (u, v)))
+        .collect();
+    assert_eq!(k(5, &k5), Err(NotPlanar));
 }
 
 #[test]

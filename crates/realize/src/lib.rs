@@ -244,16 +244,8 @@ pub fn realize_polyhedral_graph(
     emb: Option<&Embedding>,
     method: Method,
 ) -> Result<Realization, RealizeError> {
-    if !g.is_simple() {
-        return Err(RealizeError::NotPolyhedral(
-            "the graph has loops or parallel edges".into(),
-        ));
-    }
-    if !steinitz_graph::planarity::is_polyhedral(g) {
-        return Err(RealizeError::NotPolyhedral(
-            "the graph is not planar and 3-connected".into(),
-        ));
-    }
+    steinitz_graph::planarity::polyhedral_check(g)
+        .map_err(|why| RealizeError::NotPolyhedral(why.to_string()))?;
     let computed;
     let emb = match emb {
         Some(e) => {
@@ -312,9 +304,9 @@ pub fn realize_mesh_file(path: &Path, method: Method) -> Result<Realization, Rea
         Method::ShapiroTal => realize_triangulation(&t, method),
         Method::TutteLift => {
             let g = Graph::from_arcs(n, triangulation::polygon_edges(&faces));
-            if !steinitz_graph::planarity::is_polyhedral(&g) {
+            if let Err(why) = steinitz_graph::planarity::polyhedral_check(&g) {
                 return Err(RealizeError::NotPolyhedral(format!(
-                    "{}: the graph of the file's faces is not 3-connected",
+                    "{}: the graph of the file's faces: {why}",
                     path.display()
                 )));
             }

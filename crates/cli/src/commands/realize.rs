@@ -1,6 +1,6 @@
 //! `steinitz realize` and `steinitz morph`.
 
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Result};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use steinitz_realize::{Method, Realization};
@@ -31,17 +31,70 @@ fn realization_solid(r: &Realization) -> Result<Solid> {
     Ok(s)
 }
 
+/// Realizes what `input` holds: the surface of a mesh file, or the graph
+/// `graph` (1-based; needed when there are several) of a graph file (edge
+/// list, plantri ASCII — whose rotation system is kept — or graph6). The
+/// outer error is about choosing; the inner one is the realization's own.
+fn realize_input(
+    input: &Path,
+    method: Option<&str>,
+    graph: Option<usize>,
+) -> Result<Result<Realization, steinitz_realize::RealizeError>> {
+    let method: Option<Method> = method.map(str::parse).transpose()?;
+    if steinitz_io::Format::from_path(input).is_some() {
+        if graph.is_some() {
+            bail!(
+                "{}: --graph applies to graph files, not meshes",
+                input.display()
+            );
+        }
+        let method = method.unwrap_or(Method::ShapiroTal);
+        return Ok(steinitz_realize::realize_mesh_file(input, method));
+    }
+    let records = steinitz_graph::formats::read_graphs(input)?;
+    let count = records.len();
+    let index = match graph {
+        Some(k) if (1..=count).contains(&k) => k - 1,
+        Some(k) => bail!(
+            "{}: --graph {k}, but the file holds {count} graph(s)",
+            input.display()
+        ),
+        None if count == 1 => 0,
+        None => bail!(
+            "{}: holds {count} graphs; choose one with --graph N (1 to {count})",
+            input.display()
+        ),
+    };
+    let record = &records[index];
+    let g = &record.graph;
+    // a polyhedral graph is a triangulation exactly when m = 3n - 6
+    let triangulation = g.node_count() >= 4 && g.arc_count() == 3 * g.node_count() - 6;
+    let method = method.unwrap_or(if triangulation {
+        Method::ShapiroTal
+    } else {
+        Method::TutteLift
+    });
+    Ok(
+        steinitz_realize::realize_polyhedral_graph(g, record.embedding.as_ref(), method).map_err(
+            |e| steinitz_realize::RealizeError::InFile {
+                path: format!("{}:{}", input.display(), record.line),
+                source: Box::new(e),
+            },
+        ),
+    )
+}
+
 /// Runs `realize`: exit 0 when certified (or written with --allow-uncertified), 1 when not certified.
 pub fn run(
     input: &Path,
     output: &Path,
-    method: &str,
+    method: Option<&str>,
+    graph: Option<usize>,
     json: bool,
     allow_uncertified: bool,
 ) -> Result<ExitCode> {
-    let method: Method = method.parse()?;
     let t = std::time::Instant::now();
-    let r = match steinitz_realize::realize_mesh_file(input, method) {
+    let r = match realize_input(input, method, graph)? {
         Ok(r) => r,
         Err(e) => match e.into_uncertified() {
             Ok((details, r)) => {

@@ -1,5 +1,5 @@
 //! Brute-force oracles, a tree validator, graph generators and small data
-//! parsers shared by the `biconnected_*` and `spqr_*` tests.
+//! parsers shared by the `biconnected_*`, `spqr_*` and `planarity_data` tests.
 #![allow(dead_code)]
 
 use std::collections::BTreeSet;
