@@ -479,11 +479,11 @@ fn graph_info_json_per_graph() {
     );
 }
 
-/// The graphs of a data file and what `steinitz graph embed` prints for each.
-fn embed_json(rel: &str) -> (Vec<steinitz_graph::formats::GraphRecord>, Vec<Value>) {
+/// The graphs of a data file and what `steinitz graph COMMAND` prints for each.
+fn graph_json(command: &str, rel: &str) -> (Vec<steinitz_graph::formats::GraphRecord>, Vec<Value>) {
     let file = data(rel);
     let graphs = steinitz_graph::formats::read_graphs(&file).unwrap();
-    let o = run(&["graph", "embed", file.to_str().unwrap()]);
+    let o = run(&["graph", command, file.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out: Vec<Value> = stdout(&o)
         .lines()
@@ -493,19 +493,21 @@ fn embed_json(rel: &str) -> (Vec<steinitz_graph::formats::GraphRecord>, Vec<Valu
     (graphs, out)
 }
 
+/// A JSON array of node or arc ids.
+fn ids(v: &Value) -> Vec<usize> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_u64().unwrap() as usize)
+        .collect()
+}
+
 #[test]
 fn graph_embed_prints_embeddings_and_verified_certificates() {
     use steinitz_graph::canonical::map_canonical_code;
     use steinitz_graph::embedding::{dart, Embedding};
     use steinitz_graph::formats::parse_plantri_line;
     use steinitz_graph::planarity::{verify_kuratowski, Kuratowski, KuratowskiKind};
-    let ids = |v: &Value| -> Vec<usize> {
-        v.as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_u64().unwrap() as usize)
-            .collect()
-    };
     // polyhedral graphs: Whitney says the embedding is the file's up to mirror image
     let file = data("graphs/polyhedral_n07.txt");
     let o = run(&["graph", "embed", "--plantri", file.to_str().unwrap()]);
@@ -523,7 +525,7 @@ fn graph_embed_prints_embeddings_and_verified_certificates() {
         );
     }
     // planar graphs that are not 3-connected: the rotations form a plane embedding
-    let (graphs, out) = embed_json("graphs/planar_not3conn_random.txt");
+    let (graphs, out) = graph_json("embed", "graphs/planar_not3conn_random.txt");
     for (r, v) in graphs.iter().zip(&out) {
         let g = &r.graph;
         assert_eq!(
@@ -550,7 +552,7 @@ fn graph_embed_prints_embeddings_and_verified_certificates() {
         assert_eq!(sides, 2 * g.arc_count(), "line {}", r.line);
     }
     // non-planar graphs: every certificate checks out against the graph
-    let (graphs, out) = embed_json("graphs/nonplanar_random.txt");
+    let (graphs, out) = graph_json("embed", "graphs/nonplanar_random.txt");
     for (r, v) in graphs.iter().zip(&out) {
         assert_eq!(v["planar"], false);
         let k = Kuratowski {
@@ -593,6 +595,99 @@ fn demo_runs_and_rebuilds_identically() {
         "pocket_block_dual.png",
     ] {
         assert!(dir.join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn graph_spqr_prints_a_decomposition_that_rebuilds_the_graph() {
+    use steinitz_graph::spqr::{is_triconnected, separation_pairs};
+    let nx: Value = serde_json::from_str(
+        &std::fs::read_to_string(data("graphs/planar_not3conn_random.json")).unwrap(),
+    )
+    .unwrap();
+    for rel in [
+        "graphs/planar_not3conn_random.txt",
+        "graphs/polyhedral_n06.txt",
+    ] {
+        let (graphs, out) = graph_json("spqr", rel);
+        for (r, v) in graphs.iter().zip(&out) {
+            let g = &r.graph;
+            let what = format!("{rel}:{}", r.line);
+            let pairs: Vec<[usize; 2]> = separation_pairs(g).iter().map(|&(u, v)| [u, v]).collect();
+            assert_eq!(v["separation_pairs"], serde_json::json!(pairs), "{what}");
+            if rel.contains("not3conn") {
+                let mut expected = nx["graphs"][r.line - 1]["articulation_point_list"].clone();
+                expected.as_array_mut().unwrap().sort_by_key(|x| x.as_u64());
+                assert_eq!(v["articulation_points"], expected, "{what}");
+            }
+            // every arc (no loops in these files) is real in exactly one skeleton
+            let mut real_count = vec![0; g.arc_count()];
+            for b in v["blocks"].as_array().unwrap() {
+                let nodes = b["tree"]["nodes"].as_array().unwrap();
+                let edges = b["tree"]["edges"].as_array().unwrap();
+                assert_eq!(edges.len() + 1, nodes.len(), "{what}: a tree");
+                let mut block_real = Vec::new();
+                let mut halves = vec![Vec::new(); edges.len()];
+                for (t, node) in nodes.iter().enumerate() {
+                    let names: Vec<usize> = ids(&node["nodes"]);
+                    let local = |x: &Value| {
+                        let x = x.as_u64().unwrap() as usize;
+                        names.iter().position(|&y| y == x).unwrap()
+                    };
+                    let mut skeleton = steinitz_graph::Graph::new(names.len());
+                    for arc in node["arcs"].as_array().unwrap() {
+                        let ends = arc["ends"].as_array().unwrap();
+                        let (a, z) = (local(&ends[0]), local(&ends[1]));
+                        skeleton.add_arc(a, z);
+                        let poles = [names[a], names[z]];
+                        if let Some(real) = arc["real"].as_u64() {
+                            let real = real as usize;
+                            let [x, y] = g.arc(real).ends;
+                            assert!(poles == [x, y] || poles == [y, x], "{what}: arc {real}");
+                            real_count[real] += 1;
+                            block_real.push(real);
+                        } else {
+                            halves[arc["virtual"].as_u64().unwrap() as usize].push((t, poles));
+                        }
+                    }
+                    let degrees: Vec<usize> =
+                        (0..names.len()).map(|x| skeleton.degree(x)).collect();
+                    match node["kind"].as_str().unwrap() {
+                        "S" => assert!(
+                            names.len() >= 3 && degrees.iter().all(|&d| d == 2),
+                            "{what}"
+                        ),
+                        // a bond of 3 or more arcs, or a block that is a bridge or a bond
+                        "P" => assert!(
+                            names.len() == 2 && (skeleton.arc_count() >= 3 || nodes.len() == 1),
+                            "{what}"
+                        ),
+                        "R" => assert!(is_triconnected(&skeleton), "{what}"),
+                        other => panic!("{what}: kind {other}"),
+                    }
+                }
+                // each tree edge: two virtual arcs on its poles, one in each of its nodes
+                for (k, e) in edges.iter().enumerate() {
+                    let tn: Vec<usize> = ids(&e["nodes"]);
+                    let p: Vec<usize> = ids(&e["poles"]);
+                    let mut seen: Vec<usize> = halves[k].iter().map(|h| h.0).collect();
+                    seen.sort_unstable();
+                    let mut want = tn.clone();
+                    want.sort_unstable();
+                    assert_eq!(seen, want, "{what}: tree edge {k}");
+                    for (_, poles) in &halves[k] {
+                        assert!(
+                            poles[..] == p[..] || [poles[1], poles[0]][..] == p[..],
+                            "{what}"
+                        );
+                    }
+                }
+                block_real.sort_unstable();
+                let arcs: Vec<usize> = ids(&b["arcs"]);
+                assert_eq!(block_real, arcs, "{what}: the block's arcs");
+            }
+            assert!(real_count.iter().all(|&c| c == 1), "{what}: {real_count:?}");
+        }
     }
 }
 

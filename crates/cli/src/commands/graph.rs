@@ -1,15 +1,17 @@
 //! `steinitz graph info`: connectivity, planarity, SPQR tree, canonical
 //! form; `steinitz graph embed`: the plane embedding or the Kuratowski
-//! subgraph itself.
+//! subgraph itself; `steinitz graph spqr`: the decomposition itself.
 
 use anyhow::{bail, Result};
 use clap::Subcommand;
 use serde_json::{json, Value};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use steinitz_graph::biconnected::articulation_points;
 use steinitz_graph::embedding::Embedding;
 use steinitz_graph::formats::{read_graphs, to_plantri_line, GraphRecord};
 use steinitz_graph::planarity::{planarity, Planarity};
+use steinitz_graph::spqr::{separation_pairs, triconnected_components, SkeletonArc};
 
 /// Graph commands.
 #[derive(Subcommand)]
@@ -32,6 +34,13 @@ pub enum GraphCommand {
         /// nodes; any other graph is an error and nothing is printed).
         #[arg(long)]
         plantri: bool,
+    },
+    /// Prints each graph's decomposition: articulation points, separation
+    /// pairs, and every block's SPQR tree with the skeletons of its nodes;
+    /// one JSON object per graph per line.
+    Spqr {
+        /// The graph file.
+        file: PathBuf,
     },
 }
 
@@ -72,7 +81,59 @@ pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        GraphCommand::Spqr { file } => {
+            for r in &read_graphs(&file)? {
+                println!("{}", serde_json::to_string(&decomposition_json(r))?);
+            }
+            Ok(ExitCode::SUCCESS)
+        }
     }
+}
+
+/// The JSON object of one graph's decomposition (see `docs/formats.md`).
+fn decomposition_json(r: &GraphRecord) -> Value {
+    let g = &r.graph;
+    let blocks: Vec<Value> = triconnected_components(g)
+        .iter()
+        .map(|b| {
+            let nodes: Vec<Value> = b
+                .tree
+                .nodes
+                .iter()
+                .map(|t| {
+                    let sk = &t.skeleton;
+                    let arcs: Vec<Value> = sk
+                        .arcs
+                        .iter()
+                        .enumerate()
+                        .map(|(i, meaning)| {
+                            let ends = sk.graph.arc(i).ends.map(|x| sk.nodes[x]);
+                            match *meaning {
+                                SkeletonArc::Real(a) => json!({"ends": ends, "real": a}),
+                                SkeletonArc::Virtual { tree_edge } => {
+                                    json!({"ends": ends, "virtual": tree_edge})
+                                }
+                            }
+                        })
+                        .collect();
+                    json!({"kind": t.kind, "nodes": sk.nodes, "arcs": arcs})
+                })
+                .collect();
+            let edges: Vec<Value> = b
+                .tree
+                .edges
+                .iter()
+                .map(|e| json!({"nodes": e.nodes, "poles": e.poles}))
+                .collect();
+            json!({"arcs": b.arcs, "tree": {"nodes": nodes, "edges": edges}})
+        })
+        .collect();
+    json!({
+        "line": r.line,
+        "articulation_points": articulation_points(g),
+        "separation_pairs": separation_pairs(g),
+        "blocks": blocks,
+    })
 }
 
 /// The plantri line of a planar graph, or why there is none.
