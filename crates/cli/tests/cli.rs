@@ -692,6 +692,66 @@ fn graph_spqr_prints_a_decomposition_that_rebuilds_the_graph() {
 }
 
 #[test]
+fn graph_draw_writes_pictures_of_polyhedral_graphs_only() {
+    let dir = scratch("graph-draw");
+    let file = data("graphs/polyhedral_n09.txt");
+    let svg = dir.join("g.svg");
+    let o = run(&[
+        "graph",
+        "draw",
+        file.to_str().unwrap(),
+        "--graph",
+        "1580",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
+    assert_eq!(text.matches("<circle").count(), 9, "one dot per node");
+    assert!(
+        text.contains("polyhedral_n09.txt:1580: 9 nodes, 20 arcs, 13 faces"),
+        "{text}"
+    );
+    let png = dir.join("g.png");
+    let o = run(&[
+        "graph",
+        "draw",
+        file.to_str().unwrap(),
+        "--graph",
+        "7",
+        "--size",
+        "320x240",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let size = |at: usize| u32::from_be_bytes(bytes[at..at + 4].try_into().unwrap());
+    assert_eq!((size(16), size(20)), (320, 240));
+    // not polyhedral: the reason, and no picture
+    let bad = dir.join("bad.png");
+    let o = run(&[
+        "graph",
+        "draw",
+        data("graphs/planar_not3conn_random.txt").to_str().unwrap(),
+        "--graph",
+        "2",
+        "-o",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o)
+            .contains("planar_not3conn_random.txt:2: cannot draw it as a polyhedral graph: node"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!bad.exists());
+}
+
+#[test]
 fn realize_turns_graph_files_into_certified_convex_polyhedra() {
     use std::collections::BTreeSet;
     let dir = scratch("realize-graph");

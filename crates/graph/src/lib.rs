@@ -4,11 +4,13 @@
 //! algorithms the rest of the workspace needs on them: biconnected and
 //! triconnected components (SPQR trees), planarity with combinatorial
 //! embeddings and Kuratowski certificates, the polyhedral-graph test
-//! (Steinitz: planar and 3-connected) and canonical forms of planar maps.
+//! (Steinitz: planar and 3-connected), canonical forms of planar maps, and
+//! Tutte's straight-line drawing for pictures.
 
 pub mod biconnected;
 mod cache;
 pub mod canonical;
+pub mod drawing;
 pub mod embedding;
 pub mod embedding_count;
 pub mod formats;

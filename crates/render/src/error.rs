@@ -122,6 +122,35 @@ pub enum RenderError {
         /// Number of points.
         points: usize,
     },
+    /// The graph picture has no nodes.
+    #[error("the graph has no nodes to draw")]
+    EmptyGraph,
+    /// A node position has a NaN or infinite coordinate.
+    #[error("node {node} has a non-finite position {coords:?}")]
+    BadNode {
+        /// Index of the node.
+        node: usize,
+        /// Its position as given.
+        coords: [f64; 2],
+    },
+    /// A graph arc refers to a node that does not exist.
+    #[error("arc {arc}: node index {index} is out of range (the graph has {count} nodes)")]
+    ArcIndexOutOfRange {
+        /// Index of the arc.
+        arc: usize,
+        /// The bad node index.
+        index: usize,
+        /// Number of nodes.
+        count: usize,
+    },
+    /// The graph picture has labels, but not one per node.
+    #[error("the graph has {labels} labels for {nodes} nodes (give one per node, or none)")]
+    NodeLabelCount {
+        /// Number of labels.
+        labels: usize,
+        /// Number of nodes.
+        nodes: usize,
+    },
     /// Encoding the PNG failed (should not happen for valid sizes).
     #[error("PNG encoding failed: {0}")]
     Encode(String),

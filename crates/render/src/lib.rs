@@ -40,6 +40,7 @@ mod dual;
 mod edges;
 mod error;
 mod font;
+mod graph;
 mod layout;
 mod model;
 mod painter;
@@ -51,6 +52,7 @@ pub mod vecmath;
 mod view;
 
 pub use error::RenderError;
+pub use graph::GraphPicture;
 pub use model::{DualImage, RenderFace, RenderMesh};
 pub use solid::DEFAULT_FACE_COLOR;
 pub use triangulate::{triangulate_face, triangulate_polygon};
@@ -267,6 +269,30 @@ pub fn render_pair_svg(
     let mut p = svg_open(view);
     scene.draw_svg(&mut p, view, mesh);
     dual::draw_dual(&mut p, dual, view, right, layout.unit, layout.label_size);
+    layout.draw_title(&mut p);
+    Ok(svg_close(p))
+}
+
+/// Draws a graph at the positions it carries as PNG bytes (`view` gives the size and the title; its angles
+/// do not apply).
+pub fn render_graph_png(g: &GraphPicture, view: &View) -> Result<Vec<u8>, RenderError> {
+    view::check_view(view)?;
+    graph::check_graph(g)?;
+    let layout = Layout::new(view);
+    let mut p = white_pixmap(view)?;
+    graph::draw_graph(&mut p, g, layout.content, layout.unit, layout.label_size);
+    layout.draw_title(&mut p);
+    encode(p)
+}
+
+/// Draws a graph as an SVG document (arcs are one path of class `graph-arcs`, nodes `<circle>`s, labels
+/// text of class `graph-label`).
+pub fn render_graph_svg(g: &GraphPicture, view: &View) -> Result<String, RenderError> {
+    view::check_view(view)?;
+    graph::check_graph(g)?;
+    let layout = Layout::new(view);
+    let mut p = svg_open(view);
+    graph::draw_graph(&mut p, g, layout.content, layout.unit, layout.label_size);
     layout.draw_title(&mut p);
     Ok(svg_close(p))
 }

@@ -1,17 +1,19 @@
 //! `steinitz graph info`: connectivity, planarity, SPQR tree, canonical
 //! form; `steinitz graph embed`: the plane embedding or the Kuratowski
-//! subgraph itself; `steinitz graph spqr`: the decomposition itself.
+//! subgraph itself; `steinitz graph spqr`: the decomposition itself;
+//! `steinitz graph draw`: a picture of a polyhedral graph.
 
 use anyhow::{bail, Result};
 use clap::Subcommand;
 use serde_json::{json, Value};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use steinitz_graph::biconnected::articulation_points;
 use steinitz_graph::embedding::Embedding;
 use steinitz_graph::formats::{read_graphs, to_plantri_line, GraphRecord};
 use steinitz_graph::planarity::{planarity, Planarity};
 use steinitz_graph::spqr::{separation_pairs, triconnected_components, SkeletonArc};
+use steinitz_render::{GraphPicture, View};
 
 /// Graph commands.
 #[derive(Subcommand)]
@@ -41,6 +43,27 @@ pub enum GraphCommand {
     Spqr {
         /// The graph file.
         file: PathBuf,
+    },
+    /// Draws a polyhedral graph as Tutte's straight-line drawing (a largest
+    /// face outside, every face convex) into a .png or .svg picture.
+    Draw {
+        /// The graph file.
+        file: PathBuf,
+        /// Output .png or .svg.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Which graph of the file (1 = the first); needed when it holds several.
+        #[arg(long)]
+        graph: Option<usize>,
+        /// Picture size WIDTHxHEIGHT.
+        #[arg(long, default_value = "800x800")]
+        size: String,
+        /// Number the nodes (the default up to 60 nodes).
+        #[arg(long)]
+        labels: bool,
+        /// Never number the nodes.
+        #[arg(long, conflicts_with = "labels")]
+        no_labels: bool,
     },
 }
 
@@ -79,6 +102,54 @@ pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
             for line in lines {
                 println!("{line}");
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        GraphCommand::Draw {
+            file,
+            output,
+            graph,
+            size,
+            labels,
+            no_labels,
+        } => {
+            let record = chosen_graph(&file, graph)?;
+            let g = &record.graph;
+            let place = format!("{}:{}", file.display(), record.line);
+            let drawing = steinitz_graph::drawing::tutte_drawing(g).map_err(|why| {
+                anyhow::anyhow!("{place}: cannot draw it as a polyhedral graph: {why}")
+            })?;
+            let numbered = labels || (!no_labels && g.node_count() <= 60);
+            let picture = GraphPicture {
+                positions: drawing.positions,
+                arcs: g.arcs().iter().map(|a| a.ends).collect(),
+                labels: if numbered {
+                    (0..g.node_count()).map(|v| v.to_string()).collect()
+                } else {
+                    Vec::new()
+                },
+            };
+            let (width, height) = super::render::picture_size(&size)?;
+            let view = View {
+                width,
+                height,
+                title: Some(format!(
+                    "{}:{}: {} nodes, {} arcs, {} faces (Tutte drawing)",
+                    file.file_name().unwrap_or_default().to_string_lossy(),
+                    record.line,
+                    g.node_count(),
+                    g.arc_count(),
+                    drawing.embedding.faces().len()
+                )),
+                ..View::default()
+            };
+            if super::render::is_svg(&output)? {
+                let text = steinitz_render::render_graph_svg(&picture, &view)?;
+                steinitz_files::write_text(&output, &text)?;
+            } else {
+                let bytes = steinitz_render::render_graph_png(&picture, &view)?;
+                steinitz_files::write_bytes(&output, &bytes)?;
+            }
+            eprintln!("wrote {}", output.display());
             Ok(ExitCode::SUCCESS)
         }
         GraphCommand::Spqr { file } => {
@@ -136,8 +207,28 @@ fn decomposition_json(r: &GraphRecord) -> Value {
     })
 }
 
+/// The graph `graph` (1-based) of a graph file, which may be left out when
+/// the file holds only one.
+pub(crate) fn chosen_graph(file: &Path, graph: Option<usize>) -> Result<GraphRecord> {
+    let mut records = read_graphs(file)?;
+    let count = records.len();
+    let index = match graph {
+        Some(k) if (1..=count).contains(&k) => k - 1,
+        Some(k) => bail!(
+            "{}: --graph {k}, but the file holds {count} graph(s)",
+            file.display()
+        ),
+        None if count == 1 => 0,
+        None => bail!(
+            "{}: holds {count} graphs; choose one with --graph N (1 to {count})",
+            file.display()
+        ),
+    };
+    Ok(records.swap_remove(index))
+}
+
 /// The plantri line of a planar graph, or why there is none.
-fn plantri_line(file: &std::path::Path, r: &GraphRecord, outcome: &Planarity) -> Result<String> {
+fn plantri_line(file: &Path, r: &GraphRecord, outcome: &Planarity) -> Result<String> {
     let place = format!("{}:{}", file.display(), r.line);
     match outcome {
         Planarity::Planar(e) => match to_plantri_line(e) {

@@ -51,21 +51,7 @@ fn realize_input(
         let method = method.unwrap_or(Method::ShapiroTal);
         return Ok(steinitz_realize::realize_mesh_file(input, method));
     }
-    let records = steinitz_graph::formats::read_graphs(input)?;
-    let count = records.len();
-    let index = match graph {
-        Some(k) if (1..=count).contains(&k) => k - 1,
-        Some(k) => bail!(
-            "{}: --graph {k}, but the file holds {count} graph(s)",
-            input.display()
-        ),
-        None if count == 1 => 0,
-        None => bail!(
-            "{}: holds {count} graphs; choose one with --graph N (1 to {count})",
-            input.display()
-        ),
-    };
-    let record = &records[index];
+    let record = super::graph::chosen_graph(input, graph)?;
     let g = &record.graph;
     // a polyhedral graph is a triangulation exactly when m = 3n - 6
     let triangulation = g.node_count() >= 4 && g.arc_count() == 3 * g.node_count() - 6;

@@ -34,11 +34,7 @@ pub fn picture(
 ) -> Result<()> {
     let mesh = render_mesh(solid, a.labels);
     let mut view: View = auto_view(&mesh);
-    let (w, h) = a
-        .size
-        .split_once('x')
-        .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
-        .ok_or_else(|| anyhow!("--size takes WIDTHxHEIGHT, like 900x700"))?;
+    let (w, h) = picture_size(&a.size)?;
     view.width = w;
     view.height = h;
     if let Some(az) = a.azimuth {
@@ -54,20 +50,7 @@ pub fn picture(
     };
     view.show_face_labels = a.labels;
     view.title = title;
-    let svg = output
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(|e| e.eq_ignore_ascii_case("svg"))
-        == Some(true);
-    if !svg
-        && output
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(|e| e.eq_ignore_ascii_case("png"))
-            != Some(true)
-    {
-        return Err(anyhow!("{}: pictures are .png or .svg", output.display()));
-    }
+    let svg = is_svg(output)?;
     let needs_dual = a.dual || a.dual_only;
     let dual = if needs_dual {
         let asdr = steinitz_dual::Asdr::of_solid(solid, None)?;
@@ -100,6 +83,22 @@ pub fn picture(
         steinitz_files::write_bytes(output, &bytes)?;
     }
     Ok(())
+}
+
+/// The `--size WIDTHxHEIGHT` of a picture.
+pub(crate) fn picture_size(size: &str) -> Result<(u32, u32)> {
+    size.split_once('x')
+        .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)))
+        .ok_or_else(|| anyhow!("--size takes WIDTHxHEIGHT, like 900x700"))
+}
+
+/// True for a `.svg` picture, false for `.png`; any other name is an error.
+pub(crate) fn is_svg(output: &Path) -> Result<bool> {
+    match output.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("svg") => Ok(true),
+        Some(e) if e.eq_ignore_ascii_case("png") => Ok(false),
+        _ => Err(anyhow!("{}: pictures are .png or .svg", output.display())),
+    }
 }
 
 /// Runs `render`.
