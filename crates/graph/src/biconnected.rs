@@ -37,11 +37,11 @@ pub struct BlockCutTree {
 
 /// Raw result of the search: blocks sorted by their smallest arc (each
 /// sorted), plus cut flags.
-struct Search {
-    blocks: Vec<Vec<ArcId>>,
-    is_cut: Vec<bool>,
+pub(crate) struct Search {
+    pub(crate) blocks: Vec<Vec<ArcId>>,
+    pub(crate) is_cut: Vec<bool>,
     /// DFS discovery time of every node (all nodes are discovered).
-    disc: Vec<u32>,
+    pub(crate) disc: Vec<u32>,
 }
 
 /// A node on the search's path from the root: what the search reads and
@@ -214,13 +214,13 @@ pub fn biconnected_components(g: &Graph) -> Vec<Vec<ArcId>> {
     search(g, true).blocks
 }
 
-/// The blocks as [`biconnected_components`] gives them, with the discovery
-/// time of every node in the depth-first search that found them (numbering
-/// a block's nodes by it makes later searches of the block walk memory in
-/// order).
-pub(crate) fn blocks_with_discovery(g: &Graph) -> (Vec<Vec<ArcId>>, Vec<u32>) {
-    let s = search(g, true);
-    (s.blocks, s.disc)
+/// One block search with everything it finds: the blocks as
+/// [`biconnected_components`] gives them, the cut flags, and the discovery
+/// time of every node (numbering a block's nodes by it makes later searches
+/// of the block walk memory in order). For callers that need more than one
+/// of these, so that the graph is searched once.
+pub(crate) fn block_search(g: &Graph) -> Search {
+    search(g, true)
 }
 
 /// The nodes of every block, each list in the order in which the nodes come

@@ -264,6 +264,16 @@ impl Embedding {
 
     /// For every dart the index of its face, and the number of faces.
     pub fn face_index(&self) -> (Vec<usize>, usize) {
+        // every dart's successor around its tail, written in one pass over
+        // the rotations, so that tracing a face costs one lookup per dart
+        // instead of four dependent ones (tail, position, range, rotation)
+        let mut next = vec![0u32; self.dart_count()];
+        for v in 0..self.node_count() {
+            let r = self.rotation(v);
+            for (i, &d) in r.iter().enumerate() {
+                next[d] = r[(i + 1) % r.len()] as u32;
+            }
+        }
         let mut face = vec![usize::MAX; self.dart_count()];
         let mut count = 0;
         for start in 0..self.dart_count() {
@@ -273,7 +283,7 @@ impl Embedding {
             let mut d = start;
             while face[d] == usize::MAX {
                 face[d] = count;
-                d = self.face_successor(d);
+                d = next[twin(d)] as usize;
             }
             count += 1;
         }

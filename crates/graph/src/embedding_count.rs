@@ -30,7 +30,8 @@ pub fn embedding_count(g: &Graph) -> Option<UBig> {
     if !is_planar(g) {
         return None;
     }
-    let factors = embedding_factors(g, &triconnected_components(g));
+    let (component, _) = g.components();
+    let factors = embedding_factors(g, &triconnected_components(g), &component);
     Some(product(&factors.iter().map(|f| f.1).collect::<Vec<_>>()))
 }
 
@@ -42,17 +43,23 @@ pub fn has_unique_embedding(g: &Graph) -> Option<bool> {
     if !is_planar(g) {
         return None;
     }
+    let (component, count) = g.components();
     Some(unique_given(
-        g,
-        &embedding_factors(g, &triconnected_components(g)),
+        count,
+        &embedding_factors(g, &triconnected_components(g), &component),
     ))
 }
 
 /// The factors of the embedding count of the planar graph `g` whose blocks'
-/// SPQR trees are `blocks` (as [`triconnected_components`] gives them): each
-/// factor at least 2, with the connected component of `g` it belongs to.
-pub(crate) fn embedding_factors(g: &Graph, blocks: &[BlockSpqr]) -> Vec<(usize, u64)> {
-    let (component, _) = g.components();
+/// SPQR trees are `blocks` (as [`triconnected_components`] gives them) and
+/// whose nodes lie in the connected components `component` (as
+/// [`Graph::components`] numbers them): each factor at least 2, with the
+/// component it belongs to.
+pub(crate) fn embedding_factors(
+    g: &Graph,
+    blocks: &[BlockSpqr],
+    component: &[usize],
+) -> Vec<(usize, u64)> {
     let mut factors: Vec<(usize, u64)> = Vec::new();
     let n = g.node_count();
     // (node, arc ends of one block or loop there), one entry per pair
@@ -105,10 +112,9 @@ pub(crate) fn embedding_factors(g: &Graph, blocks: &[BlockSpqr]) -> Vec<(usize, 
     factors
 }
 
-/// True when the factors leave every component at most 2 embeddings: an
-/// embedding and its mirror image.
-pub(crate) fn unique_given(g: &Graph, factors: &[(usize, u64)]) -> bool {
-    let (_, count) = g.components();
+/// True when the factors leave each of the `count` components at most 2
+/// embeddings: an embedding and its mirror image.
+pub(crate) fn unique_given(count: usize, factors: &[(usize, u64)]) -> bool {
     let mut twos = vec![0u8; count];
     for &(c, x) in factors {
         if x > 2 || twos[c] == 1 {

@@ -2,7 +2,6 @@
 //! counts and a canonical form of one graph, as a serialisable struct with
 //! a readable multi-line `Display`.
 
-use crate::biconnected::{articulation_points, biconnected_components};
 use crate::canonical::{graph_canonical_form, polyhedral_canon, GRAPH_CANON_BUDGET};
 use crate::embedding_count::{embedding_factors, unique_given};
 use crate::graph::{Graph, NodeId};
@@ -120,15 +119,17 @@ pub fn report(g: &Graph) -> GraphReport {
     let n = g.node_count();
     let m = g.arc_count();
     let simple = g.is_simple();
-    let connected = g.is_connected();
-    let cuts = articulation_points(g);
-    let blocks = biconnected_components(g);
-    let biconnected = n >= 2 && connected && cuts.is_empty();
-    let triconnected = is_triconnected(g);
+    let (component, component_count) = g.components();
+    let connected = component_count <= 1;
+    // one block search for the cut nodes, the blocks and their SPQR trees
+    let search = crate::biconnected::block_search(g);
+    let articulation_points = search.is_cut.iter().filter(|&&c| c).count();
+    let block_count = search.blocks.len();
+    let biconnected = n >= 2 && connected && articulation_points == 0;
     let mut spqr = SpqrCounts::default();
     let mut pairs: HashSet<(NodeId, NodeId)> = HashSet::new();
     let mut rigid_part_sizes = Vec::new();
-    let trees = triconnected_components(g);
+    let trees = crate::spqr::triconnected_components_of_blocks(g, search.blocks, &search.disc);
     for b in &trees {
         let s = b.tree.summary();
         spqr.blocks += 1;
@@ -146,6 +147,18 @@ pub fn report(g: &Graph) -> GraphReport {
         }
     }
     rigid_part_sizes.sort_unstable_by(|a, b| b.cmp(a));
+    // a simple graph is 3-connected exactly when it is one block whose SPQR
+    // tree is a single R-node; a multigraph's parallel arcs add P-nodes, so
+    // it is asked about its simple graph
+    let triconnected = if simple {
+        n >= 4
+            && biconnected
+            && trees.len() == 1
+            && trees[0].tree.nodes.len() == 1
+            && trees[0].tree.nodes[0].kind == SpqrKind::R
+    } else {
+        is_triconnected(g)
+    };
     let mut faces = None;
     let mut kuratowski = None;
     let mut kuratowski_arcs = None;
@@ -189,8 +202,8 @@ pub fn report(g: &Graph) -> GraphReport {
     };
     let (mut embedding_unique, mut embeddings) = (None, None);
     if planar {
-        let factors = embedding_factors(g, &trees);
-        embedding_unique = Some(unique_given(g, &factors));
+        let factors = embedding_factors(g, &trees, &component);
+        embedding_unique = Some(unique_given(component_count, &factors));
         let count = factors
             .iter()
             .try_fold(1u128, |p, &(_, x)| p.checked_mul(u128::from(x)));
@@ -237,8 +250,8 @@ pub fn report(g: &Graph) -> GraphReport {
         triconnected,
         polyhedral,
         why_not_polyhedral,
-        articulation_points: cuts.len(),
-        biconnected_components: blocks.len(),
+        articulation_points,
+        biconnected_components: block_count,
         separation_pairs: pairs.len(),
         spqr,
         rigid_part_sizes,

@@ -509,10 +509,16 @@ pub fn is_triconnected(g: &Graph) -> bool {
     if n < 4 {
         return false;
     }
-    // the underlying simple graph, in linear time
-    let pairs = crate::planarity::simple_of(g).edges;
-    let s = Graph::from_arcs(n, pairs.iter().map(|&(u, v)| (u as usize, v as usize)));
-    if check_biconnected(&s).is_err() {
+    // the underlying simple graph, in linear time (the graph itself when simple)
+    let simple;
+    let s = if g.is_simple() {
+        g
+    } else {
+        let pairs = crate::planarity::simple_of(g).edges;
+        simple = Graph::from_arcs(n, pairs.iter().map(|&(u, v)| (u as usize, v as usize)));
+        &simple
+    };
+    if check_biconnected(s).is_err() {
         return false;
     }
     let arcs: Vec<[usize; 2]> = s.arcs().iter().map(|a| a.ends).collect();
@@ -526,11 +532,21 @@ pub fn is_triconnected(g: &Graph) -> bool {
 /// block); a bridge gives a tree of one P-node with a single real arc, a
 /// block of two nodes and `k` parallel arcs one P-node with `k` arcs.
 pub fn triconnected_components(g: &Graph) -> Vec<BlockSpqr> {
+    let s = crate::biconnected::block_search(g);
+    triconnected_components_of_blocks(g, s.blocks, &s.disc)
+}
+
+/// [`triconnected_components`] given the block search's blocks and
+/// discovery times (see [`crate::biconnected::block_search`]).
+pub(crate) fn triconnected_components_of_blocks(
+    g: &Graph,
+    blocks: Vec<Vec<ArcId>>,
+    disc: &[u32],
+) -> Vec<BlockSpqr> {
     let n = g.node_count();
     // local number of each node in the block at hand (only its nodes are read)
     let mut local = vec![0; n];
     let mut out = Vec::new();
-    let (blocks, disc) = crate::biconnected::blocks_with_discovery(g);
     // every block's nodes numbered in the order the block search found
     // them: the searches of the split-component algorithm then follow the
     // same order and walk their arrays mostly sequentially

@@ -91,7 +91,12 @@ proptest! {
     fn is_triconnected_matches_brute_force(seed in any::<u64>(), n in 1usize..9, extra in 0usize..20) {
         let mut rng = Rng(seed);
         let g = random_connected(&mut rng, n, extra, true);
-        prop_assert_eq!(is_triconnected(&g), is_triconnected_bf(&g.simplified().0));
+        let expected = is_triconnected_bf(&g.simplified().0);
+        prop_assert_eq!(is_triconnected(&g), expected);
+        // the report reads it off the SPQR trees when the graph is simple
+        prop_assert_eq!(steinitz_graph::report::report(&g).triconnected, expected);
+        let (simple, _) = g.simplified();
+        prop_assert_eq!(steinitz_graph::report::report(&simple).triconnected, expected);
     }
 }
 
