@@ -5,14 +5,15 @@
 
 use anyhow::{bail, Result};
 use clap::Subcommand;
-use serde_json::{json, Value};
+use serde::Serialize;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use steinitz_graph::biconnected::articulation_points;
 use steinitz_graph::embedding::Embedding;
 use steinitz_graph::formats::{read_graphs, to_plantri_line, GraphRecord};
 use steinitz_graph::planarity::{planarity, Planarity};
-use steinitz_graph::spqr::{separation_pairs, triconnected_components, SkeletonArc};
+use steinitz_graph::spqr::{separation_pairs, triconnected_components, SkeletonArc, SpqrKind};
 use steinitz_render::{GraphPicture, View};
 
 /// Graph commands.
@@ -89,19 +90,22 @@ pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
         }
         GraphCommand::Embed { file, plantri } => {
             let records = read_graphs(&file)?;
-            // every line is made before any is printed: all or nothing
-            let mut lines = Vec::with_capacity(records.len());
-            for r in &records {
-                let outcome = planarity(&r.graph);
-                lines.push(if plantri {
-                    plantri_line(&file, r, &outcome)?
-                } else {
-                    serde_json::to_string(&embedding_json(r, &outcome))?
-                });
+            let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+            if plantri {
+                // every line is made before any is printed: all or nothing
+                let mut lines = Vec::with_capacity(records.len());
+                for r in &records {
+                    lines.push(plantri_line(&file, r, &planarity(&r.graph))?);
+                }
+                for line in lines {
+                    writeln!(out, "{line}")?;
+                }
+            } else {
+                for r in &records {
+                    write_embedding_json(&mut out, r, &planarity(&r.graph))?;
+                }
             }
-            for line in lines {
-                println!("{line}");
-            }
+            out.flush()?;
             Ok(ExitCode::SUCCESS)
         }
         GraphCommand::Draw {
@@ -153,58 +157,120 @@ pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         GraphCommand::Spqr { file } => {
+            let mut out = std::io::BufWriter::new(std::io::stdout().lock());
             for r in &read_graphs(&file)? {
-                println!("{}", serde_json::to_string(&decomposition_json(r))?);
+                write_decomposition_json(&mut out, r)?;
             }
+            out.flush()?;
             Ok(ExitCode::SUCCESS)
         }
     }
 }
 
-/// The JSON object of one graph's decomposition (see `docs/formats.md`).
-fn decomposition_json(r: &GraphRecord) -> Value {
+/// One graph's decomposition as `graph spqr` prints it (see `docs/formats.md`).
+#[derive(Serialize)]
+struct DecompositionOut {
+    line: usize,
+    articulation_points: Vec<usize>,
+    separation_pairs: Vec<(usize, usize)>,
+    blocks: Vec<BlockOut>,
+}
+
+#[derive(Serialize)]
+struct BlockOut {
+    arcs: Vec<usize>,
+    tree: TreeOut,
+}
+
+#[derive(Serialize)]
+struct TreeOut {
+    nodes: Vec<TreeNodeOut>,
+    edges: Vec<TreeEdgeOut>,
+}
+
+#[derive(Serialize)]
+struct TreeNodeOut {
+    kind: SpqrKind,
+    nodes: Vec<usize>,
+    arcs: Vec<SkeletonArcOut>,
+}
+
+/// A skeleton arc: its ends and either the graph's arc or the tree edge.
+#[derive(Serialize)]
+struct SkeletonArcOut {
+    ends: [usize; 2],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    real: Option<usize>,
+    #[serde(rename = "virtual", skip_serializing_if = "Option::is_none")]
+    tree_edge: Option<usize>,
+}
+
+#[derive(Serialize)]
+struct TreeEdgeOut {
+    nodes: [usize; 2],
+    poles: [usize; 2],
+}
+
+/// Writes the JSON line of one graph's decomposition.
+fn write_decomposition_json(out: &mut impl Write, r: &GraphRecord) -> Result<()> {
     let g = &r.graph;
-    let blocks: Vec<Value> = triconnected_components(g)
-        .iter()
+    let blocks = triconnected_components(g)
+        .into_iter()
         .map(|b| {
-            let nodes: Vec<Value> = b
+            let nodes = b
                 .tree
                 .nodes
-                .iter()
+                .into_iter()
                 .map(|t| {
-                    let sk = &t.skeleton;
-                    let arcs: Vec<Value> = sk
+                    let sk = t.skeleton;
+                    let arcs = sk
                         .arcs
                         .iter()
                         .enumerate()
                         .map(|(i, meaning)| {
                             let ends = sk.graph.arc(i).ends.map(|x| sk.nodes[x]);
-                            match *meaning {
-                                SkeletonArc::Real(a) => json!({"ends": ends, "real": a}),
-                                SkeletonArc::Virtual { tree_edge } => {
-                                    json!({"ends": ends, "virtual": tree_edge})
-                                }
+                            let (real, tree_edge) = match *meaning {
+                                SkeletonArc::Real(a) => (Some(a), None),
+                                SkeletonArc::Virtual { tree_edge } => (None, Some(tree_edge)),
+                            };
+                            SkeletonArcOut {
+                                ends,
+                                real,
+                                tree_edge,
                             }
                         })
                         .collect();
-                    json!({"kind": t.kind, "nodes": sk.nodes, "arcs": arcs})
+                    TreeNodeOut {
+                        kind: t.kind,
+                        nodes: sk.nodes,
+                        arcs,
+                    }
                 })
                 .collect();
-            let edges: Vec<Value> = b
+            let edges = b
                 .tree
                 .edges
                 .iter()
-                .map(|e| json!({"nodes": e.nodes, "poles": e.poles}))
+                .map(|e| TreeEdgeOut {
+                    nodes: e.nodes,
+                    poles: e.poles,
+                })
                 .collect();
-            json!({"arcs": b.arcs, "tree": {"nodes": nodes, "edges": edges}})
+            BlockOut {
+                arcs: b.arcs,
+                tree: TreeOut { nodes, edges },
+            }
         })
         .collect();
-    json!({
-        "line": r.line,
-        "articulation_points": articulation_points(g),
-        "separation_pairs": separation_pairs(g),
-        "blocks": blocks,
-    })
+    let decomposition = DecompositionOut {
+        line: r.line,
+        articulation_points: articulation_points(g),
+        separation_pairs: separation_pairs(g),
+        blocks,
+    };
+    serde_json::to_writer(&mut *out, &decomposition)?;
+    writeln!(out)?;
+    Ok(())
 }
 
 /// The graph `graph` (1-based) of a graph file, which may be left out when
@@ -243,26 +309,60 @@ fn plantri_line(file: &Path, r: &GraphRecord, outcome: &Planarity) -> Result<Str
     }
 }
 
-/// The JSON object of one graph: rotations and faces, or the certificate.
-fn embedding_json(r: &GraphRecord, outcome: &Planarity) -> Value {
-    let g = &r.graph;
+/// One graph's plane embedding as `graph embed` prints it.
+#[derive(Serialize)]
+struct PlanarOut {
+    line: usize,
+    planar: bool,
+    rotation: Vec<Vec<usize>>,
+    rotation_arcs: Vec<Vec<usize>>,
+    faces: Vec<Vec<usize>>,
+}
+
+/// One graph's Kuratowski subgraph as `graph embed` prints it.
+#[derive(Serialize)]
+struct NonPlanarOut<'a> {
+    line: usize,
+    planar: bool,
+    kuratowski: String,
+    branch_nodes: &'a [usize],
+    arcs: &'a [usize],
+    edges: Vec<[usize; 2]>,
+}
+
+/// Writes the JSON line of one graph: rotations and faces, or the
+/// certificate (serialised straight from slices: a million-arc graph
+/// would take gigabytes as a `serde_json::Value` tree).
+fn write_embedding_json(out: &mut impl Write, r: &GraphRecord, outcome: &Planarity) -> Result<()> {
     match outcome {
-        Planarity::Planar(e) => json!({
-            "line": r.line,
-            "planar": true,
-            "rotation": (0..e.node_count()).map(|v| e.neighbour_order(v)).collect::<Vec<_>>(),
-            "rotation_arcs": rotation_arcs(e),
-            "faces": e.faces().iter().map(|f| f.iter().map(|&d| e.tail(d)).collect::<Vec<_>>()).collect::<Vec<_>>(),
-        }),
-        Planarity::NonPlanar(k) => json!({
-            "line": r.line,
-            "planar": false,
-            "kuratowski": k.kind.to_string(),
-            "branch_nodes": k.branch_nodes,
-            "arcs": k.arcs,
-            "edges": k.arcs.iter().map(|&a| g.arc(a).ends).collect::<Vec<_>>(),
-        }),
+        Planarity::Planar(e) => serde_json::to_writer(
+            &mut *out,
+            &PlanarOut {
+                line: r.line,
+                planar: true,
+                rotation: (0..e.node_count()).map(|v| e.neighbour_order(v)).collect(),
+                rotation_arcs: rotation_arcs(e),
+                faces: e
+                    .faces()
+                    .iter()
+                    .map(|f| f.iter().map(|&d| e.tail(d)).collect())
+                    .collect(),
+            },
+        )?,
+        Planarity::NonPlanar(k) => serde_json::to_writer(
+            &mut *out,
+            &NonPlanarOut {
+                line: r.line,
+                planar: false,
+                kuratowski: k.kind.to_string(),
+                branch_nodes: &k.branch_nodes,
+                arcs: &k.arcs,
+                edges: k.arcs.iter().map(|&a| r.graph.arc(a).ends).collect(),
+            },
+        )?,
     }
+    writeln!(out)?;
+    Ok(())
 }
 
 /// Each node's arcs in rotation order (arc ids in the file's order), which
