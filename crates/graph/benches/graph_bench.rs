@@ -442,6 +442,14 @@ fn main() {
                 ms(t_build.as_secs_f64())
             );
         }
+        // everything `steinitz graph info` computes, once the file is read
+        let (t_report, rep) = best_of(reps.min(3), || steinitz_graph::report::report(&g));
+        assert!(rep.planar);
+        println!(
+            "{:>9}   the whole report (`steinitz graph info` once the file is read): {}",
+            "",
+            ms(t_report.as_secs_f64())
+        );
         let ns = |secs: f64| secs * 1e9 / m as f64;
         per_edge.push((
             m,
