@@ -550,6 +550,33 @@ fn graph_embed_prints_embeddings_and_verified_certificates() {
         assert_eq!(faces.len(), e.faces().len(), "line {}", r.line);
         let sides: usize = faces.iter().map(|f| f.as_array().unwrap().len()).sum();
         assert_eq!(sides, 2 * g.arc_count(), "line {}", r.line);
+        // dual arc a joins the two faces along arc a, which both pass its ends
+        let dual = v["dual_arcs"].as_array().unwrap();
+        assert_eq!(dual.len(), g.arc_count(), "line {}", r.line);
+        for (a, pair) in dual.iter().enumerate() {
+            for f in ids(pair) {
+                let cycle = ids(&faces[f]);
+                assert!(
+                    g.arc(a).ends.iter().all(|x| cycle.contains(x)),
+                    "line {}: arc {a}",
+                    r.line
+                );
+            }
+        }
+    }
+    // the dual of a polyhedral graph is polyhedral again
+    let (graphs, out) = graph_json("embed", "graphs/polyhedral_n07.txt");
+    for (r, v) in graphs.iter().zip(&out) {
+        let faces = v["faces"].as_array().unwrap().len();
+        let dual = steinitz_graph::Graph::from_arcs(
+            faces,
+            v["dual_arcs"].as_array().unwrap().iter().map(|p| {
+                let p = ids(p);
+                (p[0], p[1])
+            }),
+        );
+        assert_eq!(dual.arc_count(), r.graph.arc_count());
+        assert!(steinitz_graph::is_polyhedral(&dual), "line {}", r.line);
     }
     // non-planar graphs: every certificate checks out against the graph
     let (graphs, out) = graph_json("embed", "graphs/nonplanar_random.txt");

@@ -317,6 +317,7 @@ struct PlanarOut {
     rotation: Vec<Vec<usize>>,
     rotation_arcs: Vec<Vec<usize>>,
     faces: Vec<Vec<usize>>,
+    dual_arcs: Vec<[usize; 2]>,
 }
 
 /// One graph's Kuratowski subgraph as `graph embed` prints it.
@@ -335,20 +336,22 @@ struct NonPlanarOut<'a> {
 /// would take gigabytes as a `serde_json::Value` tree).
 fn write_embedding_json(out: &mut impl Write, r: &GraphRecord, outcome: &Planarity) -> Result<()> {
     match outcome {
-        Planarity::Planar(e) => serde_json::to_writer(
-            &mut *out,
-            &PlanarOut {
-                line: r.line,
-                planar: true,
-                rotation: (0..e.node_count()).map(|v| e.neighbour_order(v)).collect(),
-                rotation_arcs: rotation_arcs(e),
-                faces: e
-                    .faces()
-                    .iter()
-                    .map(|f| f.iter().map(|&d| e.tail(d)).collect())
-                    .collect(),
-            },
-        )?,
+        Planarity::Planar(e) => {
+            let (face_of_dart, _) = e.face_index();
+            serde_json::to_writer(
+                &mut *out,
+                &PlanarOut {
+                    line: r.line,
+                    planar: true,
+                    rotation: (0..e.node_count()).map(|v| e.neighbour_order(v)).collect(),
+                    rotation_arcs: rotation_arcs(e),
+                    faces: faces_by_index(e, &face_of_dart),
+                    dual_arcs: (0..e.arc_count())
+                        .map(|a| [face_of_dart[2 * a], face_of_dart[2 * a + 1]])
+                        .collect(),
+                },
+            )?
+        }
         Planarity::NonPlanar(k) => serde_json::to_writer(
             &mut *out,
             &NonPlanarOut {
@@ -363,6 +366,17 @@ fn write_embedding_json(out: &mut impl Write, r: &GraphRecord, outcome: &Planari
     }
     writeln!(out)?;
     Ok(())
+}
+
+/// The faces as node cycles, face `i` being the one `face_of_dart` numbers
+/// `i` (so that the dual arcs can name them).
+fn faces_by_index(e: &Embedding, face_of_dart: &[usize]) -> Vec<Vec<usize>> {
+    let mut faces = e.faces();
+    faces.sort_by_key(|f| face_of_dart[f[0]]);
+    faces
+        .iter()
+        .map(|f| f.iter().map(|&d| e.tail(d)).collect())
+        .collect()
 }
 
 /// Each node's arcs in rotation order (arc ids in the file's order), which
