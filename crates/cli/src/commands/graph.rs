@@ -27,7 +27,7 @@ pub enum GraphCommand {
         #[arg(long)]
         json: bool,
     },
-    /// Prints each graph's plane embedding (rotation system and faces) or,
+    /// Prints each graph's plane embedding (rotations, faces, dual arcs) or,
     /// when it is not planar, its Kuratowski subgraph: one JSON object per
     /// graph per line.
     Embed {
