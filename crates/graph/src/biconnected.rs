@@ -292,13 +292,17 @@ impl BlockCutTree {
     /// Builds the block–cut tree of `g` in `O(n + m)`.
     pub fn new(g: &Graph) -> Self {
         let s = search(g, true);
-        let blocks = s.blocks;
+        Self::of_blocks(g, s.blocks, &s.is_cut)
+    }
+
+    /// The tree from a block search's blocks and cut flags.
+    pub(crate) fn of_blocks(g: &Graph, blocks: Vec<Vec<ArcId>>, is_cut: &[bool]) -> Self {
         let n = g.node_count();
         let block_nodes = block_nodes_in_order(g, &blocks, 0..n);
         let mut edges = Vec::new();
         for (i, nodes) in block_nodes.iter().enumerate() {
             for &v in nodes {
-                if s.is_cut[v] {
+                if is_cut[v] {
                     edges.push((i, v));
                 }
             }
@@ -312,7 +316,7 @@ impl BlockCutTree {
         BlockCutTree {
             blocks,
             block_nodes,
-            cut_nodes: (0..n).filter(|&v| s.is_cut[v]).collect(),
+            cut_nodes: (0..n).filter(|&v| is_cut[v]).collect(),
             edges,
             self_loops,
         }

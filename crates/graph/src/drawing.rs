@@ -8,7 +8,7 @@
 
 use crate::embedding::Embedding;
 use crate::graph::{Graph, NodeId};
-use crate::planarity::{planar_embedding, polyhedral_check, NotPolyhedral};
+use crate::planarity::{polyhedral_embedding, NotPolyhedral};
 
 /// A straight-line drawing of a graph.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,8 +29,7 @@ pub struct Drawing {
 /// the picture shows apart. Graphs that are not polyhedral are refused
 /// with the reason.
 pub fn tutte_drawing(g: &Graph) -> Result<Drawing, NotPolyhedral> {
-    polyhedral_check(g)?;
-    let embedding = planar_embedding(g).expect("polyhedral graphs are planar");
+    let embedding = polyhedral_embedding(g)?;
     let faces = embedding.faces();
     let mut outer = &faces[0];
     for f in &faces {

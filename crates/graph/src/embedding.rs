@@ -262,11 +262,10 @@ impl Embedding {
         self.next_around(twin(d))
     }
 
-    /// For every dart the index of its face, and the number of faces.
-    pub fn face_index(&self) -> (Vec<usize>, usize) {
-        // every dart's successor around its tail, written in one pass over
-        // the rotations, so that tracing a face costs one lookup per dart
-        // instead of four dependent ones (tail, position, range, rotation)
+    /// Every dart's successor around its tail, written in one pass over the
+    /// rotations, so that tracing faces costs one lookup per dart instead of
+    /// the four dependent ones of [`Embedding::next_around`].
+    fn successors(&self) -> Vec<u32> {
         let mut next = vec![0u32; self.dart_count()];
         for v in 0..self.node_count() {
             let r = self.rotation(v);
@@ -274,6 +273,14 @@ impl Embedding {
                 next[d] = r[(i + 1) % r.len()] as u32;
             }
         }
+        next
+    }
+
+    /// For every dart the index of its face, and the number of faces. Faces
+    /// are numbered by their smallest dart, as [`Embedding::faces`] lists
+    /// them.
+    pub fn face_index(&self) -> (Vec<usize>, usize) {
+        let next = self.successors();
         let mut face = vec![usize::MAX; self.dart_count()];
         let mut count = 0;
         for start in 0..self.dart_count() {
@@ -290,9 +297,12 @@ impl Embedding {
         (face, count)
     }
 
-    /// The faces, each as the cyclic sequence of its darts (isolated nodes
-    /// have no darts and hence no traced face).
+    /// The faces, each as the cyclic sequence of its darts starting at its
+    /// smallest, in the order of those darts (the numbering of
+    /// [`Embedding::face_index`]). Isolated nodes have no darts and hence no
+    /// traced face.
     pub fn faces(&self) -> Vec<Vec<DartId>> {
+        let next = self.successors();
         let mut seen = vec![false; self.dart_count()];
         let mut faces = Vec::new();
         for start in 0..self.dart_count() {
@@ -304,7 +314,7 @@ impl Embedding {
             while !seen[d] {
                 seen[d] = true;
                 f.push(d);
-                d = self.face_successor(d);
+                d = next[twin(d)] as usize;
             }
             faces.push(f);
         }

@@ -30,9 +30,10 @@ impl Arc {
 ///
 /// Invariants: every arc names nodes `< node_count`, and the node count and
 /// the number of arc ends (twice the arcs) fit in `u32` (the searches index
-/// with `u32`; a graph with 2³² arc ends would not fit in memory anyway). The adjacency, once built, lists for each node in
-/// insertion order every incident arc (a self-loop twice) with the node at
-/// its other end; it is built on the first query and dropped by any change.
+/// with `u32`; a graph with 2³² arc ends would not fit in memory anyway).
+/// The adjacency, once built, lists for each node in insertion order every
+/// incident arc (a self-loop twice) with the node at its other end; it is
+/// built on the first query and dropped by any change.
 #[derive(Clone, Default)]
 pub struct Graph {
     node_count: usize,

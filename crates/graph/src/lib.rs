@@ -30,8 +30,8 @@ pub use embedding::{DartId, Embedding};
 pub use embedding_count::{embedding_count, has_unique_embedding};
 pub use formats::{read_graphs, GraphRecord};
 pub use planarity::{
-    is_planar, is_polyhedral, planarity, polyhedral_check, verify_kuratowski, Kuratowski,
-    KuratowskiKind, NotPolyhedral, Planarity,
+    is_planar, is_polyhedral, planarity, polyhedral_check, polyhedral_embedding, verify_kuratowski,
+    Kuratowski, KuratowskiKind, NotPolyhedral, Planarity,
 };
 pub use report::{report, GraphReport};
 

@@ -5,10 +5,9 @@
 use crate::canonical::{graph_canonical_form, polyhedral_canon, GRAPH_CANON_BUDGET};
 use crate::embedding_count::{embedding_factors, unique_given};
 use crate::graph::{Graph, NodeId};
-use crate::planarity::{planarity, Planarity};
-use crate::spqr::{is_triconnected, triconnected_components, SpqrKind};
+use crate::planarity::{connectivity_obstacle, first_obstacle, planarity, Planarity};
+use crate::spqr::{is_triconnected, separation_pairs_of, triconnected_components, SpqrKind};
 use serde::Serialize;
-use std::collections::HashSet;
 use std::fmt;
 
 /// Largest arc count for which the report computes a polyhedral map code
@@ -127,7 +126,6 @@ pub fn report(g: &Graph) -> GraphReport {
     let block_count = search.blocks.len();
     let biconnected = n >= 2 && connected && articulation_points == 0;
     let mut spqr = SpqrCounts::default();
-    let mut pairs: HashSet<(NodeId, NodeId)> = HashSet::new();
     let mut rigid_part_sizes = Vec::new();
     let trees = crate::spqr::triconnected_components_of_blocks(g, search.blocks, &search.disc);
     for b in &trees {
@@ -137,9 +135,6 @@ pub fn report(g: &Graph) -> GraphReport {
         spqr.p_nodes += s.p_nodes;
         spqr.r_nodes += s.r_nodes;
         spqr.virtual_edges += s.virtual_edges;
-        for (u, v) in b.tree.virtual_pairs() {
-            pairs.insert((u.min(v), u.max(v)));
-        }
         for t in &b.tree.nodes {
             if t.kind == SpqrKind::R {
                 rigid_part_sizes.push(t.skeleton.nodes.len());
@@ -147,6 +142,7 @@ pub fn report(g: &Graph) -> GraphReport {
         }
     }
     rigid_part_sizes.sort_unstable_by(|a, b| b.cmp(a));
+    let pairs = separation_pairs_of(&trees);
     // a simple graph is 3-connected exactly when it is one block whose SPQR
     // tree is a single R-node; a multigraph's parallel arcs add P-nodes, so
     // it is asked about its simple graph
@@ -192,14 +188,15 @@ pub fn report(g: &Graph) -> GraphReport {
             }
         }
     };
-    let polyhedral = simple && planar && triconnected;
-    let why_not_polyhedral = if polyhedral {
-        None
-    } else {
-        crate::planarity::polyhedral_check(g)
-            .err()
-            .map(|why| why.to_string())
-    };
+    // the reason from the facts above, in polyhedral_check's order
+    let obstacle = first_obstacle(
+        g,
+        || triconnected,
+        || connectivity_obstacle(g, &component, &search.is_cut, &pairs),
+        || planar,
+    );
+    let polyhedral = obstacle.is_ok();
+    let why_not_polyhedral = obstacle.err().map(|why| why.to_string());
     let (mut embedding_unique, mut embeddings) = (None, None);
     if planar {
         let factors = embedding_factors(g, &trees, &component);

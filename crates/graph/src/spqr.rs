@@ -143,7 +143,7 @@ pub struct BlockSpqr {
 }
 
 /// Checks the preconditions of [`spqr_tree`].
-pub(crate) fn check_biconnected(g: &Graph) -> Result<(), SpqrError> {
+fn check_biconnected(g: &Graph) -> Result<(), SpqrError> {
     let n = g.node_count();
     if n < 2 {
         return Err(SpqrError::TooFewNodes(n));
@@ -490,10 +490,14 @@ impl SpqrTree {
 /// graph that is not biconnected the pairs are those inside its blocks
 /// (articulation points are not pairs and are not reported here).
 pub fn separation_pairs(g: &Graph) -> Vec<(NodeId, NodeId)> {
-    let mut out: Vec<(NodeId, NodeId)> = triconnected_components(g)
-        .iter()
-        .flat_map(|b| b.tree.virtual_pairs())
-        .collect();
+    separation_pairs_of(&triconnected_components(g))
+}
+
+/// [`separation_pairs`] read off SPQR trees already at hand (as
+/// [`triconnected_components`] or [`block_cut_spqr`] give them).
+pub fn separation_pairs_of(blocks: &[BlockSpqr]) -> Vec<(NodeId, NodeId)> {
+    let mut out: Vec<(NodeId, NodeId)> =
+        blocks.iter().flat_map(|b| b.tree.virtual_pairs()).collect();
     out.sort_unstable();
     out.dedup();
     out
@@ -573,7 +577,10 @@ pub(crate) fn triconnected_components_of_blocks(
 /// The block–cut tree of `g` with the SPQR tree of each block (same block
 /// order as [`BlockCutTree::blocks`]).
 pub fn block_cut_spqr(g: &Graph) -> (BlockCutTree, Vec<BlockSpqr>) {
-    (BlockCutTree::new(g), triconnected_components(g))
+    // one block search for both
+    let s = crate::biconnected::block_search(g);
+    let trees = triconnected_components_of_blocks(g, s.blocks.clone(), &s.disc);
+    (BlockCutTree::of_blocks(g, s.blocks, &s.is_cut), trees)
 }
 
 #[cfg(test)]

@@ -244,11 +244,12 @@ pub fn realize_polyhedral_graph(
     emb: Option<&Embedding>,
     method: Method,
 ) -> Result<Realization, RealizeError> {
-    steinitz_graph::planarity::polyhedral_check(g)
-        .map_err(|why| RealizeError::NotPolyhedral(why.to_string()))?;
+    let not_polyhedral =
+        |why: steinitz_graph::NotPolyhedral| RealizeError::NotPolyhedral(why.to_string());
     let computed;
     let emb = match emb {
         Some(e) => {
+            steinitz_graph::planarity::polyhedral_check(g).map_err(not_polyhedral)?;
             if !e.matches_graph(g) || !e.is_planar() {
                 return Err(RealizeError::InvalidInput(
                     "the embedding is not a planar embedding of the graph".into(),
@@ -257,8 +258,8 @@ pub fn realize_polyhedral_graph(
             e
         }
         None => {
-            computed = steinitz_graph::planarity::planar_embedding(g)
-                .ok_or_else(|| RealizeError::NotPolyhedral("not planar".into()))?;
+            computed =
+                steinitz_graph::planarity::polyhedral_embedding(g).map_err(not_polyhedral)?;
             &computed
         }
     };

@@ -9,11 +9,10 @@ use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use steinitz_graph::biconnected::articulation_points;
 use steinitz_graph::embedding::Embedding;
 use steinitz_graph::formats::{read_graphs, to_plantri_line, GraphRecord};
 use steinitz_graph::planarity::{planarity, Planarity};
-use steinitz_graph::spqr::{separation_pairs, triconnected_components, SkeletonArc, SpqrKind};
+use steinitz_graph::spqr::{block_cut_spqr, separation_pairs_of, SkeletonArc, SpqrKind};
 use steinitz_render::{GraphPicture, View};
 
 /// Graph commands.
@@ -214,7 +213,9 @@ struct TreeEdgeOut {
 /// Writes the JSON line of one graph's decomposition.
 fn write_decomposition_json(out: &mut impl Write, r: &GraphRecord) -> Result<()> {
     let g = &r.graph;
-    let blocks = triconnected_components(g)
+    let (block_cut, trees) = block_cut_spqr(g);
+    let separation_pairs = separation_pairs_of(&trees);
+    let blocks = trees
         .into_iter()
         .map(|b| {
             let nodes = b
@@ -264,8 +265,8 @@ fn write_decomposition_json(out: &mut impl Write, r: &GraphRecord) -> Result<()>
         .collect();
     let decomposition = DecompositionOut {
         line: r.line,
-        articulation_points: articulation_points(g),
-        separation_pairs: separation_pairs(g),
+        articulation_points: block_cut.cut_nodes,
+        separation_pairs,
         blocks,
     };
     serde_json::to_writer(&mut *out, &decomposition)?;
@@ -337,7 +338,11 @@ struct NonPlanarOut<'a> {
 fn write_embedding_json(out: &mut impl Write, r: &GraphRecord, outcome: &Planarity) -> Result<()> {
     match outcome {
         Planarity::Planar(e) => {
-            let (face_of_dart, _) = e.face_index();
+            let faces = e.faces();
+            let mut face_of_dart = vec![0; e.dart_count()];
+            for (i, f) in faces.iter().enumerate() {
+                f.iter().for_each(|&d| face_of_dart[d] = i);
+            }
             serde_json::to_writer(
                 &mut *out,
                 &PlanarOut {
@@ -345,7 +350,10 @@ fn write_embedding_json(out: &mut impl Write, r: &GraphRecord, outcome: &Planari
                     planar: true,
                     rotation: (0..e.node_count()).map(|v| e.neighbour_order(v)).collect(),
                     rotation_arcs: rotation_arcs(e),
-                    faces: faces_by_index(e, &face_of_dart),
+                    faces: faces
+                        .iter()
+                        .map(|f| f.iter().map(|&d| e.tail(d)).collect())
+                        .collect(),
                     dual_arcs: (0..e.arc_count())
                         .map(|a| [face_of_dart[2 * a], face_of_dart[2 * a + 1]])
                         .collect(),
@@ -366,17 +374,6 @@ fn write_embedding_json(out: &mut impl Write, r: &GraphRecord, outcome: &Planari
     }
     writeln!(out)?;
     Ok(())
-}
-
-/// The faces as node cycles, face `i` being the one `face_of_dart` numbers
-/// `i` (so that the dual arcs can name them).
-fn faces_by_index(e: &Embedding, face_of_dart: &[usize]) -> Vec<Vec<usize>> {
-    let mut faces = e.faces();
-    faces.sort_by_key(|f| face_of_dart[f[0]]);
-    faces
-        .iter()
-        .map(|f| f.iter().map(|&d| e.tail(d)).collect())
-        .collect()
 }
 
 /// Each node's arcs in rotation order (arc ids in the file's order), which
