@@ -3,8 +3,8 @@
 use crate::fcg::{sorted_by_face_pair, Fcg, FcgArc, FcgNode};
 use crate::frame::DualError;
 use rayon::prelude::*;
+use steinitz_base::parallel::{map_in_order, PAR_MIN};
 use steinitz_exact::{intersect_planes, side, Rational, Side};
-use steinitz_solid::parallel::{map_in_order, PAR_MIN};
 use steinitz_solid::{assemble_face, Face, Solid};
 
 /// A vertex of the ASDR: a colour with its cycle of faces.
@@ -324,7 +324,7 @@ mod tests {
         let asdrs: Vec<Asdr> = [1, 3]
             .iter()
             .map(|&t| {
-                steinitz_solid::parallel::with_threads(t, || Asdr::of_solid(&solid, None).unwrap())
+                steinitz_base::parallel::with_threads(t, || Asdr::of_solid(&solid, None).unwrap())
             })
             .collect();
         assert_eq!(asdrs[0], asdrs[1]);
@@ -336,7 +336,7 @@ mod tests {
         asdrs[0].check().unwrap();
         let rebuilt: Vec<Solid> = [1, 3]
             .iter()
-            .map(|&t| steinitz_solid::parallel::with_threads(t, || asdrs[0].rebuild().unwrap()))
+            .map(|&t| steinitz_base::parallel::with_threads(t, || asdrs[0].rebuild().unwrap()))
             .collect();
         for r in &rebuilt {
             assert!(identical(r, &solid));
@@ -356,7 +356,7 @@ mod tests {
             .find(|&v| asdr.vertices[v].cycle.contains(&f))
             .unwrap();
         for threads in [1, 2, 4] {
-            let e = steinitz_solid::parallel::with_threads(threads, || asdr.rebuild())
+            let e = steinitz_base::parallel::with_threads(threads, || asdr.rebuild())
                 .unwrap_err()
                 .to_string();
             assert!(

@@ -1,9 +1,9 @@
 //! The face connectivity graph and the SDR.
 
 use crate::frame::{plane_in_frame, DualError};
+use steinitz_base::parallel::map_in_order;
 use steinitz_exact::number::rational_to_string;
 use steinitz_exact::{Plane, Point, Rational};
-use steinitz_solid::parallel::map_in_order;
 use steinitz_solid::Solid;
 
 /// A face as a node of the FCG.

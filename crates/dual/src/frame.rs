@@ -94,7 +94,7 @@ pub fn choose_origin(solid: &Solid) -> [Rational; 3] {
     let on_no_plane = |o: &[Rational; 3]| {
         let p = Point::from_rationals(o);
         let off = |f: &steinitz_solid::Face| side(&f.plane, &p) != Side::On;
-        if faces.len() < steinitz_solid::parallel::PAR_MIN {
+        if faces.len() < steinitz_base::parallel::PAR_MIN {
             faces.iter().all(off)
         } else {
             faces.par_iter().all(off)

@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
+use steinitz_base::vec3::{cross, norm, sub};
 use steinitz_io::{write_glb, Format, GlbMesh, MeshOut};
-use steinitz_render::vecmath::{cross, norm, sub};
 use steinitz_render::{render_png, RenderFace, RenderMesh, View};
 
 use crate::error::MorphError;

@@ -153,7 +153,7 @@ pub fn certify(pos: &[Point], faces: &[Vec<usize>], expected_edges: &[(usize, us
     }
     // 2. edges, and the margin
     let (lo, hi) = bbox(pos);
-    let diam = crate::geom::norm(crate::geom::sub(hi, lo));
+    let diam = steinitz_base::vec3::norm(steinitz_base::vec3::sub(hi, lo));
     let mut min_log2 = f64::INFINITY;
     let mut bad_edges = 0usize;
     if same_graph {

@@ -49,8 +49,9 @@
 
 use crate::error::RealizeError;
 use crate::exact_ray;
-use crate::geom::{add, cross, dot, norm, offset_point, rel, round_to_grid, scale, sub, unit, V3};
+use crate::geom::{offset_point, rel};
 use crate::simplify::{Hierarchy, Removal};
+use steinitz_base::vec3::{add, cross, dot, norm, round_to_grid, scale, sub, unit, V3};
 use steinitz_exact::{orient3d, Point, Sign};
 
 /// Statistics of one Shapiro–Tal run.

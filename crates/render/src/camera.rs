@@ -1,8 +1,8 @@
 //! The camera: rotation from world to eye coordinates, orthographic or perspective projection, and fitting
 //! the projected object into a frame rectangle of the picture.
 
-use crate::vecmath::{dot, norm, sub};
 use crate::view::eye_direction;
+use steinitz_base::vec3::{dot, norm, sub};
 
 /// An axis-aligned rectangle in picture pixels (`y` grows downwards).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,7 +48,7 @@ impl Camera {
         let az = azimuth_deg.to_radians();
         let eye = eye_direction(azimuth_deg, elevation_deg);
         let right = [-az.sin(), az.cos(), 0.0];
-        let up = crate::vecmath::cross(eye, right);
+        let up = steinitz_base::vec3::cross(eye, right);
         Camera {
             right,
             up,

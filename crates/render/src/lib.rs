@@ -48,7 +48,6 @@ mod raster;
 pub mod samples;
 mod solid;
 mod triangulate;
-pub mod vecmath;
 mod view;
 
 pub use error::RenderError;

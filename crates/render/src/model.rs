@@ -2,7 +2,7 @@
 //! plus their validation into checked, ready-to-draw forms.
 
 use crate::error::RenderError;
-use crate::vecmath::{newell_normal, normalize};
+use steinitz_base::vec3::{newell_normal, normalize};
 
 /// A polyhedral surface to draw: polygons with holes plus the edges to draw.
 #[derive(Debug, Clone, Default, PartialEq)]

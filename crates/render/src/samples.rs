@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 
 use crate::model::{DualImage, RenderFace, RenderMesh};
-use crate::vecmath::{cross, dot, normalize, sub};
+use steinitz_base::vec3::{cross, dot, normalize, sub};
 
 /// Collects faces given by 3D loops, merging equal vertex positions.
 #[derive(Default)]

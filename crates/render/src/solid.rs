@@ -7,8 +7,8 @@ use crate::model::CheckedMesh;
 use crate::painter::{mix, Painter, PngPainter, Rgb, Stroke, SvgPainter};
 use crate::raster::Raster;
 use crate::triangulate::triangulate_in_plane;
-use crate::vecmath::{dot, normalize};
 use crate::{HiddenEdges, View};
+use steinitz_base::vec3::{dot, normalize};
 
 /// The default face colour: a soft blue-grey.
 pub const DEFAULT_FACE_COLOR: [u8; 3] = [178, 200, 230];

@@ -6,7 +6,7 @@
 
 use crate::error::RenderError;
 use crate::model::{check_mesh, RenderMesh};
-use crate::vecmath::{cross, normalize};
+use steinitz_base::vec3::{cross, normalize};
 
 type P2 = [f64; 2];
 
@@ -289,7 +289,10 @@ pub(crate) fn triangulate_in_plane(
             l.iter()
                 .map(|&i| {
                     let q = mesh.positions[i];
-                    [crate::vecmath::dot(q, u), crate::vecmath::dot(q, v)]
+                    [
+                        steinitz_base::vec3::dot(q, u),
+                        steinitz_base::vec3::dot(q, v),
+                    ]
                 })
                 .collect()
         })

@@ -2,7 +2,7 @@
 
 use crate::error::RenderError;
 use crate::model::{check_mesh, RenderMesh};
-use crate::vecmath::{dot, newell_normal, norm};
+use steinitz_base::vec3::{dot, newell_normal, norm};
 
 /// What to do with edges that are hidden behind faces.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -2,12 +2,12 @@
 
 use crate::error::SolidError;
 use crate::inside::ray_parity;
-use crate::parallel::{map_in_order, PAR_MIN};
 use crate::planarize::{planarize, PlanarizeReport};
 use crate::solid::{Face, FaceId, Solid, VertexId};
 use crate::soup::Soup;
 use rayon::prelude::*;
 use std::collections::HashMap;
+use steinitz_base::parallel::{map_in_order, PAR_MIN};
 use steinitz_exact::{orient2d_in_plane, plane_through, side, Plane, Point, Rational, Side, Sign};
 
 /// Choices the builder makes on the way from soup to solid.
@@ -1132,14 +1132,14 @@ mod tests {
         let n = 34;
         let soups: Vec<Soup> = [1, 3]
             .iter()
-            .map(|&t| crate::parallel::with_threads(t, || octasphere(n)))
+            .map(|&t| steinitz_base::parallel::with_threads(t, || octasphere(n)))
             .collect();
         assert!(soups[0].points.len() >= PAR_MIN && soups[0].faces.len() >= PAR_MIN);
         assert_eq!(soups[0].points, soups[1].points);
         let built: Vec<(Solid, BuildReport)> = [1, 3]
             .iter()
             .map(|&t| {
-                crate::parallel::with_threads(t, || {
+                steinitz_base::parallel::with_threads(t, || {
                     build_solid(&soups[0], &BuildOptions::default()).unwrap()
                 })
             })
@@ -1172,7 +1172,7 @@ mod tests {
             soup.faces[f][1] = v;
         }
         for threads in [1, 2, 4] {
-            match crate::parallel::with_threads(threads, || {
+            match steinitz_base::parallel::with_threads(threads, || {
                 build_solid(&soup, &BuildOptions::default())
             }) {
                 Err(SolidError::ZeroAreaFace { face, .. }) => assert_eq!(face, 777),

@@ -13,7 +13,6 @@ pub mod error;
 pub mod inside;
 pub mod measure;
 pub mod motion;
-pub mod parallel;
 pub mod planarize;
 pub mod primitives;
 pub mod solid;

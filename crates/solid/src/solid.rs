@@ -2,8 +2,8 @@
 
 use crate::build::order_by_keys;
 use crate::error::SolidError;
-use crate::parallel::PAR_MIN;
 use rayon::prelude::*;
+use steinitz_base::parallel::PAR_MIN;
 use steinitz_exact::{Plane, Point};
 
 /// Index of a vertex in [`Solid::vertices`].

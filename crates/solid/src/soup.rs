@@ -1,8 +1,8 @@
 //! Polygon soups: faces as vertex index lists over exact points.
 
 use crate::error::SolidError;
-use crate::parallel::PAR_MIN;
 use rayon::prelude::*;
+use steinitz_base::parallel::PAR_MIN;
 use steinitz_exact::{CoordinateReader, Grid, Point, SnapReport};
 
 /// A list of exact points and polygons over them, as read from a mesh file.

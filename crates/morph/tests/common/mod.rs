@@ -4,8 +4,8 @@
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
+use steinitz_base::vec3::{cross, dot, norm, sub};
 use steinitz_morph::{Along, Morph, Origin, Schedule, Shape, SurfacePoint};
-use steinitz_render::vecmath::{cross, dot, norm, sub};
 
 pub const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
 

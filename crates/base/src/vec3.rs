@@ -1,17 +1,30 @@
-//! Tiny 3-vector helpers on `[f64; 3]` (display geometry only).
+//! `[f64; 3]` vector helpers. For display, export and proposing candidates only: nothing exact is decided from them.
 
-/// `a - b`.
-pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+/// A 3-vector of `f64`.
+pub type V3 = [f64; 3];
+
+/// `a − b`.
+pub fn sub(a: V3, b: V3) -> V3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
+/// `a + b`.
+pub fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// `s · a`.
+pub fn scale(a: V3, s: f64) -> V3 {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
 /// Dot product.
-pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+pub fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Cross product.
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub fn cross(a: V3, b: V3) -> V3 {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -20,12 +33,22 @@ pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 /// Euclidean length.
-pub fn norm(a: [f64; 3]) -> f64 {
+pub fn norm(a: V3) -> f64 {
     dot(a, a).sqrt()
 }
 
+/// `a / |a|` (the zero vector stays zero).
+pub fn unit(a: V3) -> V3 {
+    let l = norm(a);
+    if l > 0.0 {
+        scale(a, 1.0 / l)
+    } else {
+        a
+    }
+}
+
 /// `a / |a|`, or `None` for a (near) zero or non-finite vector.
-pub fn normalize(a: [f64; 3]) -> Option<[f64; 3]> {
+pub fn normalize(a: V3) -> Option<V3> {
     let n = norm(a);
     if n.is_finite() && n > 1e-300 {
         Some([a[0] / n, a[1] / n, a[2] / n])
@@ -34,8 +57,16 @@ pub fn normalize(a: [f64; 3]) -> Option<[f64; 3]> {
     }
 }
 
+/// Rounds every component of `x` to an integer multiple of the power of two `2^k` nearest below `g` (so the result
+/// has few significant bits).
+pub fn round_to_grid(x: V3, g: f64) -> V3 {
+    let e = g.log2().floor();
+    let step = 2f64.powi(e as i32);
+    x.map(|c| (c / step).round() * step)
+}
+
 /// Newell's normal of a closed polygon (twice the vector area); robust for non-convex loops.
-pub fn newell_normal(points: impl Iterator<Item = [f64; 3]> + Clone) -> [f64; 3] {
+pub fn newell_normal(points: impl Iterator<Item = V3> + Clone) -> V3 {
     let mut n = [0.0; 3];
     let first = points.clone().next();
     let mut iter = points.peekable();
@@ -70,5 +101,7 @@ mod tests {
         assert_eq!(n, [0.0, 0.0, 2.0]);
         assert_eq!(cross([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]), [0.0, 0.0, 1.0]);
         assert!(normalize([0.0; 3]).is_none());
+        assert_eq!(unit([0.0; 3]), [0.0; 3]);
+        assert_eq!(round_to_grid([0.3, -0.7, 1.0], 0.5), [0.5, -0.5, 1.0]);
     }
 }
