@@ -43,7 +43,10 @@ pub fn data_dir(test: &str) -> Option<PathBuf> {
     if d.join("MANIFEST.md").is_file() {
         Some(d)
     } else {
-        skip(test, "../shared/data (the shared test data beside the repository)");
+        skip(
+            test,
+            "../shared/data (the shared test data beside the repository)",
+        );
         None
     }
 }
@@ -86,9 +89,33 @@ pub fn solid_files() -> Vec<PathBuf> {
     out
 }
 
+/// The shared plantri files of one family (`graphs/{family}_nNN.txt`, `family` being `"polyhedral"` or
+/// `"triangulations"`) as (node count, path), in increasing node count; empty if the folder is missing.
+pub fn graph_files(family: &str) -> Vec<(usize, PathBuf)> {
+    let prefix = format!("{family}_n");
+    let mut out: Vec<(usize, PathBuf)> = data_files("graphs", "txt")
+        .into_iter()
+        .filter_map(|p| {
+            let n = p
+                .file_stem()?
+                .to_str()?
+                .strip_prefix(&prefix)?
+                .parse()
+                .ok()?;
+            Some((n, p))
+        })
+        .collect();
+    out.sort();
+    out
+}
+
 /// Whether `python3` runs and imports every module of `modules`; if not, [`skip`] says so for `test`.
 pub fn python_with(test: &str, modules: &[&str]) -> bool {
-    let script = modules.iter().map(|m| format!("import {m}")).collect::<Vec<_>>().join("; ");
+    let script = modules
+        .iter()
+        .map(|m| format!("import {m}"))
+        .collect::<Vec<_>>()
+        .join("; ");
     let ok = Command::new("python3")
         .args(["-c", &script])
         .stdout(Stdio::null())
@@ -113,6 +140,34 @@ pub fn program(test: &str, name: &str, args: &[&str]) -> bool {
         skip(test, &format!("the program {name}"));
     }
     ok
+}
+
+/// Whether `node` runs and every npm package of `packages` is installed under `tools/node/node_modules` (by
+/// `npm install --prefix tools/node PACKAGE` from the repository root, as `tools/test.sh` does); if not, [`skip`]
+/// says so for `test`.
+pub fn node_with(test: &str, packages: &[&str]) -> bool {
+    let modules = workspace_root().join("tools/node/node_modules");
+    let missing: Vec<&str> = packages
+        .iter()
+        .copied()
+        .filter(|p| !modules.join(p).join("package.json").is_file())
+        .collect();
+    let node = Command::new("node")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !node || !missing.is_empty() {
+        let what = if node {
+            format!("the npm package {} under tools/node", missing.join(", "))
+        } else {
+            format!("node (Node.js, to run {})", packages.join(", "))
+        };
+        skip(test, &what);
+        return false;
+    }
+    true
 }
 
 /// A fresh, empty scratch folder for one test, unique to this process.
