@@ -14,10 +14,6 @@ use steinitz_graph::Graph;
 use steinitz_solid::motion::Motion;
 use steinitz_solid::{build_solid, BuildOptions, Face, Solid, Soup};
 
-fn data_dir() -> PathBuf {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).to_path_buf()
-}
-
 fn build(raw: &steinitz_io::RawMesh, path: &Path) -> Solid {
     let (soup, _) = Soup::from_mesh(raw, None).unwrap();
     build_solid(&soup, &BuildOptions::default())
@@ -30,14 +26,9 @@ fn load(path: &Path) -> Solid {
     build(&raw, path)
 }
 
+/// The solids (`.off`) of one shared data folder, sorted.
 fn files(folder: &str) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(data_dir().join(folder))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "off"))
-        .collect();
-    v.sort();
-    v
+    steinitz_testkit::data_files(folder, "off")
 }
 
 fn name_of(path: &Path) -> String {
@@ -48,23 +39,10 @@ fn q(s: &str) -> Rational {
     parse_rational(s).unwrap()
 }
 
-/// A small deterministic generator for shuffles.
-struct Lcg(u64);
-
-impl Lcg {
-    fn below(&mut self, n: usize) -> usize {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        ((self.0 >> 33) % n as u64) as usize
-    }
-}
-
 /// The same solid with vertices and faces renumbered, loops started
-/// elsewhere and holes reordered.
+/// elsewhere and holes reordered (a fixed shuffle for each nonzero `seed`).
 fn shuffled(s: &Solid, seed: u64) -> Solid {
-    let mut rng = Lcg(seed);
+    let mut rng = steinitz_testkit::Rng(seed);
     let n = s.vertices().len();
     let mut perm: Vec<usize> = (0..n).collect();
     for i in (1..n).rev() {
@@ -151,6 +129,7 @@ fn check(a: &Solid, b: &Solid, c: &Congruence, name: &str) {
 
 #[test]
 fn convex_solids_are_congruent_to_moved_shuffled_copies() {
+    steinitz_testkit::require_data!("convex_solids_are_congruent_to_moved_shuffled_copies");
     let mut exact_same = 0;
     let paths = files("convex");
     assert!(paths.len() >= 120);
@@ -176,6 +155,7 @@ fn convex_solids_are_congruent_to_moved_shuffled_copies() {
 
 #[test]
 fn mirror_images_need_allow_mirror_unless_the_solid_is_achiral() {
+    steinitz_testkit::require_data!("mirror_images_need_allow_mirror_unless_the_solid_is_achiral");
     for (k, path) in files("convex").iter().enumerate() {
         let name = name_of(path);
         let a = load(path);
@@ -204,7 +184,8 @@ fn mirror_images_need_allow_mirror_unless_the_solid_is_achiral() {
 
 #[test]
 fn symmetry_groups_of_exact_solids() {
-    let cube = load(&data_dir().join("convex/cube.off"));
+    let data = steinitz_testkit::require_data!("symmetry_groups_of_exact_solids");
+    let cube = load(&data.join("convex/cube.off"));
     assert_eq!(symmetry_count(&cube, false), 24);
     assert_eq!(symmetry_count(&cube, true), 48);
     let box_ =
@@ -227,6 +208,7 @@ fn symmetry_groups_of_exact_solids() {
 
 #[test]
 fn openscad_renders_are_congruent_to_moved_copies() {
+    steinitz_testkit::require_data!("openscad_renders_are_congruent_to_moved_copies");
     let paths = files("openscad");
     assert!(paths.len() >= 10);
     for (k, path) in paths.iter().enumerate() {
@@ -247,7 +229,8 @@ fn openscad_renders_are_congruent_to_moved_copies() {
 
 #[test]
 fn stretched_and_scaled_boxes_are_not_congruent() {
-    let cube = load(&data_dir().join("convex/cube.off"));
+    let data = steinitz_testkit::require_data!("stretched_and_scaled_boxes_are_not_congruent");
+    let cube = load(&data.join("convex/cube.off"));
     let mut stretch = Motion::identity();
     stretch.matrix[0][0] = q("1001/1000");
     let long = stretch.apply_to_solid(&cube).unwrap();
@@ -267,6 +250,7 @@ fn vertex_graph(s: &Solid) -> Graph {
 
 #[test]
 fn combinatorially_equal_convex_solids_are_not_congruent() {
+    steinitz_testkit::require_data!("combinatorially_equal_convex_solids_are_not_congruent");
     let solids: Vec<(String, Solid)> = files("convex")
         .iter()
         .map(|p| (name_of(p), load(p)))
@@ -314,7 +298,10 @@ fn combinatorially_equal_convex_solids_are_not_congruent() {
 
 #[test]
 fn bunny_is_congruent_to_its_moved_copy_and_not_to_a_nudged_one() {
-    let path = data_dir().join("mesh/bunny.off");
+    let data = steinitz_testkit::require_data!(
+        "bunny_is_congruent_to_its_moved_copy_and_not_to_a_nudged_one"
+    );
+    let path = data.join("mesh/bunny.off");
     let raw = steinitz_io::read_mesh(&path).unwrap();
     let a = build(&raw, &path);
     assert_eq!(a.vertices().len(), 1839);

@@ -1,8 +1,6 @@
-//! For every file in ../shared/data: solid → ASDR → JSON → ASDR → solid gives
+//! For every solid of the shared data: solid → ASDR → JSON → ASDR → solid gives
 //! an identical solid, and the SDR survives its JSON form; where the face
 //! graph determines the solid (every convex one), the SDR alone rebuilds it.
-
-mod common;
 
 use steinitz_dual::asdr::identical;
 use steinitz_dual::canonical::canonical_form;
@@ -11,10 +9,22 @@ use steinitz_dual::DualError;
 use steinitz_dual::{Asdr, Sdr};
 use steinitz_files::{load, save, LoadOptions};
 
+/// Every solid of the shared data (all 134 must be there).
+fn solid_files() -> Vec<std::path::PathBuf> {
+    let files = steinitz_testkit::solid_files();
+    assert!(
+        files.len() >= 134,
+        "expected the 134 shared solids, found {}",
+        files.len()
+    );
+    files
+}
+
 #[test]
 fn every_shared_solid_rebuilds_identically_from_its_asdr() {
+    steinitz_testkit::require_data!("every_shared_solid_rebuilds_identically_from_its_asdr");
     let mut failures = Vec::new();
-    for path in common::mesh_files() {
+    for path in solid_files() {
         let l = load(&path, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
         let asdr = Asdr::of_solid(&l.solid, None).unwrap();
         // every face plane misses the origin: every node has a dual point
@@ -42,9 +52,12 @@ fn every_shared_solid_rebuilds_identically_from_its_asdr() {
 
 #[test]
 fn solids_with_a_determining_face_graph_rebuild_from_the_sdr_alone() {
+    steinitz_testkit::require_data!(
+        "solids_with_a_determining_face_graph_rebuild_from_the_sdr_alone"
+    );
     let (mut rebuilt, mut refused, mut convex_files) = (0, 0, 0);
     let mut failures = Vec::new();
-    for path in common::mesh_files() {
+    for path in solid_files() {
         let convex = path.parent().is_some_and(|d| d.ends_with("convex"));
         convex_files += usize::from(convex);
         let l = load(&path, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
@@ -69,18 +82,16 @@ fn solids_with_a_determining_face_graph_rebuild_from_the_sdr_alone() {
 
 #[test]
 fn sdr_files_load_when_the_face_graph_determines_the_solid() {
-    let dir = common::scratch("sdr-files");
+    let data =
+        steinitz_testkit::require_data!("sdr_files_load_when_the_face_graph_determines_the_solid");
+    let dir = steinitz_testkit::scratch("sdr-files");
     let out = dir.join("x.sdr.json");
-    let cube = load(
-        &common::data_dir().join("convex/cube.off"),
-        &LoadOptions::default(),
-    )
-    .unwrap();
+    let cube = load(&data.join("convex/cube.off"), &LoadOptions::default()).unwrap();
     save(&out, &cube.solid, None).unwrap();
     let again = load(&out, &LoadOptions::default()).unwrap();
     assert_eq!(canonical_form(&again.solid), canonical_form(&cube.solid));
     // a face with a hole: the face graph has a separating node
-    let holed = common::data_dir().join("openscad/hole_in_face.off");
+    let holed = data.join("openscad/hole_in_face.off");
     let l = load(&holed, &LoadOptions::default()).unwrap();
     save(&out, &l.solid, None).unwrap();
     let e = load(&out, &LoadOptions::default()).unwrap_err().to_string();
@@ -92,13 +103,14 @@ fn sdr_files_load_when_the_face_graph_determines_the_solid() {
 
 #[test]
 fn asdr_files_load_back_as_the_same_solid() {
-    let dir = common::scratch("asdr-files");
+    let data = steinitz_testkit::require_data!("asdr_files_load_back_as_the_same_solid");
+    let dir = steinitz_testkit::scratch("asdr-files");
     for name in [
         "openscad/hole_in_face.off",
         "openscad/genus2_plate.off",
         "convex/icosidodecahedron.off",
     ] {
-        let path = common::data_dir().join(name);
+        let path = data.join(name);
         let l = load(&path, &LoadOptions::default()).unwrap();
         let out = dir.join("x.asdr.json");
         save(&out, &l.solid, None).unwrap();
@@ -113,7 +125,8 @@ fn asdr_files_load_back_as_the_same_solid() {
 
 #[test]
 fn malformed_asdr_documents_name_the_place() {
-    let path = common::data_dir().join("convex/cube.off");
+    let data = steinitz_testkit::require_data!("malformed_asdr_documents_name_the_place");
+    let path = data.join("convex/cube.off");
     let l = load(&path, &LoadOptions::default()).unwrap();
     let good = asdr_to_json(&Asdr::of_solid(&l.solid, None).unwrap());
     let mut bad = good.clone();
@@ -139,11 +152,7 @@ fn malformed_asdr_documents_name_the_place() {
     let a = asdr_from_json(&moved).unwrap();
     assert!(a.rebuild().is_ok());
     // at the degree-4 vertices of an octahedron, a moved plane breaks concurrency: rebuild names the vertex
-    let oct = load(
-        &common::data_dir().join("convex/octahedron.off"),
-        &LoadOptions::default(),
-    )
-    .unwrap();
+    let oct = load(&data.join("convex/octahedron.off"), &LoadOptions::default()).unwrap();
     let mut bad = asdr_to_json(&Asdr::of_solid(&oct.solid, None).unwrap());
     let d: Vec<String> = bad["faces"][0]["dual"]
         .as_array()

@@ -1,8 +1,6 @@
 //! `equal`: the same solid whatever the vertex order, face order, face
 //! triangulation or file format; not equal when moved.
 
-mod common;
-
 use steinitz_dual::canonical::canonical_form;
 use steinitz_files::{load, save, LoadOptions};
 use steinitz_io::{write_mesh, Format, MeshOut};
@@ -17,14 +15,15 @@ fn form(path: &std::path::Path) -> String {
 
 #[test]
 fn same_solid_in_every_format_and_any_order() {
-    let dir = common::scratch("equality");
+    let data = steinitz_testkit::require_data!("same_solid_in_every_format_and_any_order");
+    let dir = steinitz_testkit::scratch("equality");
     for name in [
         "openscad/hole_in_face.off",
         "openscad/cavity_box.off",
         "convex/johnson20.off",
         "mesh/bunny.off",
     ] {
-        let src = common::data_dir().join(name);
+        let src = data.join(name);
         let want = form(&src);
         let l = load(&src, &LoadOptions::default()).unwrap();
         for ext in ["obj", "ply", "stl", "json", "asdr.json"] {

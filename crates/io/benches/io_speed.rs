@@ -4,7 +4,6 @@
 //! Run: `cargo bench -p steinitz-io --bench io_speed` (optional argument: n, default 700).
 
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Instant;
 
 use steinitz_io::{mesh_bytes, read_mesh, read_mesh_from, Format, MeshOut};
@@ -107,11 +106,12 @@ fn main() {
             mb / read
         );
     }
-    let bunny = Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/mesh/bunny.off"
-    ));
-    let t = best_of(20, || read_mesh(bunny).unwrap());
+    let bunny = steinitz_testkit::data_path().join("mesh/bunny.off");
+    if !bunny.is_file() {
+        println!("bunny.off not measured: {} is missing", bunny.display());
+        return;
+    }
+    let t = best_of(20, || read_mesh(&bunny).unwrap());
     println!(
         "bunny.off read_mesh (file, 1839 vertices): {:.3} ms",
         t * 1e3

@@ -8,11 +8,9 @@ use steinitz_io::{
     mesh_bytes, read_mesh, read_mesh_from, write_mesh, Format, MeshOut, Precision, RawMesh,
 };
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
-
-/// The `## Mesh files` table of MANIFEST.md: path → (vertices, faces).
-fn manifest() -> BTreeMap<String, (usize, usize)> {
-    let text = std::fs::read_to_string(Path::new(DATA).join("MANIFEST.md")).expect("MANIFEST.md");
+/// The `## Mesh files` table of MANIFEST.md in `data`: path → (vertices, faces).
+fn manifest(data: &Path) -> BTreeMap<String, (usize, usize)> {
+    let text = std::fs::read_to_string(data.join("MANIFEST.md")).expect("MANIFEST.md");
     let section = text
         .split("## Mesh files")
         .nth(1)
@@ -42,25 +40,22 @@ fn manifest() -> BTreeMap<String, (usize, usize)> {
     rows
 }
 
-fn data_files() -> Vec<(String, PathBuf)> {
-    let mut files = Vec::new();
-    for dir in ["convex", "openscad", "mesh"] {
-        for entry in std::fs::read_dir(Path::new(DATA).join(dir)).unwrap() {
-            let path = entry.unwrap().path();
-            if path.extension().is_some_and(|e| e == "off") {
-                let rel = format!("{dir}/{}", path.file_name().unwrap().to_string_lossy());
-                files.push((rel, path));
-            }
-        }
-    }
-    files.sort();
-    files
+/// Every mesh file of the shared data `data` as (path relative to `data`, path).
+fn data_files(data: &Path) -> Vec<(String, PathBuf)> {
+    steinitz_testkit::solid_files()
+        .into_iter()
+        .map(|path| {
+            let rel = path.strip_prefix(data).expect("inside the data folder");
+            (rel.to_string_lossy().into_owned(), path)
+        })
+        .collect()
 }
 
 #[test]
 fn every_file_matches_the_manifest() {
-    let table = manifest();
-    let files = data_files();
+    let data = steinitz_testkit::require_data!("every_file_matches_the_manifest");
+    let table = manifest(&data);
+    let files = data_files(&data);
     assert!(files.len() >= 130, "found only {} files", files.len());
     for (rel, path) in &files {
         let mesh = read_mesh(path).unwrap_or_else(|e| panic!("{e}"));
@@ -92,8 +87,9 @@ fn every_file_matches_the_manifest() {
 
 #[test]
 fn polymake_coordinates_are_parsed_correctly_rounded() {
+    let data = steinitz_testkit::require_data!("polymake_coordinates_are_parsed_correctly_rounded");
     // The first vertex of the dodecahedron, compared with the text itself.
-    let path = Path::new(DATA).join("convex/dodecahedron.off");
+    let path = data.join("convex/dodecahedron.off");
     let text = std::fs::read_to_string(&path).unwrap();
     let mesh = read_mesh(&path).unwrap();
     let first = text.lines().nth(mesh.vertex_lines[0] - 1).unwrap();
@@ -103,7 +99,7 @@ fn polymake_coordinates_are_parsed_correctly_rounded() {
         .collect();
     assert_eq!(mesh.positions[0].to_vec(), expect);
     // `-0` survives as negative zero.
-    let p = read_mesh(&Path::new(DATA).join("convex/pentagonal_icositetrahedron.off")).unwrap();
+    let p = read_mesh(&data.join("convex/pentagonal_icositetrahedron.off")).unwrap();
     assert!(p
         .positions
         .iter()
@@ -159,7 +155,10 @@ fn check_stl(orig: &RawMesh, tris: &[Vec<u32>], back: &RawMesh, f32_only: bool, 
 
 #[test]
 fn round_trip_through_every_format() {
-    for (rel, path) in data_files() {
+    let data = steinitz_testkit::require_data!("round_trip_through_every_format");
+    let files = data_files(&data);
+    assert!(files.len() >= 130, "found only {} files", files.len());
+    for (rel, path) in files {
         let orig = read_mesh(&path).unwrap();
         let tris = fan(&orig.faces);
         for format in Format::ALL {
@@ -198,9 +197,9 @@ fn round_trip_through_every_format() {
 
 #[test]
 fn write_mesh_files_are_detected_on_reading() {
-    let dir = std::env::temp_dir().join(format!("steinitz-io-rt-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let orig = read_mesh(&Path::new(DATA).join("convex/icosahedron.off")).unwrap();
+    let data = steinitz_testkit::require_data!("write_mesh_files_are_detected_on_reading");
+    let dir = steinitz_testkit::scratch("io-detect");
+    let orig = read_mesh(&data.join("convex/icosahedron.off")).unwrap();
     for format in Format::ALL {
         if format == Format::Glb {
             continue;

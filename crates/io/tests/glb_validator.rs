@@ -1,17 +1,15 @@
 //! GLB files written here pass the Khronos glTF validator with zero errors.
 //!
-//! Needs node and the npm package `gltf-validator` installed with
-//! `npm install --prefix tools/node gltf-validator` from the repository
-//! root; without them this test fails and says so.
+//! The validator needs Node and the npm package `gltf-validator`, installed
+//! with `npm install --prefix tools/node gltf-validator` from the repository
+//! root (`tools/test.sh` does it); without them the validator test is skipped
+//! and says so (under `STEINITZ_TEST_ALL=1` it fails).
 
 mod glb_check;
 
 use glb_check::validate;
-use std::path::{Path, PathBuf};
 
 use steinitz_io::{glb_bytes, read_mesh, write_glb, write_mesh, Format, GlbMesh, MeshOut};
-
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
 
 /// A unit cube with flat normals (24 vertices) and one morph target that
 /// stretches it to twice its height.
@@ -52,12 +50,6 @@ fn cube_with_morph() -> GlbMesh {
         weights: vec![0.25],
         color: [0.2, 0.5, 0.9, 1.0],
     }
-}
-
-fn scratch() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("steinitz-io-glb-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 #[test]
@@ -101,11 +93,13 @@ fn glb_layout_is_aligned_and_self_consistent() {
 
 #[test]
 fn khronos_validator_reports_no_errors() {
-    let dir = scratch();
+    let test = "khronos_validator_reports_no_errors";
+    let data = steinitz_testkit::require_data!(test);
+    let dir = steinitz_testkit::scratch("glb-validator");
     let cube = dir.join("cube_morph.glb");
     write_glb(&cube, &cube_with_morph()).unwrap();
     // A real solid through write_mesh (positions and triangles only).
-    let ico = read_mesh(&Path::new(DATA).join("convex/icosahedron.off")).unwrap();
+    let ico = read_mesh(&data.join("convex/icosahedron.off")).unwrap();
     let plain = dir.join("icosahedron.glb");
     write_mesh(
         &plain,
@@ -117,7 +111,9 @@ fn khronos_validator_reports_no_errors() {
         Format::Glb,
     )
     .unwrap();
-    let reports = validate(&[&cube, &plain]);
+    let Some(reports) = validate(test, &[&cube, &plain]) else {
+        return;
+    };
     assert_eq!(reports.len(), 2);
     for r in &reports {
         assert_eq!(r["errors"], 0, "{r:#}");
@@ -133,7 +129,7 @@ fn khronos_validator_reports_no_errors() {
     broken[8] ^= 4;
     let bad = dir.join("broken.glb");
     std::fs::write(&bad, &broken).unwrap();
-    let r = validate(&[&bad]);
+    let r = validate(test, &[&bad]).expect("the validator ran above");
     assert!(r[0]["errors"].as_u64().unwrap() > 0, "{:#}", r[0]);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -4,18 +4,82 @@
 use proptest::prelude::*;
 use steinitz_io::{detect_format, mesh_bytes, read_mesh_from, Format, MeshOut, RawMesh};
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
+/// Copies of three shared data files, so that the fuzzing needs no data
+/// folder: `convex/cube.off` (polymake's header with a comment line),
+/// `openscad/lshape.off` (OpenSCAD's one-line header, lines ending in a space)
+/// and `convex/johnson01.off` (17-digit coordinates).
+const CUBE_OFF: &str = r#"OFF
+# cube (convex; coordinates from polymake 4.6, exact values rounded to double)
+8 6 0
+-1 -1 -1
+1 -1 -1
+-1 1 -1
+1 1 -1
+-1 -1 1
+1 -1 1
+-1 1 1
+1 1 1
+4 0 4 6 2
+4 7 5 1 3
+4 5 4 0 1
+4 2 6 7 3
+4 0 2 3 1
+4 6 4 5 7
+"#;
+const LSHAPE_OFF: &str = r#"OFF 12 20 0
+30 0 10 
+30 10 0 
+30 10 10 
+30 0 0 
+10 30 10 
+0 30 10 
+10 10 10 
+0 0 10 
+10 10 0 
+0 0 0 
+0 30 0 
+10 30 0 
+3 0 1 2
+3 1 0 3
+3 4 5 6
+3 6 0 2
+3 6 7 0
+3 7 6 5
+3 3 8 1
+3 9 8 3
+3 10 8 9
+3 8 10 11
+3 9 5 10
+3 5 9 7
+3 1 6 2
+3 6 1 8
+3 9 0 7
+3 0 9 3
+3 6 11 4
+3 11 6 8
+3 11 5 4
+3 5 11 10
+"#;
+const JOHNSON01_OFF: &str = r#"OFF
+# johnson01 (convex; coordinates from polymake 4.6, exact values rounded to double)
+5 5 0
+-1 -1 -0.28284271247461901
+1 -1 -0.28284271247461901
+-1 1 -0.28284271247461901
+1 1 -0.28284271247461901
+0 0 1.131370849898476
+3 2 0 4
+4 1 0 2 3
+3 4 0 1
+3 2 4 3
+3 4 1 3
+"#;
 
 /// Valid files of every readable format.
 fn seeds() -> Vec<Vec<u8>> {
-    let mut seeds = Vec::new();
-    for f in [
-        "convex/cube.off",
-        "openscad/lshape.off",
-        "convex/johnson01.off",
-    ] {
-        seeds.push(std::fs::read(format!("{DATA}/{f}")).unwrap());
-    }
+    let mut seeds: Vec<Vec<u8>> = [CUBE_OFF, LSHAPE_OFF, JOHNSON01_OFF]
+        .map(|t| t.as_bytes().to_vec())
+        .to_vec();
     let cube = read_mesh_from(&seeds[0], Format::Off, "cube.off").unwrap();
     let lshape = read_mesh_from(&seeds[1], Format::Off, "lshape.off").unwrap();
     let quads = MeshOut {

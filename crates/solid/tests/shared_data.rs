@@ -1,13 +1,9 @@
-//! Every solid in ../shared/data builds into a valid solid with the
+//! Every solid of the shared data builds into a valid solid with the
 //! properties MANIFEST.md lists (shells, genus, volume).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use steinitz_exact::number::rational_to_f64;
 use steinitz_solid::{build_solid, measure, BuildOptions, Solid, Soup};
-
-fn data_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data")
-}
 
 fn load(path: &Path) -> (Solid, steinitz_solid::BuildReport) {
     let raw = steinitz_io::read_mesh(path).unwrap();
@@ -25,8 +21,9 @@ struct Row {
     volume: f64,
 }
 
-fn manifest() -> Vec<Row> {
-    let text = std::fs::read_to_string(data_dir().join("MANIFEST.md")).unwrap();
+/// The mesh table of MANIFEST.md in `data`.
+fn manifest(data: &Path) -> Vec<Row> {
+    let text = std::fs::read_to_string(data.join("MANIFEST.md")).unwrap();
     let mut rows = Vec::new();
     let mut in_table = false;
     for line in text.lines() {
@@ -60,11 +57,13 @@ fn manifest() -> Vec<Row> {
 
 #[test]
 fn every_manifest_solid_builds_with_its_topology_and_volume() {
-    let rows = manifest();
+    let data =
+        steinitz_testkit::require_data!("every_manifest_solid_builds_with_its_topology_and_volume");
+    let rows = manifest(&data);
     assert!(rows.len() >= 130, "manifest rows: {}", rows.len());
     let mut failures = Vec::new();
     for row in &rows {
-        let (solid, report) = load(&data_dir().join(&row.path));
+        let (solid, report) = load(&data.join(&row.path));
         solid
             .check_geometry()
             .unwrap_or_else(|e| panic!("{}: {e}", row.path));
@@ -86,7 +85,7 @@ fn every_manifest_solid_builds_with_its_topology_and_volume() {
         if !row.path.starts_with("convex/") {
             // the OpenSCAD renders and the bunny have exact short-decimal coordinates:
             // the exact volume must match a plain f64 evaluation of the file to 1e-9
-            let raw = steinitz_io::read_mesh(&data_dir().join(&row.path)).unwrap();
+            let raw = steinitz_io::read_mesh(&data.join(&row.path)).unwrap();
             let mut six = 0.0f64;
             for f in &raw.faces {
                 let a = raw.positions[f[0] as usize];
@@ -120,7 +119,7 @@ fn every_manifest_solid_builds_with_its_topology_and_volume() {
                     report.triangulated_faces.len()
                 ));
             }
-            let raw = steinitz_io::read_mesh(&data_dir().join(&row.path)).unwrap();
+            let raw = steinitz_io::read_mesh(&data.join(&row.path)).unwrap();
             let mut file_sizes: Vec<usize> = raw.faces.iter().map(Vec::len).collect();
             let mut sizes: Vec<usize> = solid.faces().iter().map(|f| f.loops[0].len()).collect();
             file_sizes.sort_unstable();
