@@ -59,19 +59,15 @@ fn tri(g: &GeneratedMesh) -> Triangulation {
 
 fn main() {
     let quick = std::env::var_os("REALIZE_BENCH_QUICK").is_some();
-    let bunny = {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/data/mesh/bunny.off"
-        );
-        let m = steinitz_io::read_mesh(std::path::Path::new(path)).expect("bunny");
+    let path = steinitz_testkit::data_path().join("mesh/bunny.off");
+    let bunny = steinitz_io::read_mesh(&path).ok().map(|m| {
         let faces: Vec<Vec<usize>> = m
             .faces
             .iter()
             .map(|f| f.iter().map(|&v| v as usize).collect())
             .collect();
         triangulation_from_faces(m.positions.len(), &faces).expect("bunny is a sphere")
-    };
+    });
     let mut cases: Vec<(String, Triangulation)> = vec![
         ("icosphere 1k (m=7)".into(), tri(&generators::icosphere(7))),
         (
@@ -91,7 +87,10 @@ fn main() {
         "nested triangles 60".into(),
         tri(&generators::nested_triangles(60)),
     ));
-    cases.push(("bunny".into(), bunny));
+    match bunny {
+        Some(bunny) => cases.push(("bunny".into(), bunny)),
+        None => println!("bunny not measured: {} is missing", path.display()),
+    }
 
     println!(
         "| input | method | vertices | faces | seconds | certified | max_bits | log10 min_margin |"

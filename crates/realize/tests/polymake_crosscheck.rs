@@ -1,4 +1,4 @@
-//! Cross-check of the exact realizations against polymake (project issue 4).
+//! Cross-check of the exact realizations against polymake.
 //!
 //! For a sample of small polyhedral graphs and triangulations, and every
 //! method that applies, one polymake process (`tests/polymake_check.pl`):
@@ -13,10 +13,12 @@
 //!    and isomorphic by polymake's own test). polymake's lifting needs a
 //!    triangular face; for graphs without one its refusal is checked.
 //!
-//! The test fails, rather than skips, when polymake is not installed.
+//! Without polymake (`apt-get install polymake`, as `tools/test.sh` does) or
+//! the shared data the test is skipped and says so; under
+//! `STEINITZ_TEST_ALL=1` it fails instead.
 
 use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use steinitz_exact::number::rational_to_string;
 use steinitz_graph::canonical::canonical_code;
@@ -24,10 +26,6 @@ use steinitz_graph::formats::{read_graphs, GraphRecord};
 use steinitz_graph::Graph;
 use steinitz_realize::triangulation::{embedding_faces, graph_edges};
 use steinitz_realize::{realize_polyhedral_graph, Method, Realization};
-
-fn data(rel: &str) -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).join(rel)
-}
 
 /// One realization to cross-check.
 struct Case {
@@ -41,11 +39,11 @@ struct Case {
     tutte: bool,
 }
 
-/// Realizes every `step`-th graph of a shared data file, and every graph
-/// without a triangular face (which polymake's `tutte_lifting` refuses), by
-/// each of `methods`.
-fn sample(file: &str, step: usize, methods: &[Method], cases: &mut Vec<Case>) {
-    let recs = read_graphs(&data(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+/// Realizes every `step`-th graph of the shared data file `file` (in the
+/// folder `data`), and every graph without a triangular face (which
+/// polymake's `tutte_lifting` refuses), by each of `methods`.
+fn sample(data: &Path, file: &str, step: usize, methods: &[Method], cases: &mut Vec<Case>) {
+    let recs = read_graphs(&data.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
     assert!(!recs.is_empty(), "{file} is empty");
     let no_triangle = |rec: &GraphRecord| {
         let emb = rec
@@ -100,18 +98,12 @@ fn cases_file(cases: &[Case]) -> String {
 
 /// Runs polymake on the script and cases file; its standard output.
 fn run_polymake(script: &Path, cases: &Path) -> String {
-    let out = match Command::new("polymake")
+    let out = Command::new("polymake")
         .arg("--script")
         .arg(script)
         .arg(cases)
         .output()
-    {
-        Ok(out) => out,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            panic!("install polymake: apt-get install -y polymake")
-        }
-        Err(e) => panic!("cannot run polymake: {e}"),
-    };
+        .unwrap_or_else(|e| panic!("cannot run polymake: {e}"));
     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
     assert!(
         out.status.success(),
@@ -296,9 +288,15 @@ fn check_tutte(c: &Case, r: &Reply) {
 
 #[test]
 fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
+    let test = "polymake_agrees_with_our_realizations_and_with_its_tutte_lifting";
+    let data = steinitz_testkit::require_data!(test);
+    if !steinitz_testkit::program(test, "polymake", &["--version"]) {
+        return;
+    }
     let mut cases = Vec::new();
     for n in 4..=7 {
         sample(
+            &data,
             &format!("graphs/polyhedral_n{n:02}.txt"),
             1,
             &[Method::TutteLift],
@@ -306,12 +304,14 @@ fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
         );
     }
     sample(
+        &data,
         "graphs/polyhedral_n08.txt",
         5,
         &[Method::TutteLift],
         &mut cases,
     );
     sample(
+        &data,
         "graphs/polyhedral_n09.txt",
         50,
         &[Method::TutteLift],
@@ -319,6 +319,7 @@ fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
     );
     for n in 4..=8 {
         sample(
+            &data,
             &format!("graphs/triangulations_n{n:02}.txt"),
             1,
             &[Method::ShapiroTal, Method::TutteLift],
@@ -326,7 +327,7 @@ fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
         );
     }
 
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let cases_path = dir.join("polymake_crosscheck_cases.txt");
     std::fs::write(&cases_path, cases_file(&cases)).expect("write the cases file");
     let script = Path::new(concat!(

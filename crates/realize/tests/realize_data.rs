@@ -1,7 +1,7 @@
 //! Realization of the shared graph data, meshes and generated hard cases,
 //! each checked by the exact certificate.
 
-use std::path::PathBuf;
+use std::path::Path;
 use steinitz_exact::Point;
 use steinitz_graph::formats::read_graphs;
 use steinitz_realize::{
@@ -9,12 +9,10 @@ use steinitz_realize::{
     triangulation::graph_edges, triangulation_from_faces, Method, RealizeError,
 };
 
-fn data(rel: &str) -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).join(rel)
-}
-
-fn check_graph_file(name: &str, methods: &[Method]) -> usize {
-    let recs = read_graphs(&data(name)).expect("graph file reads");
+/// Realizes every graph of the file `path` by each of `methods`, checks each certificate; the number of graphs.
+fn check_graph_file(path: &Path, methods: &[Method]) -> usize {
+    let name = path.display();
+    let recs = read_graphs(path).expect("graph file reads");
     assert!(!recs.is_empty(), "{name} is empty");
     for rec in &recs {
         for &m in methods {
@@ -40,31 +38,34 @@ fn check_graph_file(name: &str, methods: &[Method]) -> usize {
 
 #[test]
 fn every_triangulation_up_to_9_vertices_by_both_methods() {
+    steinitz_testkit::require_data!("every_triangulation_up_to_9_vertices_by_both_methods");
     let mut total = 0;
-    for n in 4..=9 {
-        total += check_graph_file(
-            &format!("graphs/triangulations_n{n:02}.txt"),
-            &[Method::ShapiroTal, Method::TutteLift],
-        );
+    for (_, path) in steinitz_testkit::graph_files("triangulations")
+        .iter()
+        .filter(|(n, _)| *n <= 9)
+    {
+        total += check_graph_file(path, &[Method::ShapiroTal, Method::TutteLift]);
     }
     assert_eq!(total, 1 + 1 + 2 + 5 + 14 + 50);
 }
 
 #[test]
 fn every_polyhedral_graph_up_to_9_vertices_by_tutte_lift() {
+    steinitz_testkit::require_data!("every_polyhedral_graph_up_to_9_vertices_by_tutte_lift");
     let mut total = 0;
-    for n in 4..=9 {
-        total += check_graph_file(
-            &format!("graphs/polyhedral_n{n:02}.txt"),
-            &[Method::TutteLift],
-        );
+    for (_, path) in steinitz_testkit::graph_files("polyhedral")
+        .iter()
+        .filter(|(n, _)| *n <= 9)
+    {
+        total += check_graph_file(path, &[Method::TutteLift]);
     }
     assert_eq!(total, 1 + 2 + 7 + 34 + 257 + 2606);
 }
 
 #[test]
 fn shapiro_tal_refuses_non_triangular_faces() {
-    let recs = read_graphs(&data("graphs/polyhedral_n08.txt")).unwrap();
+    let data = steinitz_testkit::require_data!("shapiro_tal_refuses_non_triangular_faces");
+    let recs = read_graphs(&data.join("graphs/polyhedral_n08.txt")).unwrap();
     let cube_like = recs
         .iter()
         .find(|r| r.graph.arc_count() < 3 * 8 - 6)
@@ -135,7 +136,8 @@ fn tubes_nested_triangles_and_icospheres() {
 
 #[test]
 fn bunny_realizes_with_its_own_numbering_and_faces() {
-    let path = data("mesh/bunny.off");
+    let data = steinitz_testkit::require_data!("bunny_realizes_with_its_own_numbering_and_faces");
+    let path = data.join("mesh/bunny.off");
     let r = realize_mesh_file(&path, Method::ShapiroTal).expect("bunny realizes");
     assert!(r.certificate.certified);
     let mesh = steinitz_io::read_mesh(&path).unwrap();
@@ -156,6 +158,7 @@ fn bunny_realizes_with_its_own_numbering_and_faces() {
 
 #[test]
 fn openscad_genus0_meshes_realize() {
+    let data = steinitz_testkit::require_data!("openscad_genus0_meshes_realize");
     for name in [
         "lshape",
         "fig1_box_on_box",
@@ -164,15 +167,20 @@ fn openscad_genus0_meshes_realize() {
         "hole_in_face",
         "cone_on_box",
     ] {
-        let r = realize_mesh_file(&data(&format!("openscad/{name}.off")), Method::ShapiroTal)
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let r = realize_mesh_file(
+            &data.join(format!("openscad/{name}.off")),
+            Method::ShapiroTal,
+        )
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(r.certificate.certified, "{name}");
     }
 }
 
 #[test]
 fn genus_one_and_several_shells_are_refused() {
-    let e = realize_mesh_file(&data("openscad/genus1_frame.off"), Method::ShapiroTal).unwrap_err();
+    let data = steinitz_testkit::require_data!("genus_one_and_several_shells_are_refused");
+    let e =
+        realize_mesh_file(&data.join("openscad/genus1_frame.off"), Method::ShapiroTal).unwrap_err();
     assert!(e.to_string().contains("genus 1"), "{e}");
     match &e {
         RealizeError::InFile { path, source } => {
@@ -184,9 +192,11 @@ fn genus_one_and_several_shells_are_refused() {
         }
         other => panic!("unexpected {other:?}"),
     }
-    let e = realize_mesh_file(&data("openscad/cavity_box.off"), Method::ShapiroTal).unwrap_err();
+    let e =
+        realize_mesh_file(&data.join("openscad/cavity_box.off"), Method::ShapiroTal).unwrap_err();
     assert!(e.to_string().contains("2 connected shells"), "{e}");
-    let e = realize_mesh_file(&data("openscad/genus2_plate.off"), Method::TutteLift).unwrap_err();
+    let e =
+        realize_mesh_file(&data.join("openscad/genus2_plate.off"), Method::TutteLift).unwrap_err();
     assert!(e.to_string().contains("genus 2"), "{e}");
 }
 
@@ -288,8 +298,9 @@ fn method_names_parse() {
 
 #[test]
 fn polygon_meshes_by_both_methods() {
+    let data = steinitz_testkit::require_data!("polygon_meshes_by_both_methods");
     for name in ["cube", "dodecahedron", "truncated_octahedron", "johnson91"] {
-        let path = data(&format!("convex/{name}.off"));
+        let path = data.join(format!("convex/{name}.off"));
         let mesh = steinitz_io::read_mesh(&path).unwrap();
         let faces: Vec<Vec<usize>> = mesh
             .faces

@@ -10,7 +10,7 @@ use steinitz_render::{
 };
 
 /// Reads an OFF file (polygons, Newell normals, all sides as edges).
-fn read_off(path: &str) -> Option<RenderMesh> {
+fn read_off(path: &std::path::Path) -> Option<RenderMesh> {
     let text = std::fs::read_to_string(path).ok()?;
     let mut t = text
         .lines()
@@ -59,17 +59,15 @@ fn time<T>(label: &str, reps: u32, mut f: impl FnMut() -> T) {
 }
 
 fn main() {
-    let data = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/mesh/bunny.off"
-    );
+    let data = steinitz_testkit::data_path().join("mesh/bunny.off");
     let mut meshes = vec![
         ("cube", samples::cube()),
         ("box_with_hole", samples::box_with_hole()),
         ("icosahedron", samples::icosahedron()),
     ];
-    if let Some(b) = read_off(data) {
-        meshes.push(("bunny (3674 triangles)", b));
+    match read_off(&data) {
+        Some(b) => meshes.push(("bunny (3674 triangles)", b)),
+        None => println!("bunny not measured: {} is missing", data.display()),
     }
     for (name, mesh) in &meshes {
         let view = View {

@@ -1,24 +1,20 @@
-//! Pictures of the real solids in shared/data: every convex solid (PNG, SVG with exactly the front faces,
+//! Pictures of the real solids of the shared data: every convex solid (PNG, SVG with exactly the front faces,
 //! dual image), the OpenSCAD renders (non-convex, genus 1 and 2, inner cavity) and the bunny.
 
 mod common;
 
-use common::{cosine, data_dir, decode, eye, lum, read_off, svg_faces, svg_segments};
+use common::{cosine, decode, eye, lum, read_off, svg_faces, svg_segments};
 use steinitz_render::samples::dual_image;
 use steinitz_render::*;
 
+/// The solids (`.off`) of one shared data folder, sorted.
 fn off_files(dir: &str) -> Vec<std::path::PathBuf> {
-    let mut v: Vec<_> = std::fs::read_dir(data_dir().join(dir))
-        .unwrap_or_else(|e| panic!("{dir}: {e}"))
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "off"))
-        .collect();
-    v.sort();
-    v
+    steinitz_testkit::data_files(dir, "off")
 }
 
 #[test]
 fn every_convex_solid_shows_exactly_its_front_faces() {
+    steinitz_testkit::require_data!("every_convex_solid_shows_exactly_its_front_faces");
     let files = off_files("convex");
     assert!(
         files.len() >= 90,
@@ -75,6 +71,7 @@ fn every_convex_solid_shows_exactly_its_front_faces() {
 
 #[test]
 fn dual_images_of_convex_solids_are_polar_and_render() {
+    steinitz_testkit::require_data!("dual_images_of_convex_solids_are_polar_and_render");
     for path in off_files("convex") {
         let name = path.file_name().unwrap().to_string_lossy().to_string();
         let mesh = read_off(&path);
@@ -111,8 +108,9 @@ fn dual_images_of_convex_solids_are_polar_and_render() {
 
 #[test]
 fn openscad_solids_and_bunny_render() {
+    let data = steinitz_testkit::require_data!("openscad_solids_and_bunny_render");
     let mut files = off_files("openscad");
-    files.push(data_dir().join("mesh/bunny.off"));
+    files.push(data.join("mesh/bunny.off"));
     assert!(files.len() >= 11);
     for path in files {
         let name = path.file_name().unwrap().to_string_lossy().to_string();
@@ -134,7 +132,8 @@ fn openscad_solids_and_bunny_render() {
 
 #[test]
 fn genus_one_frame_is_open_in_the_middle_from_above() {
-    let frame = read_off(&data_dir().join("openscad/genus1_frame.off"));
+    let data = steinitz_testkit::require_data!("genus_one_frame_is_open_in_the_middle_from_above");
+    let frame = read_off(&data.join("openscad/genus1_frame.off"));
     let view = View {
         azimuth_deg: -90.0,
         elevation_deg: 90.0,

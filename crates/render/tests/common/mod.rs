@@ -83,11 +83,6 @@ pub fn decode(bytes: &[u8]) -> Picture {
     }
 }
 
-/// The shared test data folder (beside the repository).
-pub fn data_dir() -> std::path::PathBuf {
-    concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data").into()
-}
-
 /// Reads an OFF file into a mesh: one single-loop face per polygon, normal by Newell's formula,
 /// edges = sides whose two faces are not coplanar (so triangulated flat faces show no diagonals).
 pub fn read_off(path: &std::path::Path) -> RenderMesh {
