@@ -4,15 +4,12 @@
 //!
 //! `cargo bench -p steinitz-morph --bench morph_bench`
 
-use std::path::Path;
 use std::time::Instant;
 
 use steinitz_morph::{
     icosphere, morph_files, morph_shapes, Format, Morph, MorphOptions, Shape, View,
 };
 use steinitz_realize::{realize_triangulation, triangulation_from_faces, Method};
-
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
 
 fn report(label: &str, m: &Morph, total: f64) {
     let s = &m.stats;
@@ -30,8 +27,12 @@ fn report(label: &str, m: &Morph, total: f64) {
 }
 
 fn main() {
-    let dir = std::env::temp_dir().join(format!("steinitz-morph-bench-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let bunny = steinitz_testkit::data_path().join("mesh/bunny.off");
+    if !bunny.is_file() {
+        println!("not measured: {} is missing", bunny.display());
+        return;
+    }
+    let dir = steinitz_testkit::scratch("morph-bench");
     let (p, t) = icosphere(22, 3.0);
     let faces: Vec<Vec<u32>> = t
         .iter()
@@ -48,7 +49,6 @@ fn main() {
         Format::Off,
     )
     .unwrap();
-    let bunny = Path::new(DATA).join("mesh/bunny.off");
 
     // 1. The pipeline as the CLI runs it: the bunny through Shapiro–Tal, the
     //    icosphere (star-shaped about its centroid) as its own realization.

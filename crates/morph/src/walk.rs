@@ -168,6 +168,7 @@ pub fn trace(
 mod tests {
     use super::*;
     use crate::shape::{fan, Shape};
+    use proptest::prelude::*;
     use steinitz_exact::Point;
 
     /// Whether the arcs `p q` and `r s` cross at a point inside both, by the
@@ -182,71 +183,97 @@ mod tests {
             && pqr == rsq
     }
 
+    /// A convex solid of the shared data (a test using it starts with `require_data!`).
     fn shape(rel: &str) -> Shape {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../../shared/data")
-            .join(rel);
-        Shape::convex_from_file(&path).unwrap()
+        Shape::convex_from_file(&steinitz_testkit::data_path().join(rel)).unwrap()
     }
 
-    /// A lumpy convex-ish star-shaped sphere: an icosphere with radii varied per vertex.
-    fn lumpy(seed: u64) -> Shape {
+    /// The number of vertices of the frequency-3 icosphere that [`lumpy`] varies.
+    const LUMPY_VERTICES: usize = 92;
+
+    /// A lumpy star-shaped sphere: the frequency-3 icosphere with vertex `k` at radius `radii[k]`.
+    fn lumpy(radii: &[f64]) -> Shape {
         let (mut p, t) = crate::icosphere::icosphere(3, 1.0);
-        let mut x = seed;
-        for v in &mut p {
-            x = x
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let r = 0.8 + 0.4 * ((x >> 11) as f64 / (1u64 << 53) as f64);
+        assert_eq!(p.len(), radii.len());
+        for (v, r) in p.iter_mut().zip(radii) {
             *v = v.map(|c| c * r);
         }
         let faces: Vec<Vec<usize>> = t.iter().map(|f| f.to_vec()).collect();
-        let s = Shape::convex("lumpy", &p, &faces);
-        assert!(crate::realized::is_own_realization(&s));
-        s
+        Shape::convex("lumpy", &p, &faces)
+    }
+
+    /// Radii for [`lumpy`], each in `[0.8, 1.2)`.
+    fn radii() -> impl Strategy<Value = Vec<f64>> {
+        prop::collection::vec(0.8f64..1.2, LUMPY_VERTICES)
+    }
+
+    /// Traces B (rotated) over A and checks every crossing and vertex
+    /// location against brute force; `Err(Special)` if the walk meets a
+    /// special position.
+    fn check_walk(a: &Shape, b: &Shape) -> Result<(), Special> {
+        let ta = Topology::new(a.original.len(), &a.triangles).unwrap();
+        let tb = Topology::new(
+            b.original.len(),
+            &fan(&b.triangles.iter().map(|t| t.to_vec()).collect::<Vec<_>>()),
+        )
+        .unwrap();
+        let ca = Centred::new(&a.convex);
+        let cb = Centred::new(&b.convex).rotated([7, 2, 3, 1]);
+        let tr = trace(&cb, &tb, &ca, &ta)?.unwrap();
+        let mut walked = 0;
+        for (eb, [r, s]) in tb.edges.iter().enumerate() {
+            let brute: Vec<usize> = ta
+                .edges
+                .iter()
+                .enumerate()
+                .filter(|(_, [p, q])| {
+                    arcs_cross(&ca.dir[*p], &ca.dir[*q], &cb.dir[*r], &cb.dir[*s])
+                })
+                .map(|(ea, _)| ea)
+                .collect();
+            let mut got = tr.crossings[eb].clone();
+            walked += got.len();
+            got.sort_unstable();
+            assert_eq!(got, brute, "B edge {eb}");
+        }
+        assert!(walked > 20);
+        // Every B vertex is in the A triangle a scan finds.
+        for (v, &f) in tr.location.iter().enumerate() {
+            assert_eq!(locate_by_scan(&ca, &ta, &cb.dir[v]).unwrap(), f);
+        }
+        Ok(())
     }
 
     #[test]
     fn walk_finds_exactly_the_crossings_of_a_brute_force_test() {
+        steinitz_testkit::require_data!("walk_finds_exactly_the_crossings_of_a_brute_force_test");
+        // fixed radii spread over [0.8, 1.2) by the golden ratio
+        let spread: Vec<f64> = (0..LUMPY_VERTICES)
+            .map(|k| 0.8 + 0.4 * (k as f64 * 0.618_033_988_749_895).fract())
+            .collect();
+        let lumpy_one = lumpy(&spread);
+        assert!(crate::realized::is_own_realization(&lumpy_one));
         let pairs = [
             (
                 shape("convex/icosahedron.off"),
                 shape("convex/snub_cube.off"),
             ),
-            (shape("convex/truncated_octahedron.off"), lumpy(1)),
-            (lumpy(2), lumpy(3)),
+            (shape("convex/truncated_octahedron.off"), lumpy_one),
         ];
         for (a, b) in &pairs {
-            let ta = Topology::new(a.original.len(), &a.triangles).unwrap();
-            let tb = Topology::new(
-                b.original.len(),
-                &fan(&b.triangles.iter().map(|t| t.to_vec()).collect::<Vec<_>>()),
-            )
-            .unwrap();
-            let ca = Centred::new(&a.convex);
-            let cb = Centred::new(&b.convex).rotated([7, 2, 3, 1]);
-            let tr = trace(&cb, &tb, &ca, &ta).unwrap().unwrap();
-            let mut walked = 0;
-            for (eb, [r, s]) in tb.edges.iter().enumerate() {
-                let brute: Vec<usize> = ta
-                    .edges
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, [p, q])| {
-                        arcs_cross(&ca.dir[*p], &ca.dir[*q], &cb.dir[*r], &cb.dir[*s])
-                    })
-                    .map(|(ea, _)| ea)
-                    .collect();
-                let mut got = tr.crossings[eb].clone();
-                walked += got.len();
-                got.sort_unstable();
-                assert_eq!(got, brute, "B edge {eb}");
-            }
-            assert!(walked > 20);
-            // Every B vertex is in the A triangle a scan finds.
-            for (v, &f) in tr.location.iter().enumerate() {
-                assert_eq!(locate_by_scan(&ca, &ta, &cb.dir[v]).unwrap(), f);
-            }
+            check_walk(a, b).unwrap();
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(16))]
+
+        #[test]
+        fn walk_over_lumpy_spheres_finds_exactly_the_brute_force_crossings(ra in radii(), rb in radii()) {
+            let (a, b) = (lumpy(&ra), lumpy(&rb));
+            prop_assume!(crate::realized::is_own_realization(&a));
+            prop_assume!(crate::realized::is_own_realization(&b));
+            prop_assume!(check_walk(&a, &b).is_ok(), "special position");
         }
     }
 

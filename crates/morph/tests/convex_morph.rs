@@ -10,6 +10,7 @@ fn file(rel: &str) -> Shape {
 
 #[test]
 fn icosahedron_to_snub_cube() {
+    steinitz_testkit::require_data!("icosahedron_to_snub_cube");
     let (a, b) = (file("convex/icosahedron.off"), file("convex/snub_cube.off"));
     let m = morph_shapes(&a, &b).unwrap();
     check_morph(&m, &a, &b);
@@ -18,6 +19,7 @@ fn icosahedron_to_snub_cube() {
 
 #[test]
 fn polygon_faces_are_fan_triangulated() {
+    steinitz_testkit::require_data!("polygon_faces_are_fan_triangulated");
     // Cube (squares) to dodecahedron (pentagons) and back.
     let (a, b) = (file("convex/cube.off"), file("convex/dodecahedron.off"));
     let m = morph_shapes(&a, &b).unwrap();
@@ -28,6 +30,7 @@ fn polygon_faces_are_fan_triangulated() {
 
 #[test]
 fn identical_solids_need_a_rotation() {
+    steinitz_testkit::require_data!("identical_solids_need_a_rotation");
     // Every vertex of B is on a vertex of A: special position, resolved by
     // an exact rotation of B.
     let a = file("convex/icosahedron.off");
@@ -38,6 +41,7 @@ fn identical_solids_need_a_rotation() {
 
 #[test]
 fn icosphere_to_tetrahedron_and_octahedron() {
+    steinitz_testkit::require_data!("icosphere_to_tetrahedron_and_octahedron");
     let (p, t) = icosphere(6, 2.0);
     assert_eq!(p.len(), 10 * 36 + 2);
     assert_eq!(t.len(), 20 * 36);
@@ -56,6 +60,7 @@ fn icosphere_to_tetrahedron_and_octahedron() {
 
 #[test]
 fn bad_inputs_are_refused_with_reasons() {
+    steinitz_testkit::require_data!("bad_inputs_are_refused_with_reasons");
     let a = file("convex/icosahedron.off");
     // An open surface: one triangle missing.
     let mut open = a.clone();
@@ -76,6 +81,7 @@ fn bad_inputs_are_refused_with_reasons() {
 
 #[test]
 fn mirrored_realization_is_mirrored_back() {
+    steinitz_testkit::require_data!("mirrored_realization_is_mirrored_back");
     // A convex "realization" that is the mirror image of the solid: every
     // triangle is seen clockwise; the morph mirrors it back and still
     // produces an outward oriented mesh at both ends.

@@ -12,11 +12,15 @@ fn snub_morph() -> (Morph, Shape, Shape) {
 
 #[test]
 fn glb_with_morph_target_passes_the_khronos_validator() {
+    let test = "glb_with_morph_target_passes_the_khronos_validator";
+    steinitz_testkit::require_data!(test);
     let (m, _, _) = snub_morph();
     let dir = scratch("glb");
     let path = dir.join("morph.glb");
     m.write_glb(&path).unwrap();
-    let reports = validate_glb(&[&path]);
+    let Some(reports) = validate_glb(test, &[&path]) else {
+        return;
+    };
     let r = &reports[0];
     assert_eq!(r["errors"], 0, "{r:#}");
     assert_eq!(r["warnings"], 0, "{r:#}");
@@ -35,6 +39,7 @@ fn glb_with_morph_target_passes_the_khronos_validator() {
 
 #[test]
 fn frames_read_back_as_the_interpolated_shapes() {
+    steinitz_testkit::require_data!("frames_read_back_as_the_interpolated_shapes");
     let (mut m, a, b) = snub_morph();
     m.schedule = Schedule::Smooth;
     let dir = scratch("frames");
@@ -66,6 +71,7 @@ fn frames_read_back_as_the_interpolated_shapes() {
 
 #[test]
 fn smooth_schedule_eases_in_and_out() {
+    steinitz_testkit::require_data!("smooth_schedule_eases_in_and_out");
     let (m, _, _) = snub_morph();
     assert_eq!(Schedule::Smooth.weight(0.5), 0.5);
     assert!(Schedule::Smooth.weight(0.1) < 0.1 && Schedule::Smooth.weight(0.9) > 0.9);
@@ -78,6 +84,7 @@ fn smooth_schedule_eases_in_and_out() {
 
 #[test]
 fn contact_sheet_and_gif_are_written() {
+    steinitz_testkit::require_data!("contact_sheet_and_gif_are_written");
     let (m, _, _) = snub_morph();
     let dir = scratch("pictures");
     let view = View {

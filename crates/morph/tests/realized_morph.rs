@@ -11,6 +11,8 @@ fn realized(path: &std::path::Path) -> Shape {
 
 #[test]
 fn bunny_to_icosahedron() {
+    let test = "bunny_to_icosahedron";
+    steinitz_testkit::require_data!(test);
     let (a, b) = (data("mesh/bunny.off"), data("convex/icosahedron.off"));
     let m = morph_files(&a, &b, &MorphOptions::default()).unwrap();
     let (sa, sb) = (realized(&a), realized(&b));
@@ -25,14 +27,18 @@ fn bunny_to_icosahedron() {
     let dir = scratch("bunny");
     let glb = dir.join("bunny_ico.glb");
     m.write_glb(&glb).unwrap();
-    let r = &validate_glb(&[&glb])[0];
-    assert_eq!(r["errors"], 0, "{r:#}");
-    assert_eq!(r["info"]["hasMorphTargets"], true, "{r:#}");
+    if let Some(reports) = validate_glb(test, &[&glb]) {
+        let r = &reports[0];
+        assert_eq!(r["errors"], 0, "{r:#}");
+        assert_eq!(r["info"]["hasMorphTargets"], true, "{r:#}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn house_to_icosahedron_and_back() {
+    let test = "house_to_icosahedron_and_back";
+    steinitz_testkit::require_data!(test);
     let dir = scratch("house");
     let house = house_file(&dir);
     let ico = data("convex/icosahedron.off");
@@ -45,15 +51,18 @@ fn house_to_icosahedron_and_back() {
         check_morph(&m, sa, sb);
         let glb = dir.join("house.glb");
         m.write_glb(&glb).unwrap();
-        let r = &validate_glb(&[&glb])[0];
-        assert_eq!(r["errors"], 0, "{r:#}");
-        assert_eq!(r["warnings"], 0, "{r:#}");
+        if let Some(reports) = validate_glb(test, &[&glb]) {
+            let r = &reports[0];
+            assert_eq!(r["errors"], 0, "{r:#}");
+            assert_eq!(r["warnings"], 0, "{r:#}");
+        }
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn house_through_tutte_lifting() {
+    steinitz_testkit::require_data!("house_through_tutte_lifting");
     let dir = scratch("house-tutte");
     let house = house_file(&dir);
     let ico = data("convex/icosahedron.off");
@@ -69,6 +78,7 @@ fn house_through_tutte_lifting() {
 
 #[test]
 fn bad_files_give_errors() {
+    steinitz_testkit::require_data!("bad_files_give_errors");
     let dir = scratch("badfiles");
     let missing = dir.join("missing.off");
     let e = morph_files(&missing, &data("convex/cube.off"), &MorphOptions::default()).unwrap_err();

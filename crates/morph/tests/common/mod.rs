@@ -7,10 +7,9 @@ use std::path::{Path, PathBuf};
 use steinitz_base::vec3::{cross, dot, norm, sub};
 use steinitz_morph::{Along, Morph, Origin, Schedule, Shape, SurfacePoint};
 
-pub const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
-
+/// The file `rel` of the shared data (a test using it starts with `require_data!`).
 pub fn data(rel: &str) -> PathBuf {
-    Path::new(DATA).join(rel)
+    steinitz_testkit::data_path().join(rel)
 }
 
 /// Signed volume and area of a triangle mesh.
@@ -279,16 +278,15 @@ pub fn house_file(dir: &Path) -> PathBuf {
 
 /// A fresh scratch directory for one test.
 pub fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("steinitz-morph-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    steinitz_testkit::scratch(&format!("morph-{name}"))
 }
 
 /// The Khronos glTF validator runner of the io crate's tests.
 #[path = "../../../io/tests/glb_check/mod.rs"]
 mod glb_check;
-/// Runs the Khronos glTF validator on the files (one JSON report each); a
-/// function, not a re-export, as not every test binary here uses it.
-pub fn validate_glb(files: &[&Path]) -> Vec<serde_json::Value> {
-    glb_check::validate(files)
+/// Runs the Khronos glTF validator on the files (one JSON report each), or
+/// `None` with the skip said for `test` when Node or the validator is missing;
+/// a function, not a re-export, as not every test binary here uses it.
+pub fn validate_glb(test: &str, files: &[&Path]) -> Option<Vec<serde_json::Value>> {
+    glb_check::validate(test, files)
 }
