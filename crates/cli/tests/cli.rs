@@ -4,16 +4,14 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The file `rel` of the shared data (a test using it starts with `require_data!`).
 fn data(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data")
-        .join(rel)
+    steinitz_testkit::data_path().join(rel)
 }
 
+/// A fresh scratch folder for one test.
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("steinitz-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    steinitz_testkit::scratch(&format!("cli-{name}"))
 }
 
 fn run(args: &[&str]) -> Output {
@@ -40,6 +38,7 @@ fn info_json(path: &Path) -> (Value, i32) {
 
 #[test]
 fn info_json_has_the_documented_keys() {
+    steinitz_testkit::require_data!("info_json_has_the_documented_keys");
     let (v, code) = info_json(&data("convex/cube.off"));
     assert_eq!(code, 0);
     for k in [
@@ -207,6 +206,9 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
 
 #[test]
 fn rebuild_from_the_sdr_alone_where_the_face_graph_determines_the_solid() {
+    steinitz_testkit::require_data!(
+        "rebuild_from_the_sdr_alone_where_the_face_graph_determines_the_solid"
+    );
     let dir = scratch("sdr-rebuild");
     let cube = data("convex/truncated_cube.off");
     let sdr = dir.join("t.sdr.json");
@@ -250,6 +252,7 @@ fn rebuild_from_the_sdr_alone_where_the_face_graph_determines_the_solid() {
 
 #[test]
 fn dual_rebuild_equal_round_trip() {
+    steinitz_testkit::require_data!("dual_rebuild_equal_round_trip");
     let dir = scratch("round");
     let src = data("openscad/hole_in_face.off");
     let asdr = dir.join("h.asdr.json");
@@ -419,6 +422,7 @@ fn primitives_transform_and_pictures() {
 
 #[test]
 fn graph_info_json_per_graph() {
+    steinitz_testkit::require_data!("graph_info_json_per_graph");
     let o = run(&[
         "graph",
         "info",
@@ -508,6 +512,7 @@ fn graph_embed_prints_embeddings_and_verified_certificates() {
     use steinitz_graph::embedding::{dart, Embedding};
     use steinitz_graph::formats::parse_plantri_line;
     use steinitz_graph::planarity::{verify_kuratowski, Kuratowski, KuratowskiKind};
+    steinitz_testkit::require_data!("graph_embed_prints_embeddings_and_verified_certificates");
     // polyhedral graphs: Whitney says the embedding is the file's up to mirror image
     let file = data("graphs/polyhedral_n07.txt");
     let o = run(&["graph", "embed", "--plantri", file.to_str().unwrap()]);
@@ -627,6 +632,7 @@ fn demo_runs_and_rebuilds_identically() {
 
 #[test]
 fn graph_spqr_prints_a_decomposition_that_rebuilds_the_graph() {
+    steinitz_testkit::require_data!("graph_spqr_prints_a_decomposition_that_rebuilds_the_graph");
     use steinitz_graph::spqr::{is_triconnected, separation_pairs};
     let nx: Value = serde_json::from_str(
         &std::fs::read_to_string(data("graphs/planar_not3conn_random.json")).unwrap(),
@@ -720,6 +726,7 @@ fn graph_spqr_prints_a_decomposition_that_rebuilds_the_graph() {
 
 #[test]
 fn graph_draw_writes_pictures_of_polyhedral_graphs_only() {
+    steinitz_testkit::require_data!("graph_draw_writes_pictures_of_polyhedral_graphs_only");
     let dir = scratch("graph-draw");
     let file = data("graphs/polyhedral_n09.txt");
     let svg = dir.join("g.svg");
@@ -780,6 +787,7 @@ fn graph_draw_writes_pictures_of_polyhedral_graphs_only() {
 
 #[test]
 fn realize_turns_graph_files_into_certified_convex_polyhedra() {
+    steinitz_testkit::require_data!("realize_turns_graph_files_into_certified_convex_polyhedra");
     use std::collections::BTreeSet;
     let dir = scratch("realize-graph");
     let edges_of_mesh = |path: &Path| -> BTreeSet<(usize, usize)> {
@@ -861,6 +869,7 @@ fn realize_turns_graph_files_into_certified_convex_polyhedra() {
 
 #[test]
 fn realize_certifies_and_morph_writes_its_outputs() {
+    steinitz_testkit::require_data!("realize_certifies_and_morph_writes_its_outputs");
     let dir = scratch("realize");
     let out = dir.join("ico.json");
     let o = run(&[
