@@ -1,5 +1,5 @@
-//! The issue-2 benchmark: a closed triangulated sphere of about a million
-//! triangles, written as OFF, then imported and validated, turned into its
+//! The million-triangle benchmark: a closed triangulated sphere of about a
+//! million triangles, written as OFF, then imported and validated, turned into its
 //! ASDR and rebuilt from it — each phase timed, peak memory measured — and
 //! the same file loaded by Python's `trimesh` (load + `is_watertight` +
 //! `euler_number`) for comparison.

@@ -5,7 +5,7 @@
 //! homogeneous integer form ([`Point`]), planes are normalized integer
 //! homogeneous tuples `(A, B, C, D)` meaning `A x + B y + C z = D` with outward
 //! normal `(A, B, C)` ([`Plane`]), and every predicate ([`side`],
-//! [`orient3d`], [`Plane::same_plane`], ...) first tries a floating-point
+//! [`orient3d`], [`orient2d_in_plane`], ...) first tries a floating-point
 //! filter with a proven error bound and falls back to exact big-integer
 //! arithmetic when the filter cannot decide.
 //!
