@@ -1,30 +1,45 @@
 #!/usr/bin/env bash
-# Installs what the tests need (test oracles and peers) and runs the whole test suite.
-# Idempotent: already-installed pieces are skipped. Used by .ci/run and by developers.
+# The full test run: installs the outside programs the gated tests check against, then runs every test of the
+# workspace with STEINITZ_TEST_ALL=1, so that a missing data file or program fails the run instead of skipping.
+# (A plain `cargo test` needs only Rust: it skips those tests and says what is missing.)
+# Idempotent: pieces already installed are not installed again. Used by .ci/run and by developers.
+# Extra arguments go to `cargo test`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if [ ! -d ../shared/data ]; then
+export STEINITZ_TEST_ALL=1
+
+if [ ! -f ../shared/data/MANIFEST.md ]; then
   echo "error: ../shared/data is missing (the shared test data must sit beside the repository)" >&2
   exit 2
 fi
 
-# Python oracles: networkx (planarity cross-check), trimesh + numpy (benchmark peer)
+# networkx (PyPI): the independent planarity verdict (check_planarity) that crates/graph/tests/planarity_networkx.rs
+# compares with ours on random graphs.
+# (trimesh, the peer of the dual crate's million-triangle benchmark, is not a test dependency and is not installed.)
 if ! python3 -c "import networkx" 2>/dev/null; then
   python3 -m pip install --quiet networkx
 fi
 
-# polymake, the independent checker of the convex realizations (about 4-5 minutes to install)
+# polymake (Debian package): recomputes the convex hulls of the realizations and runs its own Tutte lifting in
+# crates/realize/tests/polymake_crosscheck.rs. A large package: a few minutes to install.
 if ! command -v polymake >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ]; then
-    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq polymake >/dev/null
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq polymake >/dev/null
   else
-    echo "polymake is missing: sudo apt-get install -y polymake" >&2
+    echo "polymake is missing: sudo apt-get update && sudo apt-get install -y polymake" >&2
   fi
 fi
 
-# Khronos glTF validator for the .glb tests
-if [ ! -d tools/node/node_modules/gltf-validator ]; then
+# gltf-validator (npm, into tools/node/node_modules, ignored by git): the Khronos glTF validator that the GLB tests
+# of crates/io and crates/morph run through node (crates/io/tests/validate_glb.mjs). Node itself comes from Debian's
+# nodejs and npm packages when it is missing.
+if ! command -v npm >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm >/dev/null
+fi
+if [ ! -f tools/node/node_modules/gltf-validator/package.json ]; then
   npm install --silent --no-audit --no-fund --prefix tools/node gltf-validator >/dev/null
 fi
 
