@@ -919,11 +919,8 @@ mod tests {
 
     #[test]
     fn reflex_edges_are_told_from_convex_ones() {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/data/openscad/lshape.off"
-        );
-        let raw = steinitz_io::read_mesh(std::path::Path::new(path)).unwrap();
+        let data = steinitz_testkit::require_data!("reflex_edges_are_told_from_convex_ones");
+        let raw = steinitz_io::read_mesh(&data.join("openscad/lshape.off")).unwrap();
         let (soup, _) = steinitz_solid::Soup::from_mesh(&raw, None).unwrap();
         let l = steinitz_solid::build_solid(&soup, &Default::default())
             .unwrap()
