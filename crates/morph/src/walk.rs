@@ -279,6 +279,7 @@ mod tests {
 
     #[test]
     fn special_position_is_reported() {
+        steinitz_testkit::require_data!("special_position_is_reported");
         // The same solid twice: every vertex of B is on a vertex of A.
         let a = shape("convex/octahedron.off");
         let t = Topology::new(a.original.len(), &a.triangles).unwrap();
