@@ -11,8 +11,7 @@ fn realized(path: &std::path::Path) -> Shape {
 
 #[test]
 fn bunny_to_icosahedron() {
-    let test = "bunny_to_icosahedron";
-    steinitz_testkit::require_data!(test);
+    steinitz_testkit::require_data!("bunny_to_icosahedron");
     let (a, b) = (data("mesh/bunny.off"), data("convex/icosahedron.off"));
     let m = morph_files(&a, &b, &MorphOptions::default()).unwrap();
     let (sa, sb) = (realized(&a), realized(&b));
@@ -27,7 +26,7 @@ fn bunny_to_icosahedron() {
     let dir = scratch("bunny");
     let glb = dir.join("bunny_ico.glb");
     m.write_glb(&glb).unwrap();
-    if let Some(reports) = validate_glb(test, &[&glb]) {
+    if let Some(reports) = validate_glb("bunny_to_icosahedron (its GLB check)", &[&glb]) {
         let r = &reports[0];
         assert_eq!(r["errors"], 0, "{r:#}");
         assert_eq!(r["info"]["hasMorphTargets"], true, "{r:#}");
@@ -37,8 +36,7 @@ fn bunny_to_icosahedron() {
 
 #[test]
 fn house_to_icosahedron_and_back() {
-    let test = "house_to_icosahedron_and_back";
-    steinitz_testkit::require_data!(test);
+    steinitz_testkit::require_data!("house_to_icosahedron_and_back");
     let dir = scratch("house");
     let house = house_file(&dir);
     let ico = data("convex/icosahedron.off");
@@ -51,7 +49,9 @@ fn house_to_icosahedron_and_back() {
         check_morph(&m, sa, sb);
         let glb = dir.join("house.glb");
         m.write_glb(&glb).unwrap();
-        if let Some(reports) = validate_glb(test, &[&glb]) {
+        if let Some(reports) =
+            validate_glb("house_to_icosahedron_and_back (its GLB checks)", &[&glb])
+        {
             let r = &reports[0];
             assert_eq!(r["errors"], 0, "{r:#}");
             assert_eq!(r["warnings"], 0, "{r:#}");
