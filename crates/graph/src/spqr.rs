@@ -25,6 +25,7 @@ mod tric;
 use crate::biconnected::BlockCutTree;
 use crate::graph::{ArcId, Graph, NodeId};
 use serde::Serialize;
+use steinitz_base::DisjointSets;
 use tric::CompKind;
 
 /// Why an SPQR tree could not be built.
@@ -387,33 +388,22 @@ impl SpqrTree {
             base.push(total);
             total += node.skeleton.nodes.len();
         }
-        let mut parent: Vec<usize> = (0..total).collect();
-        fn find(p: &mut [usize], mut x: usize) -> usize {
-            while p[x] != x {
-                p[x] = p[p[x]];
-                x = p[x];
-            }
-            x
-        }
+        // classes of skeleton nodes; numbered below by first appearance, so
+        // which member names a class does not matter
+        let mut sets = DisjointSets::new(total);
         for te in &self.edges {
             let [t0, t1] = te.nodes;
             let e0 = self.nodes[t0].skeleton.graph.arc(te.arcs[0]).ends;
             let e1 = self.nodes[t1].skeleton.graph.arc(te.arcs[1]).ends;
             for k in 0..2 {
-                let (a, b) = (
-                    find(&mut parent, base[t0] + e0[k]),
-                    find(&mut parent, base[t1] + e1[k]),
-                );
-                if a != b {
-                    parent[a] = b;
-                }
+                sets.union(base[t0] + e0[k], base[t1] + e1[k]);
             }
         }
         let mut class = vec![usize::MAX; total];
         let mut labels: Vec<Vec<NodeId>> = Vec::new();
         for (t, node) in self.nodes.iter().enumerate() {
             for (l, &orig) in node.skeleton.nodes.iter().enumerate() {
-                let r = find(&mut parent, base[t] + l);
+                let r = sets.find(base[t] + l);
                 if class[r] == usize::MAX {
                     class[r] = labels.len();
                     labels.push(Vec::new());
@@ -430,8 +420,8 @@ impl SpqrTree {
             for (la, a) in node.skeleton.arcs.iter().enumerate() {
                 if let SkeletonArc::Real(id) = *a {
                     let [u, v] = node.skeleton.graph.arc(la).ends;
-                    let cu = class[find(&mut parent, base[t] + u)];
-                    let cv = class[find(&mut parent, base[t] + v)];
+                    let cu = class[sets.find(base[t] + u)];
+                    let cv = class[sets.find(base[t] + v)];
                     real.push((id, cu, cv));
                 }
             }

@@ -10,6 +10,7 @@
 
 use super::CanonicalError;
 use crate::graph::Graph;
+use steinitz_base::DisjointSets;
 
 /// Default number of search-tree nodes after which [`graph_canonical_form`] gives up.
 pub const GRAPH_CANON_BUDGET: usize = 200_000;
@@ -102,14 +103,8 @@ impl Search {
     }
 
     fn same_orbit(&self, path: &[u32], v: u32, explored: &[u32]) -> bool {
-        let mut parent: Vec<u32> = (0..self.n as u32).collect();
-        fn find(p: &mut [u32], mut x: u32) -> u32 {
-            while p[x as usize] != x {
-                p[x as usize] = p[p[x as usize] as usize];
-                x = p[x as usize];
-            }
-            x
-        }
+        // orbits of the generators that fix the path pointwise
+        let mut orbits = DisjointSets::<u32>::new(self.n);
         let mut any = false;
         for g in &self.gens {
             if path.iter().any(|&p| g[p as usize] != p) {
@@ -117,17 +112,14 @@ impl Search {
             }
             any = true;
             for x in 0..self.n as u32 {
-                let (a, b) = (find(&mut parent, x), find(&mut parent, g[x as usize]));
-                if a != b {
-                    parent[a as usize] = b;
-                }
+                orbits.union(x, g[x as usize]);
             }
         }
         if !any {
             return false;
         }
-        let rv = find(&mut parent, v);
-        explored.iter().any(|&e| find(&mut parent, e) == rv)
+        let rv = orbits.find(v);
+        explored.iter().any(|&e| orbits.find(e) == rv)
     }
 
     /// Explores the subtree below a refined colouring; `Some(l)` = jump back to depth `l`.

@@ -33,6 +33,7 @@
 use crate::scratch::{give, take, take_from};
 use crate::sorting::sort_ranges;
 use std::cell::RefCell;
+use steinitz_base::DisjointSets;
 
 const NIL: u32 = u32::MAX;
 /// Longest adjacency list ordered by insertion rather than bucket sort.
@@ -1027,14 +1028,9 @@ impl Tric {
                 }
             }
         }
-        let mut parent = take_from(0..k as u32);
-        fn find(parent: &mut [u32], mut x: u32) -> u32 {
-            while parent[x as usize] != x {
-                parent[x as usize] = parent[parent[x as usize] as usize];
-                x = parent[x as usize];
-            }
-            x
-        }
+        // merged components; numbered below by their first split component,
+        // so which member names a set does not matter
+        let mut merged = DisjointSets::from_parents(take_from(0..k as u32));
         for v in 0..edge_count - real {
             let (i, j) = (first[v], second[v]);
             if i == NIL || j == NIL {
@@ -1042,10 +1038,7 @@ impl Tric {
             }
             let (ki, kj) = (self.comps[i as usize].0, self.comps[j as usize].0);
             if ki == kj && ki != CompKind::Triconnected {
-                let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
-                if ri != rj {
-                    parent[ri as usize] = rj;
-                }
+                merged.union(i, j);
                 first[v] = DROPPED;
             }
         }
@@ -1055,7 +1048,7 @@ impl Tric {
         let mut target = take(k, 0);
         let mut sizes: Vec<(CompKind, usize)> = Vec::new();
         for (i, t) in target.iter_mut().enumerate() {
-            let r = find(&mut parent, i as u32) as usize;
+            let r = merged.find(i as u32) as usize;
             if root_index[r] == NIL {
                 root_index[r] = sizes.len() as u32;
                 sizes.push((self.comps[i].0, 0));
@@ -1076,7 +1069,7 @@ impl Tric {
                     .map(|&e| e as usize),
             );
         }
-        for v in [first, second, parent, root_index, target] {
+        for v in [first, second, merged.into_parents(), root_index, target] {
             give(v);
         }
         out
