@@ -28,7 +28,7 @@ pub use graph::{Arc, ArcId, Graph, NodeId};
 pub use canonical::{canonical_code, map_canonical_code, MapCanon};
 pub use embedding::{DartId, Embedding};
 pub use embedding_count::{embedding_count, has_unique_embedding};
-pub use formats::{read_graphs, GraphRecord};
+pub use formats::{read_graphs, GraphFileError, GraphRecord};
 pub use planarity::{
     is_planar, is_polyhedral, planarity, polyhedral_check, polyhedral_embedding, verify_kuratowski,
     Kuratowski, KuratowskiKind, NotPolyhedral, Planarity,
