@@ -13,10 +13,12 @@
 //! `GRAPH_BENCH_QUICK=1` skips the 1M-edge graph; networkx runs on it only
 //! with `GRAPH_BENCH_NX_1M=1`, as it takes minutes there).
 
+#[path = "../tests/choices/mod.rs"]
+mod choices;
 #[path = "../tests/planarity_common/mod.rs"]
 mod planarity_common;
 
-use planarity_common::{edge_line, random_triangulation, Rng};
+use planarity_common::{edge_line, random_triangulation};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -27,8 +29,7 @@ use steinitz_graph::formats::{read_graphs, to_graph6, to_sparse6};
 use steinitz_graph::planarity::{is_planar, planar_embedding};
 use steinitz_graph::spqr::triconnected_components;
 use steinitz_graph::Graph;
-
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
+use steinitz_testkit::Rng;
 
 /// Best wall time of `reps` runs of `f`.
 fn best_of<T>(reps: usize, mut f: impl FnMut() -> T) -> (Duration, T) {
@@ -250,77 +251,115 @@ fn ms(d: f64) -> String {
 }
 
 fn main() {
-    let quick = std::env::var("GRAPH_BENCH_QUICK").is_ok();
     if std::env::var("GRAPH_BENCH_SCALING").is_ok() {
-        // ours only: time per edge over a range of sizes
-        let local = std::env::var("GRAPH_BENCH_LOCAL").is_ok();
-        if local {
-            println!("nodes renumbered in DFS preorder and arcs sorted (locality control)");
-        }
-        println!("ns per edge, and in units of a bare DFS of the same graph (`dfs`):");
-        let mut rng = Rng(7);
-        println!(
-            "{:>9} | {:>8} {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8}",
-            "edges", "test", "embed", "blocks", "spqr", "dfs", "test", "embed", "blocks", "spqr"
-        );
-        let mut m = 5_000;
-        while m <= 1_280_000 {
-            let (n, mut edges) = planar_with_edges(m, &mut rng);
-            if local {
-                edges = dfs_relabelled(n, &edges);
-            }
-            let g = Graph::from_arcs(n, edges.iter().copied());
-            // at least 3: the best of a single run on a shared machine is noise
-            let reps = (2_000_000 / m).clamp(3, 20);
-            let (t1, _) = best_of(reps, || is_planar(&g));
-            let (t2, _) = best_of(reps, || planar_embedding(&g).is_some());
-            let (t3, _) = best_of(reps, || biconnected_components(&g).len());
-            let (t4, _) = best_of(reps, || triconnected_components(&g).len());
-            let (t0, reached) = best_of(reps, || bare_traversal(&g));
-            assert_eq!(reached, n);
-            let e = g.arc_count() as f64;
-            let per = |t: Duration| t.as_secs_f64() * 1e9 / e;
-            let dfs = per(t0);
-            println!(
-                "{:>9} | {:8.1} {:8.1} {:8.1} {:8.1} {:8.1} | {:8.2} {:8.2} {:8.2} {:8.2}",
-                g.arc_count(),
-                per(t1),
-                per(t2),
-                per(t3),
-                per(t4),
-                dfs,
-                per(t1) / dfs,
-                per(t2) / dfs,
-                per(t3) / dfs,
-                per(t4) / dfs
-            );
-            m *= 4;
-        }
+        scaling(std::env::var("GRAPH_BENCH_LOCAL").is_ok());
         return;
     }
-    let planarg = planarg_bin();
-    let have_nx = Command::new("python3")
-        .args(["-c", "import networkx"])
-        .output()
-        .map(|o| o.status.success())
-        .unwrap_or(false);
-    println!(
-        "graph_bench: planar toolkit speed (best of several runs; peers timed on the same graphs, networkx best of 3 per graph, its planarity once at 1M)"
-    );
-    if !have_nx {
-        println!("networkx: NOT INSTALLED (pip install networkx) — networkx columns skipped");
-    }
-    match planarg {
-        Some(b) => println!(
-            "planarg: {b} (nauty), `{b} -u -q -n` on a sparse6 file, wall time incl. process start and parsing;\n\
-             `ours e2e` = our edge-list reader on the same graph's text file + planarity with embedding"
-        ),
-        None => println!("planarg: NOT INSTALLED (apt-get install nauty) — planarg columns skipped"),
-    }
-    println!(
-        "`ns/e dfs`: a bare depth-first traversal of the same graph, the memory-access floor of any DFS-based algorithm"
-    );
+    let peers = Peers::find();
+    peers.say();
+    let quick = std::env::var("GRAPH_BENCH_QUICK").is_ok();
+    let per_edge = random_graphs(&peers, quick);
+    print_growth(&per_edge);
     println!();
+    plantri_sets(&peers);
+}
+
+/// Ours only: time per edge of the test, the embedding, the blocks and the
+/// SPQR trees over a range of sizes, in ns and in units of a bare DFS;
+/// `local` renumbers the graphs in DFS preorder first.
+fn scaling(local: bool) {
+    if local {
+        println!("nodes renumbered in DFS preorder and arcs sorted (locality control)");
+    }
+    println!("ns per edge, and in units of a bare DFS of the same graph (`dfs`):");
+    let mut rng = Rng(7);
+    println!(
+        "{:>9} | {:>8} {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8}",
+        "edges", "test", "embed", "blocks", "spqr", "dfs", "test", "embed", "blocks", "spqr"
+    );
+    let mut m = 5_000;
+    while m <= 1_280_000 {
+        let (n, mut edges) = planar_with_edges(m, &mut rng);
+        if local {
+            edges = dfs_relabelled(n, &edges);
+        }
+        let g = Graph::from_arcs(n, edges.iter().copied());
+        // at least 3: the best of a single run on a shared machine is noise
+        let reps = (2_000_000 / m).clamp(3, 20);
+        let (t1, _) = best_of(reps, || is_planar(&g));
+        let (t2, _) = best_of(reps, || planar_embedding(&g).is_some());
+        let (t3, _) = best_of(reps, || biconnected_components(&g).len());
+        let (t4, _) = best_of(reps, || triconnected_components(&g).len());
+        let (t0, reached) = best_of(reps, || bare_traversal(&g));
+        assert_eq!(reached, n);
+        let e = g.arc_count() as f64;
+        let per = |t: Duration| t.as_secs_f64() * 1e9 / e;
+        let dfs = per(t0);
+        println!(
+            "{:>9} | {:8.1} {:8.1} {:8.1} {:8.1} {:8.1} | {:8.2} {:8.2} {:8.2} {:8.2}",
+            g.arc_count(),
+            per(t1),
+            per(t2),
+            per(t3),
+            per(t4),
+            dfs,
+            per(t1) / dfs,
+            per(t2) / dfs,
+            per(t3) / dfs,
+            per(t4) / dfs
+        );
+        m *= 4;
+    }
+}
+
+/// The other tools timed on the same graphs, where installed.
+struct Peers {
+    /// Whether python3 imports networkx.
+    networkx: bool,
+    /// nauty's planarg under one of its names.
+    planarg: Option<&'static str>,
+}
+
+impl Peers {
+    fn find() -> Self {
+        let networkx = Command::new("python3")
+            .args(["-c", "import networkx"])
+            .output()
+            .map(|o| o.status.success())
+            .unwrap_or(false);
+        Peers {
+            networkx,
+            planarg: planarg_bin(),
+        }
+    }
+
+    /// The heading: what is timed and which peers are missing.
+    fn say(&self) {
+        println!(
+            "graph_bench: planar toolkit speed (best of several runs; peers timed on the same graphs, networkx best of 3 per graph, its planarity once at 1M)"
+        );
+        if !self.networkx {
+            println!("networkx: NOT INSTALLED (pip install networkx) — networkx columns skipped");
+        }
+        match self.planarg {
+            Some(b) => println!(
+                "planarg: {b} (nauty), `{b} -u -q -n` on a sparse6 file, wall time incl. process start and parsing;\n\
+                 `ours e2e` = our edge-list reader on the same graph's text file + planarity with embedding"
+            ),
+            None => println!("planarg: NOT INSTALLED (apt-get install nauty) — planarg columns skipped"),
+        }
+        println!(
+            "`ns/e dfs`: a bare depth-first traversal of the same graph, the memory-access floor of any DFS-based algorithm"
+        );
+        println!();
+    }
+}
+
+/// The table of random planar graphs of 10k, 100k and (unless `quick`) 1M
+/// edges; per size its edges and ns per edge of the test, the embedding,
+/// the blocks, the SPQR trees, a bare DFS, networkx's planarity and planarg
+/// (for the growth summary).
+fn random_graphs(peers: &Peers, quick: bool) -> Vec<(usize, [Option<f64>; 7])> {
     println!(
         "{:>9} {:>8} | {:>12} {:>12} {:>12} {:>12} | {:>8} {:>8} {:>8} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
         "edges", "nodes", "planar?", "embed", "bicon", "spqr", "ns/e emb", "ns/e spq", "ns/e dfs", "nx planar", "nx/ours", "planarg", "ours e2e", "e2e/pg"
@@ -330,149 +369,162 @@ fn main() {
     if !quick {
         sizes.push(1_000_000);
     }
-    // per size: edges and ns per edge of test, embed, blocks, SPQR, bare
-    // DFS, networkx planarity, planarg (for the growth summary)
-    let mut per_edge: Vec<(usize, [Option<f64>; 7])> = Vec::new();
-    for &m_target in &sizes {
-        let (n, edges) = planar_with_edges(m_target, &mut rng);
-        // Building the graph from the arc list, with the flat adjacency the
-        // searches read (kept by the graph, as networkx keeps its adjacency
-        // dicts): timed apart, like networkx's graph construction.
-        let (t_build, g) = best_of(3, || {
-            let g = Graph::from_arcs(n, edges.iter().copied());
-            g.degree(0);
-            g
-        });
-        let m = g.arc_count();
-        // Small graphs get many runs: at 10k a call takes 0.1-2 ms, and the
-        // best of 10 still varied by 1.8x between runs on this machine,
-        // which made the time-per-edge ratios below mostly noise.
-        let reps = if m <= 20_000 {
-            200
-        } else if m <= 200_000 {
-            20
-        } else {
-            // best of 5, not 1: on a shared machine single runs at this size
-            // vary by half (memory bound: other tenants' traffic slows it)
-            5
-        };
-        let (t_test, planar) = best_of(reps, || is_planar(&g));
-        assert!(planar);
-        let (t_emb, emb) = best_of(reps, || planar_embedding(&g));
-        assert_eq!(emb.expect("planar").euler_genus(), 0);
-        let (t_bic, blocks) = best_of(reps, || biconnected_components(&g));
-        let (t_spqr, _) = best_of(reps, || triconnected_components(&g));
-        let (t_dfs, reached) = best_of(reps, || bare_traversal(&g));
-        assert_eq!(reached, n);
-        let per = |t: Duration| t.as_secs_f64() * 1e9 / m as f64;
-        let nx_here = have_nx && (m <= 200_000 || std::env::var("GRAPH_BENCH_NX_1M").is_ok());
-        if have_nx && !nx_here {
-            println!("{:>9}   networkx skipped at this size (takes minutes; set GRAPH_BENCH_NX_1M=1 to run it)", "");
-        }
-        let nx = if nx_here {
-            let path = tmp("nx.txt");
-            std::fs::write(&path, edge_line(n, &edges) + "\n").expect("temp file");
-            // planarity once at 1M, where it takes a minute
-            let r = networkx_times(&path, (if m > 200_000 { 1 } else { 3 }, 3));
-            let _ = std::fs::remove_file(&path);
-            r
-        } else {
-            None
-        };
-        let pg = planarg.and_then(|bin| {
-            let path = tmp("pg.s6");
-            std::fs::write(&path, to_sparse6(&g) + "\n").expect("temp file");
-            let r = planarg_time(bin, &path, reps.min(3));
-            let _ = std::fs::remove_file(&path);
-            r
-        });
-        let e2e = {
-            let path = tmp("e2e.txt");
-            std::fs::write(&path, edge_line(n, &edges) + "\n").expect("temp file");
-            let (t, ok) = best_of(reps.min(3), || {
-                let recs = read_graphs(&path).expect("own edge list");
-                planar_embedding(&recs[0].graph).is_some()
-            });
-            assert!(ok);
-            let _ = std::fs::remove_file(&path);
-            t.as_secs_f64()
-        };
-        let (nx_s, nx_ratio) = match nx {
-            Some((p, ..)) => (ms(p), format!("{:7.0}x", p / t_emb.as_secs_f64())),
-            None => ("n/a".into(), "n/a".into()),
-        };
-        let (pg_s, pg_ratio) = match pg {
-            Some(p) => (ms(p), format!("{:7.2}", e2e / p)),
-            None => ("n/a".into(), "n/a".into()),
-        };
-        let pgp_s = ms(e2e);
-        println!(
-            "{:>9} {:>8} | {} {} {} {} | {:8.1} {:8.1} {:8.1} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
-            m,
-            n,
-            ms(t_test.as_secs_f64()),
-            ms(t_emb.as_secs_f64()),
-            ms(t_bic.as_secs_f64()),
-            ms(t_spqr.as_secs_f64()),
-            per(t_emb),
-            per(t_spqr),
-            per(t_dfs),
-            nx_s,
-            nx_ratio,
-            pg_s,
-            pgp_s,
-            pg_ratio
-        );
-        if let Some((_, b, build)) = nx {
-            println!(
-                "{:>9}   networkx biconnected_components {} vs ours {} ({:.0}x); {} blocks; \
-                 graph construction from the edge list: networkx {}, ours {}",
-                "",
-                ms(b),
-                ms(t_bic.as_secs_f64()),
-                b / t_bic.as_secs_f64(),
-                blocks.len(),
-                ms(build),
-                ms(t_build.as_secs_f64())
-            );
-        } else {
-            println!(
-                "{:>9}   ours: graph construction from the arc list {}",
-                "",
-                ms(t_build.as_secs_f64())
-            );
-        }
-        // everything `steinitz graph info` computes, once the file is read
-        let (t_report, rep) = best_of(reps.min(3), || steinitz_graph::report::report(&g));
-        assert!(rep.planar);
-        println!(
-            "{:>9}   the whole report (`steinitz graph info` once the file is read): {}",
-            "",
-            ms(t_report.as_secs_f64())
-        );
-        let ns = |secs: f64| secs * 1e9 / m as f64;
-        per_edge.push((
-            m,
-            [
-                Some(per(t_test)),
-                Some(per(t_emb)),
-                Some(per(t_bic)),
-                Some(per(t_spqr)),
-                Some(per(t_dfs)),
-                nx.map(|x| ns(x.0)),
-                pg.map(ns),
-            ],
-        ));
+    sizes
+        .into_iter()
+        .map(|m_target| {
+            let (n, edges) = planar_with_edges(m_target, &mut rng);
+            random_graph_row(peers, n, &edges)
+        })
+        .collect()
+}
+
+/// Times one random planar graph of `n` nodes, ours and the peers', and
+/// prints its rows of the table.
+fn random_graph_row(
+    peers: &Peers,
+    n: usize,
+    edges: &[(usize, usize)],
+) -> (usize, [Option<f64>; 7]) {
+    // Building the graph from the arc list, with the flat adjacency the
+    // searches read (kept by the graph, as networkx keeps its adjacency
+    // dicts): timed apart, like networkx's graph construction.
+    let (t_build, g) = best_of(3, || {
+        let g = Graph::from_arcs(n, edges.iter().copied());
+        g.degree(0);
+        g
+    });
+    let m = g.arc_count();
+    // Small graphs get many runs: at 10k a call takes 0.1-2 ms, and the
+    // best of 10 still varied by 1.8x between runs on this machine,
+    // which made the time-per-edge ratios below mostly noise.
+    let reps = if m <= 20_000 {
+        200
+    } else if m <= 200_000 {
+        20
+    } else {
+        // best of 5, not 1: on a shared machine single runs at this size
+        // vary by half (memory bound: other tenants' traffic slows it)
+        5
+    };
+    let (t_test, planar) = best_of(reps, || is_planar(&g));
+    assert!(planar);
+    let (t_emb, emb) = best_of(reps, || planar_embedding(&g));
+    assert_eq!(emb.expect("planar").euler_genus(), 0);
+    let (t_bic, blocks) = best_of(reps, || biconnected_components(&g));
+    let (t_spqr, _) = best_of(reps, || triconnected_components(&g));
+    let (t_dfs, reached) = best_of(reps, || bare_traversal(&g));
+    assert_eq!(reached, n);
+    let per = |t: Duration| t.as_secs_f64() * 1e9 / m as f64;
+    let nx_here = peers.networkx && (m <= 200_000 || std::env::var("GRAPH_BENCH_NX_1M").is_ok());
+    if peers.networkx && !nx_here {
+        println!("{:>9}   networkx skipped at this size (takes minutes; set GRAPH_BENCH_NX_1M=1 to run it)", "");
     }
-    print_growth(&per_edge);
-    println!();
+    let nx = if nx_here {
+        let path = tmp("nx.txt");
+        std::fs::write(&path, edge_line(n, edges) + "\n").expect("temp file");
+        // planarity once at 1M, where it takes a minute
+        let r = networkx_times(&path, (if m > 200_000 { 1 } else { 3 }, 3));
+        let _ = std::fs::remove_file(&path);
+        r
+    } else {
+        None
+    };
+    let pg = peers.planarg.and_then(|bin| {
+        let path = tmp("pg.s6");
+        std::fs::write(&path, to_sparse6(&g) + "\n").expect("temp file");
+        let r = planarg_time(bin, &path, reps.min(3));
+        let _ = std::fs::remove_file(&path);
+        r
+    });
+    let e2e = {
+        let path = tmp("e2e.txt");
+        std::fs::write(&path, edge_line(n, edges) + "\n").expect("temp file");
+        let (t, ok) = best_of(reps.min(3), || {
+            let recs = read_graphs(&path).expect("own edge list");
+            planar_embedding(&recs[0].graph).is_some()
+        });
+        assert!(ok);
+        let _ = std::fs::remove_file(&path);
+        t.as_secs_f64()
+    };
+    let (nx_s, nx_ratio) = match nx {
+        Some((p, ..)) => (ms(p), format!("{:7.0}x", p / t_emb.as_secs_f64())),
+        None => ("n/a".into(), "n/a".into()),
+    };
+    let (pg_s, pg_ratio) = match pg {
+        Some(p) => (ms(p), format!("{:7.2}", e2e / p)),
+        None => ("n/a".into(), "n/a".into()),
+    };
+    let pgp_s = ms(e2e);
+    println!(
+        "{:>9} {:>8} | {} {} {} {} | {:8.1} {:8.1} {:8.1} | {:>12} {:>8} | {:>12} {:>12} {:>8}",
+        m,
+        n,
+        ms(t_test.as_secs_f64()),
+        ms(t_emb.as_secs_f64()),
+        ms(t_bic.as_secs_f64()),
+        ms(t_spqr.as_secs_f64()),
+        per(t_emb),
+        per(t_spqr),
+        per(t_dfs),
+        nx_s,
+        nx_ratio,
+        pg_s,
+        pgp_s,
+        pg_ratio
+    );
+    if let Some((_, b, build)) = nx {
+        println!(
+            "{:>9}   networkx biconnected_components {} vs ours {} ({:.0}x); {} blocks; \
+             graph construction from the edge list: networkx {}, ours {}",
+            "",
+            ms(b),
+            ms(t_bic.as_secs_f64()),
+            b / t_bic.as_secs_f64(),
+            blocks.len(),
+            ms(build),
+            ms(t_build.as_secs_f64())
+        );
+    } else {
+        println!(
+            "{:>9}   ours: graph construction from the arc list {}",
+            "",
+            ms(t_build.as_secs_f64())
+        );
+    }
+    // everything `steinitz graph info` computes, once the file is read
+    let (t_report, rep) = best_of(reps.min(3), || steinitz_graph::report::report(&g));
+    assert!(rep.planar);
+    println!(
+        "{:>9}   the whole report (`steinitz graph info` once the file is read): {}",
+        "",
+        ms(t_report.as_secs_f64())
+    );
+    let ns = |secs: f64| secs * 1e9 / m as f64;
+    (
+        m,
+        [
+            Some(per(t_test)),
+            Some(per(t_emb)),
+            Some(per(t_bic)),
+            Some(per(t_spqr)),
+            Some(per(t_dfs)),
+            nx.map(|x| ns(x.0)),
+            pg.map(ns),
+        ],
+    )
+}
+
+/// The table of the two largest plantri sets of the shared data (all graphs
+/// of a file, times summed).
+fn plantri_sets(peers: &Peers) {
     println!("plantri sets (all graphs of the file; times summed):");
     println!(
         "{:>24} {:>6} | {:>12} {:>12} {:>12} | {:>12} {:>8} | {:>12}",
         "file", "graphs", "embed", "spqr", "canonical", "nx planar", "nx/ours", "planarg"
     );
     for name in ["polyhedral_n09.txt", "triangulations_n11.txt"] {
-        let path = PathBuf::from(format!("{DATA}/{name}"));
+        let path = steinitz_testkit::data_path().join("graphs").join(name);
         let recs = match read_graphs(&path) {
             Ok(r) => r,
             Err(e) => {
@@ -495,7 +547,7 @@ fn main() {
                 .filter(|g| canonical_code(g).is_some())
                 .count()
         });
-        let nx = if have_nx {
+        let nx = if peers.networkx {
             let p = tmp("set.txt");
             let mut f = std::fs::File::create(&p).expect("temp file");
             for g in &graphs {
@@ -510,7 +562,7 @@ fn main() {
         } else {
             None
         };
-        let pg = planarg.and_then(|bin| {
+        let pg = peers.planarg.and_then(|bin| {
             let p = tmp("set.g6");
             let text: String = graphs.iter().map(|g| to_graph6(g) + "\n").collect();
             std::fs::write(&p, text).expect("temp file");

@@ -5,16 +5,17 @@
 //! Run: `cargo bench -p steinitz-graph --bench kuratowski_bench`
 //! (`KURATOWSKI_BENCH_QUICK=1` skips the 1M-edge graph).
 
+#[path = "../tests/choices/mod.rs"]
+mod choices;
 #[path = "../tests/planarity_common/mod.rs"]
 mod planarity_common;
 
-use planarity_common::{grid_with_corner_chords, random_triangulation, subdivided_kuratowski, Rng};
+use planarity_common::{grid_with_corner_chords, random_triangulation, subdivided_kuratowski};
 use std::time::Instant;
 use steinitz_graph::formats::read_graphs;
 use steinitz_graph::planarity::{is_planar, planarity, verify_kuratowski, Planarity};
 use steinitz_graph::Graph;
-
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
+use steinitz_testkit::Rng;
 
 /// A random planar graph with about `m` edges plus `extra` random edges.
 fn planar_plus(m: usize, extra: usize, rng: &mut Rng) -> Graph {
@@ -68,7 +69,7 @@ fn main() {
         "{:>34} {:>9} {:>9} | {:>12} {:>13} | {:>4} {:>6}",
         "graph", "nodes", "arcs", "test", "certificate", "kind", "arcs"
     );
-    let path = std::path::Path::new(DATA).join("nonplanar_random.txt");
+    let path = steinitz_testkit::data_path().join("graphs/nonplanar_random.txt");
     match read_graphs(&path) {
         Ok(recs) => {
             let t = Instant::now();

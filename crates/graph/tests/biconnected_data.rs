@@ -2,18 +2,23 @@
 //! `graphs/planar_not3conn_random.txt` against the networkx values stored in
 //! the companion JSON, and against brute force.
 
+mod choices;
 mod spqr_support;
 
 use spqr_support::*;
+use std::path::Path;
 use steinitz_graph::biconnected::{
     articulation_points, biconnected_components, bridges, is_biconnected, BlockCutTree,
 };
 
-fn load() -> Vec<(steinitz_graph::Graph, serde_json::Value)> {
-    let txt = std::fs::read_to_string(format!("{DATA}/graphs/planar_not3conn_random.txt"))
+/// The graphs of `graphs/planar_not3conn_random.txt` in the shared data
+/// folder `data`, each with its entry of the companion JSON.
+fn load(data: &Path) -> Vec<(steinitz_graph::Graph, serde_json::Value)> {
+    let graphs = data.join("graphs");
+    let txt = std::fs::read_to_string(graphs.join("planar_not3conn_random.txt"))
         .expect("planar_not3conn_random.txt");
     let json: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(format!("{DATA}/graphs/planar_not3conn_random.json"))
+        &std::fs::read_to_string(graphs.join("planar_not3conn_random.json"))
             .expect("planar_not3conn_random.json"),
     )
     .expect("valid JSON");
@@ -39,7 +44,8 @@ fn load() -> Vec<(steinitz_graph::Graph, serde_json::Value)> {
 
 #[test]
 fn counts_match_networkx() {
-    for (line, (g, e)) in load().into_iter().enumerate() {
+    let data = steinitz_testkit::require_data!("counts_match_networkx");
+    for (line, (g, e)) in load(&data).into_iter().enumerate() {
         let line = line + 1;
         let blocks = biconnected_components(&g);
         assert_eq!(
@@ -90,7 +96,8 @@ fn counts_match_networkx() {
 
 #[test]
 fn counts_match_brute_force() {
-    for (line, (g, _)) in load().into_iter().enumerate() {
+    let data = steinitz_testkit::require_data!("counts_match_brute_force");
+    for (line, (g, _)) in load(&data).into_iter().enumerate() {
         assert_eq!(
             articulation_points(&g),
             articulation_points_bf(&g),

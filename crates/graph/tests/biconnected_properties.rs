@@ -1,6 +1,7 @@
 //! Property tests: blocks and articulation points of random multigraphs
 //! (with parallel arcs, self-loops, isolated nodes) equal brute force.
 
+mod choices;
 mod spqr_support;
 
 use proptest::prelude::*;
@@ -10,19 +11,27 @@ use steinitz_graph::biconnected::{
 };
 use steinitz_graph::Graph;
 
+/// Connected multigraphs of 1 to 11 nodes (loops and parallels among their
+/// arcs), with up to 2 isolated nodes and a path of 3 nodes as a second
+/// component, shuffled.
+fn multigraphs_in_pieces() -> impl Strategy<Value = Graph> {
+    shuffled(
+        (connected_graphs(1..12, 0..14, true), 0usize..3).prop_map(|(g, isolated)| {
+            let n = g.node_count();
+            let mut arcs: Vec<(usize, usize)> =
+                g.arcs().iter().map(|a| (a.ends[0], a.ends[1])).collect();
+            arcs.push((n + isolated, n + isolated + 1));
+            arcs.push((n + isolated + 1, n + isolated + 2));
+            Graph::from_arcs(n + isolated + 3, arcs)
+        }),
+    )
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(1000))]
 
     #[test]
-    fn random_multigraphs(seed in any::<u64>(), n in 1usize..12, extra in 0usize..14, isolated in 0usize..3) {
-        let mut rng = Rng(seed);
-        let g = random_connected(&mut rng, n, extra, true);
-        // Add isolated nodes and a second component.
-        let mut arcs: Vec<(usize, usize)> = g.arcs().iter().map(|a| (a.ends[0], a.ends[1])).collect();
-        let n2 = n + isolated + 3;
-        arcs.push((n + isolated, n + isolated + 1));
-        arcs.push((n + isolated + 1, n + isolated + 2));
-        let g = shuffle(&Graph::from_arcs(n2, arcs), &mut rng);
+    fn random_multigraphs(g in multigraphs_in_pieces()) {
         prop_assert_eq!(articulation_points(&g), articulation_points_bf(&g));
         let blocks = biconnected_components(&g);
         prop_assert_eq!(blocks.len(), block_count_bf(&g));

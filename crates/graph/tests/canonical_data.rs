@@ -3,35 +3,23 @@
 //! confirmed by brute force for small n.
 
 use std::collections::HashSet;
+use std::path::Path;
 use steinitz_graph::canonical::{
     automorphism_count, canonical_code, graph_canonical_form, map_canonical, map_canonical_code,
     polyhedral_isomorphic, GRAPH_CANON_BUDGET,
 };
 use steinitz_graph::formats::{read_graphs, GraphRecord};
 use steinitz_graph::Graph;
+use steinitz_testkit::{require_data, Rng};
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
-
-fn read(name: &str) -> Vec<GraphRecord> {
-    read_graphs(std::path::Path::new(&format!("{DATA}/{name}"))).expect(name)
+/// The graphs of the file `graphs/name` of the shared data folder `data`.
+fn read(data: &Path, name: &str) -> Vec<GraphRecord> {
+    read_graphs(&data.join("graphs").join(name)).expect(name)
 }
 
-fn counts() -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(format!("{DATA}/counts.json")).unwrap()).unwrap()
-}
-
-/// Small deterministic generator (xorshift64*).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn below(&mut self, k: usize) -> usize {
-        (self.next() % k as u64) as usize
-    }
+fn counts(data: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(data.join("graphs/counts.json")).unwrap())
+        .unwrap()
 }
 
 /// A copy of `g` with nodes permuted, arcs shuffled and arc ends swapped at random.
@@ -72,9 +60,10 @@ fn files() -> Vec<(String, &'static str, usize)> {
 
 #[test]
 fn codes_are_distinct_and_match_plantri_counts() {
-    let counts = counts();
+    let data = require_data!("codes_are_distinct_and_match_plantri_counts");
+    let counts = counts(&data);
     for (file, kind, n) in files() {
-        let recs = read(&file);
+        let recs = read(&data, &file);
         let mut seen = HashSet::new();
         for r in &recs {
             let code = canonical_code(&r.graph).unwrap_or_else(|| panic!("{file}:{}", r.line));
@@ -90,9 +79,10 @@ fn codes_are_distinct_and_match_plantri_counts() {
 
 #[test]
 fn relabelled_copies_get_the_same_code_and_automorphism_count() {
+    let data = require_data!("relabelled_copies_get_the_same_code_and_automorphism_count");
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     for (file, _, _) in files() {
-        let recs = read(&file);
+        let recs = read(&data, &file);
         // every graph of the small files, a sample of the big ones
         let step = (recs.len() / 300).max(1);
         for r in recs.iter().step_by(step) {
@@ -111,7 +101,8 @@ fn relabelled_copies_get_the_same_code_and_automorphism_count() {
 
 #[test]
 fn different_graphs_are_not_isomorphic() {
-    let recs = read("polyhedral_n07.txt");
+    let data = require_data!("different_graphs_are_not_isomorphic");
+    let recs = read(&data, "polyhedral_n07.txt");
     for (i, a) in recs.iter().enumerate() {
         for b in &recs[i + 1..] {
             assert_eq!(polyhedral_isomorphic(&a.graph, &b.graph), Some(false));
@@ -152,6 +143,7 @@ fn brute_force_automorphisms(g: &Graph) -> u128 {
 
 #[test]
 fn automorphism_counts_agree_with_brute_force() {
+    let data = require_data!("automorphism_counts_agree_with_brute_force");
     for file in [
         "polyhedral_n04.txt",
         "polyhedral_n05.txt",
@@ -160,7 +152,7 @@ fn automorphism_counts_agree_with_brute_force() {
         "triangulations_n07.txt",
         "triangulations_n08.txt",
     ] {
-        for r in read(file) {
+        for r in read(&data, file) {
             assert_eq!(
                 automorphism_count(&r.graph),
                 Some(brute_force_automorphisms(&r.graph)),
@@ -177,9 +169,10 @@ fn automorphism_counts_agree_with_brute_force() {
 
 #[test]
 fn general_canonical_form_separates_plantri_classes_and_ignores_labels() {
+    let data = require_data!("general_canonical_form_separates_plantri_classes_and_ignores_labels");
     let mut rng = Rng(12345);
     for file in ["polyhedral_n08.txt", "triangulations_n10.txt"] {
-        let recs = read(file);
+        let recs = read(&data, file);
         let mut seen = HashSet::new();
         for r in &recs {
             let c = graph_canonical_form(&r.graph, GRAPH_CANON_BUDGET).unwrap();
@@ -192,8 +185,9 @@ fn general_canonical_form_separates_plantri_classes_and_ignores_labels() {
 
 #[test]
 fn general_canonical_form_on_not_3_connected_graphs() {
+    let data = require_data!("general_canonical_form_on_not_3_connected_graphs");
     let mut rng = Rng(777);
-    let recs = read("planar_not3conn_random.txt");
+    let recs = read(&data, "planar_not3conn_random.txt");
     for r in &recs {
         assert!(canonical_code(&r.graph).is_none());
         let c = graph_canonical_form(&r.graph, GRAPH_CANON_BUDGET).unwrap();
@@ -211,8 +205,9 @@ fn general_canonical_form_on_not_3_connected_graphs() {
 
 #[test]
 fn dual_of_dual_is_the_same_map() {
+    let data = require_data!("dual_of_dual_is_the_same_map");
     for file in ["polyhedral_n08.txt", "triangulations_n10.txt"] {
-        for r in read(file) {
+        for r in read(&data, file) {
             let e = r.embedding.as_ref().unwrap();
             let d = e.dual();
             let faces = e.faces().len();

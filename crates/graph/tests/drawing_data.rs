@@ -10,8 +10,6 @@ use steinitz_graph::formats::read_graphs;
 use steinitz_graph::planarity::NotPolyhedral;
 use steinitz_graph::Graph;
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
-
 fn exact(p: [f64; 2]) -> Point {
     Point::from_rationals(&[
         rational_from_f64(p[0]),
@@ -46,6 +44,9 @@ fn segments_meet(a: &Point, b: &Point, c: &Point, d: &Point) -> bool {
 
 #[test]
 fn tutte_drawings_of_polyhedral_graphs_are_plane_with_convex_faces() {
+    let data = steinitz_testkit::require_data!(
+        "tutte_drawings_of_polyhedral_graphs_are_plane_with_convex_faces"
+    );
     let mut checked = 0;
     for name in [
         "polyhedral_n04.txt",
@@ -56,7 +57,7 @@ fn tutte_drawings_of_polyhedral_graphs_are_plane_with_convex_faces() {
         "polyhedral_n09.txt",
         "triangulations_n10.txt",
     ] {
-        for r in read_graphs(std::path::Path::new(&format!("{DATA}/{name}"))).unwrap() {
+        for r in read_graphs(&data.join("graphs").join(name)).unwrap() {
             let what = format!("{name}:{}", r.line);
             let g = &r.graph;
             let d = tutte_drawing(g).unwrap();

@@ -2,21 +2,17 @@
 //! genus-0 rotation systems one by one on small graphs (multigraphs with
 //! loops, disconnected ones) and on the shared data set.
 
+mod choices;
+
+use proptest::prelude::*;
+use std::path::Path;
 use steinitz_graph::embedding::dart;
 use steinitz_graph::formats::read_graphs;
 use steinitz_graph::{embedding_count, has_unique_embedding, Embedding, Graph};
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
-
-/// Small deterministic generator (xorshift64*).
-struct Rng(u64);
-impl Rng {
-    fn below(&mut self, k: usize) -> usize {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) % k as u64) as usize
-    }
+/// The graphs of the shared data file `graphs/name`.
+fn read(data: &Path, name: &str) -> Vec<steinitz_graph::GraphRecord> {
+    read_graphs(&data.join("graphs").join(name)).expect(name)
 }
 
 /// The darts leaving every node.
@@ -126,34 +122,50 @@ fn check_against_enumeration(g: &Graph, what: &str) {
     );
 }
 
-#[test]
-fn counts_match_enumeration_on_small_multigraphs() {
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    let (mut checked, mut non_planar, mut unique, mut many) = (0, 0, 0, 0);
-    while checked < 600 {
-        let n = 1 + rng.below(7);
-        let m = rng.below(11);
-        let arcs: Vec<(usize, usize)> = (0..m)
-            .map(|_| {
-                let u = rng.below(n);
-                // mostly simple arcs, some loops
-                let v = if rng.below(8) == 0 { u } else { rng.below(n) };
-                (u, v)
-            })
-            .collect();
-        let g = Graph::from_arcs(n, arcs);
-        if rotation_systems(&g) > 40_000 {
-            continue;
-        }
+/// Multigraphs of 1 to 7 nodes and up to 10 arcs, about one in eight a
+/// loop, with at most 40 000 rotation systems to go through.
+fn small_multigraphs() -> impl Strategy<Value = Graph> {
+    (1usize..8)
+        .prop_flat_map(|n| {
+            (
+                Just(n),
+                proptest::collection::vec((0..n, 0..n, 0u8..8), 0..11),
+            )
+        })
+        .prop_map(|(n, arcs)| {
+            // mostly simple arcs, some loops
+            Graph::from_arcs(
+                n,
+                arcs.into_iter()
+                    .map(|(u, v, l)| (u, if l == 0 { u } else { v })),
+            )
+        })
+        .prop_filter("too many rotation systems to enumerate", |g| {
+            rotation_systems(g) <= 40_000
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(600))]
+
+    #[test]
+    fn counts_match_enumeration_on_small_multigraphs(g in small_multigraphs()) {
         check_against_enumeration(&g, &format!("{:?}", g.arcs()));
-        checked += 1;
+    }
+}
+
+/// The graphs above have unique embeddings and several ones alike (small
+/// random graphs are rarely non-planar: see `non_planar_multigraphs`).
+#[test]
+fn small_multigraphs_embed_uniquely_and_not() {
+    let (mut non_planar, mut unique, mut many) = (0, 0, 0);
+    for g in choices::sample(&small_multigraphs(), 600) {
         match has_unique_embedding(&g) {
             None => non_planar += 1,
             Some(true) => unique += 1,
             Some(false) => many += 1,
         }
     }
-    // small random graphs are rarely non-planar (see `non_planar_multigraphs`)
     assert!(unique > 50 && many > 50, "{non_planar} {unique} {many}");
 }
 
@@ -211,8 +223,9 @@ fn known_graphs() {
 
 #[test]
 fn polyhedral_graphs_have_one_embedding_up_to_mirror() {
+    let data = steinitz_testkit::require_data!("polyhedral_graphs_have_one_embedding_up_to_mirror");
     for name in ["polyhedral_n07.txt", "triangulations_n09.txt"] {
-        let recs = read_graphs(std::path::Path::new(&format!("{DATA}/{name}"))).expect(name);
+        let recs = read(&data, name);
         assert!(!recs.is_empty());
         for r in &recs {
             assert_eq!(
@@ -234,8 +247,11 @@ fn polyhedral_graphs_have_one_embedding_up_to_mirror() {
 
 #[test]
 fn shared_planar_graphs_that_are_not_3_connected_match_enumeration() {
+    let data = steinitz_testkit::require_data!(
+        "shared_planar_graphs_that_are_not_3_connected_match_enumeration"
+    );
     let name = "planar_not3conn_random.txt";
-    let recs = read_graphs(std::path::Path::new(&format!("{DATA}/{name}"))).expect(name);
+    let recs = read(&data, name);
     let mut checked = 0;
     for r in &recs {
         if rotation_systems(&r.graph) <= 200_000 {

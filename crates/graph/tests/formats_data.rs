@@ -5,19 +5,15 @@ use steinitz_graph::formats::{
     detect_format, parse_graphs, read_graphs, to_edge_list_line, to_graph6, to_plantri_line, Format,
 };
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
-
 #[test]
 fn every_data_file_reads_with_the_right_format_and_count() {
+    let data =
+        steinitz_testkit::require_data!("every_data_file_reads_with_the_right_format_and_count");
     let counts: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(format!("{DATA}/counts.json")).unwrap())
+        serde_json::from_str(&std::fs::read_to_string(data.join("graphs/counts.json")).unwrap())
             .unwrap();
     let mut files = 0;
-    for entry in std::fs::read_dir(DATA).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().and_then(|e| e.to_str()) != Some("txt") {
-            continue;
-        }
+    for path in steinitz_testkit::data_files("graphs", "txt") {
         files += 1;
         let name = path.file_name().unwrap().to_str().unwrap().to_string();
         let text = std::fs::read_to_string(&path).unwrap();

@@ -3,9 +3,13 @@
 //! whose certificates run along the border, and random planar graphs with a
 //! few crossing edges added.
 
+mod choices;
 mod planarity_common;
 
-use planarity_common::{grid_with_corner_chords, random_triangulation, subdivided_kuratowski, Rng};
+use choices::picks;
+use planarity_common::{grid_with_corner_chords, random_triangulation, subdivided_kuratowski};
+use proptest::prelude::*;
+use proptest::sample::Index;
 use steinitz_graph::planarity::{
     planarity, verify_kuratowski, Kuratowski, KuratowskiKind, Planarity,
 };
@@ -67,23 +71,46 @@ fn grids_with_crossing_corner_chords() {
     }
 }
 
-#[test]
-fn random_planar_graphs_with_crossing_edges() {
-    let mut rng = Rng(0x6b75_7261);
-    for round in 0..20 {
-        let n = 50 + rng.below(2000);
-        let mut edges = random_triangulation(n, n, &mut rng);
-        // a triangulation takes no further edge without a crossing
-        let mut present: std::collections::HashSet<(usize, usize)> =
-            edges.iter().copied().collect();
-        let mut added = 0;
-        while added < 1 + round % 4 {
-            let (u, v) = (rng.below(n), rng.below(n));
-            if u != v && present.insert((u.min(v), u.max(v))) {
+/// The most nodes of the triangulations below.
+const MAX_NODES: usize = 2050;
+
+/// A random triangulation of 50 to 2049 nodes with 1 to 4 edges added: a
+/// triangulation takes no further edge without a crossing. Each added edge
+/// joins the first node from the chosen one on that is not joined to all
+/// others to one of the nodes it is not joined to.
+fn triangulations_with_crossing_edges() -> impl Strategy<Value = Graph> {
+    (
+        50usize..MAX_NODES,
+        picks(3 * MAX_NODES),
+        proptest::collection::vec(any::<(Index, Index)>(), 1..=4),
+    )
+        .prop_map(|(n, mut p, added)| {
+            let mut edges = random_triangulation(n, n, &mut p);
+            let mut present: std::collections::HashSet<(usize, usize)> =
+                edges.iter().copied().collect();
+            for (from, to) in added {
+                let (u, others) = (0..n)
+                    .map(|k| (from.index(n) + k) % n)
+                    .find_map(|u| {
+                        let others: Vec<usize> = (0..n)
+                            .filter(|&v| v != u && !present.contains(&(u.min(v), u.max(v))))
+                            .collect();
+                        (!others.is_empty()).then_some((u, others))
+                    })
+                    .expect("a planar graph of 5 or more nodes has two nodes not joined");
+                let v = others[to.index(others.len())];
+                present.insert((u.min(v), u.max(v)));
                 edges.push((u.min(v), u.max(v)));
-                added += 1;
             }
-        }
-        certificate(&Graph::from_arcs(n, edges));
+            Graph::from_arcs(n, edges)
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20))]
+
+    #[test]
+    fn random_planar_graphs_with_crossing_edges(g in triangulations_with_crossing_edges()) {
+        certificate(&g);
     }
 }

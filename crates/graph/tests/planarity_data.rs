@@ -1,5 +1,6 @@
 //! Planarity, embeddings and Kuratowski certificates on the shared data set.
 
+use std::path::Path;
 use steinitz_graph::formats::read_graphs;
 use steinitz_graph::planarity::{
     is_planar, is_polyhedral, planarity, polyhedral_check, verify_kuratowski, KuratowskiKind,
@@ -7,12 +8,19 @@ use steinitz_graph::planarity::{
 };
 use steinitz_graph::Graph;
 
+mod choices;
 mod spqr_support;
 
-const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/graphs");
+/// The graphs of the file `graphs/name` of the shared data folder `data`.
+fn read(data: &Path, name: &str) -> Vec<steinitz_graph::formats::GraphRecord> {
+    read_graphs(&data.join("graphs").join(name)).expect(name)
+}
 
-fn read(name: &str) -> Vec<steinitz_graph::formats::GraphRecord> {
-    read_graphs(std::path::Path::new(&format!("{DATA}/{name}"))).expect(name)
+/// The `graphs` array of the JSON file `graphs/name` of the shared data folder `data`.
+fn json_graphs(data: &Path, name: &str) -> Vec<serde_json::Value> {
+    let text = std::fs::read_to_string(data.join("graphs").join(name)).expect(name);
+    let json: serde_json::Value = serde_json::from_str(&text).expect(name);
+    json["graphs"].as_array().expect("a graphs array").clone()
 }
 
 fn assert_planar_embedding(g: &Graph, what: &str) {
@@ -27,6 +35,8 @@ fn assert_planar_embedding(g: &Graph, what: &str) {
 
 #[test]
 fn plantri_sets_are_polyhedral_with_genus_zero_embeddings() {
+    let data =
+        steinitz_testkit::require_data!("plantri_sets_are_polyhedral_with_genus_zero_embeddings");
     let mut files = Vec::new();
     for n in 4..=9 {
         files.push(format!("polyhedral_n{n:02}.txt"));
@@ -35,7 +45,7 @@ fn plantri_sets_are_polyhedral_with_genus_zero_embeddings() {
         files.push(format!("triangulations_n{n:02}.txt"));
     }
     for f in files {
-        let recs = read(&f);
+        let recs = read(&data, &f);
         assert!(!recs.is_empty());
         for r in &recs {
             let what = format!("{f}:{}", r.line);
@@ -53,16 +63,13 @@ fn plantri_sets_are_polyhedral_with_genus_zero_embeddings() {
 
 #[test]
 fn nonplanar_random_graphs_get_verified_certificates() {
-    let recs = read("nonplanar_random.txt");
+    let data = steinitz_testkit::require_data!("nonplanar_random_graphs_get_verified_certificates");
+    let recs = read(&data, "nonplanar_random.txt");
     assert_eq!(recs.len(), 200);
-    let json: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(format!("{DATA}/nonplanar_random.json")).unwrap(),
-    )
-    .unwrap();
-    let entries = json["graphs"].as_array().unwrap();
+    let entries = json_graphs(&data, "nonplanar_random.json");
     assert_eq!(entries.len(), 200);
     let mut same_kind = 0;
-    for (r, entry) in recs.iter().zip(entries) {
+    for (r, entry) in recs.iter().zip(&entries) {
         assert_eq!(entry["line"].as_u64(), Some(r.line as u64));
         assert_eq!(entry["n"].as_u64(), Some(r.graph.node_count() as u64));
         assert!(!is_planar(&r.graph), "line {}", r.line);
@@ -88,7 +95,9 @@ fn nonplanar_random_graphs_get_verified_certificates() {
 
 #[test]
 fn planar_not3conn_random_graphs_are_planar_not_polyhedral() {
-    let recs = read("planar_not3conn_random.txt");
+    let data =
+        steinitz_testkit::require_data!("planar_not3conn_random_graphs_are_planar_not_polyhedral");
+    let recs = read(&data, "planar_not3conn_random.txt");
     assert_eq!(recs.len(), 200);
     for r in &recs {
         let what = format!("planar_not3conn_random.txt:{}", r.line);
@@ -154,12 +163,13 @@ fn polyhedral_check_names_what_is_in_the_way() {
 #[test]
 fn reports_match_networkx_facts_for_not_3_connected_graphs() {
     use steinitz_graph::report::report;
-    let recs = read("planar_not3conn_random.txt");
-    let json: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(format!("{DATA}/planar_not3conn_random.json")).unwrap(),
-    )
-    .unwrap();
-    for (r, entry) in recs.iter().zip(json["graphs"].as_array().unwrap()) {
+    let data =
+        steinitz_testkit::require_data!("reports_match_networkx_facts_for_not_3_connected_graphs");
+    let recs = read(&data, "planar_not3conn_random.txt");
+    for (r, entry) in recs
+        .iter()
+        .zip(&json_graphs(&data, "planar_not3conn_random.json"))
+    {
         let rep = report(&r.graph);
         let what = format!("planar_not3conn_random.txt:{}", r.line);
         assert!(rep.planar && !rep.polyhedral && !rep.triconnected, "{what}");

@@ -1,17 +1,23 @@
 //! Cross-check of the planarity verdict with networkx' `check_planarity` on
 //! 200 random graphs, half planar by construction and half with random arcs
-//! added (some of which stay planar). Needs `python3` with networkx.
+//! added (some of which stay planar). Needs `python3` with networkx (skipped
+//! without, a failure without under `STEINITZ_TEST_ALL=1`).
 
+mod choices;
 mod planarity_common;
 
-use planarity_common::{edge_line, random_planar, Rng};
+use planarity_common::{edge_line, random_planar};
 use std::io::Write;
 use std::process::Command;
 use steinitz_graph::planarity::{planarity, verify_kuratowski, Planarity};
 use steinitz_graph::Graph;
+use steinitz_testkit::Rng;
 
 #[test]
 fn verdicts_agree_with_networkx() {
+    if !steinitz_testkit::python_with("verdicts_agree_with_networkx", &["networkx"]) {
+        return;
+    }
     let mut rng = Rng(0x5eed_1234_abcd_0001);
     let mut graphs = Vec::new();
     for i in 0..200 {
@@ -27,7 +33,8 @@ fn verdicts_agree_with_networkx() {
         }
         graphs.push((n, edges));
     }
-    let path = std::env::temp_dir().join(format!("steinitz_nx_{}.txt", std::process::id()));
+    let dir = steinitz_testkit::scratch("planarity_networkx");
+    let path = dir.join("graphs.txt");
     {
         let mut f = std::fs::File::create(&path).unwrap();
         for (n, e) in &graphs {
@@ -49,7 +56,7 @@ for line in open(sys.argv[1]):
         .arg(&path)
         .output()
         .expect("python3 must be installed for this test");
-    let _ = std::fs::remove_file(&path);
+    let _ = std::fs::remove_dir_all(&dir);
     assert!(
         out.status.success(),
         "networkx run failed (pip install networkx): {}",

@@ -3,20 +3,23 @@
 //! tree finds one) and every plantri 3-connected planar graph and
 //! triangulation (a single R-node).
 
+mod choices;
 mod spqr_support;
 
 use spqr_support::*;
+use std::path::Path;
 use steinitz_graph::spqr::{
     is_triconnected, separation_pairs, spqr_tree, triconnected_components, SpqrError, SpqrKind,
 };
 
 #[test]
 fn planar_not_3connected() {
-    let txt = std::fs::read_to_string(format!("{DATA}/graphs/planar_not3conn_random.txt"))
+    let data = steinitz_testkit::require_data!("planar_not_3connected");
+    let graphs = data.join("graphs");
+    let txt = std::fs::read_to_string(graphs.join("planar_not3conn_random.txt"))
         .expect("planar_not3conn_random.txt");
     let json: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(format!("{DATA}/graphs/planar_not3conn_random.json"))
-            .expect("json"),
+        &std::fs::read_to_string(graphs.join("planar_not3conn_random.json")).expect("json"),
     )
     .expect("valid JSON");
     let entries = json["graphs"].as_array().expect("graphs");
@@ -90,8 +93,10 @@ fn planar_not_3connected() {
     assert_eq!(two_connected, 101);
 }
 
-fn check_plantri(file: &str, expected: usize) {
-    let txt = std::fs::read_to_string(format!("{DATA}/graphs/{file}")).expect(file);
+/// Checks every graph of the plantri file `graphs/file` of the shared data
+/// folder `data` (`expected` of them) is one R-node.
+fn check_plantri(data: &Path, file: &str, expected: usize) {
+    let txt = std::fs::read_to_string(data.join("graphs").join(file)).expect(file);
     let mut count = 0;
     for (i, line) in txt.lines().enumerate() {
         let g = parse_plantri(line);
@@ -108,13 +113,15 @@ fn check_plantri(file: &str, expected: usize) {
 
 #[test]
 fn plantri_polyhedral_graphs_are_one_r_node() {
+    let data = steinitz_testkit::require_data!("plantri_polyhedral_graphs_are_one_r_node");
     for (n, k) in [(4, 1), (5, 2), (6, 7), (7, 34), (8, 257), (9, 2606)] {
-        check_plantri(&format!("polyhedral_n{n:02}.txt"), k);
+        check_plantri(&data, &format!("polyhedral_n{n:02}.txt"), k);
     }
 }
 
 #[test]
 fn plantri_triangulations_are_one_r_node() {
+    let data = steinitz_testkit::require_data!("plantri_triangulations_are_one_r_node");
     for (n, k) in [
         (4, 1),
         (5, 1),
@@ -125,16 +132,17 @@ fn plantri_triangulations_are_one_r_node() {
         (10, 233),
         (11, 1249),
     ] {
-        check_plantri(&format!("triangulations_n{n:02}.txt"), k);
+        check_plantri(&data, &format!("triangulations_n{n:02}.txt"), k);
     }
 }
 
 #[test]
 fn small_plantri_graphs_brute_force() {
+    let data = steinitz_testkit::require_data!("small_plantri_graphs_brute_force");
     // Brute-force 3-connectivity of the R skeleton for every graph ≤ 9 nodes
     // of the smaller files (the skeleton is the graph itself).
     for file in ["polyhedral_n07.txt", "triangulations_n09.txt"] {
-        let txt = std::fs::read_to_string(format!("{DATA}/graphs/{file}")).expect(file);
+        let txt = std::fs::read_to_string(data.join("graphs").join(file)).expect(file);
         for line in txt.lines() {
             let g = parse_plantri(line);
             let t = spqr_tree(&g).unwrap();

@@ -1,12 +1,14 @@
 //! Property tests of the SPQR tree against brute force on random
 //! biconnected multigraphs (ear decompositions, glued wheels).
 
+mod choices;
 mod spqr_support;
 
 use proptest::prelude::*;
 use spqr_support::*;
 use steinitz_graph::spqr::{is_triconnected, separation_pairs, spqr_tree, SpqrKind};
 use steinitz_graph::Graph;
+use steinitz_testkit::Rng;
 
 /// Separation-pair facts of a simple biconnected graph checked by brute force.
 fn check_separation_pairs(g: &Graph) {
@@ -29,48 +31,42 @@ fn check_separation_pairs(g: &Graph) {
     assert_eq!(is_triconnected(g), is_triconnected_bf(g), "is_triconnected");
 }
 
+/// The simple graph under a graph.
+fn simplified(g: Graph) -> Graph {
+    g.simplified().0
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
     #[test]
-    fn ear_multigraphs_rebuild(seed in any::<u64>(), cycle in 2usize..7, ears in 0usize..12, inner in 0usize..3) {
-        let mut rng = Rng(seed);
-        let g = shuffle(&random_ears(&mut rng, cycle, ears, inner), &mut rng);
+    fn ear_multigraphs_rebuild(g in shuffled(ear_graphs(2..7, 0..12, 0..3))) {
         let t = spqr_tree(&g).expect("ear decompositions are biconnected");
         validate_tree(&g, &t, 12);
     }
 
     #[test]
-    fn glued_wheels_rebuild(seed in any::<u64>(), pieces in 1usize..7) {
-        let mut rng = Rng(seed);
-        let g = shuffle(&random_glued(&mut rng, pieces), &mut rng);
+    fn glued_wheels_rebuild(g in shuffled(glued_graphs(1..7))) {
         let t = spqr_tree(&g).expect("2-sums of wheels are biconnected");
         validate_tree(&g, &t, 12);
     }
 
     #[test]
-    fn simple_graphs_separation_pairs(seed in any::<u64>(), cycle in 3usize..8, ears in 0usize..10) {
-        let mut rng = Rng(seed);
-        let g = random_ears(&mut rng, cycle, ears, 2);
-        let (s, _) = g.simplified();
-        let s = shuffle(&s, &mut rng);
+    fn simple_graphs_separation_pairs(
+        s in shuffled(ear_graphs(3..8, 0..10, 2..3).prop_map(simplified))
+    ) {
         let t = spqr_tree(&s).expect("simplification keeps biconnectivity");
         validate_tree(&s, &t, 12);
         check_separation_pairs(&s);
     }
 
     #[test]
-    fn glued_simple_separation_pairs(seed in any::<u64>(), pieces in 1usize..4) {
-        let mut rng = Rng(seed);
-        let (s, _) = random_glued(&mut rng, pieces).simplified();
-        let s = shuffle(&s, &mut rng);
+    fn glued_simple_separation_pairs(s in shuffled(glued_graphs(1..4).prop_map(simplified))) {
         check_separation_pairs(&s);
     }
 
     #[test]
-    fn block_trees_of_connected_graphs(seed in any::<u64>(), n in 1usize..14, extra in 0usize..16) {
-        let mut rng = Rng(seed);
-        let g = random_connected(&mut rng, n, extra, true);
+    fn block_trees_of_connected_graphs(g in connected_graphs(1..14, 0..16, true)) {
         let blocks = steinitz_graph::spqr::triconnected_components(&g);
         prop_assert_eq!(blocks.len(), steinitz_graph::biconnected::biconnected_components(&g).len());
         for b in &blocks {
@@ -88,9 +84,7 @@ proptest! {
     }
 
     #[test]
-    fn is_triconnected_matches_brute_force(seed in any::<u64>(), n in 1usize..9, extra in 0usize..20) {
-        let mut rng = Rng(seed);
-        let g = random_connected(&mut rng, n, extra, true);
+    fn is_triconnected_matches_brute_force(g in connected_graphs(1..9, 0..20, true)) {
         let expected = is_triconnected_bf(&g.simplified().0);
         prop_assert_eq!(is_triconnected(&g), expected);
         // the report reads it off the SPQR trees when the graph is simple
@@ -100,17 +94,20 @@ proptest! {
     }
 }
 
-#[test]
-fn dense_random_graphs() {
-    // Dense simple graphs: mostly one R-node, sometimes with P/S pieces.
-    let mut rng = Rng(7);
-    for _ in 0..300 {
-        let n = 4 + rng.below(8);
-        let g = random_connected(&mut rng, n, 3 * n, false);
-        let (s, _) = g.simplified();
-        if !steinitz_graph::biconnected::is_biconnected(&s) {
-            continue;
-        }
+/// Dense simple graphs of 4 to 11 nodes (a tree and three arcs per node,
+/// loops and parallels merged away): mostly one R-node, sometimes with P-
+/// and S-pieces.
+fn dense_simple_graphs() -> impl Strategy<Value = Graph> {
+    (4usize..12, choices::picks(128))
+        .prop_map(|(n, mut p)| simplified(random_connected(&mut p, n, 3 * n, false)))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn dense_random_graphs(s in dense_simple_graphs()) {
+        prop_assume!(steinitz_graph::biconnected::is_biconnected(&s));
         let t = spqr_tree(&s).unwrap();
         validate_tree(&s, &t, 12);
         check_separation_pairs(&s);
@@ -148,16 +145,15 @@ fn large_graphs_do_not_overflow_the_stack() {
 
 #[test]
 fn generators_produce_all_node_kinds() {
-    // Guards the generators: the random trees above really mix S, P and R.
+    // Guards the strategies: the random trees above really mix S, P and R.
     let (mut s, mut p, mut r, mut deep) = (0, 0, 0, 0);
-    for seed in 0..200 {
-        let mut rng = Rng(seed);
-        let g = random_glued(&mut rng, 5);
+    for g in choices::sample(&glued_graphs(5..6), 200) {
         let sum = spqr_tree(&g).unwrap().summary();
         s += sum.s_nodes;
         p += sum.p_nodes;
         r += sum.r_nodes;
-        let g = random_ears(&mut rng, 4, 10, 2);
+    }
+    for g in choices::sample(&ear_graphs(4..5, 10..11, 2..3), 200) {
         let t = spqr_tree(&g).unwrap();
         if t.nodes.len() >= 4 {
             deep += 1;
@@ -171,8 +167,7 @@ fn generators_produce_all_node_kinds() {
 
 #[test]
 fn validator_rejects_broken_trees() {
-    let mut rng = Rng(11);
-    let g = random_glued(&mut rng, 4);
+    let g = random_glued(&mut Rng(11), 4);
     let t = spqr_tree(&g).unwrap();
     assert!(t.edges.len() >= 3);
     let fails = |t: steinitz_graph::spqr::SpqrTree| {

@@ -3,6 +3,7 @@
 //! stands for a connected piece between its ends, and a biconnected graph
 //! reduces to one arc exactly when its SPQR tree has no R-node.
 
+mod choices;
 mod spqr_support;
 
 use proptest::prelude::*;
@@ -84,9 +85,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(1000))]
 
     #[test]
-    fn reductions_on_random_graphs(seed in any::<u64>(), n in 1usize..12, extra in 0usize..14) {
-        let mut rng = Rng(seed);
-        let g = random_connected(&mut rng, n, extra, true);
+    fn reductions_on_random_graphs(g in connected_graphs(1..12, 0..14, true)) {
         let s = series_reduce(&g);
         check_common(&g, &s);
         prop_assert!(!has_series_node(&s.graph));
@@ -106,14 +105,9 @@ proptest! {
     }
 
     #[test]
-    fn series_parallel_iff_no_r_node(seed in any::<u64>(), cycle in 2usize..7, ears in 0usize..10, glued in any::<bool>()) {
-        let mut rng = Rng(seed);
-        let g = if glued {
-            random_glued(&mut rng, 1 + cycle % 4)
-        } else {
-            random_ears(&mut rng, cycle, ears, 2)
-        };
-        let g = shuffle(&g, &mut rng);
+    fn series_parallel_iff_no_r_node(
+        g in shuffled(prop_oneof![glued_graphs(1..5), ear_graphs(2..7, 0..10, 2..3)])
+    ) {
         let t = spqr_tree(&g).unwrap();
         let r = series_parallel_reduce(&g);
         check_common(&g, &r);

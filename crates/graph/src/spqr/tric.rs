@@ -1079,24 +1079,16 @@ impl Tric {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Xorshift generator for the random graphs.
-    pub(super) struct Rng(pub u64);
-
-    impl Rng {
-        fn below(&mut self, k: usize) -> usize {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 % k as u64) as usize
-        }
-    }
+    use proptest::prelude::*;
+    use proptest::sample::Index;
+    use proptest::strategy::ValueTree;
 
     /// A random biconnected loop-free multigraph: a cycle with ears
     /// (paths between two distinct nodes), sometimes a hub joined to many
     /// nodes (long adjacency lists), some parallel arcs, nodes and arcs
-    /// shuffled. `big` gives longer cycles and more ears.
-    pub(super) fn random_block(r: &mut Rng, big: bool) -> (usize, Vec<[usize; 2]>) {
+    /// shuffled. `big` gives longer cycles and more ears. Its choices come
+    /// from `r`: `r.below(k)` picks one of `0..k`.
+    fn random_block(r: &mut Picks, big: bool) -> (usize, Vec<[usize; 2]>) {
         let c = 2 + r.below(if big { 60 } else { 6 });
         let mut n = c;
         let mut arcs: Vec<[usize; 2]> = (0..c).map(|i| [i, (i + 1) % c]).collect();
@@ -1159,24 +1151,58 @@ mod tests {
         assert_eq!(&c.ends[..arcs.len()], arcs);
     }
 
-    #[test]
-    fn bucket_sorted_lists_give_the_same_components() {
-        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
-        let mut long_lists = 0;
-        for i in 0..3000 {
-            let (n, arcs) = random_block(&mut r, i % 3 == 0);
-            if n < 3 {
-                continue;
-            }
+    /// Choices made by proptest for [`random_block`]: each takes the next
+    /// index, the first option (0) once they run out.
+    struct Picks {
+        picks: Vec<Index>,
+        next: usize,
+    }
+
+    impl Picks {
+        fn below(&mut self, k: usize) -> usize {
+            let choice = self.picks.get(self.next).map_or(0, |i| i.index(k));
+            self.next += 1;
+            choice
+        }
+    }
+
+    /// Graphs of [`random_block`], one in three big.
+    fn random_blocks() -> impl Strategy<Value = (usize, Vec<[usize; 2]>)> {
+        prop::bool::weighted(1.0 / 3.0)
+            .prop_flat_map(|big| {
+                // enough choices for the biggest block of each kind
+                let len = if big { 3000 } else { 200 };
+                (Just(big), proptest::collection::vec(any::<Index>(), len))
+            })
+            .prop_map(|(big, picks)| random_block(&mut Picks { picks, next: 0 }, big))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(3000))]
+
+        #[test]
+        fn bucket_sorted_lists_give_the_same_components((n, arcs) in random_blocks()) {
+            prop_assume!(n >= 3);
             let usual = triconnected_components(n, &arcs);
             check_edge_counts(&arcs, &usual);
             for short_list in [0, 1, 2] {
                 let c = components_with(n, &arcs, short_list);
-                assert_eq!(c.ends, usual.ends, "{n} {arcs:?}");
-                assert_eq!(c.comps, usual.comps, "{n} {arcs:?}");
+                prop_assert_eq!(&c.ends, &usual.ends);
+                prop_assert_eq!(&c.comps, &usual.comps);
             }
-            long_lists += usize::from(arcs.len() > 2 * SHORT_LIST + n);
         }
+    }
+
+    /// The blocks above often have a hub with a long adjacency list.
+    #[test]
+    fn random_blocks_have_long_lists() {
+        let mut runner = proptest::test_runner::TestRunner::deterministic();
+        let long_lists = (0..3000)
+            .filter(|_| {
+                let (n, arcs) = random_blocks().new_tree(&mut runner).unwrap().current();
+                arcs.len() > 2 * SHORT_LIST + n
+            })
+            .count();
         assert!(long_lists > 100, "only {long_lists} graphs with a hub");
     }
 

@@ -1,32 +1,13 @@
-//! Random planar graph generators shared by the planarity tests and the benchmark.
+//! Random planar graph generators shared by the planarity tests and the benchmarks (which include this file and
+//! `tests/choices/mod.rs`, as every test that uses it does).
 #![allow(dead_code)]
 
+use crate::choices::Choices;
 use std::collections::HashMap;
-
-/// Small deterministic generator (xorshift64*).
-pub struct Rng(pub u64);
-
-impl Rng {
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    /// Uniform in `0..k` (k > 0).
-    pub fn below(&mut self, k: usize) -> usize {
-        (self.next_u64() % k as u64) as usize
-    }
-    /// True with probability `p`.
-    pub fn chance(&mut self, p: f64) -> bool {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 > 1.0 - p
-    }
-}
 
 /// A random triangulation of the sphere with `n >= 3` nodes: points inserted
 /// into random faces, then `flips` random edge flips. Edges as `(u, v)`, `u < v`.
-pub fn random_triangulation(n: usize, flips: usize, rng: &mut Rng) -> Vec<(usize, usize)> {
+pub fn random_triangulation(n: usize, flips: usize, rng: &mut impl Choices) -> Vec<(usize, usize)> {
     assert!(n >= 3);
     let mut faces: Vec<[usize; 3]> = vec![[0, 1, 2], [0, 2, 1]];
     let mut dir: HashMap<(usize, usize), usize> = HashMap::new();
@@ -78,7 +59,7 @@ pub fn random_triangulation(n: usize, flips: usize, rng: &mut Rng) -> Vec<(usize
 }
 
 /// A random planar graph: a random triangulation with each edge dropped with probability `drop`.
-pub fn random_planar(n: usize, drop: f64, rng: &mut Rng) -> Vec<(usize, usize)> {
+pub fn random_planar(n: usize, drop: f64, rng: &mut impl Choices) -> Vec<(usize, usize)> {
     let flips = 2 * n;
     random_triangulation(n, flips, rng)
         .into_iter()

@@ -1,13 +1,16 @@
-//! Brute-force oracles, a tree validator, graph generators and small data
-//! parsers shared by the `biconnected_*`, `spqr_*` and `planarity_data` tests.
+//! Brute-force oracles, a tree validator, graph generators (and proptest
+//! strategies made of them) and small data parsers shared by the
+//! `biconnected_*`, `spqr_*` and `planarity_data` tests, each of which
+//! includes `tests/choices/mod.rs` too.
 #![allow(dead_code)]
 
+use crate::choices::{picks, Choices};
+use proptest::prelude::*;
 use std::collections::BTreeSet;
+use std::ops::Range;
+use steinitz_base::DisjointSets;
 use steinitz_graph::spqr::{SkeletonArc, SpqrKind, SpqrTree};
 use steinitz_graph::{Graph, NodeId};
-
-/// Root of the shared test data.
-pub const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
 
 /// Number of connected components among the nodes not in `removed`.
 pub fn components_without(g: &Graph, removed: &[NodeId]) -> usize {
@@ -56,14 +59,7 @@ pub fn articulation_points_bf(g: &Graph) -> Vec<NodeId> {
 /// one block iff their far ends stay connected in g - x (or coincide).
 pub fn block_count_bf(g: &Graph) -> usize {
     let m = g.arc_count();
-    let mut parent: Vec<usize> = (0..m).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
+    let mut blocks = DisjointSets::new(m);
     let arcs: Vec<usize> = (0..m)
         .filter(|&a| g.arc(a).ends[0] != g.arc(a).ends[1])
         .collect();
@@ -77,13 +73,12 @@ pub fn block_count_bf(g: &Graph) -> usize {
                 let (e, f) = (inc[i], inc[j]);
                 let (u, w) = (g.arc(e).other(x), g.arc(f).other(x));
                 if u == w || connected_in_minus(g, x, u, w) {
-                    let (a, b) = (find(&mut parent, e), find(&mut parent, f));
-                    parent[a] = b;
+                    blocks.union(e, f);
                 }
             }
         }
     }
-    let roots: BTreeSet<usize> = arcs.iter().map(|&a| find(&mut parent, a)).collect();
+    let roots: BTreeSet<usize> = arcs.iter().map(|&a| blocks.find(a)).collect();
     roots.len()
 }
 
@@ -249,24 +244,8 @@ pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
     }
 }
 
-/// Small deterministic generator (SplitMix64).
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    pub fn below(&mut self, k: usize) -> usize {
-        (self.next() % k as u64) as usize
-    }
-}
-
 /// Relabels nodes and reorders/reorients arcs at random.
-pub fn shuffle(g: &Graph, rng: &mut Rng) -> Graph {
+pub fn shuffle(g: &Graph, rng: &mut impl Choices) -> Graph {
     let n = g.node_count();
     let mut perm: Vec<usize> = (0..n).collect();
     for i in (1..n).rev() {
@@ -293,7 +272,7 @@ pub fn shuffle(g: &Graph, rng: &mut Rng) -> Graph {
 /// A random biconnected loop-free multigraph by open ear decomposition:
 /// a cycle, then `ears` paths between two distinct existing nodes with
 /// 0..=`max_inner` new inner nodes (0 inner nodes: a chord or parallel arc).
-pub fn random_ears(rng: &mut Rng, cycle: usize, ears: usize, max_inner: usize) -> Graph {
+pub fn random_ears(rng: &mut impl Choices, cycle: usize, ears: usize, max_inner: usize) -> Graph {
     let cycle = cycle.max(2);
     let mut arcs = Vec::new();
     let mut n = cycle;
@@ -321,7 +300,7 @@ pub fn random_ears(rng: &mut Rng, cycle: usize, ears: usize, max_inner: usize) -
 /// Wheels and K4s glued along arcs (2-sums, keeping the shared arc or not,
 /// sometimes doubling it), with optional subdivisions: many R-, S- and
 /// P-nodes next to each other.
-pub fn random_glued(rng: &mut Rng, pieces: usize) -> Graph {
+pub fn random_glued(rng: &mut impl Choices, pieces: usize) -> Graph {
     let mut arcs: Vec<(usize, usize)> = Vec::new();
     let mut n = 0usize;
     for p in 0..pieces {
@@ -384,7 +363,7 @@ pub fn random_glued(rng: &mut Rng, pieces: usize) -> Graph {
 
 /// A random connected graph (tree plus extra arcs, maybe parallel, maybe
 /// loops when `loops`), for block tests.
-pub fn random_connected(rng: &mut Rng, n: usize, extra: usize, loops: bool) -> Graph {
+pub fn random_connected(rng: &mut impl Choices, n: usize, extra: usize, loops: bool) -> Graph {
     let mut arcs = Vec::new();
     for v in 1..n {
         arcs.push((rng.below(v), v));
@@ -397,6 +376,45 @@ pub fn random_connected(rng: &mut Rng, n: usize, extra: usize, loops: bool) -> G
         }
     }
     Graph::from_arcs(n, arcs)
+}
+
+/// The most choices one graph of the strategies below takes.
+const PICKS: usize = 128;
+/// The most choices [`shuffled`] takes for one graph (past them it leaves the
+/// rest of the order as it is).
+const SHUFFLE_PICKS: usize = 512;
+
+/// Graphs of [`random_ears`] with `cycle`, `ears` and `max_inner` drawn
+/// from these ranges.
+pub fn ear_graphs(
+    cycle: Range<usize>,
+    ears: Range<usize>,
+    max_inner: Range<usize>,
+) -> impl Strategy<Value = Graph> {
+    (cycle, ears, max_inner, picks(PICKS))
+        .prop_map(|(cycle, ears, inner, mut p)| random_ears(&mut p, cycle, ears, inner))
+}
+
+/// Graphs of [`random_glued`] of `pieces` pieces.
+pub fn glued_graphs(pieces: Range<usize>) -> impl Strategy<Value = Graph> {
+    (pieces, picks(PICKS)).prop_map(|(pieces, mut p)| random_glued(&mut p, pieces))
+}
+
+/// Graphs of [`random_connected`] with `n` nodes and `extra` arcs drawn from
+/// these ranges.
+pub fn connected_graphs(
+    n: Range<usize>,
+    extra: Range<usize>,
+    loops: bool,
+) -> impl Strategy<Value = Graph> {
+    (n, extra, picks(PICKS))
+        .prop_map(move |(n, extra, mut p)| random_connected(&mut p, n, extra, loops))
+}
+
+/// The graphs of `graphs` relabelled and with their arcs reordered and
+/// reoriented by [`shuffle`].
+pub fn shuffled(graphs: impl Strategy<Value = Graph>) -> impl Strategy<Value = Graph> {
+    (graphs, picks(SHUFFLE_PICKS)).prop_map(|(g, mut p)| shuffle(&g, &mut p))
 }
 
 /// Parses one plantri ASCII line (`n` then comma-separated letter lists).
