@@ -6,7 +6,9 @@ use crate::canonical::{graph_canonical_form, polyhedral_canon, GRAPH_CANON_BUDGE
 use crate::embedding_count::{embedding_factors, unique_given};
 use crate::graph::{Graph, NodeId};
 use crate::planarity::{connectivity_obstacle, first_obstacle, planarity, Planarity};
-use crate::spqr::{is_triconnected, separation_pairs_of, triconnected_components, SpqrKind};
+use crate::spqr::{
+    is_triconnected, separation_pairs_of, triconnected_components, BlockSpqr, SpqrKind,
+};
 use serde::Serialize;
 use std::fmt;
 
@@ -125,23 +127,8 @@ pub fn report(g: &Graph) -> GraphReport {
     let articulation_points = search.is_cut.iter().filter(|&&c| c).count();
     let block_count = search.blocks.len();
     let biconnected = n >= 2 && connected && articulation_points == 0;
-    let mut spqr = SpqrCounts::default();
-    let mut rigid_part_sizes = Vec::new();
     let trees = crate::spqr::triconnected_components_of_blocks(g, search.blocks, &search.disc);
-    for b in &trees {
-        let s = b.tree.summary();
-        spqr.blocks += 1;
-        spqr.s_nodes += s.s_nodes;
-        spqr.p_nodes += s.p_nodes;
-        spqr.r_nodes += s.r_nodes;
-        spqr.virtual_edges += s.virtual_edges;
-        for t in &b.tree.nodes {
-            if t.kind == SpqrKind::R {
-                rigid_part_sizes.push(t.skeleton.nodes.len());
-            }
-        }
-    }
-    rigid_part_sizes.sort_unstable_by(|a, b| b.cmp(a));
+    let (spqr, rigid_part_sizes) = spqr_counts(&trees);
     let pairs = separation_pairs_of(&trees);
     // a simple graph is 3-connected exactly when it is one block whose SPQR
     // tree is a single R-node; a multigraph's parallel arcs add P-nodes, so
@@ -155,50 +142,18 @@ pub fn report(g: &Graph) -> GraphReport {
     } else {
         is_triconnected(g)
     };
-    let mut faces = None;
-    let mut kuratowski = None;
-    let mut kuratowski_arcs = None;
-    let planar = if m <= KURATOWSKI_ARC_LIMIT {
-        match planarity(g) {
-            Planarity::Planar(e) => {
-                if connected {
-                    faces = Some(e.face_index().1.max(1));
-                }
-                true
-            }
-            Planarity::NonPlanar(k) => {
-                kuratowski = Some(k.kind.to_string());
-                kuratowski_arcs = Some(k.arcs.len());
-                false
-            }
-        }
-    } else {
-        match crate::planarity::planar_embedding(g) {
-            Some(e) => {
-                if connected {
-                    faces = Some(e.face_index().1.max(1));
-                }
-                true
-            }
-            None => {
-                notes.push(format!(
-                    "Kuratowski subgraph not extracted: more than {KURATOWSKI_ARC_LIMIT} arcs"
-                ));
-                false
-            }
-        }
-    };
+    let plane = plane_facts(g, connected, &mut notes);
     // the reason from the facts above, in polyhedral_check's order
     let obstacle = first_obstacle(
         g,
         || triconnected,
         || connectivity_obstacle(g, &component, &search.is_cut, &pairs),
-        || planar,
+        || plane.planar,
     );
     let polyhedral = obstacle.is_ok();
     let why_not_polyhedral = obstacle.err().map(|why| why.to_string());
     let (mut embedding_unique, mut embeddings) = (None, None);
-    if planar {
+    if plane.planar {
         let factors = embedding_factors(g, &trees, &component);
         embedding_unique = Some(unique_given(component_count, &factors));
         let count = factors
@@ -209,40 +164,13 @@ pub fn report(g: &Graph) -> GraphReport {
             None => notes.push("more than 2^128 plane embeddings: count not printed".to_string()),
         }
     }
-    let mut automorphisms = None;
-    let mut canonical = None;
-    let mut canonical_kind = None;
-    if polyhedral {
-        if m <= MAP_CANON_ARC_LIMIT {
-            if let Some(c) = polyhedral_canon(g) {
-                automorphisms = Some(u64::try_from(c.automorphisms).unwrap_or(u64::MAX));
-                canonical = Some(c.code);
-                canonical_kind = Some("polyhedral-map".to_string());
-            }
-        } else {
-            notes.push(format!(
-                "canonical form skipped: more than {MAP_CANON_ARC_LIMIT} arcs"
-            ));
-        }
-    } else if n <= GRAPH_CANON_NODE_LIMIT {
-        match graph_canonical_form(g, GRAPH_CANON_BUDGET) {
-            Ok(c) => {
-                canonical = Some(c);
-                canonical_kind = Some("graph".to_string());
-            }
-            Err(e) => notes.push(format!("canonical form not computed: {e}")),
-        }
-    } else {
-        notes.push(format!(
-            "canonical form skipped: more than {GRAPH_CANON_NODE_LIMIT} nodes and not polyhedral"
-        ));
-    }
+    let canon = canonical_facts(g, polyhedral, &mut notes);
     GraphReport {
         vertices: n,
         edges: m,
         simple,
         connected,
-        planar,
+        planar: plane.planar,
         biconnected,
         triconnected,
         polyhedral,
@@ -252,16 +180,130 @@ pub fn report(g: &Graph) -> GraphReport {
         separation_pairs: pairs.len(),
         spqr,
         rigid_part_sizes,
-        faces,
+        faces: plane.faces,
         embedding_unique,
         embeddings,
-        kuratowski,
-        kuratowski_arcs,
-        automorphisms,
-        canonical_kind,
-        canonical,
+        kuratowski: plane.kuratowski,
+        kuratowski_arcs: plane.kuratowski_arcs,
+        automorphisms: canon.automorphisms,
+        canonical_kind: canon.kind,
+        canonical: canon.code,
         notes,
     }
+}
+
+/// The SPQR node counts over all blocks' trees, and the node counts of the
+/// R-nodes' skeletons, largest first.
+fn spqr_counts(trees: &[BlockSpqr]) -> (SpqrCounts, Vec<usize>) {
+    let mut spqr = SpqrCounts::default();
+    let mut rigid_part_sizes = Vec::new();
+    for b in trees {
+        let s = b.tree.summary();
+        spqr.blocks += 1;
+        spqr.s_nodes += s.s_nodes;
+        spqr.p_nodes += s.p_nodes;
+        spqr.r_nodes += s.r_nodes;
+        spqr.virtual_edges += s.virtual_edges;
+        for t in &b.tree.nodes {
+            if t.kind == SpqrKind::R {
+                rigid_part_sizes.push(t.skeleton.nodes.len());
+            }
+        }
+    }
+    rigid_part_sizes.sort_unstable_by(|a, b| b.cmp(a));
+    (spqr, rigid_part_sizes)
+}
+
+/// What the planarity test tells the report.
+struct PlaneFacts {
+    planar: bool,
+    /// Faces of the embedding, for a connected planar graph.
+    faces: Option<usize>,
+    /// The Kuratowski graph a non-planar graph contains, when extracted.
+    kuratowski: Option<String>,
+    /// The arcs of that subdivision.
+    kuratowski_arcs: Option<usize>,
+}
+
+/// Planarity, faces and (up to [`KURATOWSKI_ARC_LIMIT`] arcs) the
+/// Kuratowski subgraph of `g`; a skipped extraction is noted.
+fn plane_facts(g: &Graph, connected: bool, notes: &mut Vec<String>) -> PlaneFacts {
+    let mut facts = PlaneFacts {
+        planar: false,
+        faces: None,
+        kuratowski: None,
+        kuratowski_arcs: None,
+    };
+    let embedding = if g.arc_count() <= KURATOWSKI_ARC_LIMIT {
+        match planarity(g) {
+            Planarity::Planar(e) => Some(e),
+            Planarity::NonPlanar(k) => {
+                facts.kuratowski = Some(k.kind.to_string());
+                facts.kuratowski_arcs = Some(k.arcs.len());
+                None
+            }
+        }
+    } else {
+        let e = crate::planarity::planar_embedding(g);
+        if e.is_none() {
+            notes.push(format!(
+                "Kuratowski subgraph not extracted: more than {KURATOWSKI_ARC_LIMIT} arcs"
+            ));
+        }
+        e
+    };
+    if let Some(e) = embedding {
+        facts.planar = true;
+        if connected {
+            facts.faces = Some(e.face_index().1.max(1));
+        }
+    }
+    facts
+}
+
+/// The canonical form the report prints and its kind, with the
+/// automorphism count of a polyhedral graph.
+struct CanonicalFacts {
+    automorphisms: Option<u64>,
+    code: Option<String>,
+    kind: Option<String>,
+}
+
+/// The polyhedral map's canonical code (up to [`MAP_CANON_ARC_LIMIT`] arcs)
+/// or, for any other graph up to [`GRAPH_CANON_NODE_LIMIT`] nodes, the
+/// general canonical form; what is skipped is noted.
+fn canonical_facts(g: &Graph, polyhedral: bool, notes: &mut Vec<String>) -> CanonicalFacts {
+    let mut facts = CanonicalFacts {
+        automorphisms: None,
+        code: None,
+        kind: None,
+    };
+    if polyhedral {
+        if g.arc_count() <= MAP_CANON_ARC_LIMIT {
+            if let Some(c) = polyhedral_canon(g) {
+                facts.automorphisms = Some(u64::try_from(c.automorphisms).unwrap_or(u64::MAX));
+                facts.code = Some(c.code);
+                facts.kind = Some("polyhedral-map".to_string());
+            }
+        } else {
+            notes.push(format!(
+                "canonical form skipped: more than {MAP_CANON_ARC_LIMIT} arcs"
+            ));
+        }
+    } else if g.node_count() <= GRAPH_CANON_NODE_LIMIT {
+        match graph_canonical_form(g, GRAPH_CANON_BUDGET) {
+            Ok(c) => {
+                facts.code = Some(c);
+                facts.kind = Some("graph".to_string());
+            }
+            Err(e) => notes.push(format!("canonical form not computed: {e}")),
+        }
+    } else {
+        notes.push(format!(
+            "canonical form skipped: more than {GRAPH_CANON_NODE_LIMIT} nodes and not polyhedral"
+        ));
+    }
+    facts
 }
 
 fn yes(b: bool) -> &'static str {

@@ -261,9 +261,31 @@ fn reduce_chains(mut chains: Vec<Chain>, label: &mut [u32]) -> Vec<Chain> {
         chains.sort_unstable_by_key(|c| (key(c), c.edges.len()));
         chains.dedup_by(|later, first| key(later) == key(first));
         let (nodes, local) = compact(&chains, label);
-        // incidence lists (CSR) of the chains at each node
+        let mut at = ChainsAt::new(nodes, &local);
+        let mut alive = vec![true; local.len()];
+        at.prune_leaves(&local, &mut alive);
+        let (joined, merged_any) = join_through_degree_two(chains, &local, &at, &mut alive);
+        chains = joined;
+        if chains.len() == before && !merged_any {
+            return chains;
+        }
+    }
+}
+
+/// The chains at each node of a candidate (as [`compact`] numbers them):
+/// incidence lists in one flat array, and the number of live chains there.
+struct ChainsAt {
+    /// The chains at node `x` are `incident[start[x]..start[x + 1]]`.
+    start: Vec<u32>,
+    incident: Vec<u32>,
+    degree: Vec<u32>,
+}
+
+impl ChainsAt {
+    /// The incidences of the chains with ends `local` on `nodes` nodes.
+    fn new(nodes: usize, local: &[(u32, u32)]) -> Self {
         let mut start = vec![0u32; nodes + 1];
-        for &(u, v) in &local {
+        for &(u, v) in local {
             start[u as usize + 1] += 1;
             start[v as usize + 1] += 1;
         }
@@ -278,82 +300,101 @@ fn reduce_chains(mut chains: Vec<Chain>, label: &mut [u32]) -> Vec<Chain> {
                 fill[x as usize] += 1;
             }
         }
-        let mut degree: Vec<u32> = (0..nodes).map(|x| start[x + 1] - start[x]).collect();
-        let mut alive = vec![true; local.len()];
-        // nodes of degree 1 go with their chain, which may leave more such nodes
-        let mut leaves: Vec<u32> = (0..nodes as u32)
-            .filter(|&x| degree[x as usize] == 1)
+        let degree = (0..nodes).map(|x| start[x + 1] - start[x]).collect();
+        ChainsAt {
+            start,
+            incident,
+            degree,
+        }
+    }
+
+    /// The chains at node `x`, live or not.
+    fn of(&self, x: usize) -> &[u32] {
+        &self.incident[self.start[x] as usize..self.start[x + 1] as usize]
+    }
+
+    /// Takes every node of degree 1 away with its chain (`alive` false),
+    /// which may leave more such nodes, and lowers the degrees to match.
+    fn prune_leaves(&mut self, local: &[(u32, u32)], alive: &mut [bool]) {
+        let mut leaves: Vec<u32> = (0..self.degree.len() as u32)
+            .filter(|&x| self.degree[x as usize] == 1)
             .collect();
         while let Some(x) = leaves.pop() {
             let x = x as usize;
-            let range = start[x] as usize..start[x + 1] as usize;
-            let Some(&c) = incident[range].iter().find(|&&c| alive[c as usize]) else {
+            let Some(&c) = self.of(x).iter().find(|&&c| alive[c as usize]) else {
                 continue; // its last chain went from the other side
             };
             alive[c as usize] = false;
             let (u, v) = local[c as usize];
             for y in [u as usize, v as usize] {
-                degree[y] -= 1;
-                if y != x && degree[y] == 1 {
+                self.degree[y] -= 1;
+                if y != x && self.degree[y] == 1 {
                     leaves.push(y as u32);
                 }
             }
         }
-        // chains through nodes of degree 2 join, starting from every other node
-        let mut old: Vec<Option<Chain>> = chains.into_iter().map(Some).collect();
-        let mut joined: Vec<Chain> = Vec::new();
-        let mut merged_any = false;
-        for b in 0..nodes {
-            if degree[b] == 2 || degree[b] == 0 {
+    }
+}
+
+/// The live chains joined through the nodes of degree 2, each run of them
+/// walked from a node of another degree; and whether any two were joined.
+/// What is left untaken lies on cycles of degree-2 nodes: planar components.
+fn join_through_degree_two(
+    chains: Vec<Chain>,
+    local: &[(u32, u32)],
+    at: &ChainsAt,
+    alive: &mut [bool],
+) -> (Vec<Chain>, bool) {
+    let degree = &at.degree;
+    let mut old: Vec<Option<Chain>> = chains.into_iter().map(Some).collect();
+    let mut joined: Vec<Chain> = Vec::new();
+    let mut merged_any = false;
+    for b in 0..degree.len() {
+        if degree[b] == 2 || degree[b] == 0 {
+            continue;
+        }
+        for &c in at.of(b) {
+            let c = c as usize;
+            if !alive[c] {
                 continue;
             }
-            for k in start[b] as usize..start[b + 1] as usize {
-                let c = incident[k] as usize;
-                if !alive[c] {
-                    continue;
-                }
-                alive[c] = false;
-                let mut path = old[c].take().expect("each chain taken once");
-                let (u, v) = local[c];
-                let mut at = if u as usize == b { v } else { u } as usize;
-                let mut came = c;
-                let mut far = if u as usize == b {
-                    path.ends.1
-                } else {
-                    path.ends.0
-                };
-                while degree[at] == 2 {
-                    let range = start[at] as usize..start[at + 1] as usize;
-                    let next = incident[range]
-                        .iter()
-                        .map(|&d| d as usize)
-                        .find(|&d| d != came && alive[d])
-                        .expect("a degree-2 node has a second live chain");
-                    alive[next] = false;
-                    let step = old[next].take().expect("each chain taken once");
-                    let (p, q) = local[next];
-                    let from_p = p as usize == at;
-                    at = if from_p { q } else { p } as usize;
-                    far = if from_p { step.ends.1 } else { step.ends.0 };
-                    path.edges.extend_from_slice(&step.edges);
-                    came = next;
-                    merged_any = true;
-                }
-                let near = if u as usize == b {
-                    path.ends.0
-                } else {
-                    path.ends.1
-                };
-                path.ends = (near, far);
-                joined.push(path);
+            alive[c] = false;
+            let mut path = old[c].take().expect("each chain taken once");
+            let (u, v) = local[c];
+            let mut x = if u as usize == b { v } else { u } as usize;
+            let mut came = c;
+            let mut far = if u as usize == b {
+                path.ends.1
+            } else {
+                path.ends.0
+            };
+            while degree[x] == 2 {
+                let next = at
+                    .of(x)
+                    .iter()
+                    .map(|&d| d as usize)
+                    .find(|&d| d != came && alive[d])
+                    .expect("a degree-2 node has a second live chain");
+                alive[next] = false;
+                let step = old[next].take().expect("each chain taken once");
+                let (p, q) = local[next];
+                let from_p = p as usize == x;
+                x = if from_p { q } else { p } as usize;
+                far = if from_p { step.ends.1 } else { step.ends.0 };
+                path.edges.extend_from_slice(&step.edges);
+                came = next;
+                merged_any = true;
             }
-        }
-        // what is left untaken lies on cycles of degree-2 nodes: planar components
-        chains = joined;
-        if chains.len() == before && !merged_any {
-            return chains;
+            let near = if u as usize == b {
+                path.ends.0
+            } else {
+                path.ends.1
+            };
+            path.ends = (near, far);
+            joined.push(path);
         }
     }
+    (joined, merged_any)
 }
 
 /// The chains' end nodes renumbered `0..k` in order of appearance (`k`
@@ -417,25 +458,13 @@ fn delete_runs(
 /// pair of branch nodes joined at most once, and the joined pairs forming
 /// K5 (all 10 pairs) or K3,3 (3-regular bipartite on 3 + 3 nodes).
 pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
-    let n = g.node_count();
     let (want_branch, want_deg) = match k.kind {
         KuratowskiKind::K5 => (5, 4),
         KuratowskiKind::K33 => (6, 3),
     };
-    let mut used = vec![false; g.arc_count()];
-    let mut inc: Vec<Vec<ArcId>> = vec![Vec::new(); n];
-    for &a in &k.arcs {
-        if a >= g.arc_count() || used[a] {
-            return false;
-        }
-        used[a] = true;
-        let [u, v] = g.arc(a).ends;
-        if u == v {
-            return false;
-        }
-        inc[u].push(a);
-        inc[v].push(a);
-    }
+    let Some(inc) = certificate_incidence(g, &k.arcs) else {
+        return false;
+    };
     let mut branch = Vec::new();
     for (v, list) in inc.iter().enumerate() {
         match list.len() {
@@ -452,6 +481,46 @@ pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
     if sorted_claim != branch {
         return false;
     }
+    let Some((joined, path_count)) = contracted(g, &k.arcs, &inc, &branch) else {
+        return false;
+    };
+    match k.kind {
+        KuratowskiKind::K5 => path_count == 10,
+        KuratowskiKind::K33 => path_count == 9 && is_k33(&joined),
+    }
+}
+
+/// The arcs of `arcs` at each node of `g`, or `None` when one is no arc of
+/// `g`, is listed twice or is a loop.
+fn certificate_incidence(g: &Graph, arcs: &[ArcId]) -> Option<Vec<Vec<ArcId>>> {
+    let mut used = vec![false; g.arc_count()];
+    let mut inc: Vec<Vec<ArcId>> = vec![Vec::new(); g.node_count()];
+    for &a in arcs {
+        if a >= g.arc_count() || used[a] {
+            return None;
+        }
+        used[a] = true;
+        let [u, v] = g.arc(a).ends;
+        if u == v {
+            return None;
+        }
+        inc[u].push(a);
+        inc[v].push(a);
+    }
+    Some(inc)
+}
+
+/// The subdivision made of `arcs` (incidences `inc`) with its paths through
+/// degree-2 nodes contracted: which of the `branch` nodes (at most 6) are
+/// joined, and by how many paths. `None` when the paths are not internally
+/// disjoint, join a branch node to itself or a pair twice, or miss an arc
+/// (a cycle of degree-2 nodes hanging apart).
+fn contracted(
+    g: &Graph,
+    arcs: &[ArcId],
+    inc: &[Vec<ArcId>],
+    branch: &[NodeId],
+) -> Option<([[bool; 6]; 6], usize)> {
     let index_of = |v: NodeId| branch.iter().position(|&b| b == v);
     let mut covered = vec![false; g.arc_count()];
     let mut joined = [[false; 6]; 6];
@@ -466,12 +535,9 @@ pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
             let mut v = g.arc(a).other(b);
             covered[a] = true;
             while index_of(v).is_none() {
-                let next = match inc[v].iter().find(|&&x| x != a) {
-                    Some(&x) => x,
-                    None => return false,
-                };
+                let next = *inc[v].iter().find(|&&x| x != a)?;
                 if covered[next] {
-                    return false;
+                    return None;
                 }
                 covered[next] = true;
                 a = next;
@@ -479,41 +545,39 @@ pub fn verify_kuratowski(g: &Graph, k: &Kuratowski) -> bool {
             }
             let bj = index_of(v).expect("loop ended at a branch node");
             if bj == bi || joined[bi][bj] {
-                return false;
+                return None;
             }
             joined[bi][bj] = true;
             joined[bj][bi] = true;
             path_count += 1;
         }
     }
-    if k.arcs.iter().any(|&a| !covered[a]) {
-        return false; // a cycle of degree-2 nodes hangs apart
+    if arcs.iter().any(|&a| !covered[a]) {
+        return None;
     }
-    match k.kind {
-        KuratowskiKind::K5 => path_count == 10,
-        KuratowskiKind::K33 => {
-            if path_count != 9 {
-                return false;
-            }
-            // 2-colour the contracted graph
-            let mut colour = [u8::MAX; 6];
-            colour[0] = 0;
-            let mut stack = vec![0usize];
-            while let Some(x) = stack.pop() {
-                for y in 0..6 {
-                    if joined[x][y] {
-                        if colour[y] == u8::MAX {
-                            colour[y] = 1 - colour[x];
-                            stack.push(y);
-                        } else if colour[y] == colour[x] {
-                            return false;
-                        }
-                    }
+    Some((joined, path_count))
+}
+
+/// Whether the graph on 6 nodes with adjacency `joined` is bipartite with 3
+/// nodes on each side (given 9 edges, that makes it K3,3).
+fn is_k33(joined: &[[bool; 6]; 6]) -> bool {
+    // 2-colour from node 0
+    let mut colour = [u8::MAX; 6];
+    colour[0] = 0;
+    let mut stack = vec![0usize];
+    while let Some(x) = stack.pop() {
+        for y in 0..6 {
+            if joined[x][y] {
+                if colour[y] == u8::MAX {
+                    colour[y] = 1 - colour[x];
+                    stack.push(y);
+                } else if colour[y] == colour[x] {
+                    return false;
                 }
             }
-            colour.iter().filter(|&&c| c == 0).count() == 3
         }
     }
+    colour.iter().filter(|&&c| c == 0).count() == 3
 }
 
 #[cfg(test)]

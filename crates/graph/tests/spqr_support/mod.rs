@@ -140,7 +140,22 @@ pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
     let k = t.nodes.len();
     assert!(k >= 1, "empty tree");
     assert_eq!(t.edges.len(), k - 1, "a tree has nodes - 1 edges");
-    // Twin bookkeeping.
+    check_twins(t);
+    check_connected(t);
+    check_gluing(g, t);
+    check_node_kinds(t, brute);
+    for te in &t.edges {
+        let (a, b) = (t.nodes[te.nodes[0]].kind, t.nodes[te.nodes[1]].kind);
+        assert!(
+            !(a == b && a != SpqrKind::R),
+            "two adjacent {a:?}-nodes: tree not reduced"
+        );
+    }
+}
+
+/// Every tree edge points at a virtual arc on each side, with its poles as
+/// ends, and every virtual arc is registered in its tree edge.
+fn check_twins(t: &SpqrTree) {
     for (i, te) in t.edges.iter().enumerate() {
         for side in 0..2 {
             let node = &t.nodes[te.nodes[side]];
@@ -173,7 +188,11 @@ pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
         }
     }
     assert_eq!(virtual_count, 2 * t.edges.len());
-    // Tree connectivity.
+}
+
+/// The tree is connected.
+fn check_connected(t: &SpqrTree) {
+    let k = t.nodes.len();
     let mut seen = vec![false; k];
     seen[0] = true;
     let mut stack = vec![0];
@@ -186,7 +205,10 @@ pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
         }
     }
     assert!(seen.iter().all(|&s| s), "tree is not connected");
-    // Gluing gives back the graph, node for node and arc for arc.
+}
+
+/// Gluing the skeletons gives back the graph, node for node and arc for arc.
+fn check_gluing(g: &Graph, t: &SpqrTree) {
     let (glued, labels) = t.rebuild_unlabelled();
     // Every non-isolated node of `g` (all of them for a biconnected graph).
     let touched = (0..g.node_count()).filter(|&v| g.degree(v) > 0).count();
@@ -198,8 +220,12 @@ pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
         used[l[0]] = true;
     }
     assert_eq!(&t.rebuild(), g, "rebuild differs from the input graph");
-    // Node kinds.
-    let single = k == 1;
+}
+
+/// S-nodes are cycles with their arcs in cyclic order, P-nodes bonds, and
+/// R-nodes simple and 3-connected (by brute force up to `brute` nodes).
+fn check_node_kinds(t: &SpqrTree, brute: usize) {
+    let single = t.nodes.len() == 1;
     for (ti, node) in t.nodes.iter().enumerate() {
         let sk = &node.skeleton.graph;
         match node.kind {
@@ -234,13 +260,6 @@ pub fn validate_tree(g: &Graph, t: &SpqrTree, brute: usize) {
                 }
             }
         }
-    }
-    for te in &t.edges {
-        let (a, b) = (t.nodes[te.nodes[0]].kind, t.nodes[te.nodes[1]].kind);
-        assert!(
-            !(a == b && a != SpqrKind::R),
-            "two adjacent {a:?}-nodes: tree not reduced"
-        );
     }
 }
 
