@@ -1,9 +1,10 @@
 //! Exact constructions: new points and planes from old ones.
 
-use crate::number::Int;
+use crate::number::{Int, Rational};
 use crate::plane::Plane;
 use crate::point::Point;
 use crate::predicates::{det3_exact, det3_i128, exact_ints, small_ints, SMALL_DIFF_LIMIT};
+use std::ops::{Add, AddAssign, Mul, Sub};
 
 /// The plane through `a`, `b`, `c`, oriented by the right-hand rule (normal
 /// `(b − a) × (c − a)`); `None` when the points are collinear.
@@ -212,6 +213,82 @@ fn small_fraction(x: f64) -> Option<(i64, i64)> {
     None
 }
 
+/// The point of `plane` that keeps `near`'s coordinates other than `axis`
+/// and solves the plane's equation for coordinate `axis`; `None` when the
+/// normal has no component along `axis`.
+pub fn point_on_plane_along_axis(plane: &Plane, near: &Point, axis: usize) -> Option<Point> {
+    let n = plane.normal().map(|x| Rational::from(x.clone()));
+    if n[axis] == Rational::ZERO {
+        return None;
+    }
+    let c = near.coords();
+    let mut rest = Rational::from(plane.offset().clone());
+    for i in 0..3 {
+        if i != axis {
+            rest -= &n[i] * &c[i];
+        }
+    }
+    let mut out = c.clone();
+    out[axis] = rest / &n[axis];
+    Some(Point::from_rationals(&out))
+}
+
+/// Six times the signed volume and 24 times the first moments (about the
+/// origin) of the region bounded by the closed polygon set `loops` over
+/// `points`, exactly: the sums over a fan of every loop of the tetrahedra on
+/// the origin. The volume is `s / 6`, the centroid `t / (4 s)`.
+pub fn polygon_moments<'a>(
+    points: &[Point],
+    loops: impl Iterator<Item = &'a [usize]>,
+) -> (Rational, [Rational; 3]) {
+    if points.iter().all(Point::is_integral) {
+        let coord = |v: usize| {
+            let h = points[v].homogeneous();
+            [h[0].clone(), h[1].clone(), h[2].clone()]
+        };
+        let (s, t) = fan_moments(loops, coord, || Int::ZERO);
+        return (Rational::from(s), t.map(Rational::from));
+    }
+    fan_moments(loops, |v| points[v].coords(), || Rational::ZERO)
+}
+
+/// The triple product `a · (b × c)`, in any ring.
+fn triple<N>(a: &[N; 3], b: &[N; 3], c: &[N; 3]) -> N
+where
+    N: Add<Output = N> + Sub<Output = N>,
+    for<'x> &'x N: Mul<&'x N, Output = N> + Mul<N, Output = N>,
+{
+    &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
+        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0])
+}
+
+/// [`polygon_moments`] in the number type of `coord` (integers when every
+/// point is integral, rationals otherwise).
+fn fan_moments<'a, N>(
+    loops: impl Iterator<Item = &'a [usize]>,
+    coord: impl Fn(usize) -> [N; 3],
+    zero: impl Fn() -> N,
+) -> (N, [N; 3])
+where
+    N: Add<Output = N> + Sub<Output = N> + AddAssign,
+    for<'x> &'x N: Mul<&'x N, Output = N> + Mul<N, Output = N> + Add<&'x N, Output = N>,
+{
+    let mut s = zero();
+    let mut t = [zero(), zero(), zero()];
+    for l in loops {
+        let a = coord(l[0]);
+        for k in 1..l.len() - 1 {
+            let (b, c) = (coord(l[k]), coord(l[k + 1]));
+            let det = triple(&a, &b, &c);
+            for i in 0..3 {
+                t[i] += &det * (&(&a[i] + &b[i]) + &c[i]);
+            }
+            s += det;
+        }
+    }
+    (s, t)
+}
+
 /// The definition of [`intersect_planes`] (Cramer's rule on full 3×3
 /// determinants), to test the expansion against.
 #[cfg(test)]
@@ -256,6 +333,43 @@ mod tests {
         for p in [&a, &b, &c] {
             assert_eq!(side(&pl, p), Side::On);
         }
+    }
+
+    #[test]
+    fn moments_of_a_unit_cube_and_points_on_planes() {
+        // the unit cube [0, 1]³ in two number types: volume 1, centroid 1/2
+        let faces: [[usize; 4]; 6] = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let corner = |i: usize| [(i & 1) as i64, (i >> 1 & 1) as i64, (i >> 2 & 1) as i64];
+        let ints: Vec<Point> = (0..8)
+            .map(|i| {
+                let c = corner(i);
+                Point::from_ints(c[0], c[1], c[2])
+            })
+            .collect();
+        let mut halves = ints.clone();
+        halves.push(Point::from_homogeneous(1.into(), 1.into(), 1.into(), 2.into()).unwrap());
+        for pts in [&ints, &halves] {
+            let (s, t) = polygon_moments(pts, faces.iter().map(|f| f.as_slice()));
+            assert_eq!(s, Rational::from(6));
+            let half = Rational::from_parts(1.into(), 2u8.into());
+            assert_eq!(
+                t.map(|m| m / (&s * Rational::from(4))),
+                [0, 1, 2].map(|_| half.clone())
+            );
+        }
+        let pl = Plane::new(1.into(), 2.into(), 4.into(), 8.into()).unwrap();
+        let p = point_on_plane_along_axis(&pl, &Point::from_ints(1, 1, 100), 2).unwrap();
+        assert_eq!(p.to_string(), "(1, 1, 5/4)");
+        assert_eq!(side(&pl, &p), Side::On);
+        let vertical = Plane::new(1.into(), 0.into(), 0.into(), 3.into()).unwrap();
+        assert!(point_on_plane_along_axis(&vertical, &p, 2).is_none());
     }
 
     #[test]

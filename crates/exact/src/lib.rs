@@ -15,16 +15,22 @@
 //!
 //! See `docs/exact.md` at the workspace root for the bit budget.
 
+pub mod affine;
 pub mod construct;
 pub mod decimal;
 pub mod number;
 pub mod plane;
 pub mod point;
 pub mod predicates;
+pub mod vector;
 
+pub use affine::{AffineMap, IntegerAffine};
 pub use construct::{intersect_planes, plane_through};
 pub use decimal::{CoordinateReader, Grid, SnapReport};
 pub use number::{Int, Rational};
 pub use plane::Plane;
 pub use point::Point;
-pub use predicates::{orient2d_in_plane, orient3d, side, Side, Sign};
+pub use predicates::volume::VolumeFrame;
+pub use predicates::{
+    det3_sign, edge_convexity, orient2d_in_plane, orient3d, polygon_orientation, side, Side, Sign,
+};

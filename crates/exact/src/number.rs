@@ -43,6 +43,48 @@ pub fn to_f64(v: &Int) -> f64 {
     v.to_f64().value()
 }
 
+/// `log2 |v|` (`−∞` for 0), to about `1e-15` relative, for any size of `v`
+/// (no overflow: only the top 60 bits are converted).
+pub fn log2_abs(v: &Int) -> f64 {
+    let u = v.unsigned_abs();
+    let b = u.bit_len();
+    if b == 0 {
+        return f64::NEG_INFINITY;
+    }
+    let shift = b.saturating_sub(60);
+    let top: UBig = u >> shift;
+    top.to_f64().value().log2() + shift as f64
+}
+
+/// `⌊a / b⌋` (`b ≠ 0`), rounding towards `−∞` whatever the signs.
+pub fn floor_div(a: &Int, b: &Int) -> Int {
+    let q = a / b;
+    if !(a % b).is_zero() && ((*a < Int::ZERO) != (*b < Int::ZERO)) {
+        q - Int::ONE
+    } else {
+        q
+    }
+}
+
+/// `x / (den · 2^g)` rounded to the nearest integer, halves upwards
+/// (`⌊x / (den · 2^g) + 1/2⌋`), for `den > 0` and any integer `g`.
+pub fn round_div_pow2(x: &Int, den: &Int, g: i64) -> Int {
+    let (num, d) = if g >= 0 {
+        (x.clone(), den << g as usize)
+    } else {
+        (x << (-g) as usize, den.clone())
+    };
+    // floor((2 num + d) / (2 d))
+    let n2: Int = (num << 1) + &d;
+    let d2: Int = d << 1;
+    floor_div(&n2, &d2)
+}
+
+/// `num / den` rounded to `f64` (`den ≠ 0`), also when both are beyond `f64` range.
+pub fn ratio_to_f64(num: &Int, den: &Int) -> f64 {
+    rational_to_f64(&(Rational::from(num.clone()) / Rational::from(den.clone())))
+}
+
 /// Nearest `f64` to a rational.
 pub fn rational_to_f64(r: &Rational) -> f64 {
     r.to_f64().value()
@@ -90,6 +132,27 @@ mod tests {
         assert_eq!(gcd_all(&[Int::ZERO]), UBig::ZERO);
         assert_eq!(bits(&Int::from(-255)), 8);
         assert_eq!(bits(&Int::ZERO), 0);
+    }
+
+    #[test]
+    fn divisions_round_as_documented() {
+        let i = Int::from;
+        assert_eq!(floor_div(&i(7), &i(2)), i(3));
+        assert_eq!(floor_div(&i(-7), &i(2)), i(-4));
+        assert_eq!(floor_div(&i(7), &i(-2)), i(-4));
+        assert_eq!(floor_div(&i(-6), &i(2)), i(-3));
+        // 10 / (3 · 2) = 1.67 → 2; −10 / 6 → −2; 5 / (2 · 2^-1) = 5; 3 / 2 = 1.5 → 2
+        assert_eq!(round_div_pow2(&i(10), &i(3), 1), i(2));
+        assert_eq!(round_div_pow2(&i(-10), &i(3), 1), i(-2));
+        assert_eq!(round_div_pow2(&i(5), &i(2), -1), i(5));
+        assert_eq!(round_div_pow2(&i(3), &i(2), 0), i(2));
+        assert_eq!(round_div_pow2(&i(-3), &i(2), 0), i(-1));
+        assert_eq!(ratio_to_f64(&i(1), &i(4)), 0.25);
+        let huge = Int::from(3u8).pow(1000);
+        assert_eq!(ratio_to_f64(&huge, &(&huge * i(-2))), -0.5);
+        assert_eq!(log2_abs(&Int::ZERO), f64::NEG_INFINITY);
+        assert_eq!(log2_abs(&i(-1024)), 10.0);
+        assert!((log2_abs(&huge) - 1000.0 * 3f64.log2()).abs() < 1e-12);
     }
 
     #[test]

@@ -181,6 +181,42 @@ impl Plane {
         (b * z - c * y).is_zero() && (c * x - a * z).is_zero() && (a * y - b * x).is_zero()
     }
 
+    /// The coordinate axis along which the normal is largest in magnitude
+    /// (the first such): projecting along it keeps polygons in the plane
+    /// non-degenerate.
+    pub fn dominant_axis(&self) -> usize {
+        let [a, b, c] = self.normal().map(crate::number::abs);
+        if a >= b && a >= c {
+            0
+        } else if b >= c {
+            1
+        } else {
+            2
+        }
+    }
+
+    /// The cross product of the two planes' normals: the direction of their
+    /// common line (zero when they are parallel).
+    pub fn normal_cross(&self, other: &Plane) -> [Int; 3] {
+        let [a, b, c, _] = &self.c;
+        let [x, y, z, _] = &other.c;
+        [b * z - c * y, c * x - a * z, a * y - b * x]
+    }
+
+    /// The signed squared cosine of the angle between the two normals,
+    /// `(n·m) |n·m| / (|n|² |m|²)`: exact, and kept by every isometry.
+    pub fn signed_cos2(&self, other: &Plane) -> Rational {
+        let (n0, n1) = (self.normal(), other.normal());
+        let dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+        let norm = |n: [&Int; 3]| n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+        let cos2 = Rational::from_parts_signed(&dot * &dot, norm(n0) * norm(n1));
+        if dot < Int::ZERO {
+            -cos2
+        } else {
+            cos2
+        }
+    }
+
     /// True when the plane passes through the origin (it then has no dual point).
     pub fn through_origin(&self) -> bool {
         self.c[3].is_zero()
@@ -323,6 +359,26 @@ mod tests {
         assert_eq!(p.dual_point().unwrap().to_string(), "(1/2, 0, 0)");
         assert_eq!(Plane::from_dual_point(&p.dual_point().unwrap()).unwrap(), p);
         assert!((p.distance_from_origin() - 2.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn axes_lines_and_angles() {
+        let i = |v: i64| Int::from(v);
+        let p = Plane::new(i(1), i(-5), i(2), i(3)).unwrap();
+        let q = Plane::new(i(0), i(0), i(1), i(0)).unwrap();
+        assert_eq!(p.dominant_axis(), 1);
+        assert_eq!(q.dominant_axis(), 2);
+        assert_eq!(
+            Plane::new(i(2), i(-2), i(1), i(0)).unwrap().dominant_axis(),
+            0
+        );
+        let dir = p.normal_cross(&q);
+        assert_eq!(dir, [i(-5), i(-1), i(0)]);
+        assert!(p.normal_cross(&p.flipped()).iter().all(Int::is_zero));
+        // cos² = (n·m)² / (|n|² |m|²) = 4 / 30, negative for the flipped plane
+        let c = p.signed_cos2(&q);
+        assert_eq!(c, Rational::from_parts(2.into(), 15u8.into()));
+        assert_eq!(p.signed_cos2(&q.flipped()), -c);
     }
 
     #[test]

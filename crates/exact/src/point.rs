@@ -178,6 +178,38 @@ impl Point {
         Point::from_rationals(&[&c[0] + &d[0], &c[1] + &d[1], &c[2] + &d[2]])
     }
 
+    /// The exact difference `self − base`, rounded to `f64` once per
+    /// coordinate (accurate to the last bit however small the difference is
+    /// relative to the coordinates).
+    pub fn difference_f64(&self, base: &Point) -> [f64; 3] {
+        let (a, b) = (self.coords(), base.coords());
+        [0, 1, 2].map(|i| rational_to_f64(&(&a[i] - &b[i])))
+    }
+
+    /// `self + off` exactly, each `f64` of `off` read as its exact dyadic
+    /// rational (finite values only).
+    pub fn offset_by_f64(&self, off: [f64; 3]) -> Point {
+        let b = self.coords();
+        let c: [Rational; 3] = [0, 1, 2].map(|i| &b[i] + crate::number::rational_from_f64(off[i]));
+        Point::from_rationals(&c)
+    }
+
+    /// The exact squared distance to `other`.
+    pub fn squared_distance(&self, other: &Point) -> Rational {
+        let (p, q) = (&self.h, &other.h);
+        // the difference scaled by the positive factor w_p·w_q
+        let d: [Int; 3] = [0, 1, 2].map(|i| &q[i] * &p[3] - &p[i] * &q[3]);
+        let ww = &p[3] * &q[3];
+        Rational::from_parts_signed(crate::vector::norm2(&d), &ww * &ww)
+    }
+
+    /// `e` when the point is dyadic, `w = 2^e`; `None` otherwise.
+    pub fn dyadic_exponent(&self) -> Option<usize> {
+        use dashu_int::ops::{PowerOfTwo, UnsignedAbs};
+        let w = self.h[3].clone().unsigned_abs();
+        w.is_power_of_two().then(|| w.trailing_zeros().unwrap_or(0))
+    }
+
     /// The image under the affine map `x ↦ m·x + t` (rational matrix, row major).
     pub fn transformed(&self, m: &[[Rational; 3]; 3], t: &[Rational; 3]) -> Point {
         let c = self.coords();
@@ -236,6 +268,26 @@ mod tests {
         assert_eq!(q.homogeneous(), &[2, -4, 0, 3].map(Int::from));
         assert_eq!(q.small_homogeneous(), Some([2, -4, 0, 3]));
         assert!(Point::from_i128([1, 2, 3, 0]).is_none());
+    }
+
+    #[test]
+    fn differences_distances_and_dyadic_points() {
+        let r = |s: &str| parse_rational(s).unwrap();
+        let p = Point::from_rationals(&[r("1/2"), r("-7/4"), r("5")]);
+        let q = Point::from_ints(1, 1, 1);
+        assert_eq!(p.difference_f64(&q), [-0.5, -2.75, 4.0]);
+        assert_eq!(q.offset_by_f64([-0.5, -2.75, 4.0]), p);
+        assert_eq!(p.squared_distance(&q), r("1/4") + r("121/16") + r("16"));
+        assert_eq!(p.dyadic_exponent(), Some(2));
+        assert_eq!(q.dyadic_exponent(), Some(0));
+        assert_eq!(
+            Point::from_rationals(&[r("1/3"), r("0"), r("0")]).dyadic_exponent(),
+            None
+        );
+        // a difference far below the coordinates' resolution survives
+        let big = Point::from_rationals(&[r("1000000000000000000000"), r("0"), r("0")]);
+        let near = big.translated(&[r("1/1024"), r("0"), r("0")]);
+        assert_eq!(near.difference_f64(&big), [1.0 / 1024.0, 0.0, 0.0]);
     }
 
     #[test]

@@ -9,9 +9,11 @@
 //! the polynomial is evaluated again in exact integer arithmetic. No answer
 //! depends on a tolerance.
 
-use crate::number::Int;
+use crate::number::{Int, Rational};
 use crate::plane::Plane;
 use crate::point::Point;
+
+pub mod volume;
 
 /// The sign of an exact quantity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -34,6 +36,11 @@ impl Sign {
         } else {
             Sign::Negative
         }
+    }
+
+    /// The sign of an exact rational.
+    pub fn of_rational(v: &Rational) -> Sign {
+        Sign::of(v.numerator())
     }
 
     /// The opposite sign.
@@ -81,7 +88,8 @@ pub(crate) fn exact_ints<const N: usize>(approx: &[f64; N]) -> Option<[i64; N]> 
     small_ints(approx, EXACT_F64_LIMIT)
 }
 
-fn sign_i128(v: i128) -> Sign {
+/// The sign of a machine integer.
+pub(crate) fn sign_i128(v: i128) -> Sign {
     match v.cmp(&0) {
         std::cmp::Ordering::Less => Sign::Negative,
         std::cmp::Ordering::Equal => Sign::Zero,
@@ -226,6 +234,98 @@ pub fn orient2d_in_plane(a: &Point, b: &Point, c: &Point, axis: usize) -> Sign {
     Sign::of(&det3_exact(&rows))
 }
 
+/// The sign of `det(p, q, r) = p · (q × r)` for the points taken as vectors
+/// from the origin: `Positive` when `r` lies above the plane through the
+/// origin, `p` and `q` (right-hand rule), as [`orient3d`] with the origin as
+/// its first point.
+pub fn det3_sign(p: &Point, q: &Point, r: &Point) -> Sign {
+    // the homogeneous xyz are the coordinates times w > 0: same sign
+    let rows = [p, q, r].map(|a| {
+        let h = a.homogeneous_approx();
+        [h[0], h[1], h[2]]
+    });
+    let value = det3(&rows);
+    let perm = perm3(&rows.map(|r| r.map(f64::abs)));
+    if let Some(s) = filtered(value, 16.0 * U * perm) {
+        return s;
+    }
+    // exact in i128 when every entry is below 2^40 (|det| ≤ 6·2^120)
+    let small = [p, q, r].map(|a| small_ints(a.homogeneous_approx(), SMALL_DET3_LIMIT));
+    if let [Some(x), Some(y), Some(z)] = small {
+        let m = [x, y, z].map(|h| [h[0] as i128, h[1] as i128, h[2] as i128]);
+        return sign_i128(det3_i128(&m));
+    }
+    let m = [p, q, r].map(|a| {
+        let h = a.homogeneous();
+        [h[0].clone(), h[1].clone(), h[2].clone()]
+    });
+    Sign::of(&det3_exact(&m))
+}
+
+/// The sign of `n · d` for the plane's normal `n` and a direction `d`:
+/// `Positive` when `d` points out of the plane's material side (towards
+/// where [`side`] answers `Above`).
+pub fn normal_dot_sign(plane: &Plane, d: &[Int; 3]) -> Sign {
+    let n = plane.normal();
+    Sign::of(&(n[0] * &d[0] + n[1] * &d[1] + n[2] * &d[2]))
+}
+
+/// Whether the edge `from → to` between the faces with planes `first` and
+/// `second` is convex (`Positive`), reflex (`Negative`) or flat (`Zero`),
+/// where `first` is the face whose boundary runs `from → to` (outer loops
+/// counter-clockwise seen from outside): the sign of
+/// `(n_first × n_second) · (to − from)`.
+pub fn edge_convexity(first: &Plane, second: &Plane, from: &Point, to: &Point) -> Sign {
+    let (n0, n1) = (first.normal(), second.normal());
+    let p = from.homogeneous();
+    let q = to.homogeneous();
+    // the direction scaled by the positive factor w_p·w_q
+    let d: [Int; 3] = [0, 1, 2].map(|i| &q[i] * &p[3] - &p[i] * &q[3]);
+    let cross = [
+        n0[1] * n1[2] - n0[2] * n1[1],
+        n0[2] * n1[0] - n0[0] * n1[2],
+        n0[0] * n1[1] - n0[1] * n1[0],
+    ];
+    Sign::of(&(&cross[0] * &d[0] + &cross[1] * &d[1] + &cross[2] * &d[2]))
+}
+
+/// Orientation of the planar polygon `points[l[0]], points[l[1]], …` seen
+/// from the side `plane`'s normal points to: `Positive` for
+/// counter-clockwise, `Negative` for clockwise, `Zero` for zero signed area
+/// (the polygon is projected along the plane's [`Plane::dominant_axis`],
+/// which keeps the sign of its area).
+pub fn polygon_orientation(points: &[Point], l: &[usize], plane: &Plane) -> Sign {
+    let axis = plane.dominant_axis();
+    let along = Sign::of(plane.normal()[axis]);
+    let s = if l.len() == 3 {
+        orient2d_in_plane(&points[l[0]], &points[l[1]], &points[l[2]], axis)
+    } else {
+        let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+        if l.iter().all(|&v| points[v].is_integral()) {
+            let mut sum = Int::ZERO;
+            for k in 0..l.len() {
+                let p = points[l[k]].homogeneous();
+                let q = points[l[(k + 1) % l.len()]].homogeneous();
+                sum += &p[i] * &q[j] - &q[i] * &p[j];
+            }
+            Sign::of(&sum)
+        } else {
+            let mut sum = Rational::ZERO;
+            for k in 0..l.len() {
+                let p = points[l[k]].coords();
+                let q = points[l[(k + 1) % l.len()]].coords();
+                sum += &p[i] * &q[j] - &q[i] * &p[j];
+            }
+            Sign::of_rational(&sum)
+        }
+    };
+    match along {
+        Sign::Positive => s,
+        Sign::Negative => s.flip(),
+        Sign::Zero => Sign::Zero,
+    }
+}
+
 /// Entries below this (`2^40`) keep a 3×3 determinant within `i128`.
 pub(crate) const SMALL_DET3_LIMIT: f64 = 1_099_511_627_776.0;
 
@@ -328,6 +428,60 @@ mod tests {
             orient2d_in_plane(&o, &p(0, 0, 1), &p(1, 0, 0), 1),
             Sign::Positive
         );
+    }
+
+    #[test]
+    fn polygon_and_edge_signs() {
+        let pts = [p(0, 0, 0), p(4, 0, 0), p(4, 4, 0), p(2, 1, 0), p(0, 4, 0)];
+        let up = Plane::new(0.into(), 0.into(), 1.into(), 0.into()).unwrap();
+        // a non-convex pentagon, counter-clockwise seen from +z
+        let l = [0, 1, 2, 3, 4];
+        assert_eq!(polygon_orientation(&pts, &l, &up), Sign::Positive);
+        assert_eq!(polygon_orientation(&pts, &l, &up.flipped()), Sign::Negative);
+        let rev = [4, 3, 2, 1, 0];
+        assert_eq!(polygon_orientation(&pts, &rev, &up), Sign::Negative);
+        assert_eq!(polygon_orientation(&pts, &[0, 1, 2], &up), Sign::Positive);
+        let halves: Vec<Point> = pts
+            .iter()
+            .map(|q| {
+                let h = q.homogeneous();
+                Point::from_homogeneous(h[0].clone(), h[1].clone(), h[2].clone(), 2.into()).unwrap()
+            })
+            .collect();
+        assert_eq!(polygon_orientation(&halves, &l, &up), Sign::Positive);
+        // the edge x = y = 0 of the unit cube's faces y = 0 (normal −y) and
+        // x = 0 (normal −x): convex; the face y = 0 runs it downwards (−z)
+        let y0 = Plane::new(0.into(), (-1).into(), 0.into(), 0.into()).unwrap();
+        let x0 = Plane::new((-1).into(), 0.into(), 0.into(), 0.into()).unwrap();
+        let (a, b) = (p(0, 0, 0), p(0, 0, 1));
+        assert_eq!(edge_convexity(&y0, &x0, &b, &a), Sign::Positive);
+        // the same two planes meeting with y = 0 running upwards: the inner
+        // corner of an L, reflex
+        assert_eq!(edge_convexity(&y0, &x0, &a, &b), Sign::Negative);
+        assert_eq!(edge_convexity(&y0, &y0, &a, &b), Sign::Zero);
+        let d = [1, -2, 0].map(Int::from);
+        assert_eq!(normal_dot_sign(&y0, &d), Sign::Positive);
+        assert_eq!(normal_dot_sign(&x0, &d), Sign::Negative);
+        assert_eq!(normal_dot_sign(&up, &d), Sign::Zero);
+    }
+
+    fn point() -> impl proptest::strategy::Strategy<Value = Point> {
+        use proptest::prelude::*;
+        // small, rational, and beyond 2^53 (the three paths of the predicates)
+        (proptest::array::uniform3(-1000i64..1000), 1i64..7, 0u32..3).prop_map(|(c, w, big)| {
+            let s = Int::from(3u8).pow(40 * big as usize);
+            let h = c.map(|x| Int::from(x) * &s);
+            Point::from_homogeneous(h[0].clone(), h[1].clone(), h[2].clone(), w.into()).unwrap()
+        })
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn direction_orientation_is_orient3d_from_the_origin(a in point(), b in point(), c in point()) {
+            let o = p(0, 0, 0);
+            proptest::prop_assert_eq!(det3_sign(&a, &b, &c), orient3d(&o, &a, &b, &c));
+            proptest::prop_assert_eq!(det3_sign(&a, &a, &c), Sign::Zero);
+        }
     }
 
     #[test]
