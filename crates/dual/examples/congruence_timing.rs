@@ -10,7 +10,7 @@ use std::time::Instant;
 use steinitz_dual::congruence::{congruence, symmetry_count};
 use steinitz_exact::number::parse_rational;
 use steinitz_exact::Point;
-use steinitz_solid::motion::Motion;
+use steinitz_solid::motion::{ApplyToSolid, Motion};
 use steinitz_solid::{build_solid, BuildOptions, Face, Solid, Soup};
 
 fn build(raw: &steinitz_io::RawMesh) -> Result<Solid, String> {

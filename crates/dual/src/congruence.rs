@@ -870,6 +870,7 @@ fn image_position(base: usize, k: usize, deg: usize, mirror: bool) -> usize {
 mod tests {
     use super::*;
     use steinitz_exact::number::parse_rational;
+    use steinitz_solid::motion::ApplyToSolid;
     use steinitz_solid::primitives::cuboid;
 
     fn q(s: &str) -> Rational {

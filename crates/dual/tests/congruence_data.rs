@@ -11,7 +11,7 @@ use steinitz_exact::number::parse_rational;
 use steinitz_exact::{Point, Rational};
 use steinitz_graph::canonical::polyhedral_isomorphic;
 use steinitz_graph::Graph;
-use steinitz_solid::motion::Motion;
+use steinitz_solid::motion::{ApplyToSolid, Motion};
 use steinitz_solid::{build_solid, BuildOptions, Face, Solid, Soup};
 
 fn data_dir() -> PathBuf {

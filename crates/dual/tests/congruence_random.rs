@@ -6,7 +6,7 @@ use proptest::prelude::*;
 use steinitz_dual::canonical::canonical_form;
 use steinitz_dual::congruence::{combinatorially_equivalent, congruence, symmetry_count};
 use steinitz_exact::{Int, Rational};
-use steinitz_solid::motion::Motion;
+use steinitz_solid::motion::{ApplyToSolid, Motion};
 use steinitz_solid::primitives::{cuboid, frustum, prism, pyramid, tetrahedron};
 use steinitz_solid::Solid;
 

@@ -213,6 +213,15 @@ fn small_fraction(x: f64) -> Option<(i64, i64)> {
     None
 }
 
+/// The plane with normal `n` through `p` (`n · x = n · p`); `None` when `n`
+/// is zero.
+pub fn plane_with_normal_through(n: &[Int; 3], p: &Point) -> Option<Plane> {
+    let nr = n.clone().map(Rational::from);
+    let c = p.coords();
+    let d = &nr[0] * &c[0] + &nr[1] * &c[1] + &nr[2] * &c[2];
+    Plane::from_rationals(&nr, &d)
+}
+
 /// The point of `plane` that keeps `near`'s coordinates other than `axis`
 /// and solves the plane's equation for coordinate `axis`; `None` when the
 /// normal has no component along `axis`.
@@ -368,6 +377,9 @@ mod tests {
         let p = point_on_plane_along_axis(&pl, &Point::from_ints(1, 1, 100), 2).unwrap();
         assert_eq!(p.to_string(), "(1, 1, 5/4)");
         assert_eq!(side(&pl, &p), Side::On);
+        let through = plane_with_normal_through(&[2, 4, 8].map(Int::from), &p).unwrap();
+        assert_eq!(through, pl);
+        assert!(plane_with_normal_through(&[0, 0, 0].map(Int::from), &p).is_none());
         let vertical = Plane::new(1.into(), 0.into(), 0.into(), 3.into()).unwrap();
         assert!(point_on_plane_along_axis(&vertical, &p, 2).is_none());
     }

@@ -6,7 +6,7 @@ use steinitz_dual::asdr::identical;
 use steinitz_dual::Sdr;
 use steinitz_exact::{Int, Rational};
 use steinitz_solid::measure::volume;
-use steinitz_solid::motion::Motion;
+use steinitz_solid::motion::{ApplyToSolid, Motion};
 use steinitz_solid::{primitives, Solid};
 
 fn q(n: i64, d: i64) -> Rational {

@@ -1,5 +1,6 @@
 //! Exact point-in-solid tests by ray parity.
 
+use steinitz_exact::predicates::normal_dot_sign;
 use steinitz_exact::{orient3d, plane_through, side, Int, Point, Side, Sign};
 
 /// Deterministic ray directions; the next one is tried whenever a ray meets
@@ -55,9 +56,7 @@ pub fn ray_parity(
                 continue;
             };
             let sp = side(&plane, probe);
-            let n = plane.normal();
-            let nd = n[0] * Int::from(d[0]) + n[1] * Int::from(d[1]) + n[2] * Int::from(d[2]);
-            let sd = Sign::of(&nd);
+            let sd = normal_dot_sign(&plane, &d.map(Int::from));
             if sp == Side::On || sd == Sign::Zero {
                 continue 'attempt;
             }

@@ -1,8 +1,8 @@
 //! Exact measures of solids: volume, centroid, bounding box; area for display.
 
 use crate::solid::Solid;
-use std::ops::{Add, AddAssign, Mul, Sub};
-use steinitz_exact::{orient2d_in_plane, Int, Plane, Point, Rational, Sign};
+use steinitz_exact::construct::polygon_moments;
+use steinitz_exact::{Point, Rational};
 
 /// The measures of a solid.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,109 +19,14 @@ pub struct Measures {
     pub bbox_max: [Rational; 3],
 }
 
-/// The coordinate axis along which `plane`'s normal is largest (projecting
-/// along it keeps the face's polygons non-degenerate).
-pub fn dominant_axis(plane: &Plane) -> usize {
-    let [a, b, c] = plane.normal().map(steinitz_exact::number::abs);
-    if a >= b && a >= c {
-        0
-    } else if b >= c {
-        1
-    } else {
-        2
-    }
-}
-
-/// Exact orientation of a planar loop seen from the side `plane`'s normal
-/// points to: `Positive` for counter-clockwise, `Negative` for clockwise,
-/// `Zero` for zero area.
-pub fn loop_orientation(vertices: &[Point], l: &[usize], plane: &Plane) -> Sign {
-    let axis = dominant_axis(plane);
-    let along = Sign::of(plane.normal()[axis]);
-    let s = if l.len() == 3 {
-        orient2d_in_plane(&vertices[l[0]], &vertices[l[1]], &vertices[l[2]], axis)
-    } else {
-        let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
-        if l.iter().all(|&v| vertices[v].is_integral()) {
-            let mut sum = Int::ZERO;
-            for k in 0..l.len() {
-                let p = vertices[l[k]].homogeneous();
-                let q = vertices[l[(k + 1) % l.len()]].homogeneous();
-                sum += &p[i] * &q[j] - &q[i] * &p[j];
-            }
-            Sign::of(&sum)
-        } else {
-            let mut sum = Rational::ZERO;
-            for k in 0..l.len() {
-                let p = vertices[l[k]].coords();
-                let q = vertices[l[(k + 1) % l.len()]].coords();
-                sum += &p[i] * &q[j] - &q[i] * &p[j];
-            }
-            Sign::of(&sum.numerator().clone())
-        }
-    };
-    match along {
-        Sign::Positive => s,
-        Sign::Negative => s.flip(),
-        Sign::Zero => Sign::Zero,
-    }
-}
-
-/// The triple product `a · (b × c)`: six times the signed volume of the
-/// tetrahedron (origin, a, b, c).
-fn triple<N>(a: &[N; 3], b: &[N; 3], c: &[N; 3]) -> N
-where
-    N: Add<Output = N> + Sub<Output = N>,
-    for<'x> &'x N: Mul<&'x N, Output = N> + Mul<N, Output = N>,
-{
-    &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0])
-}
-
-/// Six times the signed volume and 24 times the first moments of the
-/// tetrahedra (origin, a, b, c) over a fan of every loop, in the number type
-/// of `coord` (integers when every point is integral, rationals otherwise).
-fn fan_moments<'a, N>(
-    loops: impl Iterator<Item = &'a Vec<usize>>,
-    coord: impl Fn(usize) -> [N; 3],
-    zero: impl Fn() -> N,
-) -> (N, [N; 3])
-where
-    N: Add<Output = N> + Sub<Output = N> + AddAssign,
-    for<'x> &'x N: Mul<&'x N, Output = N> + Mul<N, Output = N> + Add<&'x N, Output = N>,
-{
-    let mut s = zero();
-    let mut t = [zero(), zero(), zero()];
-    for l in loops {
-        let a = coord(l[0]);
-        for k in 1..l.len() - 1 {
-            let (b, c) = (coord(l[k]), coord(l[k + 1]));
-            let det = triple(&a, &b, &c);
-            for i in 0..3 {
-                t[i] += &det * (&(&a[i] + &b[i]) + &c[i]);
-            }
-            s += det;
-        }
-    }
-    (s, t)
-}
-
-/// [`fan_moments`] of the given faces, exactly, as rationals.
+/// Six times the volume and 24 times the first moments of the given faces
+/// ([`polygon_moments`]), exactly.
 fn moments<'a>(
     solid: &'a Solid,
     faces: impl Iterator<Item = &'a crate::solid::Face>,
 ) -> (Rational, [Rational; 3]) {
-    let vs = solid.vertices();
-    let loops = faces.flat_map(|f| f.loops.iter());
-    if vs.iter().all(Point::is_integral) {
-        let coord = |v: usize| {
-            let h = vs[v].homogeneous();
-            [h[0].clone(), h[1].clone(), h[2].clone()]
-        };
-        let (s, t) = fan_moments(loops, coord, || Int::ZERO);
-        return (Rational::from(s), t.map(Rational::from));
-    }
-    fan_moments(loops, |v| vs[v].coords(), || Rational::ZERO)
+    let loops = faces.flat_map(|f| f.loops.iter().map(Vec::as_slice));
+    polygon_moments(solid.vertices(), loops)
 }
 
 /// The exact signed volume of each shell (negative for cavities).

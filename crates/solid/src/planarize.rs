@@ -14,6 +14,7 @@
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
+use steinitz_exact::construct::{plane_with_normal_through, point_on_plane_along_axis};
 use steinitz_exact::number::rational_from_f64;
 use steinitz_exact::{intersect_planes, plane_through, Int, Plane, Point, Rational};
 
@@ -199,28 +200,12 @@ fn place_vertex(near: &Point, planes: &[&Plane]) -> Option<Point> {
         1 => {
             // keep the two coordinates across the dominant normal axis, solve the third
             let pl = planes[0];
-            let k = crate::measure::dominant_axis(pl);
-            let c = near.coords();
-            let n = pl.normal().map(|x| Rational::from(x.clone()));
-            let mut rest = Rational::from(pl.offset().clone());
-            for i in 0..3 {
-                if i != k {
-                    rest -= &n[i] * &c[i];
-                }
-            }
-            let mut out = c.clone();
-            out[k] = rest / &n[k];
-            Some(Point::from_rationals(&out))
+            point_on_plane_along_axis(pl, near, pl.dominant_axis())
         }
         2 => {
             // keep the coordinate along the line's dominant direction, solve the other two
             let (p, q) = (planes[0], planes[1]);
-            let [a, b] = [p.normal(), q.normal()];
-            let dir = [
-                a[1] * b[2] - a[2] * b[1],
-                a[2] * b[0] - a[0] * b[2],
-                a[0] * b[1] - a[1] * b[0],
-            ];
+            let dir = p.normal_cross(q);
             if dir.iter().all(|x| x.is_zero()) {
                 return None;
             }
@@ -264,18 +249,10 @@ fn place_plane(
     };
     match through.len() {
         0 => {
-            let d = int_normal[0].clone() * grid_rational(c[0])
-                + int_normal[1].clone() * grid_rational(c[1])
-                + int_normal[2].clone() * grid_rational(c[2]);
-            let nr = int_normal.map(Rational::from);
-            Plane::from_rationals(&nr, &d).map(oriented)
+            let centre = Point::from_rationals(&c.map(grid_rational));
+            plane_with_normal_through(&int_normal, &centre).map(oriented)
         }
-        1 => {
-            let p = through[0].coords();
-            let nr = int_normal.map(Rational::from);
-            let d = &nr[0] * &p[0] + &nr[1] * &p[1] + &nr[2] * &p[2];
-            Plane::from_rationals(&nr, &d).map(oriented)
-        }
+        1 => plane_with_normal_through(&int_normal, through[0]).map(oriented),
         2 => {
             // through the two points and the face's float vertex farthest from their line
             let (a, b) = (through[0].to_f64(), through[1].to_f64());

@@ -4,6 +4,7 @@ use crate::build::order_by_keys;
 use crate::error::SolidError;
 use rayon::prelude::*;
 use steinitz_base::parallel::PAR_MIN;
+use steinitz_base::DisjointSets;
 use steinitz_exact::{Plane, Point};
 
 /// Index of a vertex in [`Solid::vertices`].
@@ -326,7 +327,7 @@ impl Solid {
                 }
             }
             for (i, l) in face.loops.iter().enumerate() {
-                let s = crate::measure::loop_orientation(&self.vertices, l, &face.plane);
+                let s = steinitz_exact::polygon_orientation(&self.vertices, l, &face.plane);
                 let want = if i == 0 {
                     steinitz_exact::Sign::Positive
                 } else {
@@ -419,25 +420,15 @@ impl VertexWalk<'_> {
 }
 
 fn compute_shells(nv: usize, faces: &[Face], edges: &[Edge]) -> Result<Vec<Shell>, SolidError> {
-    let mut parent: Vec<usize> = (0..faces.len()).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
+    let mut sets = DisjointSets::<usize>::new(faces.len());
     for e in edges {
-        let (a, b) = (find(&mut parent, e.faces[0]), find(&mut parent, e.faces[1]));
-        if a != b {
-            parent[a.max(b)] = a.min(b);
-        }
+        sets.union(e.faces[0], e.faces[1]);
     }
     let mut shell_of_root = vec![usize::MAX; faces.len()];
     let mut shells: Vec<Shell> = Vec::new();
     let mut face_shell = vec![0; faces.len()];
     for f in 0..faces.len() {
-        let r = find(&mut parent, f);
+        let r = sets.find(f);
         if shell_of_root[r] == usize::MAX {
             shell_of_root[r] = shells.len();
             shells.push(Shell {

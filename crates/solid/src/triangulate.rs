@@ -1,6 +1,5 @@
 //! Exact triangulation of faces (with holes) for formats that need triangles.
 
-use crate::measure::dominant_axis;
 use crate::solid::{Face, Solid};
 use steinitz_exact::{orient2d_in_plane, Point, Sign};
 
@@ -74,8 +73,8 @@ pub fn triangulate_face(points: &[Point], face: &Face) -> Result<Vec<[usize; 3]>
     }
     let frame = FaceFrame {
         points,
-        axis: dominant_axis(&face.plane),
-        up: Sign::of(face.plane.normal()[dominant_axis(&face.plane)]),
+        axis: face.plane.dominant_axis(),
+        up: Sign::of(face.plane.normal()[face.plane.dominant_axis()]),
     };
     let mut poly: Vec<usize> = face.loops[0].clone();
     for hole in &face.loops[1..] {

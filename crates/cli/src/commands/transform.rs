@@ -5,7 +5,7 @@ use crate::InputOptions;
 use anyhow::{anyhow, Result};
 use std::path::Path;
 use std::process::ExitCode;
-use steinitz_solid::motion::Motion;
+use steinitz_solid::motion::{ApplyToSolid, Motion};
 
 /// The requested steps, as given.
 pub struct Steps {

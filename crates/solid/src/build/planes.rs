@@ -1,0 +1,158 @@
+//! Face planes: every face gets its exact plane.
+//!
+//! A face is planar when all its vertices lie exactly on the plane through
+//! three of them, oriented so that the vertex order is counter-clockwise
+//! seen from the normal's side. When some faces are planar only to
+//! rounding, a nearby exact realization of all points is tried
+//! ([`crate::planarize`]); faces that stay non-planar are split into fan
+//! triangles. Afterwards every polygon lies exactly in its plane.
+
+use super::{BuildOptions, BuildReport, Poly};
+use crate::error::SolidError;
+use crate::planarize::planarize;
+use crate::soup::Soup;
+use rayon::prelude::*;
+use steinitz_base::parallel::{map_in_order, PAR_MIN};
+use steinitz_exact::{plane_through, polygon_orientation, side, Plane, Point, Side, Sign};
+
+/// The plane of each face, or the first vertex off it; when some face is
+/// not planar (and `opts.planarize`), the points of a nearby exact
+/// realization in which every face is planar, if one is found.
+pub(super) fn face_planes_or_planarized(
+    points: Vec<Point>,
+    faces: &[Vec<usize>],
+    approx: &[[f64; 3]],
+    soup: &Soup,
+    opts: &BuildOptions,
+    report: &mut BuildReport,
+) -> Result<(Vec<Point>, Vec<Result<Plane, usize>>), SolidError> {
+    let planes = face_planes(&points, faces, soup)?;
+    if planes.iter().all(Result::is_ok) || !opts.planarize {
+        return Ok((points, planes));
+    }
+    if let Ok((new_points, pr)) = planarize(&points, faces, approx) {
+        let candidate = face_planes(&new_points, faces, soup)?;
+        if candidate.iter().all(Result::is_ok) && distinct(&new_points) {
+            report.planarized = Some(pr);
+            return Ok((new_points, candidate));
+        }
+    }
+    Ok((points, planes))
+}
+
+/// The polygons: each planar face with its plane, each other face as its
+/// fan triangles (recorded in `report.triangulated_faces`).
+pub(super) fn polygons(
+    mut faces: Vec<Vec<usize>>,
+    mut planes: Vec<Result<Plane, usize>>,
+    points: &[Point],
+    soup: &Soup,
+    first_of: &[usize],
+    report: &mut BuildReport,
+) -> Result<Vec<Poly>, SolidError> {
+    let all_planar = planes.iter().all(Result::is_ok);
+    let mut polys: Vec<Poly> = if faces.len() >= PAR_MIN && all_planar {
+        // one polygon per face, moved on all threads
+        let all: Vec<Option<Poly>> = std::mem::take(&mut faces)
+            .into_par_iter()
+            .zip(std::mem::take(&mut planes))
+            .enumerate()
+            .map(|(f, (verts, pl))| {
+                pl.ok().map(|plane| Poly {
+                    verts,
+                    plane,
+                    input: f,
+                })
+            })
+            .collect();
+        // in place (the same allocation); every element is `Some`
+        all.into_iter().map_while(|x| x).collect()
+    } else {
+        Vec::with_capacity(faces.len())
+    };
+    for (f, (vs, pl)) in faces.into_iter().zip(planes).enumerate() {
+        match pl {
+            Ok(plane) => polys.push(Poly {
+                verts: vs,
+                plane,
+                input: f,
+            }),
+            Err(_) => {
+                report.triangulated_faces.push(f);
+                for k in 1..vs.len() - 1 {
+                    let t = vec![vs[0], vs[k], vs[k + 1]];
+                    let plane = plane_through(&points[t[0]], &points[t[1]], &points[t[2]])
+                        .ok_or_else(|| SolidError::NonPlanarFace {
+                            face: f,
+                            line: soup.line(f),
+                            vertex: first_of[vs[k + 1]],
+                        })?;
+                    polys.push(Poly {
+                        verts: t,
+                        plane,
+                        input: f,
+                    });
+                }
+            }
+        }
+    }
+    Ok(polys)
+}
+
+fn distinct(points: &[Point]) -> bool {
+    let mut seen = std::collections::HashSet::with_capacity(points.len());
+    points.iter().all(|p| seen.insert(p))
+}
+
+/// The exact plane of each face (oriented by the face's vertex order), or
+/// the first vertex off it. Faces whose vertices are all collinear are errors.
+fn face_planes(
+    points: &[Point],
+    faces: &[Vec<usize>],
+    soup: &Soup,
+) -> Result<Vec<Result<Plane, usize>>, SolidError> {
+    map_in_order(faces.len(), |f| {
+        let vs = &faces[f];
+        let plane = polygon_plane(points, vs).ok_or_else(|| SolidError::ZeroAreaFace {
+            face: f,
+            line: soup.line(f),
+            reason: "all its vertices lie on one line".into(),
+        })?;
+        if vs.len() == 3 {
+            // the plane was constructed exactly through these three points
+            return Ok(Ok(plane));
+        }
+        Ok(
+            match vs.iter().find(|&&v| side(&plane, &points[v]) != Side::On) {
+                None => Ok(plane),
+                Some(&v) => Err(v),
+            },
+        )
+    })
+}
+
+/// The plane of a planar polygon, oriented so that its vertex order is
+/// counter-clockwise seen from the normal's side; `None` when collinear.
+pub(crate) fn polygon_plane(points: &[Point], vs: &[usize]) -> Option<Plane> {
+    if vs.len() == 3 {
+        return plane_through(&points[vs[0]], &points[vs[1]], &points[vs[2]]);
+    }
+    // A plane through three of the vertices, then orient it by the polygon's
+    // exact signed area (the first three vertices may form a reflex corner).
+    let a = &points[vs[0]];
+    let mut plane = None;
+    'outer: for i in 1..vs.len() {
+        for j in i + 1..vs.len() {
+            if let Some(p) = plane_through(a, &points[vs[i]], &points[vs[j]]) {
+                plane = Some(p);
+                break 'outer;
+            }
+        }
+    }
+    let plane = plane?;
+    match polygon_orientation(points, vs, &plane) {
+        Sign::Positive => Some(plane),
+        Sign::Negative => Some(plane.flipped()),
+        Sign::Zero => Some(plane), // non-planar or self-overlapping: caught later
+    }
+}
