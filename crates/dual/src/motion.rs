@@ -9,7 +9,7 @@
 use crate::fcg::{Fcg, FcgNode, Sdr};
 use crate::frame::DualError;
 use steinitz_exact::number::rational_to_string;
-use steinitz_exact::{Point, Rational};
+use steinitz_exact::{side, Point, Rational, Side};
 use steinitz_solid::motion::Motion;
 
 /// The dual point `P` after the origin moves by `delta`: `P / (1 − P·δ)`;
@@ -24,20 +24,21 @@ pub fn dual_after_origin_move(p: &Point, delta: &[Rational; 3]) -> Option<Point>
     Some(Point::from_rationals(&c.map(|x| x / &den)))
 }
 
-fn node_moved(n: &FcgNode, delta: &[Rational; 3], face: usize) -> Result<FcgNode, DualError> {
+/// The node after the origin moves by `delta` (`new_origin` is `delta` as a point).
+fn node_moved(
+    n: &FcgNode,
+    delta: &[Rational; 3],
+    new_origin: &Point,
+    face: usize,
+) -> Result<FcgNode, DualError> {
     let dual =
         dual_after_origin_move(&n.dual, delta).ok_or_else(|| DualError::OriginOnFacePlane {
             face,
             origin: "(moved)".into(),
         })?;
-    // the new origin is inside iff the old plane offset minus n·δ stays positive
-    let c = n.plane.coefficients();
-    let nd = Rational::from(c[0].clone()) * &delta[0]
-        + Rational::from(c[1].clone()) * &delta[1]
-        + Rational::from(c[2].clone()) * &delta[2];
-    let d_new = Rational::from(c[3].clone()) - nd;
-    FcgNode::from_dual(dual, d_new > Rational::ZERO)
-        .ok_or_else(|| DualError::Inconsistent(format!("face {face}")))
+    // the new origin is inside iff it lies below the (unmoved) face plane
+    let inside = side(&n.plane, new_origin) == Side::Below;
+    FcgNode::from_dual(dual, inside).ok_or_else(|| DualError::Inconsistent(format!("face {face}")))
 }
 
 impl Sdr {
@@ -54,12 +55,13 @@ impl Sdr {
 
     /// The SDR of the same solid seen from a frame whose origin is moved by `delta`.
     pub fn with_origin_moved(&self, delta: &[Rational; 3]) -> Result<Sdr, DualError> {
+        let new_origin = Point::from_rationals(delta);
         let nodes = self
             .fcg
             .nodes
             .iter()
             .enumerate()
-            .map(|(f, n)| node_moved(n, delta, f))
+            .map(|(f, n)| node_moved(n, delta, &new_origin, f))
             .collect::<Result<Vec<_>, _>>()?;
         let origin = [0, 1, 2].map(|i| &self.origin[i] + &delta[i]);
         Ok(self.with_nodes(origin, nodes))
@@ -68,12 +70,13 @@ impl Sdr {
     /// The SDR of the solid moved by `t`, in the same frame: `P / (1 + P·t)`.
     pub fn translated(&self, t: &[Rational; 3]) -> Result<Sdr, DualError> {
         let minus = t.clone().map(|x| -x);
+        let new_origin = Point::from_rationals(&minus);
         let nodes = self
             .fcg
             .nodes
             .iter()
             .enumerate()
-            .map(|(f, n)| node_moved(n, &minus, f))
+            .map(|(f, n)| node_moved(n, &minus, &new_origin, f))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(self.with_nodes(self.origin.clone(), nodes))
     }
@@ -106,13 +109,12 @@ impl Sdr {
                 "the rotation matrix is not exactly orthogonal".into(),
             ));
         }
-        let zero = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
         let nodes = self
             .fcg
             .nodes
             .iter()
             .map(|n| {
-                let dual = n.dual.transformed(&m.matrix, &zero);
+                let dual = m.apply_linear(&n.dual);
                 FcgNode::from_dual(dual, n.origin_inside).expect("rotation keeps the dual nonzero")
             })
             .collect();

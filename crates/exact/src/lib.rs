@@ -32,5 +32,6 @@ pub use plane::Plane;
 pub use point::Point;
 pub use predicates::volume::VolumeFrame;
 pub use predicates::{
-    det3_sign, edge_convexity, orient2d_in_plane, orient3d, polygon_orientation, side, Side, Sign,
+    collinear, det3_sign, edge_convexity, orient2d_in_plane, orient3d, polygon_orientation, side,
+    Side, Sign,
 };

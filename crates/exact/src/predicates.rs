@@ -262,6 +262,15 @@ pub fn det3_sign(p: &Point, q: &Point, r: &Point) -> Sign {
     Sign::of(&det3_exact(&m))
 }
 
+/// True when the three points lie on one line (two or three of them equal included).
+pub fn collinear(a: &Point, b: &Point, c: &Point) -> bool {
+    let (ha, hb, hc) = (a.homogeneous(), b.homogeneous(), c.homogeneous());
+    // the differences scaled by the positive factors w_a·w_b and w_a·w_c
+    let u: [Int; 3] = [0, 1, 2].map(|i| &hb[i] * &ha[3] - &ha[i] * &hb[3]);
+    let v: [Int; 3] = [0, 1, 2].map(|i| &hc[i] * &ha[3] - &ha[i] * &hc[3]);
+    crate::vector::is_zero(&crate::vector::cross(&u, &v))
+}
+
 /// The sign of `n · d` for the plane's normal `n` and a direction `d`:
 /// `Positive` when `d` points out of the plane's material side (towards
 /// where [`side`] answers `Above`).
@@ -476,6 +485,20 @@ mod tests {
     }
 
     proptest::proptest! {
+        #[test]
+        fn collinear_points_are_those_on_a_line(a in point(), b in point(), t in -3i64..4, u in 1i64..4) {
+            // a + (t/u)(b − a) lies on the line through a and b
+            let (ca, cb) = (a.coords(), b.coords());
+            let s = Rational::from_parts_signed(Int::from(t), Int::from(u));
+            let on = Point::from_rationals(&[0, 1, 2].map(|i| &ca[i] + &s * (&cb[i] - &ca[i])));
+            proptest::prop_assert!(collinear(&a, &b, &on));
+            proptest::prop_assert!(collinear(&a, &a, &b));
+            let off = on.translated(&[Rational::ZERO, Rational::ZERO, Rational::ONE]);
+            // off the line unless the line is vertical (or a single point)
+            let vertical = cb[0] == ca[0] && cb[1] == ca[1];
+            proptest::prop_assert_eq!(collinear(&a, &b, &off), vertical);
+        }
+
         #[test]
         fn direction_orientation_is_orient3d_from_the_origin(a in point(), b in point(), c in point()) {
             let o = p(0, 0, 0);

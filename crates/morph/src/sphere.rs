@@ -6,40 +6,18 @@
 //! `w` with `P − C = d / w`. Central projection only needs the directions
 //! `d`; barycentric coordinates need the scales too.
 
-use steinitz_exact::{orient3d, Int, Point, Rational, Sign};
+use steinitz_exact::affine::quaternion_matrix;
+use steinitz_exact::vector::{mat_vec, IVec3};
+use steinitz_exact::{Int, Point, Rational};
 
-/// The exact sign of `det(p, q, r) = p · (q × r)` for integer directions
-/// stored as integral points (float filter with exact fallback).
-pub fn det_sign(p: &Point, q: &Point, r: &Point) -> Sign {
-    orient3d(&origin(), p, q, r)
-}
-
-/// The origin as an exact point.
-fn origin() -> Point {
-    thread_local! {
-        static O: Point = Point::from_ints(0, 0, 0);
-    }
-    O.with(|o| o.clone())
-}
-
-/// The exact value of `det(p, q, r)` for integer vectors.
-pub fn det_exact(p: &[Int; 3], q: &[Int; 3], r: &[Int; 3]) -> Int {
-    dot(p, &cross(q, r))
-}
-
-/// Cross product of integer vectors.
-pub fn cross(a: &[Int; 3], b: &[Int; 3]) -> [Int; 3] {
-    [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
-}
-
-/// Dot product of integer vectors.
-pub fn dot(a: &[Int; 3], b: &[Int; 3]) -> Int {
-    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
-}
+/// The exact sign of `det(p, q, r) = p · (q × r)` for directions stored as
+/// points ([`steinitz_exact::det3_sign`]: float filter, exact fallback).
+pub use steinitz_exact::det3_sign as det_sign;
+/// `num / den` rounded to `f64` (from the exact crate).
+pub use steinitz_exact::number::ratio_to_f64 as ratio_f64;
+/// The integer vector algebra of directions (from the exact crate); `det_exact`
+/// is the exact value `det(p, q, r)`.
+pub use steinitz_exact::vector::{cross, det as det_exact, dot};
 
 /// The vertices of a convex shape centred at its vertex centroid.
 #[derive(Debug, Clone)]
@@ -47,7 +25,7 @@ pub struct Centred {
     /// Integer direction of each vertex, as an integral point (for predicates).
     pub dir: Vec<Point>,
     /// The same directions as integer vectors.
-    pub vec: Vec<[Int; 3]>,
+    pub vec: Vec<IVec3>,
     /// Positive scale per vertex: centred position = `vec / scale`.
     pub scale: Vec<Int>,
 }
@@ -77,7 +55,7 @@ impl Centred {
         Centred::from_parts(vec, scale)
     }
 
-    fn from_parts(vec: Vec<[Int; 3]>, scale: Vec<Int>) -> Centred {
+    fn from_parts(vec: Vec<IVec3>, scale: Vec<Int>) -> Centred {
         let dir = vec
             .iter()
             .map(|[x, y, z]| {
@@ -90,31 +68,8 @@ impl Centred {
     /// The image under the exact rotation given by the integer quaternion
     /// `q = (a, b, c, d)` (not zero): `R = M / |q|²` with `M` integral.
     pub fn rotated(&self, q: [i64; 4]) -> Centred {
-        let [a, b, c, d] = q.map(Int::from);
-        let n2 = &a * &a + &b * &b + &c * &c + &d * &d;
-        let two = Int::from(2);
-        let m = [
-            [
-                &a * &a + &b * &b - &c * &c - &d * &d,
-                &two * (&b * &c - &a * &d),
-                &two * (&b * &d + &a * &c),
-            ],
-            [
-                &two * (&b * &c + &a * &d),
-                &a * &a - &b * &b + &c * &c - &d * &d,
-                &two * (&c * &d - &a * &b),
-            ],
-            [
-                &two * (&b * &d - &a * &c),
-                &two * (&c * &d + &a * &b),
-                &a * &a - &b * &b - &c * &c + &d * &d,
-            ],
-        ];
-        let vec = self
-            .vec
-            .iter()
-            .map(|v| [0, 1, 2].map(|r| dot(&m[r], v)))
-            .collect();
+        let (m, n2) = quaternion_matrix(&q.map(Int::from));
+        let vec = self.vec.iter().map(|v| mat_vec(&m, v)).collect();
         let scale = self.scale.iter().map(|w| w * &n2).collect();
         Centred::from_parts(vec, scale)
     }
@@ -134,11 +89,4 @@ impl Centred {
         let w = &self.scale[i];
         self.vec[i].clone().map(|x| ratio_f64(&x, w))
     }
-}
-
-/// `num / den` rounded to `f64` (den ≠ 0), also when both are huge.
-pub fn ratio_f64(num: &Int, den: &Int) -> f64 {
-    steinitz_exact::number::rational_to_f64(
-        &(Rational::from(num.clone()) / Rational::from(den.clone())),
-    )
 }

@@ -12,88 +12,24 @@
 //! smallest distance to any constraint plane, so every strict inequality
 //! survives the rounding (the caller still re-checks them exactly).
 
-use dashu_int::ops::{BitTest, PowerOfTwo, UnsignedAbs};
-use dashu_int::{IBig, UBig};
+use dashu_int::IBig;
+use steinitz_exact::number::{log2_abs, round_div_pow2};
+use steinitz_exact::vector::{add, cross, dot, is_zero, norm_approx, scale, shl, sub, zero};
 use steinitz_exact::Point;
 
 /// An integer 3-vector.
-pub type IV = [IBig; 3];
-
-fn sub(a: &IV, b: &IV) -> IV {
-    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
-}
-
-fn add(a: &IV, b: &IV) -> IV {
-    [&a[0] + &b[0], &a[1] + &b[1], &a[2] + &b[2]]
-}
-
-fn mul(a: &IV, s: &IBig) -> IV {
-    [&a[0] * s, &a[1] * s, &a[2] * s]
-}
-
-fn shl(a: &IV, s: usize) -> IV {
-    [&a[0] << s, &a[1] << s, &a[2] << s]
-}
-
-fn dot(a: &IV, b: &IV) -> IBig {
-    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
-}
-
-fn cross(a: &IV, b: &IV) -> IV {
-    [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
-}
-
-fn is_zero(a: &IV) -> bool {
-    a.iter().all(|c| *c == IBig::ZERO)
-}
-
-/// `log2 |v|` of an integer (−∞ for zero), to about 1e-15 relative.
-pub fn log2_int(v: &IBig) -> f64 {
-    let u = v.clone().unsigned_abs();
-    let b = u.bit_len();
-    if b == 0 {
-        return f64::NEG_INFINITY;
-    }
-    let shift = b.saturating_sub(60);
-    let top: UBig = u >> shift;
-    top.to_f64().value().log2() + shift as f64
-}
-
-/// `|v|` as `(mantissa, exponent)` with a 53-bit integer mantissa:
-/// `|v| ≈ mantissa · 2^exponent` (relative error ~1e-16).
-fn norm_mantissa(v: &IV) -> Option<(IBig, i64)> {
-    let q = dot(v, v);
-    let l = log2_int(&q);
-    if !l.is_finite() {
-        return None;
-    }
-    // |v| = 2^(l/2); mantissa = 2^(frac + 52)
-    let half = l / 2.0;
-    let e = half.floor() as i64 - 52;
-    let m = (half - (e as f64)).exp2();
-    Some((IBig::from(m.round() as u64), e))
-}
+pub type IV = steinitz_exact::vector::IVec3;
 
 /// `a/|a| + b/|b|` up to a positive factor, as an integer vector.
 fn unit_sum(a: &IV, b: &IV) -> Option<IV> {
-    let (ma, ea) = norm_mantissa(a)?;
-    let (mb, eb) = norm_mantissa(b)?;
+    let (ma, ea) = norm_approx(a)?;
+    let (mb, eb) = norm_approx(b)?;
     // a·|b| + b·|a| = a·mb·2^eb + b·ma·2^ea
     let e0 = ea.min(eb);
     Some(add(
-        &shl(&mul(a, &mb), (eb - e0) as usize),
-        &shl(&mul(b, &ma), (ea - e0) as usize),
+        &shl(&scale(a, &mb), (eb - e0) as usize),
+        &shl(&scale(b, &ma), (ea - e0) as usize),
     ))
-}
-
-/// The power-of-two exponent `e` of a dyadic point (`w = 2^e`), `None` otherwise.
-fn dyadic_exponent(p: &Point) -> Option<usize> {
-    let w = p.homogeneous()[3].clone().unsigned_abs();
-    w.is_power_of_two().then(|| w.trailing_zeros().unwrap_or(0))
 }
 
 /// A constraint plane in the local frame: normal and a point.
@@ -124,7 +60,7 @@ pub fn first_accepted(
         .chain(ring.iter().flatten().copied());
     let mut m = 0;
     for p in all {
-        match dyadic_exponent(p) {
+        match p.dyadic_exponent() {
             Some(e) => m = m.max(e),
             None => return None,
         }
@@ -137,10 +73,10 @@ pub fn first_accepted(
     };
     // local integer frame: (coords − w) · 2^(m + s)
     let w = hole[0];
-    let ew = dyadic_exponent(w).expect("dyadic");
+    let ew = w.dyadic_exponent().expect("dyadic");
     let hw = w.homogeneous();
     let frame = |p: &Point| -> IV {
-        let e = dyadic_exponent(p).expect("dyadic");
+        let e = p.dyadic_exponent().expect("dyadic");
         let h = p.homogeneous();
         [0, 1, 2].map(|i| (&h[i] << (m + s - e)) - (&hw[i] << (m + s - ew)))
     };
@@ -171,7 +107,7 @@ pub fn first_accepted(
         }
         _ => {
             let d = cone_direction(&planes, k - 2, ring_w)?;
-            ([IBig::ZERO, IBig::ZERO, IBig::ZERO], d)
+            (zero(), d)
         }
     };
     // smallest crossing parameter t = num/den (den > 0) of a violated plane
@@ -200,7 +136,7 @@ pub fn first_accepted(
         None => {
             // unbounded: a height of about the hole's first edge
             let (Some((me, ee)), Some((md, ed))) =
-                (norm_mantissa(&sub(&hl[1], &hl[0])), norm_mantissa(&dir))
+                (norm_approx(&sub(&hl[1], &hl[0])), norm_approx(&dir))
             else {
                 return None;
             };
@@ -214,7 +150,7 @@ pub fn first_accepted(
     };
     let norms: Vec<f64> = planes
         .iter()
-        .map(|pl| 0.5 * log2_int(&dot(&pl.n, &pl.n)))
+        .map(|pl| 0.5 * log2_abs(&dot(&pl.n, &pl.n)))
         .collect();
     // start at 2/3 of the way to the first violated plane (measured: slightly
     // better conditioned results than 1/2, 1/3, 1/4 or 3/4)
@@ -222,13 +158,13 @@ pub fn first_accepted(
     let mut den = den * IBig::from(3u8);
     for attempt in 0..tries {
         // x = base + (num/den)·dir  →  X = base·den + num·dir (over den, in frame units)
-        let x = add(&mul(&base, &den), &mul(&dir, &num));
+        let x = add(&scale(&base, &den), &scale(&dir, &num));
         let mut ls = f64::INFINITY;
         for (pl, ln) in planes.iter().zip(&norms) {
-            let v = dot(&pl.n, &sub(&x, &mul(&pl.p, &den)));
-            ls = ls.min(log2_int(&v) - ln);
+            let v = dot(&pl.n, &sub(&x, &scale(&pl.p, &den)));
+            ls = ls.min(log2_abs(&v) - ln);
         }
-        ls -= log2_int(&den);
+        ls -= log2_abs(&den);
         if !ls.is_finite() {
             break;
         }
@@ -264,45 +200,23 @@ pub fn first_accepted(
     None
 }
 
-/// `round(x / (den · 2^g))` for `den > 0`.
-fn round_div_pow2(x: &IBig, den: &IBig, g: i64) -> IBig {
-    let (num, d) = if g >= 0 {
-        (x.clone(), den << g as usize)
-    } else {
-        (x << (-g) as usize, den.clone())
-    };
-    // floor((2 num + d) / (2 d))
-    let n2: IBig = (num << 1) + &d;
-    let d2: IBig = d << 1;
-    floor_div(&n2, &d2)
-}
-
-fn floor_div(a: &IBig, b: &IBig) -> IBig {
-    let q = a / b;
-    if (a % b != IBig::ZERO) && ((*a < IBig::ZERO) != (*b < IBig::ZERO)) {
-        q - IBig::ONE
-    } else {
-        q
-    }
-}
-
 /// A float scalar `s` as `(mantissa, exponent)` with `s ≈ mantissa · 2^exponent`,
 /// given `log2 |s|` and the sign.
-fn scalar(log2_abs: f64, negative: bool) -> Option<(IBig, i64)> {
-    if !log2_abs.is_finite() {
+fn scalar(log2_magnitude: f64, negative: bool) -> Option<(IBig, i64)> {
+    if !log2_magnitude.is_finite() {
         return None;
     }
-    let x = log2_abs.floor() as i64 - 52;
-    let m = (log2_abs - x as f64).exp2().round() as i64;
+    let x = log2_magnitude.floor() as i64 - 52;
+    let m = (log2_magnitude - x as f64).exp2().round() as i64;
     Some((IBig::from(if negative { -m } else { m }), x))
 }
 
 /// `Σ s_k · v_k` for scalars `(mantissa, exponent)`, up to a positive power of two.
 fn combine(terms: &[((IBig, i64), &IV)]) -> IV {
     let e0 = terms.iter().map(|((_, x), _)| *x).min().unwrap_or(0);
-    let mut out = [IBig::ZERO, IBig::ZERO, IBig::ZERO];
+    let mut out = zero();
     for ((m, x), v) in terms {
-        out = add(&out, &shl(&mul(v, m), (x - e0) as usize));
+        out = add(&out, &shl(&scale(v, m), (x - e0) as usize));
     }
     out
 }
@@ -317,16 +231,16 @@ fn combine(terms: &[((IBig, i64), &IV)]) -> IV {
 fn central_cone_direction(ns: [&IV; 3], ma: &IV, md: &IV) -> Option<IV> {
     let nn = ns[1];
     let ax = (0..3)
-        .min_by(|&i, &j| log2_int(&nn[i]).total_cmp(&log2_int(&nn[j])))
+        .min_by(|&i, &j| log2_abs(&nn[i]).total_cmp(&log2_abs(&nn[j])))
         .unwrap_or(0);
-    let mut x = [IBig::ZERO, IBig::ZERO, IBig::ZERO];
+    let mut x = zero();
     x[ax] = IBig::ONE;
     let e1 = cross(nn, &x);
     let e2 = cross(nn, &e1);
-    let l_n = 0.5 * log2_int(&dot(nn, nn));
+    let l_n = 0.5 * log2_abs(&dot(nn, nn));
     let l_e = [
-        0.5 * log2_int(&dot(&e1, &e1)),
-        0.5 * log2_int(&dot(&e2, &e2)),
+        0.5 * log2_abs(&dot(&e1, &e1)),
+        0.5 * log2_abs(&dot(&e2, &e2)),
     ];
     let es = [&e1, &e2];
     // log-scale 2D coordinates c_k(g) = (g·e_k)/(g·N) · |N|² / |e_k|
@@ -337,7 +251,7 @@ fn central_cone_direction(ns: [&IV; 3], ma: &IV, md: &IV) -> Option<IV> {
             [0, 1].map(|k| {
                 let ge = dot(g, es[k]);
                 let neg = (ge < IBig::ZERO) != (gn < IBig::ZERO);
-                (log2_int(&ge) - log2_int(&gn) + 2.0 * l_n - l_e[k], neg)
+                (log2_abs(&ge) - log2_abs(&gn) + 2.0 * l_n - l_e[k], neg)
             })
         })
         .collect();
@@ -431,15 +345,15 @@ fn cone_direction(planes: &[IPlane], first_ring: usize, ring_w: &[usize]) -> Opt
         // one ring face: supporting great circle at its normal, along the
         // external bisector of the Gauss-polygon corner (patch normals 1, 3)
         let mm = dot(ma, ma);
-        let e1 = sub(&mul(ns[0], &mm), &mul(ma, &dot(ns[0], ma)));
-        let e3 = sub(&mul(ns[2], &mm), &mul(ma, &dot(ns[2], ma)));
-        let (m1, x1) = norm_mantissa(&e1)?;
-        let (m3, x3) = norm_mantissa(&e3)?;
+        let e1 = sub(&scale(ns[0], &mm), &scale(ma, &dot(ns[0], ma)));
+        let e3 = sub(&scale(ns[2], &mm), &scale(ma, &dot(ns[2], ma)));
+        let (m1, x1) = norm_approx(&e1)?;
+        let (m3, x3) = norm_approx(&e3)?;
         let e0 = x1.min(x3);
         // e1/|e1| − e3/|e3|  ∝  e1·|e3| − e3·|e1|
         let u = sub(
-            &shl(&mul(&e1, &m3), (x3 - e0) as usize),
-            &shl(&mul(&e3, &m1), (x1 - e0) as usize),
+            &shl(&scale(&e1, &m3), (x3 - e0) as usize),
+            &shl(&scale(&e3, &m1), (x1 - e0) as usize),
         );
         d0 = cross(ma, &u);
     }
@@ -461,14 +375,14 @@ fn cone_direction(planes: &[IPlane], first_ring: usize, ring_w: &[usize]) -> Opt
         }
     }
     Some(match best {
-        Some((num, den)) => sub(&mul(&d0, &(den << 1)), &mul(&mhat, &num)),
+        Some((num, den)) => sub(&scale(&d0, &(den << 1)), &scale(&mhat, &num)),
         None => {
-            let (m0, x0) = norm_mantissa(&d0)?;
-            let (mh, xh) = norm_mantissa(&mhat)?;
+            let (m0, x0) = norm_approx(&d0)?;
+            let (mh, xh) = norm_approx(&mhat)?;
             let e0 = x0.min(xh);
             sub(
-                &shl(&mul(&d0, &mh), (xh - e0) as usize),
-                &shl(&mul(&mhat, &m0), (x0 - e0) as usize),
+                &shl(&scale(&d0, &mh), (xh - e0) as usize),
+                &shl(&scale(&mhat, &m0), (x0 - e0) as usize),
             )
         }
     })
