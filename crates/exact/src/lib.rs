@@ -5,13 +5,25 @@
 //! homogeneous integer form ([`Point`]), planes are normalized integer
 //! homogeneous tuples `(A, B, C, D)` meaning `A x + B y + C z = D` with outward
 //! normal `(A, B, C)` ([`Plane`]), and every predicate ([`side`],
-//! [`orient3d`], [`Plane::same_plane`], ...) first tries a floating-point
+//! [`orient3d`], [`Plane::same_unoriented`], ...) first tries a floating-point
 //! filter with a proven error bound and falls back to exact big-integer
 //! arithmetic when the filter cannot decide.
 //!
 //! Constructions (the plane through three points, the point of three planes,
 //! rational motions) are exact too; they live beside the predicates but are
 //! kept apart from them, as in CGAL.
+//!
+//! This crate is the one home of exact geometry: the algorithms of the other
+//! crates call it and compute no determinant, cross product or inverse
+//! themselves.
+//!
+//! - [`predicates`]: signs, each a float filter with an exact fallback;
+//!   [`predicates::volume`]: the sign of the volume of a closed polygon set.
+//! - [`construct`]: new points and planes, volume and centroid sums.
+//! - [`vector`]: exact integer 3-vectors.
+//! - [`affine`]: exact affine maps ([`AffineMap`]) and their integer form.
+//! - [`number`], [`point`], [`plane`], [`decimal`]: the numbers, the two
+//!   kinds of objects, and file coordinates made exact.
 //!
 //! See `docs/exact.md` at the workspace root for the bit budget.
 

@@ -11,7 +11,7 @@ use steinitz_exact::vector::{mat_vec, IVec3};
 use steinitz_exact::{Int, Point, Rational};
 
 /// The exact sign of `det(p, q, r) = p · (q × r)` for directions stored as
-/// points ([`steinitz_exact::det3_sign`]: float filter, exact fallback).
+/// points (`steinitz_exact::det3_sign`: float filter, exact fallback).
 pub use steinitz_exact::det3_sign as det_sign;
 /// `num / den` rounded to `f64` (from the exact crate).
 pub use steinitz_exact::number::ratio_to_f64 as ratio_f64;

@@ -73,7 +73,7 @@ impl<'p> VolumeFrame<'p> {
 }
 
 /// The sign of the volume of the polygons over `points` (see [`VolumeFrame::sign`]).
-pub fn volume_sign<'a>(points: &[Point], polygons: &[&'a [usize]]) -> Sign {
+pub fn volume_sign(points: &[Point], polygons: &[&[usize]]) -> Sign {
     VolumeFrame::new(points).sign(polygons.len(), |i| polygons[i])
 }
 

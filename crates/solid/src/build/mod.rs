@@ -1,17 +1,17 @@
 //! From a polygon soup to a valid [`Solid`], in phases, each in its own file:
 //!
-//! 1. [`weld`]: equal points become one vertex; faces are renumbered and
+//! 1. `weld`: equal points become one vertex; faces are renumbered and
 //!    lose repeated consecutive vertices.
-//! 2. [`planes`]: every face gets its exact plane (after a nearby exact
+//! 2. `planes`: every face gets its exact plane (after a nearby exact
 //!    realization when faces are planar only to rounding; faces that stay
 //!    non-planar are triangulated), giving the polygons.
-//! 3. [`pairing`]: the polygons' half-edges are paired across edges; every
+//! 3. `pairing`: the polygons' half-edges are paired across edges; every
 //!    edge must have exactly two.
-//! 4. [`orient`]: polygons are oriented consistently and outward (cavities
+//! 4. `orient`: polygons are oriented consistently and outward (cavities
 //!    inward), decided by exact volume signs and ray parity.
-//! 5. [`merge`]: adjacent coplanar polygons merge into regions, whose
-//!    boundary loops ([`loops`]) make the faces.
-//! 6. [`collinear`]: vertices that lie on only two faces (inside a straight
+//! 5. `merge`: adjacent coplanar polygons merge into regions, whose
+//!    boundary loops (`loops`) make the faces.
+//! 6. `collinear`: vertices that lie on only two faces (inside a straight
 //!    edge) are dropped and the surviving vertices renumbered.
 //!
 //! [`Solid::from_faces`] then checks the topology of the result.

@@ -15,6 +15,9 @@ use rayon::prelude::*;
 use steinitz_base::parallel::{map_in_order, PAR_MIN};
 use steinitz_exact::{plane_through, polygon_orientation, side, Plane, Point, Side, Sign};
 
+/// For each face its plane, or the first vertex off it.
+pub(super) type FacePlanes = Vec<Result<Plane, usize>>;
+
 /// The plane of each face, or the first vertex off it; when some face is
 /// not planar (and `opts.planarize`), the points of a nearby exact
 /// realization in which every face is planar, if one is found.
@@ -25,7 +28,7 @@ pub(super) fn face_planes_or_planarized(
     soup: &Soup,
     opts: &BuildOptions,
     report: &mut BuildReport,
-) -> Result<(Vec<Point>, Vec<Result<Plane, usize>>), SolidError> {
+) -> Result<(Vec<Point>, FacePlanes), SolidError> {
     let planes = face_planes(&points, faces, soup)?;
     if planes.iter().all(Result::is_ok) || !opts.planarize {
         return Ok((points, planes));
@@ -44,7 +47,7 @@ pub(super) fn face_planes_or_planarized(
 /// fan triangles (recorded in `report.triangulated_faces`).
 pub(super) fn polygons(
     mut faces: Vec<Vec<usize>>,
-    mut planes: Vec<Result<Plane, usize>>,
+    mut planes: FacePlanes,
     points: &[Point],
     soup: &Soup,
     first_of: &[usize],
@@ -110,7 +113,7 @@ fn face_planes(
     points: &[Point],
     faces: &[Vec<usize>],
     soup: &Soup,
-) -> Result<Vec<Result<Plane, usize>>, SolidError> {
+) -> Result<FacePlanes, SolidError> {
     map_in_order(faces.len(), |f| {
         let vs = &faces[f];
         let plane = polygon_plane(points, vs).ok_or_else(|| SolidError::ZeroAreaFace {
