@@ -42,28 +42,60 @@ pub fn planarize(
     faces: &[Vec<usize>],
     approx: &[[f64; 3]],
 ) -> Result<(Vec<Point>, PlanarizeReport), String> {
-    let nv = points.len();
-    let nf = faces.len();
-    // incidence lists (distinct)
-    let mut vf: Vec<Vec<usize>> = vec![Vec::new(); nv];
-    let mut fv: Vec<Vec<usize>> = vec![Vec::new(); nf];
-    for (f, vs) in faces.iter().enumerate() {
-        for &v in vs {
-            if !fv[f].contains(&v) {
-                fv[f].push(v);
-                vf[v].push(f);
+    let inc = Incidences::new(points.len(), faces);
+    let (order, constraints) = peeling_order(points, &inc)?;
+    let (vertex, plane) = build_back(points, faces, approx, &inc, &order, &constraints)?;
+    let out: Vec<Point> = vertex.into_iter().map(|p| p.expect("built")).collect();
+    let report = displacement_report(&out, &plane, approx);
+    Ok((out, report))
+}
+
+/// The distinct vertex–face incidences: elements are numbered vertices
+/// `0..nv`, then faces `nv..nv + nf`.
+struct Incidences {
+    nv: usize,
+    /// The faces at each vertex.
+    vf: Vec<Vec<usize>>,
+    /// The distinct vertices of each face, in first-occurrence order.
+    fv: Vec<Vec<usize>>,
+}
+
+impl Incidences {
+    fn new(nv: usize, faces: &[Vec<usize>]) -> Incidences {
+        let mut vf: Vec<Vec<usize>> = vec![Vec::new(); nv];
+        let mut fv: Vec<Vec<usize>> = vec![Vec::new(); faces.len()];
+        for (f, vs) in faces.iter().enumerate() {
+            for &v in vs {
+                if !fv[f].contains(&v) {
+                    fv[f].push(v);
+                    vf[v].push(f);
+                }
             }
         }
+        Incidences { nv, vf, fv }
     }
-    // element ids: vertices 0..nv, faces nv..nv+nf
-    let total = nv + nf;
-    let nbrs = |e: usize| -> &Vec<usize> {
-        if e < nv {
-            &vf[e]
+
+    /// The neighbours of element `e` (faces of a vertex, vertices of a face),
+    /// by their own numbers within their kind.
+    fn of(&self, e: usize) -> &Vec<usize> {
+        if e < self.nv {
+            &self.vf[e]
         } else {
-            &fv[e - nv]
+            &self.fv[e - self.nv]
         }
-    };
+    }
+}
+
+/// The elements in peeling order (each removed with at most three
+/// incidences left), and each one's constraints: the elements still present
+/// when it was removed, which are built before it.
+fn peeling_order(
+    points: &[Point],
+    inc: &Incidences,
+) -> Result<(Vec<usize>, Vec<Vec<usize>>), String> {
+    let nv = inc.nv;
+    let total = nv + inc.fv.len();
+    let nbrs = |e: usize| inc.of(e);
     let mut degree: Vec<usize> = (0..total).map(|e| nbrs(e).len()).collect();
     let mut removed = vec![false; total];
     // Remove first the elements of least original degree (the simple
@@ -75,7 +107,7 @@ pub fn planarize(
     // Ties are broken by a rank that depends only on the geometry (vertices
     // by exact position, faces by their sorted vertex ranks), so the
     // realization does not depend on how the file numbered things.
-    let rank = canonical_ranks(points, &fv);
+    let rank = canonical_ranks(points, &inc.fv);
     let mut heap: BinaryHeap<Reverse<(usize, usize, usize, usize)>> = (0..total)
         .filter(|&e| degree[e] <= 3)
         .map(|e| Reverse((original[e], degree[e], rank[e], e)))
@@ -105,6 +137,25 @@ pub fn planarize(
             "no peeling order: the vertex-face incidences are not those of a polyhedron".into(),
         );
     }
+    Ok((order, constraints))
+}
+
+/// The exact vertices and face planes of a realization (each `Some` once built).
+type Built = (Vec<Option<Point>>, Vec<Option<Plane>>);
+
+/// Element by element in reverse peeling order, the exact vertex or plane
+/// that meets its (at most three) constraints and stays near its float
+/// position.
+fn build_back(
+    points: &[Point],
+    faces: &[Vec<usize>],
+    approx: &[[f64; 3]],
+    inc: &Incidences,
+    order: &[usize],
+    constraints: &[Vec<usize>],
+) -> Result<Built, String> {
+    let (nv, nf) = (inc.nv, inc.fv.len());
+    let fv = &inc.fv;
     // float geometry of faces
     let centroid = |f: usize| {
         let mut c = [0.0; 3];
@@ -156,7 +207,15 @@ pub fn planarize(
             plane[f] = Some(pl);
         }
     }
-    let out: Vec<Point> = vertex.into_iter().map(|p| p.expect("built")).collect();
+    Ok((vertex, plane))
+}
+
+/// How far `out` moved from `approx`, and the bit sizes reached.
+fn displacement_report(
+    out: &[Point],
+    plane: &[Option<Plane>],
+    approx: &[[f64; 3]],
+) -> PlanarizeReport {
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
     for a in approx {
@@ -175,7 +234,7 @@ pub fn planarize(
             ((q[0] - a[0]).powi(2) + (q[1] - a[1]).powi(2) + (q[2] - a[2]).powi(2)).sqrt()
         })
         .fold(0.0, f64::max);
-    let report = PlanarizeReport {
+    PlanarizeReport {
         max_displacement,
         relative_displacement: if diameter > 0.0 {
             max_displacement / diameter
@@ -189,8 +248,7 @@ pub fn planarize(
             .map(Plane::max_bits)
             .max()
             .unwrap_or(0),
-    };
-    Ok((out, report))
+    }
 }
 
 /// A point on all of `planes` (at most three) near `near`.

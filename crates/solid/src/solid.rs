@@ -103,150 +103,11 @@ impl Solid {
             return Err(SolidError::Empty);
         }
         let nv = vertices.len();
-        // half-edges: (from, to, face), each face's loops in order, with
-        // their predecessors within the loop
-        let mut face_start = Vec::with_capacity(faces.len() + 1);
-        face_start.push(0usize);
-        for f in &faces {
-            let n: usize = f.loops.iter().map(Vec::len).sum();
-            face_start.push(face_start[face_start.len() - 1] + n);
-        }
-        let total = face_start[faces.len()];
-        let mut half: Vec<(VertexId, VertexId, FaceId)> = vec![(0, 0, 0); total];
-        let mut prev = vec![0u32; total];
-        if faces.len() < PAR_MIN {
-            half_edges(
-                &faces,
-                0..faces.len(),
-                &face_start,
-                nv,
-                &mut half,
-                &mut prev,
-            )?;
-        } else {
-            // face blocks with their own parts of the arrays; the first
-            // error of the first failing block is the serial one
-            const BLOCK: usize = 4096;
-            let mut jobs = Vec::with_capacity(faces.len().div_ceil(BLOCK));
-            let (mut hs, mut ps) = (half.as_mut_slice(), prev.as_mut_slice());
-            for b in (0..faces.len()).step_by(BLOCK) {
-                let fs = b..(b + BLOCK).min(faces.len());
-                let len = face_start[fs.end] - face_start[fs.start];
-                let (h_here, h_rest) = hs.split_at_mut(len);
-                let (p_here, p_rest) = ps.split_at_mut(len);
-                (hs, ps) = (h_rest, p_rest);
-                jobs.push((fs, h_here, p_here));
-            }
-            let errors: Vec<Option<SolidError>> = jobs
-                .into_par_iter()
-                .map(|(fs, h, p)| half_edges(&faces, fs, &face_start, nv, h, p).err())
-                .collect();
-            if let Some(e) = errors.into_iter().flatten().next() {
-                return Err(e);
-            }
-        }
-        drop(face_start);
-        // pair half-edges by sorting on the undirected key
-        let key = |h: &(VertexId, VertexId, FaceId)| {
-            let (a, b) = (h.0.min(h.1) as u64, h.0.max(h.1) as u64);
-            (a << 32) | b
-        };
-        let keys: Vec<u64> = if half.len() < PAR_MIN {
-            half.iter().map(key).collect()
-        } else {
-            half.par_iter().map(key).collect()
-        };
-        let order = order_by_keys(&keys);
-        let mut twin = vec![u32::MAX; half.len()];
-        let mut edge_of = vec![u32::MAX; half.len()];
-        let mut edges = Vec::with_capacity(half.len() / 2);
-        let mut i = 0;
-        while i < order.len() {
-            let k = keys[order[i] as usize];
-            let mut j = i;
-            while j < order.len() && keys[order[j] as usize] == k {
-                j += 1;
-            }
-            let group = &order[i..j];
-            let h0 = half[group[0] as usize];
-            if group.len() == 1 {
-                return Err(SolidError::OpenEdge {
-                    a: h0.0,
-                    b: h0.1,
-                    face: h0.2,
-                    line: 0,
-                });
-            }
-            let h1 = half[group[1] as usize];
-            if group.len() > 2 || h0.0 == h1.0 {
-                return Err(SolidError::NonManifoldEdge {
-                    a: h0.0.min(h0.1),
-                    b: h0.0.max(h0.1),
-                    faces: group.iter().map(|&g| half[g as usize].2).collect(),
-                });
-            }
-            twin[group[0] as usize] = group[1];
-            twin[group[1] as usize] = group[0];
-            let e = edges.len() as u32;
-            edge_of[group[0] as usize] = e;
-            edge_of[group[1] as usize] = e;
-            edges.push(Edge {
-                vertices: [h0.0, h0.1],
-                faces: [h0.2, h1.2],
-            });
-            i = j;
-        }
-        drop((keys, order));
-        let mut outgoing_count = vec![0u32; nv];
-        let mut first_out = vec![u32::MAX; nv];
-        for (h, &(a, _, _)) in half.iter().enumerate() {
-            outgoing_count[a] += 1;
-            if first_out[a] == u32::MAX {
-                first_out[a] = h as u32;
-            }
-        }
-        // walk around each vertex: h -> twin(prev(h)) turns counter-clockwise
-        // seen from outside; a valid vertex's cycle has one face per
-        // outgoing half-edge, so the cycles' places are known beforehand
-        let mut cycle_start = Vec::with_capacity(nv + 1);
-        cycle_start.push(0);
-        for &c in &outgoing_count {
-            cycle_start.push(cycle_start.last().copied().unwrap_or(0) + c as usize);
-        }
-        let mut face_cycles = vec![0; half.len()];
-        let mut edge_cycles = vec![0; half.len()];
-        let walk = VertexWalk {
-            half: &half,
-            prev: &prev,
-            twin: &twin,
-            edge_of: &edge_of,
-            first_out: &first_out,
-        };
-        if nv < PAR_MIN {
-            walk.vertices(0..nv, &cycle_start, &mut face_cycles, &mut edge_cycles)?;
-        } else {
-            // vertex blocks with their own parts of the cycle arrays; the
-            // first error of the first failing block is the serial one
-            const BLOCK: usize = 4096;
-            let mut jobs = Vec::with_capacity(nv.div_ceil(BLOCK));
-            let (mut fc, mut ec) = (face_cycles.as_mut_slice(), edge_cycles.as_mut_slice());
-            for b in (0..nv).step_by(BLOCK) {
-                let vs = b..(b + BLOCK).min(nv);
-                let len = cycle_start[vs.end] - cycle_start[vs.start];
-                let (f_here, f_rest) = fc.split_at_mut(len);
-                let (e_here, e_rest) = ec.split_at_mut(len);
-                (fc, ec) = (f_rest, e_rest);
-                jobs.push((vs, f_here, e_here));
-            }
-            let errors: Vec<Option<SolidError>> = jobs
-                .into_par_iter()
-                .map(|(vs, f, e)| walk.vertices(vs, &cycle_start, f, e).err())
-                .collect();
-            if let Some(e) = errors.into_iter().flatten().next() {
-                return Err(e);
-            }
-        }
-        drop((twin, edge_of, prev, half));
+        let (half, prev) = all_half_edges(&faces, nv)?;
+        let pairing = pair_half_edges(&half)?;
+        let (cycle_start, face_cycles, edge_cycles) = vertex_cycles(&half, &prev, &pairing, nv)?;
+        drop((pairing.twin, pairing.edge_of, prev, half));
+        let edges = pairing.edges;
         let shells = compute_shells(nv, &faces, &edges)?;
         Ok(Solid {
             vertices,
@@ -356,6 +217,184 @@ impl Solid {
         (self.vertices, self.faces)
     }
 }
+
+/// Every face's half-edges `(from, to, face)`, each face's loops in order,
+/// with each one's predecessor within its loop (on all threads for many
+/// faces); the first bad face in face order is the error (see [`half_edges`]).
+fn all_half_edges(faces: &[Face], nv: usize) -> Result<(Vec<HalfEdge>, Vec<u32>), SolidError> {
+    let mut face_start = Vec::with_capacity(faces.len() + 1);
+    face_start.push(0usize);
+    for f in faces {
+        let n: usize = f.loops.iter().map(Vec::len).sum();
+        face_start.push(face_start[face_start.len() - 1] + n);
+    }
+    let total = face_start[faces.len()];
+    let mut half: Vec<HalfEdge> = vec![(0, 0, 0); total];
+    let mut prev = vec![0u32; total];
+    if faces.len() < PAR_MIN {
+        half_edges(faces, 0..faces.len(), &face_start, nv, &mut half, &mut prev)?;
+    } else {
+        // face blocks with their own parts of the arrays; the first
+        // error of the first failing block is the serial one
+        const BLOCK: usize = 4096;
+        let mut jobs = Vec::with_capacity(faces.len().div_ceil(BLOCK));
+        let (mut hs, mut ps) = (half.as_mut_slice(), prev.as_mut_slice());
+        for b in (0..faces.len()).step_by(BLOCK) {
+            let fs = b..(b + BLOCK).min(faces.len());
+            let len = face_start[fs.end] - face_start[fs.start];
+            let (h_here, h_rest) = hs.split_at_mut(len);
+            let (p_here, p_rest) = ps.split_at_mut(len);
+            (hs, ps) = (h_rest, p_rest);
+            jobs.push((fs, h_here, p_here));
+        }
+        let errors: Vec<Option<SolidError>> = jobs
+            .into_par_iter()
+            .map(|(fs, h, p)| half_edges(faces, fs, &face_start, nv, h, p).err())
+            .collect();
+        if let Some(e) = errors.into_iter().flatten().next() {
+            return Err(e);
+        }
+    }
+    Ok((half, prev))
+}
+
+/// The edges of a surface and how its half-edges make them.
+struct Pairing {
+    /// The other half-edge of each half-edge's edge.
+    twin: Vec<u32>,
+    /// The edge of each half-edge.
+    edge_of: Vec<u32>,
+    /// The edges, in the order of their sorted undirected keys.
+    edges: Vec<Edge>,
+}
+
+/// Pairs the half-edges by sorting on the undirected key; every edge must
+/// be used by exactly two half-edges running in opposite directions.
+fn pair_half_edges(half: &[HalfEdge]) -> Result<Pairing, SolidError> {
+    let key = |h: &HalfEdge| {
+        let (a, b) = (h.0.min(h.1) as u64, h.0.max(h.1) as u64);
+        (a << 32) | b
+    };
+    let keys: Vec<u64> = if half.len() < PAR_MIN {
+        half.iter().map(key).collect()
+    } else {
+        half.par_iter().map(key).collect()
+    };
+    let order = order_by_keys(&keys);
+    let mut twin = vec![u32::MAX; half.len()];
+    let mut edge_of = vec![u32::MAX; half.len()];
+    let mut edges = Vec::with_capacity(half.len() / 2);
+    let mut i = 0;
+    while i < order.len() {
+        let k = keys[order[i] as usize];
+        let mut j = i;
+        while j < order.len() && keys[order[j] as usize] == k {
+            j += 1;
+        }
+        let group = &order[i..j];
+        let h0 = half[group[0] as usize];
+        if group.len() == 1 {
+            return Err(SolidError::OpenEdge {
+                a: h0.0,
+                b: h0.1,
+                face: h0.2,
+                line: 0,
+            });
+        }
+        let h1 = half[group[1] as usize];
+        if group.len() > 2 || h0.0 == h1.0 {
+            return Err(SolidError::NonManifoldEdge {
+                a: h0.0.min(h0.1),
+                b: h0.0.max(h0.1),
+                faces: group.iter().map(|&g| half[g as usize].2).collect(),
+            });
+        }
+        twin[group[0] as usize] = group[1];
+        twin[group[1] as usize] = group[0];
+        let e = edges.len() as u32;
+        edge_of[group[0] as usize] = e;
+        edge_of[group[1] as usize] = e;
+        edges.push(Edge {
+            vertices: [h0.0, h0.1],
+            faces: [h0.2, h1.2],
+        });
+        i = j;
+    }
+    Ok(Pairing {
+        twin,
+        edge_of,
+        edges,
+    })
+}
+
+/// Walks around every vertex: the faces and edges around each one, counter-
+/// clockwise seen from outside, as flat arrays with offsets
+/// `(cycle_start, face_cycles, edge_cycles)` (on all threads for many
+/// vertices); an unused vertex or one where the faces form more than one
+/// fan is an error (the first in vertex order).
+fn vertex_cycles(
+    half: &[HalfEdge],
+    prev: &[u32],
+    pairing: &Pairing,
+    nv: usize,
+) -> Result<VertexCycles, SolidError> {
+    let mut outgoing_count = vec![0u32; nv];
+    let mut first_out = vec![u32::MAX; nv];
+    for (h, &(a, _, _)) in half.iter().enumerate() {
+        outgoing_count[a] += 1;
+        if first_out[a] == u32::MAX {
+            first_out[a] = h as u32;
+        }
+    }
+    // walk around each vertex: h -> twin(prev(h)) turns counter-clockwise
+    // seen from outside; a valid vertex's cycle has one face per
+    // outgoing half-edge, so the cycles' places are known beforehand
+    let mut cycle_start = Vec::with_capacity(nv + 1);
+    cycle_start.push(0);
+    for &c in &outgoing_count {
+        cycle_start.push(cycle_start.last().copied().unwrap_or(0) + c as usize);
+    }
+    let mut face_cycles = vec![0; half.len()];
+    let mut edge_cycles = vec![0; half.len()];
+    let walk = VertexWalk {
+        half,
+        prev,
+        twin: &pairing.twin,
+        edge_of: &pairing.edge_of,
+        first_out: &first_out,
+    };
+    if nv < PAR_MIN {
+        walk.vertices(0..nv, &cycle_start, &mut face_cycles, &mut edge_cycles)?;
+    } else {
+        // vertex blocks with their own parts of the cycle arrays; the
+        // first error of the first failing block is the serial one
+        const BLOCK: usize = 4096;
+        let mut jobs = Vec::with_capacity(nv.div_ceil(BLOCK));
+        let (mut fc, mut ec) = (face_cycles.as_mut_slice(), edge_cycles.as_mut_slice());
+        for b in (0..nv).step_by(BLOCK) {
+            let vs = b..(b + BLOCK).min(nv);
+            let len = cycle_start[vs.end] - cycle_start[vs.start];
+            let (f_here, f_rest) = fc.split_at_mut(len);
+            let (e_here, e_rest) = ec.split_at_mut(len);
+            (fc, ec) = (f_rest, e_rest);
+            jobs.push((vs, f_here, e_here));
+        }
+        let errors: Vec<Option<SolidError>> = jobs
+            .into_par_iter()
+            .map(|(vs, f, e)| walk.vertices(vs, &cycle_start, f, e).err())
+            .collect();
+        if let Some(e) = errors.into_iter().flatten().next() {
+            return Err(e);
+        }
+    }
+    Ok((cycle_start, face_cycles, edge_cycles))
+}
+
+/// A half-edge `(from, to, face)`.
+type HalfEdge = (VertexId, VertexId, FaceId);
+
+/// `(cycle_start, face_cycles, edge_cycles)` of [`Solid`].
+type VertexCycles = (Vec<usize>, Vec<FaceId>, Vec<EdgeId>);
 
 /// What the walks around the vertices need of the half-edge structure.
 struct VertexWalk<'a> {
