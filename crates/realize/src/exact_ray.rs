@@ -71,18 +71,10 @@ pub fn first_accepted(
         4 => 1,
         _ => 0,
     };
-    // local integer frame: (coords − w) · 2^(m + s)
-    let w = hole[0];
-    let ew = w.dyadic_exponent().expect("dyadic");
-    let hw = w.homogeneous();
-    let frame = |p: &Point| -> IV {
-        let e = p.dyadic_exponent().expect("dyadic");
-        let h = p.homogeneous();
-        [0, 1, 2].map(|i| (&h[i] << (m + s - e)) - (&hw[i] << (m + s - ew)))
-    };
-    let hl: Vec<IV> = hole.iter().map(|p| frame(p)).collect();
+    let frame = LocalFrame::new(hole[0], m + s);
+    let hl: Vec<IV> = hole.iter().map(|p| frame.of(p)).collect();
     let mk = |t: &[&Point; 3], above: bool| {
-        let (a, b, c) = (frame(t[0]), frame(t[1]), frame(t[2]));
+        let (a, b, c) = (frame.of(t[0]), frame.of(t[1]), frame.of(t[2]));
         IPlane {
             n: cross(&sub(&b, &a), &sub(&c, &a)),
             p: a,
@@ -91,8 +83,97 @@ pub fn first_accepted(
     };
     let mut planes: Vec<IPlane> = patch.iter().map(|t| mk(t, true)).collect();
     planes.extend(ring.iter().map(|t| mk(t, false)));
-    // base (scaled by 2^s) and direction
-    let (base, dir) = match k {
+    let (base, dir) = base_and_direction(&hl, &planes, ring_w)?;
+    let (num, den) = match first_crossing(&planes, &base, &dir) {
+        Some(t) => t,
+        None => unbounded_parameter(&hl, &dir)?,
+    };
+    let norms: Vec<f64> = planes
+        .iter()
+        .map(|pl| 0.5 * log2_abs(&dot(&pl.n, &pl.n)))
+        .collect();
+    // start at 2/3 of the way to the first violated plane (measured: slightly
+    // better conditioned results than 1/2, 1/3, 1/4 or 3/4)
+    let num = num << 1;
+    let mut den = den * IBig::from(3u8);
+    for attempt in 0..tries {
+        // x = base + (num/den)·dir  →  X = base·den + num·dir (over den, in frame units)
+        let x = add(&scale(&base, &den), &scale(&dir, &num));
+        let ls = min_log2_distance(&planes, &norms, &x, &den);
+        if !ls.is_finite() {
+            break;
+        }
+        // grid 2^g in frame units
+        let g = ls.floor() as i64 - 4;
+        let r = [0, 1, 2].map(|i| round_div_pow2(&x[i], &den, g));
+        if let Some(p) = frame.grid_point(&r, g) {
+            if accept(&p) {
+                return Some((p, attempt));
+            }
+        }
+        den <<= 2;
+    }
+    None
+}
+
+/// The local integer frame of a fan corner `w`: a dyadic point `p` becomes
+/// `(p − w) · 2^shift`, an integer vector when `2^shift` clears every
+/// denominator.
+struct LocalFrame<'w> {
+    /// `m + s`: the largest exponent of the points' denominators plus the
+    /// extra bits the base point needs.
+    shift: usize,
+    /// The exponent of `w`'s denominator.
+    ew: usize,
+    /// `w`'s homogeneous integers.
+    hw: &'w [IBig; 4],
+}
+
+impl<'w> LocalFrame<'w> {
+    fn new(w: &'w Point, shift: usize) -> LocalFrame<'w> {
+        LocalFrame {
+            shift,
+            ew: w.dyadic_exponent().expect("dyadic"),
+            hw: w.homogeneous(),
+        }
+    }
+
+    /// `(p − w) · 2^shift` for a dyadic `p` whose exponent is at most `shift`.
+    fn of(&self, p: &Point) -> IV {
+        let e = p.dyadic_exponent().expect("dyadic");
+        let h = p.homogeneous();
+        let hw = self.hw;
+        [0, 1, 2].map(|i| (&h[i] << (self.shift - e)) - (&hw[i] << (self.shift - self.ew)))
+    }
+
+    /// The point `w + r · 2^(g − shift)` (`r` in grid units of `2^g` frame units).
+    fn grid_point(&self, r: &IV, g: i64) -> Option<Point> {
+        let ge = g - self.shift as i64;
+        let e_out = (self.ew as i64).max(-ge).max(0) as usize;
+        let hx: [IBig; 3] = [0, 1, 2].map(|i| {
+            let wpart = &self.hw[i] << (e_out - self.ew);
+            let sh = ge + e_out as i64;
+            let rpart = if sh >= 0 {
+                &r[i] << sh as usize
+            } else {
+                // cannot happen: e_out ≥ −ge
+                r[i].clone()
+            };
+            wpart + rpart
+        });
+        let [x, y, z] = hx;
+        Point::from_homogeneous(x, y, z, IBig::ONE << e_out)
+    }
+}
+
+/// The base point (in frame units) and the direction of the ray, by the
+/// hole's size: from inside the triangle along the patch normal (3), from
+/// the middle of the quadrilateral's diagonal along the sum of the two unit
+/// patch normals (4), from the fan corner into the cone of valid
+/// directions (5).
+fn base_and_direction(hl: &[IV], planes: &[IPlane], ring_w: &[usize]) -> Option<(IV, IV)> {
+    let k = hl.len();
+    Some(match k {
         3 => {
             // (h0 + h1 + 2 h2) / 4: inside the triangle; frame already ×4
             let b = add(&add(&hl[0], &hl[1]), &shl(&hl[2], 1));
@@ -106,15 +187,20 @@ pub fn first_accepted(
             (b, d)
         }
         _ => {
-            let d = cone_direction(&planes, k - 2, ring_w)?;
+            let d = cone_direction(planes, k - 2, ring_w)?;
             (zero(), d)
         }
-    };
-    // smallest crossing parameter t = num/den (den > 0) of a violated plane
+    })
+}
+
+/// The smallest parameter `t = num/den` (`den > 0`) at which the ray
+/// `base + t·dir` crosses a plane it runs to the wrong side of; `None` when
+/// it crosses none.
+fn first_crossing(planes: &[IPlane], base: &IV, dir: &IV) -> Option<(IBig, IBig)> {
     let mut t_max: Option<(IBig, IBig)> = None;
-    for pl in &planes {
-        let v0 = dot(&pl.n, &sub(&base, &pl.p));
-        let slope = dot(&pl.n, &dir);
+    for pl in planes {
+        let v0 = dot(&pl.n, &sub(base, &pl.p));
+        let slope = dot(&pl.n, dir);
         let bad = if pl.above {
             slope < IBig::ZERO
         } else {
@@ -131,73 +217,31 @@ pub fn first_accepted(
             }
         }
     }
-    let (num, den) = match t_max {
-        Some(t) => t,
-        None => {
-            // unbounded: a height of about the hole's first edge
-            let (Some((me, ee)), Some((md, ed))) =
-                (norm_approx(&sub(&hl[1], &hl[0])), norm_approx(&dir))
-            else {
-                return None;
-            };
-            // t = |edge| / |dir| = me·2^ee / (md·2^ed)
-            if ee >= ed {
-                (me << (ee - ed) as usize, md)
-            } else {
-                (me, md << (ed - ee) as usize)
-            }
-        }
-    };
-    let norms: Vec<f64> = planes
-        .iter()
-        .map(|pl| 0.5 * log2_abs(&dot(&pl.n, &pl.n)))
-        .collect();
-    // start at 2/3 of the way to the first violated plane (measured: slightly
-    // better conditioned results than 1/2, 1/3, 1/4 or 3/4)
-    let num = num << 1;
-    let mut den = den * IBig::from(3u8);
-    for attempt in 0..tries {
-        // x = base + (num/den)·dir  →  X = base·den + num·dir (over den, in frame units)
-        let x = add(&scale(&base, &den), &scale(&dir, &num));
-        let mut ls = f64::INFINITY;
-        for (pl, ln) in planes.iter().zip(&norms) {
-            let v = dot(&pl.n, &sub(&x, &scale(&pl.p, &den)));
-            ls = ls.min(log2_abs(&v) - ln);
-        }
-        ls -= log2_abs(&den);
-        if !ls.is_finite() {
-            break;
-        }
-        // grid 2^g in frame units, then in real units 2^(g − m − s)
-        let g = ls.floor() as i64 - 4;
-        let r = [0, 1, 2].map(|i| round_div_pow2(&x[i], &den, g));
-        // real coordinate = w + r·2^(g − m − s)
-        let ge = g - (m + s) as i64;
-        let e_out = (ew as i64).max(-ge).max(0) as usize;
-        let hx: [IBig; 3] = [0, 1, 2].map(|i| {
-            let wpart = &hw[i] << (e_out - ew);
-            let sh = ge + e_out as i64;
-            let rpart = if sh >= 0 {
-                &r[i] << sh as usize
-            } else {
-                // cannot happen: e_out ≥ −ge
-                r[i].clone()
-            };
-            wpart + rpart
-        });
-        if let Some(p) = Point::from_homogeneous(
-            hx[0].clone(),
-            hx[1].clone(),
-            hx[2].clone(),
-            IBig::ONE << e_out,
-        ) {
-            if accept(&p) {
-                return Some((p, attempt));
-            }
-        }
-        den <<= 2;
+    t_max
+}
+
+/// For an unbounded ray: the parameter of a height of about the hole's
+/// first edge, `|edge| / |dir|`, as `num/den`.
+fn unbounded_parameter(hl: &[IV], dir: &IV) -> Option<(IBig, IBig)> {
+    let (me, ee) = norm_approx(&sub(&hl[1], &hl[0]))?;
+    let (md, ed) = norm_approx(dir)?;
+    // t = |edge| / |dir| = me·2^ee / (md·2^ed)
+    Some(if ee >= ed {
+        (me << (ee - ed) as usize, md)
+    } else {
+        (me, md << (ed - ee) as usize)
+    })
+}
+
+/// `log2` of the smallest distance (in frame units) from `x / den` to the
+/// planes, given `log2 |n|` of each plane's normal in `norms`.
+fn min_log2_distance(planes: &[IPlane], norms: &[f64], x: &IV, den: &IBig) -> f64 {
+    let mut ls = f64::INFINITY;
+    for (pl, ln) in planes.iter().zip(norms) {
+        let v = dot(&pl.n, &sub(x, &scale(&pl.p, den)));
+        ls = ls.min(log2_abs(&v) - ln);
     }
-    None
+    ls - log2_abs(den)
 }
 
 /// A float scalar `s` as `(mantissa, exponent)` with `s ≈ mantissa · 2^exponent`,
