@@ -5,15 +5,17 @@
 //! (`.json`, format `steinitz-asdr`) or an SDR whose face graph determines
 //! the solid (format `steinitz-sdr`) and returns a validated [`Solid`]
 //! together with what happened on the way (coordinates snapped, faces
-//! merged or planarized). [`save`] writes a solid in any of those formats,
-//! atomically. Errors always name the file.
+//! merged or planarized). [`read_mesh`] reads a mesh file as it is, for
+//! the tools that keep the file's own vertices (realization, morphing): it
+//! is the one place mesh files are read. [`save`] writes a solid in any of
+//! those formats, atomically. Errors always name the file.
 
 pub mod native;
 
 use std::path::{Path, PathBuf};
 use steinitz_dual::format::{asdr_from_json, FormatError};
 use steinitz_exact::{Grid, SnapReport};
-use steinitz_io::{Format, MeshOut};
+use steinitz_io::{Format, MeshOut, RawMesh};
 use steinitz_solid::{build_solid, BuildOptions, BuildReport, Solid, SolidError, Soup};
 
 /// What kind of file a solid came from or goes to.
@@ -136,13 +138,20 @@ pub fn kind_for_output(path: &Path) -> Result<Kind, FileError> {
         })
 }
 
+/// Reads a mesh file (OFF, OBJ, STL, PLY) as it is: `f64` coordinates and
+/// polygons in the file's numbering, nothing welded or checked (for the
+/// realizer and the morph, which keep the file's vertices).
+pub fn read_mesh(path: &Path) -> Result<RawMesh, FileError> {
+    Ok(steinitz_io::read_mesh(path)?)
+}
+
 /// Reads a solid from any supported file.
 pub fn load(path: &Path, opts: &LoadOptions) -> Result<Loaded, FileError> {
     let lower = name(path).to_ascii_lowercase();
     if lower.ends_with(".json") {
         return load_json(path);
     }
-    let raw = steinitz_io::read_mesh(path)?;
+    let raw = read_mesh(path)?;
     let file_counts = (raw.positions.len(), raw.faces.len());
     let solid_err = |source| FileError::Solid {
         file: name(path),

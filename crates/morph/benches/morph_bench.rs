@@ -8,7 +8,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use steinitz_morph::{
-    icosphere, morph_files, morph_shapes, Format, Morph, MorphOptions, Shape, View,
+    icosphere, morph_meshes, morph_shapes, Format, Morph, MorphOptions, NamedMesh, Shape, View,
 };
 use steinitz_realize::{realize_triangulation, triangulation_from_faces, Method};
 
@@ -27,6 +27,19 @@ fn report(label: &str, m: &Morph, total: f64) {
         s.times.induce.as_secs_f64(),
         total
     );
+}
+
+/// The mesh file at `path` (the morph takes meshes; the CLI reads them the same way).
+fn mesh(path: &Path) -> steinitz_io::RawMesh {
+    steinitz_io::read_mesh(path).unwrap()
+}
+
+/// `mesh` named by the path, leaked for the bench's lifetime.
+fn named<'a>(path: &Path, mesh: &'a steinitz_io::RawMesh) -> NamedMesh<'a> {
+    NamedMesh {
+        name: Box::leak(path.display().to_string().into_boxed_str()),
+        mesh,
+    }
 }
 
 fn main() {
@@ -53,7 +66,13 @@ fn main() {
     // 1. The pipeline as the CLI runs it: the bunny through Shapiro–Tal, the
     //    icosphere (star-shaped about its centroid) as its own realization.
     let start = Instant::now();
-    let m = morph_files(&bunny, &sphere, &MorphOptions::default()).unwrap();
+    let (bunny_mesh, sphere_mesh) = (mesh(&bunny), mesh(&sphere));
+    let m = morph_meshes(
+        named(&bunny, &bunny_mesh),
+        named(&sphere, &sphere_mesh),
+        &MorphOptions::default(),
+    )
+    .unwrap();
     report(
         "bunny -> icosphere (own realization)",
         &m,
@@ -83,7 +102,7 @@ fn main() {
 
     // 2. Both through Shapiro–Tal.
     let start = Instant::now();
-    let (sa, ta) = Shape::realized(&bunny, Method::ShapiroTal).unwrap();
+    let (sa, ta) = Shape::realized(named(&bunny, &mesh(&bunny)), Method::ShapiroTal).unwrap();
     let t0 = Instant::now();
     let tri = triangulation_from_faces(p.len(), &t.iter().map(|f| f.to_vec()).collect::<Vec<_>>())
         .unwrap();

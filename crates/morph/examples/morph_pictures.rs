@@ -7,7 +7,7 @@
 
 use std::path::PathBuf;
 
-use steinitz_morph::{morph_files, MorphOptions, Schedule, View};
+use steinitz_morph::{morph_meshes, MorphOptions, NamedMesh, Schedule, View};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
@@ -47,7 +47,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         )?;
         Ok(path)
     };
-    let m = morph_files(&input(&args[1])?, &input(&args[2])?, &opts)?;
+    let (a, b) = (input(&args[1])?, input(&args[2])?);
+    let (name_a, name_b) = (a.display().to_string(), b.display().to_string());
+    let (mesh_a, mesh_b) = (steinitz_io::read_mesh(&a)?, steinitz_io::read_mesh(&b)?);
+    let m = morph_meshes(
+        NamedMesh {
+            name: &name_a,
+            mesh: &mesh_a,
+        },
+        NamedMesh {
+            name: &name_b,
+            mesh: &mesh_b,
+        },
+        &opts,
+    )?;
     println!("{:?}", m.stats);
     m.write_glb(&out.join("morph.glb"))?;
     // Hidden edges removed: dense merged meshes read better without dashes.

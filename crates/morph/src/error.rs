@@ -5,9 +5,6 @@ use std::path::PathBuf;
 /// Why a morph could not be computed or written.
 #[derive(Debug, thiserror::Error)]
 pub enum MorphError {
-    /// A mesh file could not be read (the error names file, line and reason).
-    #[error(transparent)]
-    Read(#[from] steinitz_io::ReadError),
     /// A mesh file could not be written.
     #[error(transparent)]
     Write(#[from] steinitz_io::WriteError),
@@ -15,12 +12,13 @@ pub enum MorphError {
     #[error(transparent)]
     Render(#[from] steinitz_render::RenderError),
     /// The convex realization of an input failed.
-    #[error("{name}: convex realization failed: {reason}")]
+    #[error("{name}: convex realization failed: {source}")]
     Realize {
         /// Which input (file name).
         name: String,
-        /// The realizer's message.
-        reason: String,
+        /// Why the realizer failed.
+        #[source]
+        source: Box<steinitz_realize::RealizeError>,
     },
     /// The input is not a closed, consistently oriented genus-0 triangulated surface.
     #[error("{name}: {reason}")]
@@ -52,13 +50,18 @@ pub enum MorphError {
     #[error("overlay consistency check failed: {0}")]
     Internal(String),
     /// A picture could not be encoded or written.
-    #[error("{path}: cannot write picture: {reason}")]
+    #[error("{path}: cannot write picture: {source}")]
     Picture {
         /// The output file.
         path: PathBuf,
         /// Why.
-        reason: String,
+        #[source]
+        source: PictureError,
     },
+    /// A frame rendered as PNG could not be decoded again for the GIF or
+    /// the contact sheet.
+    #[error("rendered PNG does not decode: {0}")]
+    Decode(#[source] image::ImageError),
     /// A file or directory could not be created.
     #[error("{path}: {source}")]
     Io {
@@ -67,7 +70,18 @@ pub enum MorphError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// Bad options (for example fewer than two frames).
-    #[error("bad option: {0}")]
-    Option(String),
+    /// Fewer than two frames were asked for (the first frame is A, the last B).
+    #[error("bad option: {0} frames: need at least 2")]
+    TooFewFrames(usize),
+}
+
+/// Why a picture could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum PictureError {
+    /// Encoding the PNG or GIF failed.
+    #[error(transparent)]
+    Encode(#[from] image::ImageError),
+    /// Writing the file failed.
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
 }

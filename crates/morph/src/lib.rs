@@ -47,10 +47,17 @@
 //! # Ok::<(), steinitz_morph::MorphError>(())
 //! ```
 //!
+//! The inputs are meshes the caller has read ([`morph_meshes`], e.g. from
+//! `steinitz_files::read_mesh`) or shapes it has built ([`morph_shapes`]);
+//! this crate reads no files. The cargo feature `fixtures` (off by default;
+//! the crate's own tests, examples and benchmarks turn it on) adds
+//! `icosphere`, the geodesic spheres they morph.
+//!
 //! Outputs: GLB with B as a morph target ([`Morph::write_glb`]), OFF/OBJ
 //! frames ([`Morph::write_frames`]), a contact sheet PNG and an animated GIF.
 
 mod error;
+#[cfg(feature = "fixtures")]
 mod icosphere;
 mod induce;
 mod morph;
@@ -62,12 +69,13 @@ mod sphere;
 mod topology;
 mod walk;
 
-pub use error::MorphError;
+pub use error::{MorphError, PictureError};
+#[cfg(feature = "fixtures")]
 pub use icosphere::icosphere;
 pub use induce::SurfacePoint;
 pub use morph::{morph_shapes, Morph, MorphStats, PhaseTimes, Schedule};
 pub use overlay::{Along, MergedEdge, Origin};
-pub use realized::{is_own_realization, morph_files, MorphOptions};
+pub use realized::{is_own_realization, morph_meshes, MorphOptions, NamedMesh};
 pub use shape::{fan, Shape};
 pub use steinitz_io::Format;
 pub use steinitz_realize::Method;

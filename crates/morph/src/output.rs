@@ -9,17 +9,17 @@ use steinitz_base::vec3::{cross, norm, sub};
 use steinitz_io::{write_glb, Format, GlbMesh, MeshOut};
 use steinitz_render::{render_png, RenderFace, RenderMesh, View};
 
-use crate::error::MorphError;
+use crate::error::{MorphError, PictureError};
 use crate::morph::Morph;
 use crate::overlay::Along;
 
 /// Milliseconds each GIF frame is shown.
 const GIF_FRAME_MS: u32 = 90;
 
-fn picture_error(path: &Path, reason: impl ToString) -> MorphError {
+fn picture_error(path: &Path, source: impl Into<PictureError>) -> MorphError {
     MorphError::Picture {
         path: path.to_path_buf(),
-        reason: reason.to_string(),
+        source: source.into(),
     }
 }
 
@@ -112,7 +112,7 @@ impl Morph {
         format: Format,
     ) -> Result<Vec<PathBuf>, MorphError> {
         if n < 2 {
-            return Err(MorphError::Option(format!("{n} frames: need at least 2")));
+            return Err(MorphError::TooFewFrames(n));
         }
         std::fs::create_dir_all(dir).map_err(|source| MorphError::Io {
             path: dir.to_path_buf(),
@@ -220,7 +220,7 @@ impl Morph {
     /// the view has no title).
     pub fn render_frames(&self, n: usize, view: &View) -> Result<Vec<RgbaImage>, MorphError> {
         if n < 2 {
-            return Err(MorphError::Option(format!("{n} frames: need at least 2")));
+            return Err(MorphError::TooFewFrames(n));
         }
         let mut out = Vec::with_capacity(n);
         for t in Morph::frame_times(n) {
@@ -230,7 +230,7 @@ impl Morph {
             }
             let png = render_png(&self.render_mesh(t), &v)?;
             let img = image::load_from_memory_with_format(&png, image::ImageFormat::Png)
-                .map_err(|e| MorphError::Internal(format!("rendered PNG does not decode: {e}")))?;
+                .map_err(MorphError::Decode)?;
             out.push(img.to_rgba8());
         }
         Ok(out)

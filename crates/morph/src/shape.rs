@@ -1,12 +1,9 @@
 //! The inputs of a morph: a triangulated genus-0 solid together with a
 //! convex shape with the same vertex graph (its realization).
 
-use std::path::Path;
-
 use steinitz_exact::number::rational_from_f64;
 use steinitz_exact::Point;
-
-use crate::error::MorphError;
+use steinitz_io::RawMesh;
 
 /// One input of a morph.
 ///
@@ -44,20 +41,12 @@ impl Shape {
         }
     }
 
-    /// Reads a mesh file whose solid is already convex (checked when the
-    /// morph is built: every triangle must face away from the centroid).
-    pub fn convex_from_file(path: &Path) -> Result<Shape, MorphError> {
-        let raw = steinitz_io::read_mesh(path)?;
-        let faces: Vec<Vec<usize>> = raw
-            .faces
-            .iter()
-            .map(|f| f.iter().map(|&i| i as usize).collect())
-            .collect();
-        Ok(Shape::convex(
-            &path.display().to_string(),
-            &raw.positions,
-            &faces,
-        ))
+    /// A mesh (as read from a file, e.g. by `steinitz_files::read_mesh`)
+    /// whose solid is already convex, named `name` in messages (checked
+    /// when the morph is built: every triangle must face away from the
+    /// centroid).
+    pub fn convex_from_mesh(name: &str, mesh: &RawMesh) -> Shape {
+        Shape::convex(name, &mesh.positions, &mesh_faces(mesh))
     }
 
     /// Number of vertices.
@@ -75,4 +64,12 @@ pub fn fan(faces: &[Vec<usize>]) -> Vec<[usize; 3]> {
         }
     }
     out
+}
+
+/// The faces of a mesh as `usize` polygons.
+pub(crate) fn mesh_faces(mesh: &RawMesh) -> Vec<Vec<usize>> {
+    mesh.faces
+        .iter()
+        .map(|f| f.iter().map(|&i| i as usize).collect())
+        .collect()
 }

@@ -186,7 +186,8 @@ mod tests {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../../shared/data")
             .join(rel);
-        Shape::convex_from_file(&path).unwrap()
+        let mesh = steinitz_io::read_mesh(&path).unwrap();
+        Shape::convex_from_mesh(rel, &mesh)
     }
 
     /// A lumpy convex-ish star-shaped sphere: an icosphere with radii varied per vertex.

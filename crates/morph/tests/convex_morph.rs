@@ -5,7 +5,7 @@ use common::*;
 use steinitz_morph::{icosphere, morph_shapes, MorphError, Shape};
 
 fn file(rel: &str) -> Shape {
-    Shape::convex_from_file(&data(rel)).unwrap()
+    convex_file(&data(rel))
 }
 
 #[test]

@@ -5,8 +5,8 @@ use common::*;
 use steinitz_morph::{morph_shapes, Format, Morph, Schedule, Shape, View};
 
 fn snub_morph() -> (Morph, Shape, Shape) {
-    let a = Shape::convex_from_file(&data("convex/icosahedron.off")).unwrap();
-    let b = Shape::convex_from_file(&data("convex/snub_cube.off")).unwrap();
+    let a = convex_file(&data("convex/icosahedron.off"));
+    let b = convex_file(&data("convex/snub_cube.off"));
     (morph_shapes(&a, &b).unwrap(), a, b)
 }
 

@@ -3,10 +3,10 @@
 
 mod common;
 use common::*;
-use steinitz_morph::{is_own_realization, morph_files, Method, MorphOptions, Shape};
+use steinitz_morph::{is_own_realization, Method, MorphOptions, Shape};
 
 fn realized(path: &std::path::Path) -> Shape {
-    Shape::realized(path, Method::ShapiroTal).unwrap().0
+    realized_file(path, Method::ShapiroTal)
 }
 
 #[test]
@@ -15,7 +15,7 @@ fn bunny_to_icosahedron() {
     let m = morph_files(&a, &b, &MorphOptions::default()).unwrap();
     let (sa, sb) = (realized(&a), realized(&b));
     // The bunny is not star-shaped about its centroid: it went through the realizer.
-    assert!(!is_own_realization(&Shape::convex_from_file(&a).unwrap()));
+    assert!(!is_own_realization(&convex_file(&a)));
     assert_ne!(sa.convex[0].to_f64(), sa.original[0]);
     check_morph(&m, &sa, &sb);
     assert_eq!(m.stats.vertices_a, 1839);
@@ -37,9 +37,7 @@ fn house_to_icosahedron_and_back() {
     let house = house_file(&dir);
     let ico = data("convex/icosahedron.off");
     let (sh, si) = (realized(&house), realized(&ico));
-    assert!(!is_own_realization(
-        &Shape::convex_from_file(&house).unwrap()
-    ));
+    assert!(!is_own_realization(&convex_file(&house)));
     for (a, b, sa, sb) in [(&house, &ico, &sh, &si), (&ico, &house, &si, &sh)] {
         let m = morph_files(a, b, &MorphOptions::default()).unwrap();
         check_morph(&m, sa, sb);
@@ -62,7 +60,7 @@ fn house_through_tutte_lifting() {
         ..MorphOptions::default()
     };
     let m = morph_files(&house, &ico, &opts).unwrap();
-    let sh = Shape::realized(&house, Method::TutteLift).unwrap().0;
+    let sh = realized_file(&house, Method::TutteLift);
     check_morph(&m, &sh, &realized(&ico));
     std::fs::remove_dir_all(&dir).unwrap();
 }

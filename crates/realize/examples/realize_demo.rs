@@ -3,7 +3,7 @@
 //! (kinds: icosphere M, tube RINGS, nested LEVELS, dented, file PATH).
 use std::time::Instant;
 use steinitz_realize::{
-    generators, realize_mesh_file, realize_triangulation, triangulation_from_faces, Method,
+    generators, realize_mesh, realize_triangulation, triangulation_from_faces, Method,
 };
 
 fn main() {
@@ -16,7 +16,10 @@ fn main() {
         .unwrap_or(Method::ShapiroTal);
     let start = Instant::now();
     let r = if kind == "file" {
-        realize_mesh_file(std::path::Path::new(&args[2]), method)
+        match steinitz_io::read_mesh(std::path::Path::new(&args[2])) {
+            Ok(mesh) => realize_mesh(&mesh, &args[2], method),
+            Err(e) => return println!("error: {e}"),
+        }
     } else {
         let g = match kind {
             "icosphere" => generators::icosphere(k),

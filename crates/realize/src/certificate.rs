@@ -24,6 +24,7 @@
 
 use crate::triangulation::edge_key;
 use std::collections::HashMap;
+use steinitz_base::DisjointSets;
 use steinitz_exact::predicates::side_sign;
 use steinitz_exact::{plane_through, Plane, Point, Rational, Sign};
 
@@ -273,21 +274,13 @@ fn sphere_check(n: usize, faces: &[Vec<usize>], edges: usize) -> Result<(), Stri
             return Err(format!("vertex {v} is pinched (several fans of faces)"));
         }
     }
-    let mut parent: Vec<usize> = (0..n).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
+    let mut sets = DisjointSets::<usize>::new(n);
     for f in faces {
         for w in f.windows(2) {
-            let (a, b) = (find(&mut parent, w[0]), find(&mut parent, w[1]));
-            parent[a] = b;
+            sets.union(w[0], w[1]);
         }
     }
-    let comps = (0..n).filter(|&v| find(&mut parent, v) == v).count();
+    let comps = sets.count();
     if comps != 1 {
         return Err(format!("the faces form {comps} separate surfaces"));
     }

@@ -1,9 +1,9 @@
 //! Convex realization of genus-0 polyhedra (a constructive Steinitz theorem).
 //!
 //! Given the combinatorics of a genus-0 polyhedron — a triangulated sphere,
-//! any polyhedral (planar, 3-connected) graph with its embedding, or a mesh
-//! file — build a **convex** polyhedron with the same vertex graph and the
-//! same vertex labels, and certify it exactly.
+//! any polyhedral (planar, 3-connected) graph with its embedding, or the
+//! faces of a mesh read from a file — build a **convex** polyhedron with the
+//! same vertex graph and the same vertex labels, and certify it exactly.
 //!
 //! * [`Method::ShapiroTal`]: the Shapiro–Tal algorithm (simplify by removing
 //!   vertices of degree 3, 4, 5 down to a tetrahedron, then re-attach in
@@ -14,20 +14,31 @@
 //!
 //! Every result is checked by [`certificate::certify`] before it is
 //! returned; a result that fails is returned only inside
-//! [`RealizeError::Uncertified`], never as certified.
+//! [`RealizeError::Uncertified`], never as certified. A result becomes an
+//! exact solid by [`Realization::to_solid`].
+//!
+//! The cargo feature `fixtures` (off by default; the crate's own tests,
+//! examples and benchmarks turn it on) adds `generators`, the hard test
+//! surfaces (tubes, nested triangles, icospheres, the dented cube), and
+//! `float_baseline`, a floating-point Tutte lift for comparison.
 //!
 //! ```
-//! use steinitz_realize::{generators, realize_triangulation, triangulation_from_faces, Method};
-//! let g = generators::icosphere(2);
-//! let t = triangulation_from_faces(g.positions.len(), &g.faces()).unwrap();
+//! use steinitz_realize::{realize_triangulation, triangulation_from_faces, Method};
+//! // the octahedron's triangles, counter-clockwise seen from outside
+//! let faces = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+//! let faces: Vec<Vec<usize>> = faces.iter().map(|f| f.to_vec()).collect();
+//! let t = triangulation_from_faces(6, &faces).unwrap();
 //! let r = realize_triangulation(&t, Method::ShapiroTal).unwrap();
 //! assert!(r.certificate.certified);
+//! assert_eq!(r.positions.len(), 6);
 //! ```
 
 pub mod certificate;
 pub mod error;
 pub mod exact_ray;
+#[cfg(feature = "fixtures")]
 pub mod float_baseline;
+#[cfg(feature = "fixtures")]
 pub mod generators;
 pub mod geom;
 pub mod shapiro_tal;
@@ -36,14 +47,15 @@ pub mod triangulation;
 pub mod tutte;
 
 pub use certificate::{certify, Certificate, Checked};
-pub use error::RealizeError;
+pub use error::{ConstructionFailure, InputProblem, ManifoldProblem, NotApplicable, RealizeError};
 pub use triangulation::{triangulation_from_faces, Triangulation};
 
-use std::path::Path;
 use std::str::FromStr;
 use steinitz_exact::{Point, Sign};
 use steinitz_graph::embedding::Embedding;
 use steinitz_graph::Graph;
+use steinitz_io::RawMesh;
+use steinitz_solid::{Face, Solid};
 
 /// The realization algorithm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -79,9 +91,7 @@ impl FromStr for Method {
         match s.to_ascii_lowercase().replace('_', "-").as_str() {
             "shapiro-tal" | "shapirotal" | "st" => Ok(Method::ShapiroTal),
             "tutte-lift" | "tutte" | "tuttelift" => Ok(Method::TutteLift),
-            other => Err(RealizeError::InvalidInput(format!(
-                "unknown method '{other}' (expected shapiro-tal or tutte-lift)"
-            ))),
+            other => Err(InputProblem::UnknownMethod(other.to_string()).into()),
         }
     }
 }
@@ -136,6 +146,41 @@ impl Realization {
     /// Float positions for display and export.
     pub fn positions_f64(&self) -> Vec<[f64; 3]> {
         self.positions.iter().map(Point::to_f64).collect()
+    }
+
+    /// The realization as an exact solid with the same vertex and face
+    /// numbering. Its faces are convex, so the first three corners of each
+    /// give its outward plane; the solid's geometry is checked.
+    pub fn to_solid(&self) -> Result<Solid, RealizeError> {
+        let faces = self
+            .faces
+            .iter()
+            .enumerate()
+            .map(|(i, f)| {
+                let plane = steinitz_exact::plane_through(
+                    &self.positions[f[0]],
+                    &self.positions[f[1]],
+                    &self.positions[f[2]],
+                )
+                .ok_or(RealizeError::DegenerateFace(i))?;
+                Ok(Face {
+                    plane,
+                    loops: vec![f.clone()],
+                })
+            })
+            .collect::<Result<Vec<_>, RealizeError>>()?;
+        let solid = Solid::from_faces(self.positions.clone(), faces)?;
+        solid.check_geometry()?;
+        Ok(solid)
+    }
+}
+
+impl TryFrom<&Realization> for Solid {
+    type Error = RealizeError;
+
+    /// [`Realization::to_solid`].
+    fn try_from(r: &Realization) -> Result<Solid, RealizeError> {
+        r.to_solid()
     }
 }
 
@@ -244,22 +289,17 @@ pub fn realize_polyhedral_graph(
     emb: Option<&Embedding>,
     method: Method,
 ) -> Result<Realization, RealizeError> {
-    let not_polyhedral =
-        |why: steinitz_graph::NotPolyhedral| RealizeError::NotPolyhedral(why.to_string());
     let computed;
     let emb = match emb {
         Some(e) => {
-            steinitz_graph::planarity::polyhedral_check(g).map_err(not_polyhedral)?;
+            steinitz_graph::planarity::polyhedral_check(g)?;
             if !e.matches_graph(g) || !e.is_planar() {
-                return Err(RealizeError::InvalidInput(
-                    "the embedding is not a planar embedding of the graph".into(),
-                ));
+                return Err(InputProblem::NotAnEmbeddingOfTheGraph.into());
             }
             e
         }
         None => {
-            computed =
-                steinitz_graph::planarity::polyhedral_embedding(g).map_err(not_polyhedral)?;
+            computed = steinitz_graph::planarity::polyhedral_embedding(g)?;
             &computed
         }
     };
@@ -278,15 +318,20 @@ pub fn realize_polyhedral_graph(
     }
 }
 
-/// Realizes the surface of a mesh file (OFF, OBJ, PLY, STL via
-/// `steinitz_io::read_mesh`), keeping the file's vertex numbering. Polygon
-/// faces are fan-triangulated for Shapiro–Tal (so the output faces are the
-/// file's triangles, or the triangulated polygons); Tutte lifting realizes
-/// the file's polygon faces as they are. Genus > 0, several shells and
-/// non-manifold input are reported as errors naming the problem.
-pub fn realize_mesh_file(path: &Path, method: Method) -> Result<Realization, RealizeError> {
-    let mesh = steinitz_io::read_mesh(path)
-        .map_err(|e| RealizeError::Read(format!("{}: {e}", path.display())))?;
+/// Realizes the surface of a mesh as read from a file (the caller reads
+/// it, e.g. with `steinitz_files::read_mesh`), keeping its vertex
+/// numbering; `name` (usually the file name) is how errors about the
+/// surface name it ([`RealizeError::InFile`]). Only the faces are used, not
+/// the coordinates. Polygon faces are fan-triangulated for Shapiro–Tal (so
+/// the output faces are the mesh's triangles, or the triangulated
+/// polygons); Tutte lifting realizes the polygon faces as they are. Genus
+/// > 0, several shells and non-manifold input are reported as errors naming
+/// the problem.
+pub fn realize_mesh(
+    mesh: &RawMesh,
+    name: &str,
+    method: Method,
+) -> Result<Realization, RealizeError> {
     let faces: Vec<Vec<usize>> = mesh
         .faces
         .iter()
@@ -296,7 +341,7 @@ pub fn realize_mesh_file(path: &Path, method: Method) -> Result<Realization, Rea
     let in_file = |e: RealizeError| match e {
         RealizeError::Uncertified { .. } => e,
         other => RealizeError::InFile {
-            path: path.display().to_string(),
+            path: name.to_string(),
             source: Box::new(other),
         },
     };
@@ -306,10 +351,10 @@ pub fn realize_mesh_file(path: &Path, method: Method) -> Result<Realization, Rea
         Method::TutteLift => {
             let g = Graph::from_arcs(n, triangulation::polygon_edges(&faces));
             if let Err(why) = steinitz_graph::planarity::polyhedral_check(&g) {
-                return Err(RealizeError::NotPolyhedral(format!(
-                    "{}: the graph of the file's faces: {why}",
-                    path.display()
-                )));
+                return Err(RealizeError::FaceGraphNotPolyhedral {
+                    name: name.to_string(),
+                    source: why,
+                });
             }
             let mut faces = faces;
             let pos = tutte::tutte_lift(n, &faces)?;

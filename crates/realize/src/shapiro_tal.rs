@@ -47,7 +47,7 @@
 //! the smallest feature, which for this algorithm shrinks geometrically with
 //! the depth of the simplification hierarchy (see the benchmark).
 
-use crate::error::RealizeError;
+use crate::error::{ConstructionFailure, RealizeError};
 use crate::exact_ray;
 use crate::geom::{offset_point, rel};
 use crate::simplify::{Hierarchy, Removal};
@@ -274,10 +274,11 @@ fn place_exact(
         stats.exact_retries += rejected;
         return Ok(cand);
     }
-    Err(RealizeError::Construction(format!(
-        "vertex {} (degree {k}) could not be placed: no exact candidate on the ray passed the test",
-        rem.v
-    )))
+    Err(ConstructionFailure::VertexNotPlaced {
+        vertex: rem.v,
+        degree: k,
+    }
+    .into())
 }
 
 fn satisfies<'a>(

@@ -6,7 +6,7 @@
 //! Dobkin–Kirkpatrick hierarchy), which keeps the dependency depth of the
 //! re-attachment small where the graph allows it.
 
-use crate::error::RealizeError;
+use crate::error::{ConstructionFailure, RealizeError};
 use crate::triangulation::Triangulation;
 
 /// One simplification step, recorded for re-attachment.
@@ -111,9 +111,11 @@ pub fn simplify(t: &Triangulation) -> Result<Hierarchy, RealizeError> {
                 _ => None,
             };
             let Some(fan) = fan else {
-                return Err(RealizeError::Construction(format!(
-                    "no admissible re-triangulation of the hole of vertex {v} (degree {k}); the input is not a simplicial sphere"
-                )));
+                return Err(ConstructionFailure::NoRetriangulation {
+                    vertex: v,
+                    degree: k,
+                }
+                .into());
             };
             let ring_apex: Vec<usize> =
                 (0..k).map(|i| r.pred(hole[i], hole[(i + 1) % k])).collect();
@@ -147,10 +149,7 @@ pub fn simplify(t: &Triangulation) -> Result<Hierarchy, RealizeError> {
             });
         }
         if removals.len() == before {
-            return Err(RealizeError::Construction(
-                "simplification stalled: no vertex of degree 3..5 (not a planar triangulation)"
-                    .into(),
-            ));
+            return Err(ConstructionFailure::SimplificationStalled.into());
         }
         round += 1;
     }
@@ -159,9 +158,7 @@ pub fn simplify(t: &Triangulation) -> Result<Hierarchy, RealizeError> {
     for &u in &left {
         let ro = &r.rot[u];
         if ro.len() != 3 {
-            return Err(RealizeError::Construction(
-                "simplification did not end in a tetrahedron".into(),
-            ));
+            return Err(ConstructionFailure::NotATetrahedron.into());
         }
         for i in 0..3 {
             let (a, b) = (ro[i], ro[(i + 1) % 3]);
@@ -171,9 +168,7 @@ pub fn simplify(t: &Triangulation) -> Result<Hierarchy, RealizeError> {
         }
     }
     if tetrahedron.len() != 4 {
-        return Err(RealizeError::Construction(
-            "simplification did not end in a tetrahedron".into(),
-        ));
+        return Err(ConstructionFailure::NotATetrahedron.into());
     }
     Ok(Hierarchy {
         removals,

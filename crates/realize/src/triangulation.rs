@@ -1,8 +1,9 @@
 //! Combinatorial triangulated spheres: validation, rotation systems and
 //! conversion from polygon meshes and embedded graphs.
 
-use crate::error::RealizeError;
+use crate::error::{InputProblem, ManifoldProblem, NotApplicable, RealizeError};
 use std::collections::{HashMap, HashSet};
+use steinitz_base::DisjointSets;
 use steinitz_graph::embedding::Embedding;
 use steinitz_graph::Graph;
 
@@ -90,46 +91,42 @@ impl Triangulation {
 
 fn validate(n: usize, tris: &[[usize; 3]]) -> Result<(), RealizeError> {
     if n < 4 {
-        return Err(RealizeError::InvalidInput(format!(
-            "{n} vertices; a polyhedron needs at least 4"
-        )));
+        return Err(InputProblem::TooFewVertices(n).into());
     }
     let mut directed: HashSet<(usize, usize)> = HashSet::with_capacity(3 * tris.len());
     let mut used = vec![false; n];
     for (fi, t) in tris.iter().enumerate() {
         for &v in t {
             if v >= n {
-                return Err(RealizeError::InvalidInput(format!(
-                    "triangle {fi} names vertex {v}, but there are {n} vertices"
-                )));
+                return Err(InputProblem::VertexOutOfRange {
+                    triangle: fi,
+                    vertex: v,
+                    count: n,
+                }
+                .into());
             }
             used[v] = true;
         }
         if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
-            return Err(RealizeError::InvalidInput(format!(
-                "triangle {fi} {:?} repeats a vertex",
-                t
-            )));
+            return Err(InputProblem::RepeatedVertex {
+                triangle: fi,
+                corners: *t,
+            }
+            .into());
         }
         for i in 0..3 {
             let (a, b) = (t[i], t[(i + 1) % 3]);
             if !directed.insert((a, b)) {
-                return Err(RealizeError::NonManifold(format!(
-                    "edge {a}-{b} is used twice in the same direction (triangle {fi}): more than two faces at the edge or inconsistent orientation"
-                )));
+                return Err(ManifoldProblem::EdgeUsedTwice { a, b, triangle: fi }.into());
             }
         }
     }
     if let Some(v) = used.iter().position(|u| !u) {
-        return Err(RealizeError::InvalidInput(format!(
-            "vertex {v} is not used by any face"
-        )));
+        return Err(InputProblem::UnusedVertex(v).into());
     }
     for &(a, b) in &directed {
         if !directed.contains(&(b, a)) {
-            return Err(RealizeError::NonManifold(format!(
-                "edge {a}-{b} has only one face (the surface has a boundary or is inconsistently oriented)"
-            )));
+            return Err(ManifoldProblem::BoundaryEdge { a, b }.into());
         }
     }
     // vertex links: the successor map around each vertex must be one cycle
@@ -155,29 +152,16 @@ fn validate(n: usize, tris: &[[usize; 3]]) -> Result<(), RealizeError> {
             }
         }
         if len != pairs.len() {
-            return Err(RealizeError::NonManifold(format!(
-                "vertex {v} is pinched: its faces form more than one fan"
-            )));
+            return Err(ManifoldProblem::PinchedVertex(v).into());
         }
     }
     // connected shells
-    let mut parent: Vec<usize> = (0..n).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
+    let mut sets = DisjointSets::<usize>::new(n);
     for t in tris {
-        for i in 0..2 {
-            let (a, b) = (find(&mut parent, t[i]), find(&mut parent, t[i + 1]));
-            if a != b {
-                parent[a] = b;
-            }
-        }
+        sets.union(t[0], t[1]);
+        sets.union(t[1], t[2]);
     }
-    let shells = (0..n).filter(|&v| find(&mut parent, v) == v).count();
+    let shells = sets.count();
     if shells != 1 {
         return Err(RealizeError::Shells(shells));
     }
@@ -202,10 +186,11 @@ pub fn triangulation_from_faces(
     let mut edges: HashSet<(usize, usize)> = HashSet::new();
     for (fi, f) in faces.iter().enumerate() {
         if f.len() < 3 {
-            return Err(RealizeError::InvalidInput(format!(
-                "face {fi} has {} vertices",
-                f.len()
-            )));
+            return Err(InputProblem::ShortFace {
+                face: fi,
+                len: f.len(),
+            }
+            .into());
         }
         for i in 0..f.len() {
             edges.insert(edge_key(f[i], f[(i + 1) % f.len()]));
@@ -225,9 +210,7 @@ pub fn triangulation_from_faces(
             })
         });
         let Some(s) = apex else {
-            return Err(RealizeError::InvalidInput(format!(
-                "face {fi} cannot be fan-triangulated without repeating an existing edge"
-            )));
+            return Err(InputProblem::NoFan(fi).into());
         };
         for j in 2..k - 1 {
             edges.insert(edge_key(f[s], f[(s + j) % k]));
@@ -253,8 +236,8 @@ pub fn triangulation_from_embedding(emb: &Embedding) -> Result<Triangulation, Re
     let faces = embedding_faces(emb);
     if let Some(f) = faces.iter().find(|f| f.len() != 3) {
         return Err(RealizeError::MethodNotApplicable {
-            method: "shapiro-tal".into(),
-            reason: format!("the embedding has a face with {} sides; Shapiro–Tal needs a triangulation (use tutte-lift)", f.len()),
+            method: crate::Method::ShapiroTal,
+            reason: NotApplicable::NotATriangulation(f.len()),
         });
     }
     let tris = faces.iter().map(|f| [f[0], f[1], f[2]]).collect();

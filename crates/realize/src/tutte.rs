@@ -20,7 +20,9 @@
 //! method is meant for small and medium graphs; [`MAX_TUTTE_VERTICES`]
 //! bounds it.
 
-use crate::error::RealizeError;
+use crate::error::{
+    ConstructionFailure, InputProblem, ManifoldProblem, NotApplicable, RealizeError,
+};
 use std::collections::{HashMap, VecDeque};
 use steinitz_exact::{plane_through, Point, Rational};
 
@@ -33,10 +35,11 @@ pub const MAX_TUTTE_VERTICES: usize = 1500;
 pub fn tutte_lift(n: usize, faces: &[Vec<usize>]) -> Result<Vec<Point>, RealizeError> {
     if n > MAX_TUTTE_VERTICES {
         return Err(RealizeError::MethodNotApplicable {
-            method: "tutte-lift".into(),
-            reason: format!(
-                "{n} vertices; the exact dense Tutte solve is limited to {MAX_TUTTE_VERTICES}"
-            ),
+            method: crate::Method::TutteLift,
+            reason: NotApplicable::TooManyVertices {
+                vertices: n,
+                limit: MAX_TUTTE_VERTICES,
+            },
         });
     }
     if let Some(outer) = faces.iter().position(|f| f.len() == 3) {
@@ -58,15 +61,12 @@ pub fn tutte_lift(n: usize, faces: &[Vec<usize>]) -> Result<Vec<Point>, RealizeE
     let q: Vec<Point> = q.iter().map(|p| p.translated(&neg)).collect();
     let mut out = Vec::with_capacity(n);
     for (v, f) in dual.iter().enumerate() {
-        let pl = plane_through(&q[f[0]], &q[f[1]], &q[f[2]]).ok_or_else(|| {
-            RealizeError::Construction(format!("dual face of vertex {v} is degenerate"))
-        })?;
+        let pl = plane_through(&q[f[0]], &q[f[1]], &q[f[2]])
+            .ok_or(ConstructionFailure::DegenerateDualFace(v))?;
         let co = pl.coefficients();
         let d = Rational::from(co[3].clone());
         if d == Rational::ZERO {
-            return Err(RealizeError::Construction(
-                "the centroid lies on a face plane of the dual".into(),
-            ));
+            return Err(ConstructionFailure::CentroidOnDualFacePlane.into());
         }
         let p = [0, 1, 2].map(|i| Rational::from(co[i].clone()) / &d);
         out.push(Point::from_rationals(&p));
@@ -92,9 +92,7 @@ fn dual_faces(n: usize, faces: &[Vec<usize>]) -> Result<Vec<Vec<usize>>, Realize
     let mut out = Vec::with_capacity(n);
     for (v, &start) in some_face.iter().enumerate() {
         if start == usize::MAX {
-            return Err(RealizeError::InvalidInput(format!(
-                "vertex {v} is on no face"
-            )));
+            return Err(InputProblem::VertexOnNoFace(v).into());
         }
         let mut cyc = vec![start];
         let mut f = start;
@@ -102,12 +100,12 @@ fn dual_faces(n: usize, faces: &[Vec<usize>]) -> Result<Vec<Vec<usize>>, Realize
             let b = next_in(f, v);
             let g = *dart_face
                 .get(&(b, v))
-                .ok_or_else(|| RealizeError::NonManifold(format!("edge {v}-{b} has one face")))?;
+                .ok_or(ManifoldProblem::BoundaryEdge { a: v, b })?;
             if g == start {
                 break;
             }
             if cyc.len() > faces.len() {
-                return Err(RealizeError::NonManifold(format!("vertex {v} is pinched")));
+                return Err(ManifoldProblem::PinchedVertex(v).into());
             }
             cyc.push(g);
             f = g;
@@ -198,9 +196,7 @@ fn lift_with_outer(
         for i in 0..fc.len() {
             let (u, v) = (fc[i], fc[(i + 1) % fc.len()]);
             let Some(&g) = dart_face.get(&(v, u)) else {
-                return Err(RealizeError::NonManifold(format!(
-                    "edge {u}-{v} has one face"
-                )));
+                return Err(ManifoldProblem::BoundaryEdge { a: u, b: v }.into());
             };
             if lift[g].is_some() {
                 continue;
@@ -218,9 +214,7 @@ fn lift_with_outer(
     }
     let mut z: Vec<Rational> = vec![Rational::ZERO; n];
     for (fi, f) in faces.iter().enumerate() {
-        let h = lift[fi]
-            .as_ref()
-            .ok_or_else(|| RealizeError::InvalidInput("the faces are not connected".into()))?;
+        let h = lift[fi].as_ref().ok_or(InputProblem::FacesNotConnected)?;
         for &v in f {
             z[v] = &h[0] * &xy[v][0] + &h[1] * &xy[v][1] + &h[2];
         }
@@ -242,7 +236,7 @@ fn solve(mut a: Vec<Vec<Rational>>, m: usize) -> Result<Vec<[Rational; 2]>, Real
     for col in 0..m {
         let piv = (col..m)
             .find(|&r| a[r][col] != Rational::ZERO)
-            .ok_or_else(|| RealizeError::Construction("singular Tutte system".into()))?;
+            .ok_or(ConstructionFailure::SingularTutteSystem)?;
         a.swap(col, piv);
         let inv = Rational::ONE / &a[col][col];
         let prow: Vec<(usize, Rational)> = (col..m + 2)

@@ -1,13 +1,19 @@
 //! Realization of the shared graph data, meshes and generated hard cases,
 //! each checked by the exact certificate.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use steinitz_exact::Point;
 use steinitz_graph::formats::read_graphs;
 use steinitz_realize::{
-    certify, generators, realize_mesh_file, realize_polyhedral_graph, realize_triangulation,
-    triangulation::graph_edges, triangulation_from_faces, Method, RealizeError,
+    certify, generators, realize_mesh, realize_polyhedral_graph, realize_triangulation,
+    triangulation::graph_edges, triangulation_from_faces, Method, Realization, RealizeError,
 };
+
+/// Realizes the surface of the mesh file at `path`, named by its path in errors.
+fn realize_mesh_file(path: &Path, method: Method) -> Result<Realization, RealizeError> {
+    let mesh = steinitz_io::read_mesh(path).expect("mesh file reads");
+    realize_mesh(&mesh, &path.display().to_string(), method)
+}
 
 fn data(rel: &str) -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data")).join(rel)

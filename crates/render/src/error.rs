@@ -1,7 +1,7 @@
 //! The one error type of this crate: what is wrong with the input, naming the offending item.
 
 /// Why a picture could not be drawn. Every variant names the face, loop, vertex, edge or point at fault.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, thiserror::Error)]
 pub enum RenderError {
     /// The mesh has no faces (or no vertices), so there is nothing to draw.
     #[error("the mesh has nothing to draw: {faces} faces, {vertices} vertices")]
@@ -153,5 +153,5 @@ pub enum RenderError {
     },
     /// Encoding the PNG failed (should not happen for valid sizes).
     #[error("PNG encoding failed: {0}")]
-    Encode(String),
+    Encode(#[source] png::EncodingError),
 }

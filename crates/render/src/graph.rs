@@ -162,27 +162,27 @@ mod tests {
         ));
         let mut g = square();
         g.arcs.push([1, 9]);
-        assert_eq!(
+        assert!(matches!(
             render_graph_png(&g, &view),
             Err(RenderError::ArcIndexOutOfRange {
                 arc: 4,
                 index: 9,
                 count: 4
             })
-        );
+        ));
         let mut g = square();
         g.labels.pop();
-        assert_eq!(
+        assert!(matches!(
             render_graph_svg(&g, &view),
             Err(RenderError::NodeLabelCount {
                 labels: 3,
                 nodes: 4
             })
-        );
-        assert_eq!(
+        ));
+        assert!(matches!(
             render_graph_svg(&GraphPicture::default(), &view),
             Err(RenderError::EmptyGraph)
-        );
+        ));
     }
 
     #[test]

@@ -6,6 +6,9 @@
 //! stroke font, so no system fonts are needed. SVG pictures draw the faces back to front in an order
 //! taken from the same depth buffer, and take the visible and hidden edge pieces from it too.
 //!
+//! The cargo feature `fixtures` (off by default; the crate's own tests, examples and benchmarks turn it on)
+//! adds `samples`, small hand-built meshes and the dual image of a convex mesh.
+//!
 //! ```
 //! use steinitz_render::{auto_view, render_png, render_svg, RenderFace, RenderMesh, View};
 //!
@@ -45,6 +48,7 @@ mod layout;
 mod model;
 mod painter;
 mod raster;
+#[cfg(feature = "fixtures")]
 pub mod samples;
 mod solid;
 mod triangulate;
@@ -100,7 +104,7 @@ fn encode(p: PngPainter) -> Result<Vec<u8>, RenderError> {
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
     enc.set_compression(png::Compression::Fast);
-    let err = |e: png::EncodingError| RenderError::Encode(e.to_string());
+    let err = RenderError::Encode;
     let mut writer = enc.write_header().map_err(err)?;
     writer.write_image_data(&rgb).map_err(err)?;
     writer.finish().map_err(err)?;

@@ -4,32 +4,6 @@ use anyhow::{anyhow, bail, Result};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use steinitz_realize::{Method, Realization};
-use steinitz_solid::{Face, Solid};
-
-/// The realization as an exact solid (faces are convex, so three consecutive
-/// corners give the outward plane).
-fn realization_solid(r: &Realization) -> Result<Solid> {
-    let faces = r
-        .faces
-        .iter()
-        .enumerate()
-        .map(|(i, f)| {
-            let plane = steinitz_exact::plane_through(
-                &r.positions[f[0]],
-                &r.positions[f[1]],
-                &r.positions[f[2]],
-            )
-            .ok_or_else(|| anyhow!("face {i} of the realization is degenerate"))?;
-            Ok(Face {
-                plane,
-                loops: vec![f.clone()],
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
-    let s = Solid::from_faces(r.positions.clone(), faces)?;
-    s.check_geometry()?;
-    Ok(s)
-}
 
 /// Realizes what `input` holds: the surface of a mesh file, or the graph
 /// `graph` (1-based; needed when there are several) of a graph file (edge
@@ -49,7 +23,12 @@ fn realize_input(
             );
         }
         let method = method.unwrap_or(Method::ShapiroTal);
-        return Ok(steinitz_realize::realize_mesh_file(input, method));
+        let mesh = steinitz_files::read_mesh(input)?;
+        return Ok(steinitz_realize::realize_mesh(
+            &mesh,
+            &input.display().to_string(),
+            method,
+        ));
     }
     let record = super::graph::chosen_graph(input, graph)?;
     let g = &record.graph;
@@ -137,7 +116,7 @@ pub fn run(
         .map(|e| e.eq_ignore_ascii_case("json"))
         == Some(true);
     if is_json {
-        steinitz_files::save(output, &realization_solid(&r)?, None)?;
+        steinitz_files::save(output, &r.to_solid()?, None)?;
     } else {
         let format = steinitz_io::Format::from_path(output)
             .ok_or_else(|| anyhow!("{}: unknown output format", output.display()))?;
@@ -211,7 +190,20 @@ pub fn morph(a: &Path, b: &Path, output: &Path, args: MorphArgs) -> Result<ExitC
         schedule,
         method: args.method.parse()?,
     };
-    let m = steinitz_morph::morph_files(a, b, &opts)?;
+    opts.check()?;
+    let (name_a, name_b) = (a.display().to_string(), b.display().to_string());
+    let (mesh_a, mesh_b) = (steinitz_files::read_mesh(a)?, steinitz_files::read_mesh(b)?);
+    let m = steinitz_morph::morph_meshes(
+        steinitz_morph::NamedMesh {
+            name: &name_a,
+            mesh: &mesh_a,
+        },
+        steinitz_morph::NamedMesh {
+            name: &name_b,
+            mesh: &mesh_b,
+        },
+        &opts,
+    )?;
     println!("{}", m.stats);
     m.write_glb(output)?;
     eprintln!(

@@ -5,7 +5,10 @@ use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
 use steinitz_base::vec3::{cross, dot, norm, sub};
-use steinitz_morph::{Along, Morph, Origin, Schedule, Shape, SurfacePoint};
+use steinitz_morph::{
+    morph_meshes, Along, Method, Morph, MorphOptions, NamedMesh, Origin, Schedule, Shape,
+    SurfacePoint,
+};
 
 pub const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data");
 
@@ -291,4 +294,45 @@ mod glb_check;
 /// function, not a re-export, as not every test binary here uses it.
 pub fn validate_glb(files: &[&Path]) -> Vec<serde_json::Value> {
     glb_check::validate(files)
+}
+
+/// The name (its path) and the mesh of a mesh file: the morph takes meshes,
+/// the caller reads them.
+pub fn read_mesh(path: &Path) -> Result<(String, steinitz_io::RawMesh), String> {
+    let mesh = steinitz_io::read_mesh(path).map_err(|e| e.to_string())?;
+    Ok((path.display().to_string(), mesh))
+}
+
+/// The mesh file at `path` as its own convex realization.
+pub fn convex_file(path: &Path) -> Shape {
+    let (name, mesh) = read_mesh(path).unwrap();
+    Shape::convex_from_mesh(&name, &mesh)
+}
+
+/// The mesh file at `path` with its convex realization by `method`.
+pub fn realized_file(path: &Path, method: Method) -> Shape {
+    let (name, mesh) = read_mesh(path).unwrap();
+    let input = NamedMesh {
+        name: &name,
+        mesh: &mesh,
+    };
+    Shape::realized(input, method).unwrap().0
+}
+
+/// Reads both mesh files and morphs the first into the second; errors as text.
+pub fn morph_files(a: &Path, b: &Path, opts: &MorphOptions) -> Result<Morph, String> {
+    let (name_a, mesh_a) = read_mesh(a)?;
+    let (name_b, mesh_b) = read_mesh(b)?;
+    morph_meshes(
+        NamedMesh {
+            name: &name_a,
+            mesh: &mesh_a,
+        },
+        NamedMesh {
+            name: &name_b,
+            mesh: &mesh_b,
+        },
+        opts,
+    )
+    .map_err(|e| e.to_string())
 }
