@@ -1,12 +1,21 @@
 //! The versioned JSON forms of the SDR and the ASDR (see `docs/formats.md`).
 //!
 //! Exact numbers: integers that fit in 53 bits are JSON numbers, wider ones
-//! are strings of decimal digits; rationals are strings `"p"` or `"p/q"`.
-//! Readers accept either form for any integer.
+//! are strings of decimal digits ([`JsonInt`]); rationals are strings `"p"`
+//! or `"p/q"` ([`JsonRational`]). Readers accept either form for any
+//! integer. Object keys are written in alphabetical order.
+//!
+//! The documents are read by serde into typed forms, then checked (indices
+//! in range, planes agreeing with dual points). A [`JsonDocumentError`] says
+//! where — the line and column of the text where reading stopped (for
+//! problems found while reading), and the JSON path — and why.
 
 use crate::asdr::{Asdr, AsdrArc, AsdrVertex};
 use crate::fcg::{Fcg, FcgArc, FcgNode, Sdr};
-use serde_json::{json, Value};
+use serde::de::{self, DeserializeOwned, Deserializer, Visitor};
+use serde::{Deserialize, Serialize, Serializer};
+use serde_json::Value;
+use std::fmt;
 use steinitz_exact::number::{parse_rational, rational_to_string};
 use steinitz_exact::{Int, Plane, Point, Rational};
 
@@ -17,137 +26,295 @@ pub const ASDR_FORMAT: &str = "steinitz-asdr";
 /// The version written; readers accept this version only.
 pub const VERSION: u64 = 1;
 
-/// Why a JSON document is not a valid SDR/ASDR, naming the JSON path.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{path}: {reason}")]
-pub struct FormatError {
-    /// Where in the document, like `faces[3].dual[1]`.
+/// A place in a JSON text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TextPosition {
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column (in characters of the line).
+    pub column: usize,
+}
+
+/// Why a JSON document (an SDR, an ASDR, or another exact JSON form read
+/// with [`read_document`]) is not valid: where, and why.
+///
+/// Displays as `line 3, column 14: faces[2].dual[1]: "x/y" is not an exact
+/// rational` when read from text, `faces[2].dual[1]: …` for a document
+/// given as a [`Value`] or for a check made after reading, and
+/// `line 2, column 13: expected `:`` for text that is not JSON.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub struct JsonDocumentError {
+    /// Where in the text reading stopped, for problems found while reading
+    /// text (not for checks made afterwards, such as an index beyond the
+    /// faces).
+    pub position: Option<TextPosition>,
+    /// Where in the document, like `faces[3].dual[1]` (`$` is the whole
+    /// document); empty when the text is not JSON.
     pub path: String,
     /// What is wrong there.
     pub reason: String,
 }
 
-fn err(path: impl Into<String>, reason: impl Into<String>) -> FormatError {
-    FormatError {
+impl fmt::Display for JsonDocumentError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(p) = self.position {
+            write!(f, "line {}, column {}: ", p.line, p.column)?;
+        }
+        if !self.path.is_empty() {
+            write!(f, "{}: ", self.path)?;
+        }
+        f.write_str(&self.reason)
+    }
+}
+
+/// An error found after reading, at `path`.
+fn err(path: impl Into<String>, reason: impl Into<String>) -> JsonDocumentError {
+    JsonDocumentError {
+        position: None,
         path: path.into(),
         reason: reason.into(),
     }
 }
 
-/// An integer as JSON: a number when it fits 53 bits, else a string.
-pub fn int_json(v: &Int) -> Value {
-    if steinitz_exact::number::bits(v) <= 53 {
-        let x: i64 = i64::try_from(v).expect("53 bits fit i64");
-        json!(x)
-    } else {
-        json!(v.to_string())
-    }
+/// A serde error found while reading text, with the path it was found at.
+fn located(e: serde_path_to_error::Error<serde_json::Error>) -> JsonDocumentError {
+    let path = e.path().to_string();
+    in_text(path, e.into_inner())
 }
 
-fn rat_json(r: &Rational) -> Value {
-    json!(rational_to_string(r))
-}
-
-/// An exact integer from a JSON number or a string of digits; errors name `path`.
-pub fn read_int(v: &Value, path: &str) -> Result<Int, FormatError> {
-    match v {
-        Value::Number(n) => n
-            .as_i64()
-            .map(Int::from)
-            .ok_or_else(|| err(path, "expected an integer")),
-        Value::String(s) => s
-            .parse()
-            .map_err(|_| err(path, format!("\"{s}\" is not an integer"))),
-        _ => Err(err(path, "expected an integer (number or string)")),
-    }
-}
-
-/// A plane from a JSON array of its 4 integer coefficients `[A, B, C, D]`
-/// (`A x + B y + C z = D`, normalized by [`Plane::new`]); errors name `path`.
-pub fn read_plane(v: &Value, path: &str) -> Result<Plane, FormatError> {
-    let a = v
-        .as_array()
-        .filter(|a| a.len() == 4)
-        .ok_or_else(|| err(path, "expected 4 integers"))?;
-    let k: Vec<Int> = a
-        .iter()
-        .enumerate()
-        .map(|(j, x)| read_int(x, &format!("{path}[{j}]")))
-        .collect::<Result<_, _>>()?;
-    Plane::new(k[0].clone(), k[1].clone(), k[2].clone(), k[3].clone())
-        .ok_or_else(|| err(path, "zero normal"))
-}
-
-/// An exact rational from a JSON integer or a `"p/q"` / decimal string; errors name `path`.
-pub fn read_rat(v: &Value, path: &str) -> Result<Rational, FormatError> {
-    match v {
-        Value::Number(n) => n.as_i64().map(Rational::from).ok_or_else(|| {
-            err(
-                path,
-                "expected an exact number: write non-integers as \"p/q\" strings",
-            )
+/// A serde_json error found at `path` while reading text.
+fn in_text(path: String, inner: serde_json::Error) -> JsonDocumentError {
+    // serde_json ends its message with the place; it is said once, first
+    let message = inner.to_string();
+    let place = format!(" at line {} column {}", inner.line(), inner.column());
+    let reason = message.strip_suffix(&place).unwrap_or(&message).to_string();
+    let path = match inner.classify() {
+        serde_json::error::Category::Data if path == "." => "$".to_string(),
+        serde_json::error::Category::Data => path,
+        // not JSON at all: no path to name
+        _ => String::new(),
+    };
+    JsonDocumentError {
+        position: (inner.line() > 0).then(|| TextPosition {
+            line: inner.line(),
+            column: inner.column(),
         }),
-        Value::String(s) => {
-            parse_rational(s).ok_or_else(|| err(path, format!("\"{s}\" is not an exact rational")))
+        path,
+        reason,
+    }
+}
+
+/// Reads a JSON text into `T` (any serde type), naming the line, column
+/// and path of the first problem.
+pub fn read_document<T: DeserializeOwned>(text: &str) -> Result<T, JsonDocumentError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let value = serde_path_to_error::deserialize(&mut de).map_err(located)?;
+    de.end().map_err(|e| in_text(String::new(), e))?;
+    Ok(value)
+}
+
+/// Reads a JSON value into `T`, naming the path of the first problem.
+pub fn document_from_value<T: DeserializeOwned>(v: &Value) -> Result<T, JsonDocumentError> {
+    serde_path_to_error::deserialize(v).map_err(|e| {
+        let path = e.path().to_string();
+        err(
+            if path == "." { "$".to_string() } else { path },
+            e.into_inner().to_string(),
+        )
+    })
+}
+
+/// A document as text or as a parsed value.
+#[derive(Clone, Copy)]
+enum Source<'a> {
+    Text(&'a str),
+    Value(&'a Value),
+}
+
+impl Source<'_> {
+    fn read<T: DeserializeOwned>(self) -> Result<T, JsonDocumentError> {
+        match self {
+            Source::Text(t) => read_document(t),
+            Source::Value(v) => document_from_value(v),
         }
-        _ => Err(err(path, "expected a rational \"p/q\"")),
     }
 }
 
-fn read_vec3(v: &Value, path: &str) -> Result<[Rational; 3], FormatError> {
-    let a = v
-        .as_array()
-        .filter(|a| a.len() == 3)
-        .ok_or_else(|| err(path, "expected 3 numbers"))?;
-    Ok([
-        read_rat(&a[0], &format!("{path}[0]"))?,
-        read_rat(&a[1], &format!("{path}[1]"))?,
-        read_rat(&a[2], &format!("{path}[2]"))?,
-    ])
-}
+/// An exact integer as JSON: a number when it fits 53 bits, else a string
+/// of decimal digits; read from either (numbers must be integers).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct JsonInt(pub Int);
 
-fn read_index(v: &Value, path: &str, bound: usize) -> Result<usize, FormatError> {
-    let i = v
-        .as_u64()
-        .ok_or_else(|| err(path, "expected a non-negative index"))? as usize;
-    if i >= bound {
-        return Err(err(path, format!("index {i} out of range (0..{bound})")));
+impl Serialize for JsonInt {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if steinitz_exact::number::bits(&self.0) <= 53 {
+            s.serialize_i64(i64::try_from(&self.0).expect("53 bits fit i64"))
+        } else {
+            s.serialize_str(&self.0.to_string())
+        }
     }
-    Ok(i)
 }
 
-/// The `faces` pair of an arc: two face indices below `bound`.
-fn read_face_pair(arc: &Value, path: &str, bound: usize) -> Result<[usize; 2], FormatError> {
-    let f = array(arc, "faces", path)?;
-    if f.len() != 2 {
-        return Err(err(format!("{path}.faces"), "expected 2 faces"));
+impl<'de> Deserialize<'de> for JsonInt {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<JsonInt, D::Error> {
+        struct V;
+        impl Visitor<'_> for V {
+            type Value = JsonInt;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("an integer (number or string)")
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<JsonInt, E> {
+                Ok(JsonInt(Int::from(v)))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<JsonInt, E> {
+                Ok(JsonInt(Int::from(v)))
+            }
+            fn visit_f64<E: de::Error>(self, _: f64) -> Result<JsonInt, E> {
+                Err(E::custom("expected an integer"))
+            }
+            fn visit_str<E: de::Error>(self, s: &str) -> Result<JsonInt, E> {
+                s.parse()
+                    .map(JsonInt)
+                    .map_err(|_| E::custom(format!("\"{s}\" is not an integer")))
+            }
+        }
+        d.deserialize_any(V)
     }
-    Ok([
-        read_index(&f[0], path, bound)?,
-        read_index(&f[1], path, bound)?,
-    ])
 }
 
-fn field<'a>(v: &'a Value, key: &str, path: &str) -> Result<&'a Value, FormatError> {
-    v.get(key)
-        .ok_or_else(|| err(path, format!("missing field \"{key}\"")))
+/// An exact rational as JSON: written as a string `"p"` or `"p/q"`; read
+/// from such a string, a decimal string, or an integer number.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct JsonRational(pub Rational);
+
+impl Serialize for JsonRational {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&rational_to_string(&self.0))
+    }
 }
 
-fn array<'a>(v: &'a Value, key: &str, path: &str) -> Result<&'a Vec<Value>, FormatError> {
-    field(v, key, path)?
-        .as_array()
-        .ok_or_else(|| err(format!("{path}.{key}"), "expected an array"))
+impl<'de> Deserialize<'de> for JsonRational {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<JsonRational, D::Error> {
+        struct V;
+        impl Visitor<'_> for V {
+            type Value = JsonRational;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a rational \"p/q\"")
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<JsonRational, E> {
+                Ok(JsonRational(Rational::from(v)))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<JsonRational, E> {
+                Ok(JsonRational(Rational::from(Int::from(v))))
+            }
+            fn visit_f64<E: de::Error>(self, _: f64) -> Result<JsonRational, E> {
+                Err(E::custom(
+                    "expected an exact number: write non-integers as \"p/q\" strings",
+                ))
+            }
+            fn visit_str<E: de::Error>(self, s: &str) -> Result<JsonRational, E> {
+                parse_rational(s)
+                    .map(JsonRational)
+                    .ok_or_else(|| E::custom(format!("\"{s}\" is not an exact rational")))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
-fn header(v: &Value, want: &str) -> Result<(), FormatError> {
-    let f = field(v, "format", "$")?.as_str().unwrap_or("");
+/// A plane as JSON: the array of its 4 integer coefficients `[A, B, C, D]`
+/// (`A x + B y + C z = D`, normalized by [`Plane::new`] when read; a zero
+/// normal is an error).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct JsonPlane(pub Plane);
+
+impl Serialize for JsonPlane {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let c = self.0.coefficients();
+        [0, 1, 2, 3].map(|i| JsonInt(c[i].clone())).serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for JsonPlane {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<JsonPlane, D::Error> {
+        let [a, b, c, k] = exactly::<D, JsonInt, 4>(d, "expected 4 integers")?;
+        Plane::new(a.0, b.0, c.0, k.0)
+            .map(JsonPlane)
+            .ok_or_else(|| de::Error::custom("zero normal"))
+    }
+}
+
+/// Reads an array of exactly `N` elements; `message` says what else was
+/// expected.
+pub fn exactly<'de, D, T, const N: usize>(d: D, message: &str) -> Result<[T; N], D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    let items = Vec::<T>::deserialize(d)?;
+    <[T; N]>::try_from(items).map_err(|_| de::Error::custom(message))
+}
+
+fn three_numbers<'de, D: Deserializer<'de>>(d: D) -> Result<[JsonRational; 3], D::Error> {
+    exactly(d, "expected 3 numbers")
+}
+
+fn two_faces<'de, D: Deserializer<'de>>(d: D) -> Result<[usize; 2], D::Error> {
+    exactly(d, "expected 2 faces")
+}
+
+fn positive_count<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
+    match u64::deserialize(d)? {
+        0 => Err(de::Error::custom("expected a positive count")),
+        n => Ok(n as usize),
+    }
+}
+
+/// The two ends `[u, v]` of an ASDR arc edge.
+struct EdgeEnds([usize; 2]);
+
+impl Serialize for EdgeEnds {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.0.serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for EdgeEnds {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<EdgeEnds, D::Error> {
+        exactly(d, "expected [u, v]").map(EdgeEnds)
+    }
+}
+
+/// The `format` and `version` of a document, read before the rest.
+#[derive(Deserialize)]
+#[serde(expecting = "a JSON object")]
+struct Header {
+    format: Option<String>,
+    version: Option<u64>,
+}
+
+/// The `format` field of a JSON document, if it has one (to tell which
+/// reader it needs).
+pub fn document_format(text: &str) -> Result<Option<String>, JsonDocumentError> {
+    Ok(read_document::<Header>(text)?.format)
+}
+
+/// Checks the header before anything else, so that another version is
+/// named as such rather than by the first field it lacks.
+fn check_header(source: Source<'_>, want: &str) -> Result<(), JsonDocumentError> {
+    let h: Header = source.read()?;
+    let Some(f) = h.format else {
+        return Err(err("$", "missing field \"format\""));
+    };
     if f != want {
         return Err(err(
             "$.format",
             format!("expected \"{want}\", found \"{f}\""),
         ));
     }
-    let ver = field(v, "version", "$")?.as_u64().unwrap_or(0);
+    let Some(ver) = h.version else {
+        return Err(err("$", "missing field \"version\""));
+    };
     if ver != VERSION {
         return Err(err(
             "$.version",
@@ -157,43 +324,91 @@ fn header(v: &Value, want: &str) -> Result<(), FormatError> {
     Ok(())
 }
 
-fn nodes_json(fcg: &Fcg) -> Value {
-    Value::Array(
-        fcg.nodes
-            .iter()
-            .map(|n| {
-                let c = n.plane.coefficients();
-                let d = n.dual.coords();
-                json!({
-                    "plane": [int_json(&c[0]), int_json(&c[1]), int_json(&c[2]), int_json(&c[3])],
-                    "dual": [rat_json(&d[0]), rat_json(&d[1]), rat_json(&d[2])],
-                    "origin_inside": n.origin_inside,
-                })
-            })
-            .collect(),
-    )
+/// A face node: its dual point, which side of its plane the origin is on,
+/// and (redundant, checked when read) the plane.
+#[derive(Serialize, Deserialize)]
+#[serde(expecting = "a face: its dual point, origin side and plane")]
+struct FaceDoc {
+    #[serde(deserialize_with = "three_numbers")]
+    dual: [JsonRational; 3],
+    origin_inside: bool,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    plane: Option<JsonPlane>,
 }
 
-fn read_nodes(v: &Value) -> Result<Vec<FcgNode>, FormatError> {
-    array(v, "faces", "$")?
+#[derive(Serialize, Deserialize)]
+#[serde(expecting = "an arc: its two faces and their number of common edges")]
+struct SdrArcDoc {
+    #[serde(deserialize_with = "positive_count")]
+    edges: usize,
+    #[serde(deserialize_with = "two_faces")]
+    faces: [usize; 2],
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(expecting = "an SDR document")]
+struct SdrDoc {
+    arcs: Vec<SdrArcDoc>,
+    faces: Vec<FaceDoc>,
+    format: String,
+    #[serde(deserialize_with = "three_numbers")]
+    origin: [JsonRational; 3],
+    version: u64,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(expecting = "a vertex: its cycle of faces")]
+struct VertexDoc {
+    cycle: Vec<usize>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(expecting = "an arc: its two faces and their common edges")]
+struct AsdrArcDoc {
+    edges: Vec<EdgeEnds>,
+    #[serde(deserialize_with = "two_faces")]
+    faces: [usize; 2],
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(expecting = "an ASDR document")]
+struct AsdrDoc {
+    arcs: Vec<AsdrArcDoc>,
+    faces: Vec<FaceDoc>,
+    format: String,
+    #[serde(deserialize_with = "three_numbers")]
+    origin: [JsonRational; 3],
+    version: u64,
+    vertices: Vec<VertexDoc>,
+}
+
+fn origin_doc(origin: &[Rational; 3]) -> [JsonRational; 3] {
+    origin.clone().map(JsonRational)
+}
+
+fn faces_doc(fcg: &Fcg) -> Vec<FaceDoc> {
+    fcg.nodes
         .iter()
+        .map(|n| FaceDoc {
+            dual: n.dual.coords().map(JsonRational),
+            origin_inside: n.origin_inside,
+            plane: Some(JsonPlane(n.plane.clone())),
+        })
+        .collect()
+}
+
+fn read_nodes(faces: Vec<FaceDoc>) -> Result<Vec<FcgNode>, JsonDocumentError> {
+    faces
+        .into_iter()
         .enumerate()
         .map(|(i, f)| {
-            let path = format!("faces[{i}]");
-            let dual = Point::from_rationals(&read_vec3(
-                field(f, "dual", &path)?,
-                &format!("{path}.dual"),
-            )?);
-            let inside = field(f, "origin_inside", &path)?
-                .as_bool()
-                .ok_or_else(|| err(format!("{path}.origin_inside"), "expected true or false"))?;
-            let node = FcgNode::from_dual(dual, inside)
-                .ok_or_else(|| err(format!("{path}.dual"), "the dual point is the origin"))?;
-            if let Some(p) = f.get("plane") {
-                let plane = read_plane(p, &format!("{path}.plane"))?;
+            let dual = Point::from_rationals(&f.dual.map(|r| r.0));
+            let node = FcgNode::from_dual(dual, f.origin_inside)
+                .ok_or_else(|| err(format!("faces[{i}].dual"), "the dual point is the origin"))?;
+            if let Some(JsonPlane(plane)) = f.plane {
                 if plane != node.plane {
                     return Err(err(
-                        format!("{path}.plane"),
+                        format!("faces[{i}].plane"),
                         "the plane disagrees with the dual point and side",
                     ));
                 }
@@ -203,98 +418,162 @@ fn read_nodes(v: &Value) -> Result<Vec<FcgNode>, FormatError> {
         .collect()
 }
 
-/// The SDR as a JSON document.
-pub fn sdr_to_json(sdr: &Sdr) -> Value {
-    json!({
-        "format": SDR_FORMAT,
-        "version": VERSION,
-        "origin": sdr.origin.iter().map(rat_json).collect::<Vec<_>>(),
-        "faces": nodes_json(&sdr.fcg),
-        "arcs": sdr.fcg.arcs.iter().map(|a| json!({"faces": a.faces, "edges": a.edges})).collect::<Vec<_>>(),
-    })
+fn check_index(
+    i: usize,
+    path: impl FnOnce() -> String,
+    bound: usize,
+) -> Result<usize, JsonDocumentError> {
+    if i >= bound {
+        return Err(err(path(), format!("index {i} out of range (0..{bound})")));
+    }
+    Ok(i)
 }
 
-/// Reads an SDR document.
-pub fn sdr_from_json(v: &Value) -> Result<Sdr, FormatError> {
-    header(v, SDR_FORMAT)?;
-    let origin = read_vec3(field(v, "origin", "$")?, "origin")?;
-    let nodes = read_nodes(v)?;
+fn check_face_pair(
+    faces: [usize; 2],
+    arc: usize,
+    bound: usize,
+) -> Result<[usize; 2], JsonDocumentError> {
+    for (k, &f) in faces.iter().enumerate() {
+        check_index(f, || format!("arcs[{arc}].faces[{k}]"), bound)?;
+    }
+    Ok(faces)
+}
+
+fn sdr_doc(sdr: &Sdr) -> SdrDoc {
+    SdrDoc {
+        arcs: sdr
+            .fcg
+            .arcs
+            .iter()
+            .map(|a| SdrArcDoc {
+                edges: a.edges,
+                faces: a.faces,
+            })
+            .collect(),
+        faces: faces_doc(&sdr.fcg),
+        format: SDR_FORMAT.to_string(),
+        origin: origin_doc(&sdr.origin),
+        version: VERSION,
+    }
+}
+
+fn asdr_doc(asdr: &Asdr) -> AsdrDoc {
+    AsdrDoc {
+        arcs: asdr
+            .arcs
+            .iter()
+            .map(|a| AsdrArcDoc {
+                edges: a.edges.iter().map(|&e| EdgeEnds(e)).collect(),
+                faces: a.faces,
+            })
+            .collect(),
+        faces: faces_doc(&asdr.fcg),
+        format: ASDR_FORMAT.to_string(),
+        origin: origin_doc(&asdr.origin),
+        version: VERSION,
+        vertices: asdr
+            .vertices
+            .iter()
+            .map(|v| VertexDoc {
+                cycle: v.cycle.clone(),
+            })
+            .collect(),
+    }
+}
+
+/// The SDR as a JSON value.
+pub fn sdr_to_json(sdr: &Sdr) -> Value {
+    serde_json::to_value(sdr_doc(sdr)).expect("an SDR serializes")
+}
+
+/// The SDR as pretty-printed JSON text (what is written to files).
+pub fn sdr_to_string(sdr: &Sdr) -> String {
+    serde_json::to_string_pretty(&sdr_doc(sdr)).expect("an SDR serializes")
+}
+
+fn sdr_from(source: Source<'_>) -> Result<Sdr, JsonDocumentError> {
+    check_header(source, SDR_FORMAT)?;
+    let doc: SdrDoc = source.read()?;
+    let nodes = read_nodes(doc.faces)?;
     let n = nodes.len();
-    let arcs = array(v, "arcs", "$")?
-        .iter()
+    let arcs = doc
+        .arcs
+        .into_iter()
         .enumerate()
         .map(|(i, a)| {
-            let path = format!("arcs[{i}]");
-            let faces = read_face_pair(a, &path, n)?;
-            let edges = field(a, "edges", &path)?
-                .as_u64()
-                .filter(|&e| e > 0)
-                .ok_or_else(|| err(format!("{path}.edges"), "expected a positive count"))?
-                as usize;
-            Ok(FcgArc { faces, edges })
+            Ok(FcgArc {
+                faces: check_face_pair(a.faces, i, n)?,
+                edges: a.edges,
+            })
         })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Sdr {
-        origin,
+        origin: doc.origin.map(|r| r.0),
         fcg: Fcg { nodes, arcs },
     })
 }
 
-/// The ASDR as a JSON document.
-pub fn asdr_to_json(asdr: &Asdr) -> Value {
-    json!({
-        "format": ASDR_FORMAT,
-        "version": VERSION,
-        "origin": asdr.origin.iter().map(rat_json).collect::<Vec<_>>(),
-        "faces": nodes_json(&asdr.fcg),
-        "vertices": asdr.vertices.iter().map(|v| json!({"cycle": v.cycle})).collect::<Vec<_>>(),
-        "arcs": asdr.arcs.iter().map(|a| json!({"faces": a.faces, "edges": a.edges})).collect::<Vec<_>>(),
-    })
+/// Reads an SDR document from a JSON value.
+pub fn sdr_from_json(v: &Value) -> Result<Sdr, JsonDocumentError> {
+    sdr_from(Source::Value(v))
 }
 
-/// Reads an ASDR document (and checks its internal consistency).
-pub fn asdr_from_json(v: &Value) -> Result<Asdr, FormatError> {
-    header(v, ASDR_FORMAT)?;
-    let origin = read_vec3(field(v, "origin", "$")?, "origin")?;
-    let nodes = read_nodes(v)?;
+/// Reads an SDR document from JSON text.
+pub fn sdr_from_str(text: &str) -> Result<Sdr, JsonDocumentError> {
+    sdr_from(Source::Text(text))
+}
+
+/// The ASDR as a JSON value.
+pub fn asdr_to_json(asdr: &Asdr) -> Value {
+    serde_json::to_value(asdr_doc(asdr)).expect("an ASDR serializes")
+}
+
+/// The ASDR as pretty-printed JSON text (what is written to files).
+pub fn asdr_to_string(asdr: &Asdr) -> String {
+    serde_json::to_string_pretty(&asdr_doc(asdr)).expect("an ASDR serializes")
+}
+
+fn asdr_from(source: Source<'_>) -> Result<Asdr, JsonDocumentError> {
+    check_header(source, ASDR_FORMAT)?;
+    let doc: AsdrDoc = source.read()?;
+    let nodes = read_nodes(doc.faces)?;
     let nf = nodes.len();
-    let verts = array(v, "vertices", "$")?;
-    let nv = verts.len();
-    let vertices = verts
-        .iter()
+    let nv = doc.vertices.len();
+    let vertices = doc
+        .vertices
+        .into_iter()
         .enumerate()
-        .map(|(i, x)| {
-            let path = format!("vertices[{i}].cycle");
-            let c = array(x, "cycle", &format!("vertices[{i}]"))?;
-            let cycle = c
-                .iter()
-                .enumerate()
-                .map(|(j, f)| read_index(f, &format!("{path}[{j}]"), nf))
-                .collect::<Result<Vec<_>, _>>()?;
-            if cycle.len() < 3 {
-                return Err(err(path, "a vertex needs at least 3 faces"));
+        .map(|(i, v)| {
+            for (j, &f) in v.cycle.iter().enumerate() {
+                check_index(f, || format!("vertices[{i}].cycle[{j}]"), nf)?;
             }
-            Ok(AsdrVertex { cycle })
+            if v.cycle.len() < 3 {
+                return Err(err(
+                    format!("vertices[{i}].cycle"),
+                    "a vertex needs at least 3 faces",
+                ));
+            }
+            Ok(AsdrVertex { cycle: v.cycle })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let arcs = array(v, "arcs", "$")?
-        .iter()
+    let arcs = doc
+        .arcs
+        .into_iter()
         .enumerate()
         .map(|(i, a)| {
-            let path = format!("arcs[{i}]");
-            let faces = read_face_pair(a, &path, nf)?;
-            let edges = array(a, "edges", &path)?
-                .iter()
+            let faces = check_face_pair(a.faces, i, nf)?;
+            let edges = a
+                .edges
+                .into_iter()
                 .enumerate()
-                .map(|(j, e)| {
-                    let p = format!("{path}.edges[{j}]");
-                    let e = e
-                        .as_array()
-                        .filter(|e| e.len() == 2)
-                        .ok_or_else(|| err(&p, "expected [u, v]"))?;
-                    Ok([read_index(&e[0], &p, nv)?, read_index(&e[1], &p, nv)?])
+                .map(|(j, EdgeEnds(e))| {
+                    for &u in &e {
+                        check_index(u, || format!("arcs[{i}].edges[{j}]"), nv)?;
+                    }
+                    Ok(e)
                 })
-                .collect::<Result<Vec<_>, FormatError>>()?;
+                .collect::<Result<Vec<_>, JsonDocumentError>>()?;
             Ok(AsdrArc { faces, edges })
         })
         .collect::<Result<Vec<_>, _>>()?;
@@ -306,7 +585,7 @@ pub fn asdr_from_json(v: &Value) -> Result<Asdr, FormatError> {
         })
         .collect();
     let asdr = Asdr {
-        origin,
+        origin: doc.origin.map(|r| r.0),
         fcg: Fcg {
             nodes,
             arcs: fcg_arcs,
@@ -316,4 +595,16 @@ pub fn asdr_from_json(v: &Value) -> Result<Asdr, FormatError> {
     };
     asdr.check().map_err(|e| err("$", e.to_string()))?;
     Ok(asdr)
+}
+
+/// Reads an ASDR document from a JSON value (and checks its internal
+/// consistency).
+pub fn asdr_from_json(v: &Value) -> Result<Asdr, JsonDocumentError> {
+    asdr_from(Source::Value(v))
+}
+
+/// Reads an ASDR document from JSON text (and checks its internal
+/// consistency).
+pub fn asdr_from_str(text: &str) -> Result<Asdr, JsonDocumentError> {
+    asdr_from(Source::Text(text))
 }

@@ -13,7 +13,7 @@
 pub mod native;
 
 use std::path::{Path, PathBuf};
-use steinitz_dual::format::{asdr_from_json, FormatError};
+use steinitz_dual::format::JsonDocumentError;
 use steinitz_exact::{Grid, SnapReport};
 use steinitz_io::{Format, MeshOut, RawMesh};
 use steinitz_solid::{build_solid, BuildOptions, BuildReport, Solid, SolidError, Soup};
@@ -80,13 +80,26 @@ pub enum FileError {
         /// Why.
         source: SolidError,
     },
-    /// A JSON file is malformed or inconsistent.
-    #[error("{file}: {reason}")]
+    /// A JSON file is not JSON, or not a valid document of its format
+    /// (the error names line, column and path, or the path).
+    #[error("{file}: {source}")]
     Json {
         /// The file.
         file: String,
+        /// Where and why.
+        #[source]
+        source: JsonDocumentError,
+    },
+    /// A dual representation does not give a solid, or a solid has none
+    /// to write (the face graph does not determine the solid, planes that
+    /// do not meet in the vertices, …).
+    #[error("{file}: {source}")]
+    Dual {
+        /// The file.
+        file: String,
         /// Why.
-        reason: String,
+        #[source]
+        source: steinitz_dual::DualError,
     },
     /// Reading or writing failed.
     #[error("{file}: {source}")]
@@ -97,11 +110,22 @@ pub enum FileError {
         source: std::io::Error,
     },
     /// The mesh writer failed.
-    #[error("{file}: {reason}")]
+    #[error("{file}: {source}")]
     Write {
         /// The file.
         file: String,
         /// Why.
+        #[source]
+        source: steinitz_io::WriteError,
+    },
+    /// A face could not be triangulated for a format that needs triangles.
+    #[error("{file}: face {face}: {reason}")]
+    Triangulate {
+        /// The file.
+        file: String,
+        /// The face.
+        face: usize,
+        /// Why (from the exact triangulation).
         reason: String,
     },
     /// The file's kind cannot be told or is not supported for this use.
@@ -168,32 +192,17 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<Loaded, FileError> {
     })
 }
 
-/// Reads a JSON document.
-pub fn read_json(path: &Path) -> Result<serde_json::Value, FileError> {
-    let text = std::fs::read_to_string(path).map_err(|e| FileError::Io {
+fn read_text(path: &Path) -> Result<String, FileError> {
+    std::fs::read_to_string(path).map_err(|e| FileError::Io {
         file: name(path),
         source: e,
-    })?;
-    serde_json::from_str(&text).map_err(|e| {
-        // serde_json ends its message with the place; say it once, first
-        let message = e.to_string();
-        let place = format!(" at line {} column {}", e.line(), e.column());
-        FileError::Json {
-            file: name(path),
-            reason: format!(
-                "line {}, column {}: {}",
-                e.line(),
-                e.column(),
-                message.strip_suffix(&place).unwrap_or(&message)
-            ),
-        }
     })
 }
 
-fn json_err(path: &Path) -> impl Fn(FormatError) -> FileError + '_ {
-    move |e| FileError::Json {
+fn json_err(path: &Path) -> impl Fn(JsonDocumentError) -> FileError + '_ {
+    move |source| FileError::Json {
         file: name(path),
-        reason: e.to_string(),
+        source,
     }
 }
 
@@ -203,9 +212,9 @@ fn rebuilt(
     kind: Kind,
     solid: Result<Solid, steinitz_dual::DualError>,
 ) -> Result<Loaded, FileError> {
-    let solid = solid.map_err(|e| FileError::Json {
+    let solid = solid.map_err(|source| FileError::Dual {
         file: name(path),
-        reason: e.to_string(),
+        source,
     })?;
     let file_counts = (solid.vertices().len(), solid.faces().len());
     Ok(Loaded {
@@ -218,11 +227,11 @@ fn rebuilt(
 }
 
 fn load_json(path: &Path) -> Result<Loaded, FileError> {
-    let v = read_json(path)?;
-    let format = v.get("format").and_then(|f| f.as_str()).unwrap_or("");
-    match format {
+    let text = read_text(path)?;
+    let format = steinitz_dual::format::document_format(&text).map_err(json_err(path))?;
+    match format.as_deref().unwrap_or("") {
         native::SOLID_FORMAT => {
-            let solid = native::solid_from_json(&v).map_err(json_err(path))?;
+            let solid = native::solid_from_str(&text).map_err(json_err(path))?;
             let n = (solid.vertices().len(), solid.faces().len());
             Ok(Loaded {
                 solid,
@@ -233,14 +242,14 @@ fn load_json(path: &Path) -> Result<Loaded, FileError> {
             })
         }
         steinitz_dual::format::ASDR_FORMAT => {
-            let asdr = asdr_from_json(&v).map_err(json_err(path))?;
+            let asdr = steinitz_dual::format::asdr_from_str(&text).map_err(json_err(path))?;
             rebuilt(path, Kind::Asdr, asdr.rebuild())
         }
         steinitz_dual::format::SDR_FORMAT => {
-            let sdr = steinitz_dual::format::sdr_from_json(&v).map_err(json_err(path))?;
+            let sdr = steinitz_dual::format::sdr_from_str(&text).map_err(json_err(path))?;
             rebuilt(path, Kind::Sdr, sdr.rebuild())
         }
-        other => Err(FileError::Json {
+        other => Err(FileError::Unsupported {
             file: name(path),
             reason: format!("unknown \"format\": \"{other}\" (expected steinitz-solid, steinitz-asdr or steinitz-sdr)"),
         }),
@@ -252,42 +261,37 @@ fn load_json(path: &Path) -> Result<Loaded, FileError> {
 /// triangulated; STL and glTF get every face triangulated.
 pub fn save(path: &Path, solid: &Solid, comment: Option<&str>) -> Result<Kind, FileError> {
     let kind = kind_for_output(path)?;
-    let werr = |reason: String| FileError::Write {
-        file: name(path),
-        reason,
-    };
     match kind {
-        Kind::NativeSolid => {
-            let text =
-                serde_json::to_string_pretty(&native::solid_to_json(solid)).expect("serializable");
-            write_text(path, &text)?;
-        }
+        Kind::NativeSolid => write_text(path, &native::solid_to_string(solid))?,
         Kind::Asdr | Kind::Sdr => {
-            let dual_err = |e: steinitz_dual::DualError| werr(e.to_string());
+            let dual_err = |source| FileError::Dual {
+                file: name(path),
+                source,
+            };
             // the SDR needs no vertex colours
-            let v = if kind == Kind::Asdr {
-                steinitz_dual::format::asdr_to_json(
+            let text = if kind == Kind::Asdr {
+                steinitz_dual::format::asdr_to_string(
                     &steinitz_dual::Asdr::of_solid(solid, None).map_err(dual_err)?,
                 )
             } else {
-                steinitz_dual::format::sdr_to_json(
+                steinitz_dual::format::sdr_to_string(
                     &steinitz_dual::Sdr::of_solid(solid, None).map_err(dual_err)?,
                 )
             };
-            write_text(
-                path,
-                &serde_json::to_string_pretty(&v).expect("serializable"),
-            )?;
+            write_text(path, &text)?;
         }
         Kind::Mesh(format) => {
             let positions: Vec<[f64; 3]> = solid.vertices().iter().map(|p| p.to_f64()).collect();
-            let faces = mesh_faces(solid, format.triangles_only()).map_err(werr)?;
+            let faces = mesh_faces(path, solid, format.triangles_only())?;
             let mesh = MeshOut {
                 positions: &positions,
                 faces: &faces,
                 comment,
             };
-            steinitz_io::write_mesh(path, &mesh, format).map_err(|e| werr(e.to_string()))?;
+            steinitz_io::write_mesh(path, &mesh, format).map_err(|source| FileError::Write {
+                file: name(path),
+                source,
+            })?;
         }
     }
     Ok(kind)
@@ -295,14 +299,18 @@ pub fn save(path: &Path, solid: &Solid, comment: Option<&str>) -> Result<Kind, F
 
 /// The faces of `solid` as index polygons: faces with holes (or every face,
 /// when `triangles` is set) are triangulated exactly.
-pub fn mesh_faces(solid: &Solid, triangles: bool) -> Result<Vec<Vec<u32>>, String> {
+fn mesh_faces(path: &Path, solid: &Solid, triangles: bool) -> Result<Vec<Vec<u32>>, FileError> {
     let mut out = Vec::with_capacity(solid.faces().len());
     for (f, face) in solid.faces().iter().enumerate() {
         if face.loops.len() == 1 && (!triangles || face.loops[0].len() == 3) {
             out.push(face.loops[0].iter().map(|&v| v as u32).collect());
         } else {
             let tris = steinitz_solid::triangulate::triangulate_face(solid.vertices(), face)
-                .map_err(|e| format!("face {f}: {e}"))?;
+                .map_err(|reason| FileError::Triangulate {
+                    file: name(path),
+                    face: f,
+                    reason,
+                })?;
             out.extend(
                 tris.into_iter()
                     .map(|t| t.iter().map(|&v| v as u32).collect()),

@@ -181,6 +181,12 @@ fn stray_suffix(stray: u64) -> String {
     }
 }
 
+/// A name given for a mesh format that is none of the known ones
+/// ([`Format`]'s `FromStr`).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown mesh format \"{0}\" (known: off, obj, stl, stl-ascii, stl-binary, ply, ply-ascii, ply-binary, glb)")]
+pub struct UnknownFormatName(pub String);
+
 /// A mesh could not be written.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]

@@ -52,7 +52,7 @@ use std::fmt;
 use std::path::Path;
 
 pub use atomic::{write_atomically, write_atomically_with};
-pub use error::{Location, ReadError, ReadErrorKind, WriteError};
+pub use error::{Location, ReadError, ReadErrorKind, UnknownFormatName, WriteError};
 pub use glb::{glb_bytes, write_glb, GlbMesh};
 
 use error::Ctx;
@@ -136,12 +136,12 @@ impl fmt::Display for Format {
 }
 
 impl std::str::FromStr for Format {
-    type Err = String;
+    type Err = UnknownFormatName;
 
     /// Parses a format name as a user would type it: `off`, `obj`, `stl`
     /// (binary), `stl-ascii`, `stl-binary`, `ply` (binary), `ply-ascii`,
     /// `ply-binary`, `glb` (case-insensitive; `_` works like `-`).
-    fn from_str(s: &str) -> Result<Format, String> {
+    fn from_str(s: &str) -> Result<Format, UnknownFormatName> {
         Ok(match s.to_ascii_lowercase().replace('_', "-").as_str() {
             "off" => Format::Off,
             "obj" => Format::Obj,
@@ -150,11 +150,7 @@ impl std::str::FromStr for Format {
             "ply" | "ply-binary" => Format::PlyBinary,
             "ply-ascii" => Format::PlyAscii,
             "glb" => Format::Glb,
-            _ => {
-                return Err(format!(
-                    "unknown mesh format \"{s}\" (known: off, obj, stl, stl-ascii, stl-binary, ply, ply-ascii, ply-binary, glb)"
-                ))
-            }
+            _ => return Err(UnknownFormatName(s.to_string())),
         })
     }
 }

@@ -253,6 +253,7 @@ fn format_names() {
     assert!("vrml"
         .parse::<Format>()
         .unwrap_err()
+        .to_string()
         .contains("unknown mesh format \"vrml\""));
     assert_eq!(Format::StlBinary.to_string(), "binary STL");
     let e = read_mesh_from(b"glTF", Format::Glb, "m.glb").unwrap_err();

@@ -324,9 +324,9 @@ pub fn realize_polyhedral_graph(
 /// surface name it ([`RealizeError::InFile`]). Only the faces are used, not
 /// the coordinates. Polygon faces are fan-triangulated for Shapiro–Tal (so
 /// the output faces are the mesh's triangles, or the triangulated
-/// polygons); Tutte lifting realizes the polygon faces as they are. Genus
-/// > 0, several shells and non-manifold input are reported as errors naming
-/// the problem.
+/// polygons); Tutte lifting realizes the polygon faces as they are.
+/// Genus above 0, several shells and non-manifold input are reported as
+/// errors naming the problem.
 pub fn realize_mesh(
     mesh: &RawMesh,
     name: &str,

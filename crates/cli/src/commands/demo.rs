@@ -12,7 +12,7 @@ use crate::InputOptions;
 use anyhow::{anyhow, Result};
 use std::path::Path;
 use std::process::ExitCode;
-use steinitz_dual::format::{asdr_to_json, sdr_to_json};
+use steinitz_dual::format::{asdr_to_string, sdr_to_string};
 use steinitz_dual::{asdr::identical, Asdr, Sdr};
 
 /// The example: a 4×4×2 block with a 2×2×1 pocket in the top face, as quads.
@@ -89,14 +89,8 @@ pub fn run(out: &Path) -> Result<ExitCode> {
     };
     let sdr_path = out.join("pocket_block.sdr.json");
     let asdr_path = out.join("pocket_block.asdr.json");
-    steinitz_files::write_text(
-        &sdr_path,
-        &serde_json::to_string_pretty(&sdr_to_json(&sdr))?,
-    )?;
-    steinitz_files::write_text(
-        &asdr_path,
-        &serde_json::to_string_pretty(&asdr_to_json(&asdr))?,
-    )?;
+    steinitz_files::write_text(&sdr_path, &sdr_to_string(&sdr))?;
+    steinitz_files::write_text(&asdr_path, &asdr_to_string(&asdr))?;
     println!(
         "   origin {}; {} face nodes, {} arcs, {} vertex colours",
         steinitz_dual::motion::vector_to_string(&asdr.origin),
@@ -113,7 +107,9 @@ pub fn run(out: &Path) -> Result<ExitCode> {
         asdr_path.display()
     );
     println!("== 3. rebuild from the ASDR alone");
-    let reread = steinitz_dual::format::asdr_from_json(&steinitz_files::read_json(&asdr_path)?)?;
+    let in_file = |e: &dyn std::fmt::Display| anyhow!("{}: {e}", asdr_path.display());
+    let text = std::fs::read_to_string(&asdr_path).map_err(|e| in_file(&e))?;
+    let reread = steinitz_dual::format::asdr_from_str(&text).map_err(|e| in_file(&e))?;
     let rebuilt = reread.rebuild()?;
     let same = identical(&loaded.solid, &rebuilt);
     let rebuilt_path = out.join("pocket_block.rebuilt.off");

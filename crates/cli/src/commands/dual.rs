@@ -4,7 +4,7 @@ use crate::InputOptions;
 use anyhow::{anyhow, Result};
 use std::path::Path;
 use std::process::ExitCode;
-use steinitz_dual::format::{asdr_to_json, sdr_to_json};
+use steinitz_dual::format::{asdr_to_string, sdr_to_string};
 use steinitz_dual::motion::vector_to_string;
 use steinitz_dual::{Asdr, Sdr};
 use steinitz_files::Kind;
@@ -20,15 +20,15 @@ pub fn run(
     let l = super::load(input, opts)?;
     let origin = origin.map(crate::args::vector).transpose()?;
     // the SDR needs no vertex colours
-    let (v, fcg, origin, colours) = if augmented {
+    let (text, fcg, origin, colours) = if augmented {
         let asdr = Asdr::of_solid(&l.solid, origin)?;
         let colours = format!(", {} vertex colours", asdr.vertices.len());
-        (asdr_to_json(&asdr), asdr.fcg, asdr.origin, colours)
+        (asdr_to_string(&asdr), asdr.fcg, asdr.origin, colours)
     } else {
         let sdr = Sdr::of_solid(&l.solid, origin)?;
-        (sdr_to_json(&sdr), sdr.fcg, sdr.origin, String::new())
+        (sdr_to_string(&sdr), sdr.fcg, sdr.origin, String::new())
     };
-    steinitz_files::write_text(output, &serde_json::to_string_pretty(&v)?)?;
+    steinitz_files::write_text(output, &text)?;
     eprintln!(
         "wrote {} ({}): {} faces, {} arcs{}, origin {}",
         output.display(),
