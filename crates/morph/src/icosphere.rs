@@ -1,4 +1,5 @@
-//! Geodesic spheres (subdivided icosahedra) for tests and benchmarks.
+//! Geodesic spheres (subdivided icosahedra) for tests and benchmarks; only
+//! with the cargo feature `fixtures`.
 
 /// A geodesic sphere of radius `radius`: every face of a regular icosahedron
 /// is cut into `frequency²` triangles and the points are pushed onto the

@@ -123,9 +123,11 @@ pub fn certify(pos: &[Point], faces: &[Vec<usize>], expected_edges: &[(usize, us
             expected_edges.len()
         ));
     }
-    if let Some((e, fs)) = edge_faces.iter().find(|(_, fs)| fs.len() != 2) {
+    // the first such edge in sorted order, so that the finding does not depend on hashing
+    if let Some(e) = got.iter().find(|e| edge_faces[*e].len() != 2) {
         same_graph = false;
-        details.push(format!("edge {}-{} lies on {} faces", e.0, e.1, fs.len()));
+        let n = edge_faces[e].len();
+        details.push(format!("edge {}-{} lies on {n} faces", e.0, e.1));
     }
     if same_graph {
         if let Err(why) = sphere_check(pos.len(), faces, edge_faces.len()) {

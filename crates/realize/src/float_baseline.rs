@@ -2,6 +2,7 @@
 //! (never used to produce results): shows how floating point fails on
 //! deep inputs. The Laplacian is solved by conjugate gradients to machine
 //! precision; the lifted points are then tested *exactly* for convexity.
+//! Only with the cargo feature `fixtures` (the benchmark compares with it).
 
 use crate::triangulation::edge_key;
 use std::collections::{HashMap, VecDeque};

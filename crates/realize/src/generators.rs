@@ -1,6 +1,7 @@
 //! Generators of test and benchmark surfaces: icospheres, closed tubes,
 //! nested triangles and the dented cube. Each returns float positions (for
 //! display and for using the surface as a mesh) and outward-oriented triangles.
+//! Only with the cargo feature `fixtures` (the crate's tests, examples and benchmarks).
 
 use std::collections::HashMap;
 

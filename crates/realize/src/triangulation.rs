@@ -124,9 +124,13 @@ fn validate(n: usize, tris: &[[usize; 3]]) -> Result<(), RealizeError> {
     if let Some(v) = used.iter().position(|u| !u) {
         return Err(InputProblem::UnusedVertex(v).into());
     }
-    for &(a, b) in &directed {
-        if !directed.contains(&(b, a)) {
-            return Err(ManifoldProblem::BoundaryEdge { a, b }.into());
+    // in triangle order, so that the same input always names the same edge
+    for t in tris {
+        for i in 0..3 {
+            let (a, b) = (t[i], t[(i + 1) % 3]);
+            if !directed.contains(&(b, a)) {
+                return Err(ManifoldProblem::BoundaryEdge { a, b }.into());
+            }
         }
     }
     // vertex links: the successor map around each vertex must be one cycle

@@ -1,6 +1,6 @@
 //! Hand-built sample meshes (cube, L-shaped solid, box with a through-hole, box with a pocket,
 //! icosahedron) and the dual image of a convex mesh: for demos, galleries and tests.
-//! Every face is labelled with its index.
+//! Every face is labelled with its index. Only with the cargo feature `fixtures`.
 
 use std::collections::HashMap;
 
