@@ -185,7 +185,8 @@ mod tests {
 
     /// A convex solid of the shared data (a test using it starts with `require_data!`).
     fn shape(rel: &str) -> Shape {
-        Shape::convex_from_file(&steinitz_testkit::data_path().join(rel)).unwrap()
+        let mesh = steinitz_io::read_mesh(&steinitz_testkit::data_path().join(rel)).unwrap();
+        Shape::convex_from_mesh(rel, &mesh)
     }
 
     /// The number of vertices of the frequency-3 icosphere that [`lumpy`] varies.

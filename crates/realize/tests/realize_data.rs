@@ -5,9 +5,15 @@ use std::path::Path;
 use steinitz_exact::Point;
 use steinitz_graph::formats::read_graphs;
 use steinitz_realize::{
-    certify, generators, realize_mesh_file, realize_polyhedral_graph, realize_triangulation,
-    triangulation::graph_edges, triangulation_from_faces, Method, RealizeError,
+    certify, generators, realize_mesh, realize_polyhedral_graph, realize_triangulation,
+    triangulation::graph_edges, triangulation_from_faces, Method, Realization, RealizeError,
 };
+
+/// Realizes the surface of the mesh file at `path`, named by its path in errors.
+fn realize_mesh_file(path: &Path, method: Method) -> Result<Realization, RealizeError> {
+    let mesh = steinitz_io::read_mesh(path).expect("mesh file reads");
+    realize_mesh(&mesh, &path.display().to_string(), method)
+}
 
 /// Realizes every graph of the file `path` by each of `methods`, checks each certificate; the number of graphs.
 fn check_graph_file(path: &Path, methods: &[Method]) -> usize {
