@@ -79,7 +79,7 @@ pub struct GraphReport {
     pub embedding_unique: Option<bool>,
     /// Planar graphs only: the number of plane embeddings (rotation systems,
     /// an embedding and its mirror image counted apart), in decimal; absent
-    /// above 2¹²⁸ (see the notes; [`crate::embedding_count`] gives any size).
+    /// above 2¹²⁸ (see the notes; [`crate::embedding_count()`] gives any size).
     pub embeddings: Option<String>,
     /// `"K5"` or `"K33"` for non-planar graphs (when extracted).
     pub kuratowski: Option<String>,
