@@ -40,7 +40,9 @@ pub fn write_atomically_with(
         let file = File::create(&temp)?;
         let mut writer = BufWriter::new(file);
         f(&mut writer)?;
-        let file = writer.into_inner().map_err(|e| e.into_error())?;
+        let file = writer
+            .into_inner()
+            .map_err(io::IntoInnerError::into_error)?;
         file.sync_all()?;
         drop(file);
         fs::rename(&temp, path)
@@ -83,7 +85,7 @@ mod tests {
         assert_eq!(fs::read(&p).unwrap(), b"two");
         let leftovers: Vec<_> = fs::read_dir(p.parent().unwrap())
             .unwrap()
-            .filter_map(|e| e.ok())
+            .filter_map(Result::ok)
             .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
             .collect();
         assert!(leftovers.is_empty());

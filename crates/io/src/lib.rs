@@ -11,7 +11,7 @@
 //!
 //! | format | read | written | lost on writing |
 //! |---|---|---|---|
-//! | OFF ([`Format::Off`]) | `OFF`/`COFF`/`NOFF`/... header, counts on the header line (OpenSCAD) or the next, `#` comments, polygons; vertex and face colours are skipped | `OFF`, `# comment`, `nV nF 0`, shortest round-trip f64, polygons | nothing (f64 exact) |
+//! | OFF ([`Format::Off`]) | `OFF`/`COFF`/`NOFF`/... header, counts on the header line (`OpenSCAD`) or the next, `#` comments, polygons; vertex and face colours are skipped | `OFF`, `# comment`, `nV nF 0`, shortest round-trip f64, polygons | nothing (f64 exact) |
 //! | OBJ ([`Format::Obj`]) | `v`, `f` with `a`, `a/b`, `a/b/c`, `a//c`, negative indices; `vn vt g o s usemtl mtllib l ...` skipped | `# comment`, `v`, `f` | nothing (f64 exact) |
 //! | STL ASCII ([`Format::StlAscii`]) | facets (welded into shared vertices), normals ignored | facets with shortest round-trip f64 and float normals | polygons must be triangulated by the caller; unused vertices vanish |
 //! | STL binary ([`Format::StlBinary`]) | 50-byte records, welded, [`Precision::F32`] | f32 records, header from the comment | coordinates rounded to f32; triangles only; unused vertices vanish |
@@ -40,6 +40,7 @@
 #![warn(missing_docs)]
 
 mod atomic;
+mod checks;
 mod error;
 mod glb;
 mod obj;

@@ -5,8 +5,9 @@
 //! (relative) indices; `vn vt vp g o s usemtl mtllib l p` and any other
 //! statements are skipped. Written: `# comment`, `v x y z`, `f a b c ...`.
 
+use crate::checks::{check_face_len, vertex_count};
 use crate::error::{Ctx, ReadError, ReadErrorKind};
-use crate::text::{parse_coordinate, parse_integer, push_f64, Lines};
+use crate::text::{parse_integer, parse_point, push_comment, push_point, Lines};
 use crate::{Format, MeshOut, Precision, RawMesh};
 
 /// Reads an OBJ file.
@@ -21,19 +22,8 @@ pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
         let mut it = line.text.split_ascii_whitespace();
         match it.next() {
             Some("v") => {
-                let mut p = [0.0; 3];
-                for (k, c) in p.iter_mut().enumerate() {
-                    let token = it.next().ok_or_else(|| {
-                        at(ReadErrorKind::CoordinateCount {
-                            expected: 3,
-                            found: k,
-                        })
-                    })?;
-                    *c = parse_coordinate(token).map_err(at)?;
-                }
-                if positions.len() == u32::MAX as usize {
-                    return Err(at(ReadErrorKind::TooManyVertices));
-                }
+                let p = parse_point(&mut it).map_err(at)?;
+                vertex_count(positions.len() + 1).map_err(at)?;
                 positions.push(p);
                 vertex_lines.push(line.number);
             }
@@ -65,9 +55,7 @@ pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
                     })?;
                     face.push(idx);
                 }
-                if face.len() < 3 {
-                    return Err(at(ReadErrorKind::FaceTooShort(face.len())));
-                }
+                check_face_len(face.len()).map_err(at)?;
                 faces.push(face);
                 face_lines.push(line.number);
             }
@@ -99,21 +87,10 @@ pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
 /// Writes an (already validated) mesh as OBJ text.
 pub(crate) fn write(mesh: &MeshOut<'_>) -> String {
     let mut out = String::new();
-    if let Some(c) = mesh.comment {
-        for l in c.lines() {
-            out.push_str("# ");
-            out.push_str(l);
-            out.push('\n');
-        }
-    }
+    push_comment(&mut out, "# ", mesh.comment);
     for p in mesh.positions {
         out.push_str("v ");
-        push_f64(&mut out, p[0]);
-        out.push(' ');
-        push_f64(&mut out, p[1]);
-        out.push(' ');
-        push_f64(&mut out, p[2]);
-        out.push('\n');
+        push_point(&mut out, *p);
     }
     for f in mesh.faces {
         out.push('f');

@@ -2,15 +2,17 @@
 //!
 //! Read: the header keyword `OFF` (or `COFF`, `NOFF`, `CNOFF`, `STOFF`, ...
 //! and also no keyword at all), the counts `nV nF [nE]` on the keyword's line
-//! (as OpenSCAD writes) or on the next line, `#` comments anywhere, blank
+//! (as `OpenSCAD` writes) or on the next line, `#` comments anywhere, blank
 //! lines, `x y z` per vertex (extra values such as colours or normals are
 //! ignored), `k i1 .. ik` per face (values after the indices, e.g. colours,
 //! are ignored). Written: `OFF`, one `# comment` line per comment line,
 //! `nV nF 0`, then vertices and faces.
 
+use crate::checks::{check_face_len, check_index, vertex_count};
 use crate::error::{Ctx, ReadError, ReadErrorKind};
 use crate::text::{
-    capped_capacity, check_index, parse_coordinate, parse_count, parse_integer, push_f64, Lines,
+    capped_capacity, parse_count, parse_integer, parse_point, push_comment, push_counted_face,
+    push_point, Line, Lines,
 };
 use crate::{Format, MeshOut, Precision, RawMesh};
 
@@ -36,6 +38,28 @@ fn is_off_keyword(kw: &str) -> bool {
 /// Reads an OFF file.
 pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
     let mut lines = Lines::new(bytes, Some(b'#'));
+    let (nv, nf) = read_counts(&mut lines, ctx)?;
+    let (positions, vertex_lines) = read_vertices(&mut lines, nv, bytes.len(), ctx)?;
+    let (faces, face_lines) = read_faces(&mut lines, nf, nv, bytes.len(), ctx)?;
+    if let Some(line) = lines.next_line().map_err(|e| ctx.line_err(e))? {
+        return Err(ctx.at_line(
+            line.number,
+            ReadErrorKind::TrailingData(format!("{nf} declared faces")),
+        ));
+    }
+    Ok(RawMesh {
+        positions,
+        faces,
+        face_lines,
+        vertex_lines,
+        precision: Precision::F64,
+        format: Format::Off,
+    })
+}
+
+/// Reads the header keyword (if any) and the counts `nV nF [nE]`, on the
+/// keyword's line or the next; returns the vertex and face counts.
+fn read_counts(lines: &mut Lines<'_>, ctx: Ctx<'_>) -> Result<(usize, usize), ReadError> {
     let first = lines
         .next_line()
         .map_err(|e| ctx.line_err(e))?
@@ -80,65 +104,72 @@ pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
             )),
         ));
     }
-    let nv = parse_count(tokens[0], "vertex count").map_err(|k| ctx.at_line(counts_line, k))?;
-    let nf = parse_count(tokens[1], "face count").map_err(|k| ctx.at_line(counts_line, k))?;
+    let at = |k| ctx.at_line(counts_line, k);
+    let nv = parse_count(tokens[0], "vertex count").map_err(at)?;
+    let nf = parse_count(tokens[1], "face count").map_err(at)?;
     if let Some(t) = tokens.get(2) {
-        parse_count(t, "edge count").map_err(|k| ctx.at_line(counts_line, k))?;
+        parse_count(t, "edge count").map_err(at)?;
     }
-    if nv > u32::MAX as usize {
-        return Err(ctx.at_line(counts_line, ReadErrorKind::TooManyVertices));
-    }
+    vertex_count(nv).map_err(at)?;
+    Ok((nv, nf))
+}
 
-    let mut positions = Vec::with_capacity(capped_capacity(nv, bytes.len(), 6));
+/// The next line, which must be there: the `read`-th of `declared` items
+/// (`what`, e.g. `"vertices"`).
+fn next_item<'a>(
+    lines: &mut Lines<'a>,
+    ctx: Ctx<'_>,
+    read: usize,
+    declared: usize,
+    what: &str,
+) -> Result<Line<'a>, ReadError> {
+    lines
+        .next_line()
+        .map_err(|e| ctx.line_err(e))?
+        .ok_or_else(|| {
+            ctx.whole(ReadErrorKind::Truncated {
+                read,
+                declared,
+                what: what.into(),
+            })
+        })
+}
+
+/// Reads `nv` vertex lines: the positions and their line numbers.
+fn read_vertices(
+    lines: &mut Lines<'_>,
+    nv: usize,
+    file_len: usize,
+    ctx: Ctx<'_>,
+) -> Result<(Vec<[f64; 3]>, Vec<usize>), ReadError> {
+    let mut positions = Vec::with_capacity(capped_capacity(nv, file_len, 6));
     let mut vertex_lines = Vec::with_capacity(positions.capacity());
     for i in 0..nv {
-        let line = lines
-            .next_line()
-            .map_err(|e| ctx.line_err(e))?
-            .ok_or_else(|| {
-                ctx.whole(ReadErrorKind::Truncated {
-                    read: i,
-                    declared: nv,
-                    what: "vertices".into(),
-                })
-            })?;
-        let mut p = [0.0; 3];
-        let mut it = line.text.split_ascii_whitespace();
-        for (k, c) in p.iter_mut().enumerate() {
-            let token = it.next().ok_or_else(|| {
-                ctx.at_line(
-                    line.number,
-                    ReadErrorKind::CoordinateCount {
-                        expected: 3,
-                        found: k,
-                    },
-                )
-            })?;
-            *c = parse_coordinate(token).map_err(|e| ctx.at_line(line.number, e))?;
-        }
+        let line = next_item(lines, ctx, i, nv, "vertices")?;
+        let p = parse_point(&mut line.text.split_ascii_whitespace())
+            .map_err(|e| ctx.at_line(line.number, e))?;
         positions.push(p);
         vertex_lines.push(line.number);
     }
+    Ok((positions, vertex_lines))
+}
 
-    let mut faces = Vec::with_capacity(capped_capacity(nf, bytes.len(), 8));
+/// Reads `nf` face lines over `nv` vertices: the faces and their line numbers.
+fn read_faces(
+    lines: &mut Lines<'_>,
+    nf: usize,
+    nv: usize,
+    file_len: usize,
+    ctx: Ctx<'_>,
+) -> Result<(Vec<Vec<u32>>, Vec<usize>), ReadError> {
+    let mut faces = Vec::with_capacity(capped_capacity(nf, file_len, 8));
     let mut face_lines = Vec::with_capacity(faces.capacity());
     for i in 0..nf {
-        let line = lines
-            .next_line()
-            .map_err(|e| ctx.line_err(e))?
-            .ok_or_else(|| {
-                ctx.whole(ReadErrorKind::Truncated {
-                    read: i,
-                    declared: nf,
-                    what: "faces".into(),
-                })
-            })?;
+        let line = next_item(lines, ctx, i, nf, "faces")?;
         let at = |k| ctx.at_line(line.number, k);
         let mut it = line.text.split_ascii_whitespace();
         let k = parse_count(it.next().unwrap_or_default(), "face vertex count").map_err(at)?;
-        if k < 3 {
-            return Err(at(ReadErrorKind::FaceTooShort(k)));
-        }
+        check_face_len(k).map_err(at)?;
         let mut face = Vec::with_capacity(k.min(line.text.len()));
         for found in 0..k {
             let token = it
@@ -150,52 +181,23 @@ pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
         faces.push(face);
         face_lines.push(line.number);
     }
-    if let Some(line) = lines.next_line().map_err(|e| ctx.line_err(e))? {
-        return Err(ctx.at_line(
-            line.number,
-            ReadErrorKind::TrailingData(format!("{nf} declared faces")),
-        ));
-    }
-    Ok(RawMesh {
-        positions,
-        faces,
-        face_lines,
-        vertex_lines,
-        precision: Precision::F64,
-        format: Format::Off,
-    })
+    Ok((faces, face_lines))
 }
 
 /// Writes an (already validated) mesh as OFF text.
 pub(crate) fn write(mesh: &MeshOut<'_>) -> String {
     let mut out = String::from("OFF\n");
-    if let Some(c) = mesh.comment {
-        for l in c.lines() {
-            out.push_str("# ");
-            out.push_str(l);
-            out.push('\n');
-        }
-    }
+    push_comment(&mut out, "# ", mesh.comment);
     out.push_str(&format!(
         "{} {} 0\n",
         mesh.positions.len(),
         mesh.faces.len()
     ));
     for p in mesh.positions {
-        push_f64(&mut out, p[0]);
-        out.push(' ');
-        push_f64(&mut out, p[1]);
-        out.push(' ');
-        push_f64(&mut out, p[2]);
-        out.push('\n');
+        push_point(&mut out, *p);
     }
     for f in mesh.faces {
-        out.push_str(&f.len().to_string());
-        for i in f {
-            out.push(' ');
-            out.push_str(&i.to_string());
-        }
-        out.push('\n');
+        push_counted_face(&mut out, f);
     }
     out
 }

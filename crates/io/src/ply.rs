@@ -8,8 +8,9 @@
 //! `list uchar int vertex_indices` (`uint` counts for faces above 255
 //! corners).
 
+use crate::checks::{check_face_len, check_index, vertex_count};
 use crate::error::{Ctx, ReadError, ReadErrorKind};
-use crate::text::{capped_capacity, check_index, push_f64};
+use crate::text::{capped_capacity, push_comment, push_counted_face, push_point};
 use crate::{Format, MeshOut, Precision, RawMesh, WriteError};
 
 /// A PLY scalar type.
@@ -145,8 +146,7 @@ fn parse_header(bytes: &[u8], ctx: Ctx<'_>) -> Result<Header, ReadError> {
             continue;
         }
         match words.first().copied() {
-            None => {}
-            Some("comment") | Some("obj_info") => {}
+            None | Some("comment" | "obj_info") => {}
             Some("format") => {
                 if words.len() != 3 {
                     return Err(at(bad(
@@ -180,36 +180,7 @@ fn parse_header(bytes: &[u8], ctx: Ctx<'_>) -> Result<Header, ReadError> {
                 let element = elements
                     .last_mut()
                     .ok_or_else(|| at(bad("\"property\" before any \"element\"")))?;
-                let ty = |name: &str| {
-                    Scalar::parse(name)
-                        .ok_or_else(|| at(bad(format!("unknown property type \"{name}\""))))
-                };
-                let (kind, name) = match words.as_slice() {
-                    ["property", "list", count, item, name] => (
-                        Kind::List {
-                            count: ty(count)?,
-                            item: ty(item)?,
-                        },
-                        name,
-                    ),
-                    ["property", t, name] if *t != "list" => (Kind::Scalar(ty(t)?), name),
-                    _ => {
-                        return Err(at(bad(
-                            "expected \"property <type> <name>\" or \"property list <count type> <item type> <name>\"",
-                        )))
-                    }
-                };
-                if let Kind::List { count, .. } = kind {
-                    if !count.is_integer() {
-                        return Err(at(bad(format!(
-                            "list count type of \"{name}\" must be an integer type"
-                        ))));
-                    }
-                }
-                element.props.push(Property {
-                    name: name.to_string(),
-                    kind,
-                });
+                element.props.push(parse_property(&words).map_err(at)?);
             }
             Some("end_header") => break,
             Some(other) => return Err(at(bad(format!("unknown header line \"{other}\"")))),
@@ -221,6 +192,39 @@ fn parse_header(bytes: &[u8], ctx: Ctx<'_>) -> Result<Header, ReadError> {
         elements,
         body: pos,
         lines: line_no,
+    })
+}
+
+/// Parses the words of a `property` header line.
+fn parse_property(words: &[&str]) -> Result<Property, ReadErrorKind> {
+    let ty = |name: &str| {
+        Scalar::parse(name).ok_or_else(|| bad(format!("unknown property type \"{name}\"")))
+    };
+    let (kind, name) = match words {
+        ["property", "list", count, item, name] => (
+            Kind::List {
+                count: ty(count)?,
+                item: ty(item)?,
+            },
+            name,
+        ),
+        ["property", t, name] if *t != "list" => (Kind::Scalar(ty(t)?), name),
+        _ => {
+            return Err(bad(
+                "expected \"property <type> <name>\" or \"property list <count type> <item type> <name>\"",
+            ))
+        }
+    };
+    if let Kind::List { count, .. } = kind {
+        if !count.is_integer() {
+            return Err(bad(format!(
+                "list count type of \"{name}\" must be an integer type"
+            )));
+        }
+    }
+    Ok(Property {
+        name: (*name).to_string(),
+        kind,
     })
 }
 
@@ -404,9 +408,7 @@ pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
         .find(|e| e.name == "vertex")
         .ok_or_else(|| ctx.whole(bad("no \"vertex\" element")))?;
     let nv = vertex.count;
-    if nv > u32::MAX as usize {
-        return Err(ctx.whole(ReadErrorKind::TooManyVertices));
-    }
+    vertex_count(nv).map_err(|k| ctx.whole(k))?;
     let mut precision = Precision::F32;
     for axis in ["x", "y", "z"] {
         match vertex.props.iter().find(|p| p.name == axis).map(|p| p.kind) {
@@ -482,6 +484,64 @@ pub(crate) fn read(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadError> {
     }
 }
 
+/// What each property of `element` is read for.
+fn roles(element: &Element, is_vertex: bool, is_face: bool) -> Vec<Role> {
+    element
+        .props
+        .iter()
+        .map(|p| match (p.name.as_str(), p.kind) {
+            ("x", Kind::Scalar(_)) if is_vertex => Role::Coordinate(0),
+            ("y", Kind::Scalar(_)) if is_vertex => Role::Coordinate(1),
+            ("z", Kind::Scalar(_)) if is_vertex => Role::Coordinate(2),
+            ("vertex_indices" | "vertex_index", Kind::List { .. }) if is_face => Role::Indices,
+            _ => Role::Skip,
+        })
+        .collect()
+}
+
+/// The error for a body that ends after `read` instances of `element`.
+fn truncated(ctx: Ctx<'_>, element: &Element, read: usize) -> ReadError {
+    ctx.whole(ReadErrorKind::Truncated {
+        read,
+        declared: element.count,
+        what: element.plural(),
+    })
+}
+
+/// Where an element instance stands in the file, for its errors.
+#[derive(Clone, Copy)]
+struct Place<'a> {
+    ctx: Ctx<'a>,
+    element: &'a Element,
+    /// 0-based instance number.
+    index: usize,
+    /// Line (ASCII) or record number (binary) of the instance.
+    loc: usize,
+    /// Whether the body is ASCII.
+    text: bool,
+}
+
+impl Place<'_> {
+    /// An error inside the instance: at its line (ASCII) or record (binary).
+    fn at(&self, kind: ReadErrorKind) -> ReadError {
+        if self.text {
+            self.ctx.at_line(self.loc, kind)
+        } else {
+            self.ctx.at_record(&self.element.name, self.index + 1, kind)
+        }
+    }
+
+    /// The instance ends before a value: an ASCII line too short (`kind`
+    /// says how), or a binary body truncated.
+    fn short<T>(&self, kind: ReadErrorKind) -> Result<T, ReadError> {
+        if self.text {
+            Err(self.at(kind))
+        } else {
+            Err(truncated(self.ctx, self.element, self.index))
+        }
+    }
+}
+
 fn read_body<S: Source>(
     header: &Header,
     src: &mut S,
@@ -489,47 +549,30 @@ fn read_body<S: Source>(
     ctx: Ctx<'_>,
     text: bool,
 ) -> Result<RawMesh, ReadError> {
-    let nv = header
-        .elements
-        .iter()
-        .find(|e| e.name == "vertex")
-        .map_or(0, |e| e.count);
-    let mut positions = Vec::new();
-    let mut vertex_lines = Vec::new();
-    let mut faces = Vec::new();
-    let mut face_lines = Vec::new();
     let vertex_element = header.elements.iter().position(|e| e.name == "vertex");
     let face_element = header.elements.iter().position(|e| e.name == "face");
+    let nv = vertex_element.map_or(0, |e| header.elements[e].count);
+    let mut mesh = RawMesh {
+        positions: Vec::new(),
+        faces: Vec::new(),
+        face_lines: Vec::new(),
+        vertex_lines: Vec::new(),
+        precision: Precision::F64,
+        format: Format::PlyAscii,
+    };
     for (e, element) in header.elements.iter().enumerate() {
         let is_vertex = Some(e) == vertex_element;
         let is_face = Some(e) == face_element;
-        let roles: Vec<Role> = element
-            .props
-            .iter()
-            .map(|p| match (p.name.as_str(), p.kind) {
-                ("x", Kind::Scalar(_)) if is_vertex => Role::Coordinate(0),
-                ("y", Kind::Scalar(_)) if is_vertex => Role::Coordinate(1),
-                ("z", Kind::Scalar(_)) if is_vertex => Role::Coordinate(2),
-                ("vertex_indices" | "vertex_index", Kind::List { .. }) if is_face => Role::Indices,
-                _ => Role::Skip,
-            })
-            .collect();
+        let roles = roles(element, is_vertex, is_face);
         let cap = capped_capacity(element.count, file_len, 3);
         if is_vertex {
-            positions.reserve(cap);
-            vertex_lines.reserve(cap);
+            mesh.positions.reserve(cap);
+            mesh.vertex_lines.reserve(cap);
         }
         if is_face {
-            faces.reserve(cap);
-            face_lines.reserve(cap);
+            mesh.faces.reserve(cap);
+            mesh.face_lines.reserve(cap);
         }
-        let truncated = |read: usize| {
-            ctx.whole(ReadErrorKind::Truncated {
-                read,
-                declared: element.count,
-                what: element.plural(),
-            })
-        };
         // An element without properties holds no data (and a huge count
         // of them must not make the reader spin).
         let count = if element.props.is_empty() {
@@ -537,116 +580,123 @@ fn read_body<S: Source>(
         } else {
             element.count
         };
-        for i in 0..count {
-            // Only the first index list of a face is read; others are skipped.
-            let mut have_indices = false;
+        for index in 0..count {
             if !src.begin().map_err(|e| ctx.line_err(e))? {
-                return Err(truncated(i));
+                return Err(truncated(ctx, element, index));
             }
-            let loc = src.location();
-            let at = |k| {
-                if text {
-                    ctx.at_line(loc, k)
-                } else {
-                    ctx.at_record(&element.name, i + 1, k)
-                }
+            let place = Place {
+                ctx,
+                element,
+                index,
+                loc: src.location(),
+                text,
             };
-            let short = |k: ReadErrorKind| if text { Err(at(k)) } else { Err(truncated(i)) };
-            let mut p = [0.0; 3];
-            let mut found_coords = 0;
-            for (prop, role) in element.props.iter().zip(&roles) {
-                match (prop.kind, role) {
-                    (Kind::Scalar(ty), Role::Coordinate(axis)) => {
-                        let Some(v) = src.value(ty).map_err(at)? else {
-                            return short(ReadErrorKind::CoordinateCount {
-                                expected: 3,
-                                found: found_coords,
-                            });
-                        };
-                        p[*axis] = match v {
-                            Num::Int(i) => i as f64,
-                            Num::Float(x) if x.is_finite() => x,
-                            Num::Float(x) => {
-                                return Err(at(ReadErrorKind::NotFinite(x.to_string())))
-                            }
-                        };
-                        found_coords += 1;
-                    }
-                    (Kind::Scalar(ty), _) => {
-                        if src.value(ty).map_err(at)?.is_none() {
-                            return short(ReadErrorKind::Syntax(format!(
-                                "line ends before property \"{}\"",
-                                prop.name
-                            )));
-                        }
-                    }
-                    (Kind::List { count, item }, role) => {
-                        let Some(Num::Int(n)) = src.value(count).map_err(at)? else {
-                            return short(ReadErrorKind::Syntax(format!(
-                                "line ends before list \"{}\"",
-                                prop.name
-                            )));
-                        };
-                        let n = usize::try_from(n).map_err(|_| {
-                            at(ReadErrorKind::Syntax(format!(
-                                "list \"{}\" has negative length {n}",
-                                prop.name
-                            )))
-                        })?;
-                        if matches!(role, Role::Indices)
-                            && !std::mem::replace(&mut have_indices, true)
-                        {
-                            if n < 3 {
-                                return Err(at(ReadErrorKind::FaceTooShort(n)));
-                            }
-                            let mut face = Vec::with_capacity(n.min(64));
-                            for found in 0..n {
-                                let Some(Num::Int(index)) = src.value(item).map_err(at)? else {
-                                    return short(ReadErrorKind::FaceIndexCount {
-                                        declared: n,
-                                        found,
-                                    });
-                                };
-                                face.push(check_index(index, nv).map_err(at)?);
-                            }
-                            faces.push(face);
-                            face_lines.push(if text { loc } else { 0 });
-                        } else if !src.skip(item, n).map_err(at)? {
-                            return short(ReadErrorKind::Syntax(format!(
-                                "line ends inside list \"{}\"",
-                                prop.name
-                            )));
-                        }
-                    }
-                }
+            let (p, face) = read_instance(src, &roles, place, nv)?;
+            src.end().map_err(|k| place.at(k))?;
+            let line = if text { place.loc } else { 0 };
+            if let Some(face) = face {
+                mesh.faces.push(face);
+                mesh.face_lines.push(line);
             }
-            src.end().map_err(at)?;
             if is_vertex {
-                positions.push(p);
-                vertex_lines.push(if text { loc } else { 0 });
+                mesh.positions.push(p);
+                mesh.vertex_lines.push(line);
             }
         }
     }
-    Ok(RawMesh {
-        positions,
-        faces,
-        face_lines,
-        vertex_lines,
-        precision: Precision::F64,
-        format: Format::PlyAscii,
-    })
+    Ok(mesh)
+}
+
+/// Reads the values of one element instance: the coordinates it holds (a
+/// vertex) and its first index list (a face) over `nv` vertices, skipping
+/// every other value.
+fn read_instance<S: Source>(
+    src: &mut S,
+    roles: &[Role],
+    place: Place<'_>,
+    nv: usize,
+) -> Result<([f64; 3], Option<Vec<u32>>), ReadError> {
+    let at = |k| place.at(k);
+    let mut p = [0.0; 3];
+    let mut found_coords = 0;
+    let mut face = None;
+    for (prop, role) in place.element.props.iter().zip(roles) {
+        match (prop.kind, role) {
+            (Kind::Scalar(ty), Role::Coordinate(axis)) => {
+                let Some(v) = src.value(ty).map_err(at)? else {
+                    return place.short(ReadErrorKind::CoordinateCount {
+                        expected: 3,
+                        found: found_coords,
+                    });
+                };
+                p[*axis] = match v {
+                    Num::Int(i) => i as f64,
+                    Num::Float(x) if x.is_finite() => x,
+                    Num::Float(x) => return Err(at(ReadErrorKind::NotFinite(x.to_string()))),
+                };
+                found_coords += 1;
+            }
+            (Kind::Scalar(ty), _) => {
+                if src.value(ty).map_err(at)?.is_none() {
+                    return place.short(ReadErrorKind::Syntax(format!(
+                        "line ends before property \"{}\"",
+                        prop.name
+                    )));
+                }
+            }
+            (Kind::List { count, item }, role) => {
+                let Some(Num::Int(n)) = src.value(count).map_err(at)? else {
+                    return place.short(ReadErrorKind::Syntax(format!(
+                        "line ends before list \"{}\"",
+                        prop.name
+                    )));
+                };
+                let n = usize::try_from(n).map_err(|_| {
+                    at(ReadErrorKind::Syntax(format!(
+                        "list \"{}\" has negative length {n}",
+                        prop.name
+                    )))
+                })?;
+                // Only the first index list of a face is read; others are skipped.
+                if matches!(role, Role::Indices) && face.is_none() {
+                    face = Some(read_indices(src, item, n, place, nv)?);
+                } else if !src.skip(item, n).map_err(at)? {
+                    return place.short(ReadErrorKind::Syntax(format!(
+                        "line ends inside list \"{}\"",
+                        prop.name
+                    )));
+                }
+            }
+        }
+    }
+    Ok((p, face))
+}
+
+/// Reads a face's list of `n` vertex indices of type `item`, each checked
+/// against the `nv` vertices.
+fn read_indices<S: Source>(
+    src: &mut S,
+    item: Scalar,
+    n: usize,
+    place: Place<'_>,
+    nv: usize,
+) -> Result<Vec<u32>, ReadError> {
+    let at = |k| place.at(k);
+    check_face_len(n).map_err(at)?;
+    let mut face = Vec::with_capacity(n.min(64));
+    for found in 0..n {
+        let Some(Num::Int(index)) = src.value(item).map_err(at)? else {
+            return place.short(ReadErrorKind::FaceIndexCount { declared: n, found });
+        };
+        face.push(check_index(index, nv).map_err(at)?);
+    }
+    Ok(face)
 }
 
 /// Header text for a mesh written with the given encoding name.
 fn header(mesh: &MeshOut<'_>, encoding: &str) -> Result<String, WriteError> {
     let mut h = format!("ply\nformat {encoding} 1.0\n");
-    if let Some(c) = mesh.comment {
-        for l in c.lines() {
-            h.push_str("comment ");
-            h.push_str(l);
-            h.push('\n');
-        }
-    }
+    push_comment(&mut h, "comment ", mesh.comment);
     if mesh.positions.len() > i32::MAX as usize {
         return Err(WriteError::TooLarge {
             format: Format::PlyAscii,
@@ -670,20 +720,10 @@ fn header(mesh: &MeshOut<'_>, encoding: &str) -> Result<String, WriteError> {
 pub(crate) fn write_ascii(mesh: &MeshOut<'_>) -> Result<String, WriteError> {
     let mut out = header(mesh, "ascii")?;
     for p in mesh.positions {
-        push_f64(&mut out, p[0]);
-        out.push(' ');
-        push_f64(&mut out, p[1]);
-        out.push(' ');
-        push_f64(&mut out, p[2]);
-        out.push('\n');
+        push_point(&mut out, *p);
     }
     for f in mesh.faces {
-        out.push_str(&f.len().to_string());
-        for i in f {
-            out.push(' ');
-            out.push_str(&i.to_string());
-        }
-        out.push('\n');
+        push_counted_face(&mut out, f);
     }
     Ok(out)
 }

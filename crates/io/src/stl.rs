@@ -11,8 +11,9 @@
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
+use crate::checks::{check_face_len, vertex_count};
 use crate::error::{Ctx, ReadError, ReadErrorKind};
-use crate::text::{parse_coordinate, push_f64};
+use crate::text::{parse_coordinate, push_f64, push_point};
 use crate::{Format, MeshOut, Precision, RawMesh};
 
 /// Size of the binary STL header plus the triangle count.
@@ -45,7 +46,7 @@ pub(crate) fn size_matches(bytes: &[u8]) -> bool {
 }
 
 /// A fast hasher for coordinate bit patterns (welding hashes millions of
-/// keys; the default SipHash is several times slower). Each word is mixed
+/// keys; the default `SipHash` is several times slower). Each word is mixed
 /// in with a multiply, and `finish` applies a 64-bit avalanche finaliser.
 #[derive(Default)]
 struct CoordHasher(u64);
@@ -96,7 +97,7 @@ impl Welder {
         if let Some(&i) = self.map.get(&key) {
             return Ok(i);
         }
-        let i = u32::try_from(self.positions.len()).map_err(|_| ReadErrorKind::TooManyVertices)?;
+        let i = vertex_count(self.positions.len())?;
         self.map.insert(key, i);
         self.positions.push(p);
         self.vertex_lines.push(line);
@@ -276,9 +277,7 @@ pub(crate) fn read_ascii(bytes: &[u8], ctx: Ctx<'_>) -> Result<RawMesh, ReadErro
             loop {
                 let (t, vline) = tokens.need()?;
                 if t.eq_ignore_ascii_case("endloop") {
-                    if face.len() < 3 {
-                        return Err(ctx.at_line(vline, ReadErrorKind::FaceTooShort(face.len())));
-                    }
+                    check_face_len(face.len()).map_err(|k| ctx.at_line(vline, k))?;
                     break;
                 }
                 if !t.eq_ignore_ascii_case("vertex") {
@@ -367,12 +366,7 @@ pub(crate) fn write_ascii(mesh: &MeshOut<'_>) -> String {
         for &i in t {
             let p = mesh.positions[i as usize];
             out.push_str("      vertex ");
-            push_f64(&mut out, p[0]);
-            out.push(' ');
-            push_f64(&mut out, p[1]);
-            out.push(' ');
-            push_f64(&mut out, p[2]);
-            out.push('\n');
+            push_point(&mut out, p);
         }
         out.push_str("    endloop\n  endfacet\n");
     }

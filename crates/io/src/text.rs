@@ -87,14 +87,6 @@ pub(crate) fn parse_count(token: &str, what: &'static str) -> Result<usize, Read
         })
 }
 
-/// Checks a 0-based index against the vertex count and narrows it to `u32`.
-pub(crate) fn check_index(index: i64, count: usize) -> Result<u32, ReadErrorKind> {
-    if index < 0 || index as u64 >= count as u64 {
-        return Err(ReadErrorKind::IndexOutOfRange { index, count });
-    }
-    u32::try_from(index).map_err(|_| ReadErrorKind::IndexOutOfRange { index, count })
-}
-
 /// Appends `x` in the shortest decimal that parses back to the same f64:
 /// plain notation for moderate magnitudes, exponent notation (`1e-300`)
 /// for very small or very large ones. `-0` stays `-0`.
@@ -106,6 +98,52 @@ pub(crate) fn push_f64(out: &mut String, x: f64) {
     } else {
         let _ = write!(out, "{x:e}");
     }
+}
+
+/// Appends every line of `comment` (if any) after `prefix`, one a line:
+/// the comment lines of OFF and OBJ (`# `) and of PLY headers (`comment `).
+pub(crate) fn push_comment(out: &mut String, prefix: &str, comment: Option<&str>) {
+    for l in comment.into_iter().flat_map(str::lines) {
+        out.push_str(prefix);
+        out.push_str(l);
+        out.push('\n');
+    }
+}
+
+/// Appends a point as `x y z` (shortest round-trip numbers) and a line end.
+pub(crate) fn push_point(out: &mut String, p: [f64; 3]) {
+    push_f64(out, p[0]);
+    out.push(' ');
+    push_f64(out, p[1]);
+    out.push(' ');
+    push_f64(out, p[2]);
+    out.push('\n');
+}
+
+/// Appends a polygon as its corner count and its 0-based indices, and a
+/// line end (the face lines of OFF and ASCII PLY).
+pub(crate) fn push_counted_face(out: &mut String, face: &[u32]) {
+    out.push_str(&face.len().to_string());
+    for i in face {
+        out.push(' ');
+        out.push_str(&i.to_string());
+    }
+    out.push('\n');
+}
+
+/// Parses the first three tokens as the coordinates of a point (further
+/// tokens are left to the caller).
+pub(crate) fn parse_point<'a>(
+    tokens: &mut impl Iterator<Item = &'a str>,
+) -> Result<[f64; 3], ReadErrorKind> {
+    let mut p = [0.0; 3];
+    for (found, c) in p.iter_mut().enumerate() {
+        let token = tokens
+            .next()
+            .ok_or(ReadErrorKind::CoordinateCount { expected: 3, found })?;
+        *c = parse_coordinate(token)?;
+    }
+    Ok(p)
 }
 
 /// Capacity to reserve for `declared` items when the input has `available`
@@ -126,7 +164,7 @@ mod tests {
             -0.0,
             1e-300,
             1.5e300,
-            123456.789,
+            123_456.789,
             1e16,
             9.99e15,
             1e-5,

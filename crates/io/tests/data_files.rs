@@ -76,7 +76,10 @@ fn every_file_matches_the_manifest() {
             .collect();
         assert!(lines.windows(2).all(|w| w[0] < w[1]), "{rel}");
     }
-    let listed = table.keys().filter(|k| k.ends_with(".off")).count();
+    let listed = table
+        .keys()
+        .filter(|k| Path::new(k).extension().is_some_and(|e| e == "off"))
+        .count();
     assert_eq!(
         listed,
         files.len(),

@@ -128,6 +128,7 @@ fn ply_big_endian_with_extra_properties() {
 
 #[test]
 fn ply_precision_follows_the_coordinate_types() {
+    type Encoder<'a> = &'a dyn Fn(i32) -> Vec<u8>;
     let make = |ty: &str, encode: &dyn Fn(i32) -> Vec<u8>| {
         let mut b = format!(
             "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty {ty} x\nproperty {ty} y\nproperty {ty} z\nelement face 1\nproperty list uchar int vertex_index\nend_header\n"
@@ -142,7 +143,6 @@ fn ply_precision_follows_the_coordinate_types() {
         }
         b
     };
-    type Encoder<'a> = &'a dyn Fn(i32) -> Vec<u8>;
     let cases: [(&str, Encoder, Precision); 4] = [
         (
             "float",
@@ -244,7 +244,7 @@ fn format_names() {
     for f in Format::ALL {
         assert!(!f.to_string().is_empty());
         assert_eq!(
-            Format::from_path(Path::new(&format!("a.{}", f.extension()))).map(|g| g.extension()),
+            Format::from_path(Path::new(&format!("a.{}", f.extension()))).map(Format::extension),
             Some(f.extension())
         );
     }
@@ -267,22 +267,34 @@ fn format_names() {
     );
 }
 
+/// `mesh_bytes` of the mesh `positions`, `faces` without a comment.
+fn encode(
+    positions: &[[f64; 3]],
+    faces: &[Vec<u32>],
+    format: Format,
+) -> Result<Vec<u8>, WriteError> {
+    mesh_bytes(
+        &MeshOut {
+            positions,
+            faces,
+            comment: None,
+        },
+        format,
+    )
+}
+
+const UNIT_SQUARE: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [1.0, 0.0, 0.0],
+    [1.0, 1.0, 0.0],
+    [0.0, 1.0, 0.0],
+];
+
 #[test]
-fn writers_check_their_input() {
-    let positions = [
-        [0.0, 0.0, 0.0],
-        [1.0, 0.0, 0.0],
-        [1.0, 1.0, 0.0],
-        [0.0, 1.0, 0.0],
-    ];
+fn writers_need_triangles_only_where_the_format_does() {
     let quad = [vec![0, 1, 2, 3]];
-    let m = MeshOut {
-        positions: &positions,
-        faces: &quad,
-        comment: None,
-    };
     for f in [Format::StlAscii, Format::StlBinary, Format::Glb] {
-        let e = mesh_bytes(&m, f).unwrap_err();
+        let e = encode(&UNIT_SQUARE, &quad, f).unwrap_err();
         assert!(
             matches!(
                 e,
@@ -305,75 +317,37 @@ fn writers_check_their_input() {
         Format::PlyAscii,
         Format::PlyBinary,
     ] {
-        assert!(mesh_bytes(&m, f).is_ok(), "{f}");
+        assert!(encode(&UNIT_SQUARE, &quad, f).is_ok(), "{f}");
     }
-    let bad = [vec![0, 1, 9]];
-    let e = mesh_bytes(
-        &MeshOut {
-            positions: &positions,
-            faces: &bad,
-            comment: None,
-        },
-        Format::Off,
-    )
-    .unwrap_err();
+}
+
+#[test]
+fn writers_check_indices_lengths_and_coordinates() {
+    let e = encode(&UNIT_SQUARE, &[vec![0, 1, 9]], Format::Off).unwrap_err();
     assert_eq!(
         e.to_string(),
         "face 0 refers to vertex 9, but there are only 4 vertices"
     );
-    let short = [vec![0, 1, 2], vec![0, 1]];
-    let e = mesh_bytes(
-        &MeshOut {
-            positions: &positions,
-            faces: &short,
-            comment: None,
-        },
-        Format::Obj,
-    )
-    .unwrap_err();
+    let e = encode(&UNIT_SQUARE, &[vec![0, 1, 2], vec![0, 1]], Format::Obj).unwrap_err();
     assert_eq!(
         e.to_string(),
         "face 1 has 2 vertices, at least 3 are needed"
     );
     let nan = [[0.0, 0.0, 0.0], [f64::NAN, 0.0, 0.0], [1.0, 1.0, 0.0]];
     let tri = [vec![0, 1, 2]];
-    let e = mesh_bytes(
-        &MeshOut {
-            positions: &nan,
-            faces: &tri,
-            comment: None,
-        },
-        Format::PlyAscii,
-    )
-    .unwrap_err();
+    let e = encode(&nan, &tri, Format::PlyAscii).unwrap_err();
     assert_eq!(
         e.to_string(),
         "vertex 1 has a coordinate that is not a finite number"
     );
     let huge = [[0.0, 0.0, 0.0], [1e300, 0.0, 0.0], [1.0, 1.0, 0.0]];
-    let e = mesh_bytes(
-        &MeshOut {
-            positions: &huge,
-            faces: &tri,
-            comment: None,
-        },
-        Format::StlBinary,
-    )
-    .unwrap_err();
+    let e = encode(&huge, &tri, Format::StlBinary).unwrap_err();
     assert_eq!(
         e.to_string(),
         "binary STL cannot hold this mesh: vertex 1 has a coordinate beyond the f32 range"
     );
     // ASCII STL keeps f64 exactly, even 1e300.
-    let b = mesh_bytes(
-        &MeshOut {
-            positions: &huge,
-            faces: &tri,
-            comment: None,
-        },
-        Format::StlAscii,
-    )
-    .unwrap();
+    let b = encode(&huge, &tri, Format::StlAscii).unwrap();
     assert_eq!(
         read_mesh_from(&b, Format::StlAscii, "h.stl")
             .unwrap()

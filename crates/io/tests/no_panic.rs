@@ -6,7 +6,7 @@ use steinitz_io::{detect_format, mesh_bytes, read_mesh_from, Format, MeshOut, Ra
 
 /// Copies of three shared data files, so that the fuzzing needs no data
 /// folder: `convex/cube.off` (polymake's header with a comment line),
-/// `openscad/lshape.off` (OpenSCAD's one-line header, lines ending in a space)
+/// `openscad/lshape.off` (`OpenSCAD`'s one-line header, lines ending in a space)
 /// and `convex/johnson01.off` (17-digit coordinates).
 const CUBE_OFF: &str = r#"OFF
 # cube (convex; coordinates from polymake 4.6, exact values rounded to double)
