@@ -14,7 +14,7 @@ pub mod native;
 
 use std::path::{Path, PathBuf};
 use steinitz_dual::format::JsonDocumentError;
-use steinitz_exact::{Grid, SnapReport};
+use steinitz_exact::{Grid, Point, SnapReport};
 use steinitz_io::{Format, MeshOut, RawMesh};
 use steinitz_solid::{build_solid, BuildOptions, BuildReport, Solid, SolidError, Soup};
 
@@ -142,16 +142,23 @@ fn name(path: &Path) -> String {
     path.display().to_string()
 }
 
+/// Whether the file name ends with `suffix` (an ASCII suffix such as
+/// `".json"`), ignoring ASCII case.
+fn name_ends_with(path: &Path, suffix: &str) -> bool {
+    let name = name(path);
+    name.len() >= suffix.len()
+        && name.as_bytes()[name.len() - suffix.len()..].eq_ignore_ascii_case(suffix.as_bytes())
+}
+
 /// The kind a file name asks for when writing.
 pub fn kind_for_output(path: &Path) -> Result<Kind, FileError> {
-    let lower = name(path).to_ascii_lowercase();
-    if lower.ends_with(".asdr.json") {
+    if name_ends_with(path, ".asdr.json") {
         return Ok(Kind::Asdr);
     }
-    if lower.ends_with(".sdr.json") {
+    if name_ends_with(path, ".sdr.json") {
         return Ok(Kind::Sdr);
     }
-    if lower.ends_with(".json") {
+    if name_ends_with(path, ".json") {
         return Ok(Kind::NativeSolid);
     }
     Format::from_path(path)
@@ -171,8 +178,7 @@ pub fn read_mesh(path: &Path) -> Result<RawMesh, FileError> {
 
 /// Reads a solid from any supported file.
 pub fn load(path: &Path, opts: &LoadOptions) -> Result<Loaded, FileError> {
-    let lower = name(path).to_ascii_lowercase();
-    if lower.ends_with(".json") {
+    if name_ends_with(path, ".json") {
         return load_json(path);
     }
     let raw = read_mesh(path)?;
@@ -281,7 +287,7 @@ pub fn save(path: &Path, solid: &Solid, comment: Option<&str>) -> Result<Kind, F
             write_text(path, &text)?;
         }
         Kind::Mesh(format) => {
-            let positions: Vec<[f64; 3]> = solid.vertices().iter().map(|p| p.to_f64()).collect();
+            let positions: Vec<[f64; 3]> = solid.vertices().iter().map(Point::to_f64).collect();
             let faces = mesh_faces(path, solid, format.triangles_only())?;
             let mesh = MeshOut {
                 positions: &positions,

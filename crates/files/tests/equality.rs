@@ -41,7 +41,7 @@ fn same_solid_in_every_format_and_any_order() {
         let raw = steinitz_io::read_mesh(&src).unwrap();
         let exact_coordinates = l.snap.as_ref().unwrap().snapped == 0;
         let n = raw.positions.len() as u32;
-        let positions: Vec<[f64; 3]> = raw.positions.iter().rev().cloned().collect();
+        let positions: Vec<[f64; 3]> = raw.positions.iter().rev().copied().collect();
         let mut faces: Vec<Vec<u32>> = Vec::new();
         for f in raw.faces.iter().rev() {
             let f: Vec<u32> = f.iter().map(|&i| n - 1 - i).collect();
