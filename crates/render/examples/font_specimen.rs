@@ -17,7 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dual = DualImage {
         points: vec![[0.0, 0.0, 1.0], [0.6, 0.0, 0.8], [0.0, 0.6, -0.8]],
         arcs: vec![[0, 1], [1, 2]],
-        labels: lines.iter().map(|s| s.to_string()).collect(),
+        labels: lines.iter().map(ToString::to_string).collect(),
     };
     let view = View {
         width: 1000,

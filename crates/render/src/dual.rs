@@ -25,6 +25,11 @@ const LABEL_FAR: Rgb = [150, 156, 168];
 /// Label colour near the eye.
 const LABEL_NEAR: Rgb = [20, 24, 36];
 
+/// Radius of a dot at nearness `t` (0 farthest, 1 nearest).
+fn dot_radius(t: f64, unit: f64) -> f64 {
+    (2.6 + 2.4 * t) * unit
+}
+
 /// Draws a checked dual image fitted into `frame`, orthographic, with the view's rotation.
 pub(crate) fn draw_dual(
     painter: &mut dyn Painter,
@@ -45,19 +50,7 @@ pub(crate) fn draw_dual(
         6.0 * unit
     };
     camera.fit([-mx, -my, mx, my], inset(frame, pad));
-    let origin = camera.project([0.0; 3]);
-    let radius = camera.scale();
-    painter.circle(
-        [origin.x, origin.y],
-        radius,
-        Some(SPHERE_FILL),
-        Some(&Stroke {
-            color: SPHERE_OUTLINE,
-            opacity: 1.0,
-            width: 1.2 * unit,
-            dash: None,
-        }),
-    );
+    draw_sphere(painter, &camera, unit);
     // Depth cue: 0 at the farthest possible point, 1 at the nearest.
     let reach = eye.iter().map(|p| p[2].abs()).fold(1.0, f64::max);
     let nearness = |z: f64| 0.5 + 0.5 * z / reach;
@@ -91,7 +84,6 @@ pub(crate) fn draw_dual(
         .collect();
     order.sort_by(|x, y| x.0.total_cmp(&y.0));
     for &(t, i) in &order {
-        let r = (2.6 + 2.4 * t) * unit;
         let outline = Stroke {
             color: [255, 255, 255],
             opacity: 1.0,
@@ -100,27 +92,79 @@ pub(crate) fn draw_dual(
         };
         painter.circle(
             screen[i],
-            r,
+            dot_radius(t, unit),
             Some(mix(DOT_FAR, DOT_NEAR, t)),
             Some(&outline),
         );
     }
-    // Labels: nearest points first claim their place, at one of the four corners around the dot; a label
-    // that would overlap one already placed everywhere is left out (crowded clusters stay readable).
-    // Drawn far to near like the dots.
-    let mut placed: Vec<[f64; 4]> = Vec::new();
     let bounds = Rect {
         x: frame.x - pad,
         y: frame.y - pad,
         w: frame.w + 2.0 * pad,
         h: frame.h + 2.0 * pad,
     };
+    // Drawn far to near like the dots.
+    for label in place_labels(dual, &order, &screen, bounds, unit, label_size)
+        .into_iter()
+        .rev()
+    {
+        painter.text(
+            "dual-label",
+            label.text,
+            label.at,
+            label.size,
+            mix(LABEL_FAR, LABEL_NEAR, label.t),
+            Align::Left,
+            true,
+        );
+    }
+}
+
+/// Draws the unit sphere's disc around the projected origin.
+fn draw_sphere(painter: &mut dyn Painter, camera: &Camera, unit: f64) {
+    let origin = camera.project([0.0; 3]);
+    painter.circle(
+        [origin.x, origin.y],
+        camera.scale(),
+        Some(SPHERE_FILL),
+        Some(&Stroke {
+            color: SPHERE_OUTLINE,
+            opacity: 1.0,
+            width: 1.2 * unit,
+            dash: None,
+        }),
+    );
+}
+
+/// A label given its place.
+struct Label<'a> {
+    /// Nearness of its dot (0 farthest, 1 nearest).
+    t: f64,
+    text: &'a str,
+    /// Where its text starts (left end, vertical centre).
+    at: [f64; 2],
+    /// Cap height.
+    size: f64,
+}
+
+/// Places the labels: nearest points first claim their place, at one of the four corners around the dot; a
+/// label that would overlap one already placed everywhere is left out (crowded clusters stay readable).
+/// `order` lists (nearness, point) far to near; the labels come near to far.
+fn place_labels<'a>(
+    dual: &'a DualImage,
+    order: &[(f64, usize)],
+    screen: &[[f64; 2]],
+    bounds: Rect,
+    unit: f64,
+    label_size: f64,
+) -> Vec<Label<'a>> {
+    let mut placed: Vec<[f64; 4]> = Vec::new();
     let mut chosen = Vec::new();
     for &(t, i) in order.iter().rev() {
         let Some(text) = dual.labels.get(i).filter(|s| !s.is_empty()) else {
             continue;
         };
-        let r = (2.6 + 2.4 * t) * unit;
+        let r = dot_radius(t, unit);
         let size = label_size * (0.75 + 0.2 * t);
         let w = text_width(text, size);
         let (x, y) = (screen[i][0], screen[i][1]);
@@ -156,18 +200,8 @@ pub(crate) fn draw_dual(
         });
         if let Some((at, rect)) = spot {
             placed.push(rect);
-            chosen.push((t, text, at, size));
+            chosen.push(Label { t, text, at, size });
         }
     }
-    for (t, text, at, size) in chosen.into_iter().rev() {
-        painter.text(
-            "dual-label",
-            text,
-            at,
-            size,
-            mix(LABEL_FAR, LABEL_NEAR, t),
-            Align::Left,
-            true,
-        );
-    }
+    chosen
 }

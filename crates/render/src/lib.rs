@@ -128,8 +128,63 @@ fn svg_close(mut p: SvgPainter) -> String {
     p.body
 }
 
-/// Draws `mesh` as seen by `view` and returns PNG bytes (RGBA, `view.width × view.height`).
-pub fn render_png(mesh: &RenderMesh, view: &View) -> Result<Vec<u8>, RenderError> {
+/// A picture format: how its painter starts, draws a solid's scene and ends as the file's content. Every
+/// picture is drawn once, generically, for both formats.
+trait Backend: painter::Painter + Sized {
+    /// A finished picture (PNG bytes, SVG text).
+    type Output;
+    /// Supersampling per axis of the solid's face raster.
+    fn supersampling(view: &View) -> usize;
+    /// An empty white picture of the view's size.
+    fn open(view: &View) -> Result<Self, RenderError>;
+    /// Draws the scene of `mesh`.
+    fn draw_scene(&mut self, scene: &solid::SolidScene, view: &View, mesh: &RenderMesh);
+    /// The finished picture.
+    fn finish(self) -> Result<Self::Output, RenderError>;
+}
+
+impl Backend for PngPainter {
+    type Output = Vec<u8>;
+
+    fn supersampling(view: &View) -> usize {
+        png_supersampling(view)
+    }
+
+    fn open(view: &View) -> Result<Self, RenderError> {
+        white_pixmap(view)
+    }
+
+    fn draw_scene(&mut self, scene: &solid::SolidScene, view: &View, _mesh: &RenderMesh) {
+        scene.draw_png(self, view);
+    }
+
+    fn finish(self) -> Result<Vec<u8>, RenderError> {
+        encode(self)
+    }
+}
+
+impl Backend for SvgPainter {
+    type Output = String;
+
+    fn supersampling(_view: &View) -> usize {
+        SVG_SUPERSAMPLING
+    }
+
+    fn open(view: &View) -> Result<Self, RenderError> {
+        Ok(svg_open(view))
+    }
+
+    fn draw_scene(&mut self, scene: &solid::SolidScene, view: &View, mesh: &RenderMesh) {
+        scene.draw_svg(self, view, mesh);
+    }
+
+    fn finish(self) -> Result<String, RenderError> {
+        Ok(svg_close(self))
+    }
+}
+
+/// Draws `mesh` as seen by `view` alone, in either format.
+fn render_solid<B: Backend>(mesh: &RenderMesh, view: &View) -> Result<B::Output, RenderError> {
     view::check_view(view)?;
     let checked = model::check_mesh(mesh)?;
     let layout = Layout::new(view);
@@ -137,34 +192,25 @@ pub fn render_png(mesh: &RenderMesh, view: &View) -> Result<Vec<u8>, RenderError
         &checked,
         view,
         layout.content,
-        png_supersampling(view),
+        B::supersampling(view),
         layout.unit,
         layout.label_size,
     );
-    let mut p = white_pixmap(view)?;
-    scene.draw_png(&mut p, view);
+    let mut p = B::open(view)?;
+    p.draw_scene(&scene, view, mesh);
     layout.draw_title(&mut p);
-    encode(p)
+    p.finish()
+}
+
+/// Draws `mesh` as seen by `view` and returns PNG bytes (RGBA, `view.width × view.height`).
+pub fn render_png(mesh: &RenderMesh, view: &View) -> Result<Vec<u8>, RenderError> {
+    render_solid::<PngPainter>(mesh, view)
 }
 
 /// Draws `mesh` as seen by `view` and returns an SVG document. Faces are `<path class="face">` elements
 /// (only faces with a visible part), edges are grouped in paths of class `visible-edges` and `hidden-edges`.
 pub fn render_svg(mesh: &RenderMesh, view: &View) -> Result<String, RenderError> {
-    view::check_view(view)?;
-    let checked = model::check_mesh(mesh)?;
-    let layout = Layout::new(view);
-    let scene = solid::build(
-        &checked,
-        view,
-        layout.content,
-        SVG_SUPERSAMPLING,
-        layout.unit,
-        layout.label_size,
-    );
-    let mut p = svg_open(view);
-    scene.draw_svg(&mut p, view, mesh);
-    layout.draw_title(&mut p);
-    Ok(svg_close(p))
+    render_solid::<SvgPainter>(mesh, view)
 }
 
 /// Where the world point `p` lands (picture pixels, `y` down) in the picture [`render_png`] or
@@ -188,12 +234,12 @@ pub fn picture_position(
     Ok([q.x, q.y])
 }
 
-/// Draws the dual spherical image (orthographic, with the view's rotation) as PNG bytes.
-pub fn render_dual_png(dual: &DualImage, view: &View) -> Result<Vec<u8>, RenderError> {
+/// Draws the dual spherical image (orthographic, with the view's rotation) alone, in either format.
+fn render_dual<B: Backend>(dual: &DualImage, view: &View) -> Result<B::Output, RenderError> {
     view::check_view(view)?;
     model::check_dual(dual)?;
     let layout = Layout::new(view);
-    let mut p = white_pixmap(view)?;
+    let mut p = B::open(view)?;
     dual::draw_dual(
         &mut p,
         dual,
@@ -203,25 +249,43 @@ pub fn render_dual_png(dual: &DualImage, view: &View) -> Result<Vec<u8>, RenderE
         layout.label_size,
     );
     layout.draw_title(&mut p);
-    encode(p)
+    p.finish()
+}
+
+/// Draws the dual spherical image (orthographic, with the view's rotation) as PNG bytes.
+pub fn render_dual_png(dual: &DualImage, view: &View) -> Result<Vec<u8>, RenderError> {
+    render_dual::<PngPainter>(dual, view)
 }
 
 /// Draws the dual spherical image as an SVG document (dots are `<circle>`, chords paths of class `dual-arc`).
 pub fn render_dual_svg(dual: &DualImage, view: &View) -> Result<String, RenderError> {
+    render_dual::<SvgPainter>(dual, view)
+}
+
+/// Draws the solid (left half) and its dual image (right half) with the same rotation, in either format.
+fn render_pair<B: Backend>(
+    mesh: &RenderMesh,
+    dual: &DualImage,
+    view: &View,
+) -> Result<B::Output, RenderError> {
     view::check_view(view)?;
+    let checked = model::check_mesh(mesh)?;
     model::check_dual(dual)?;
     let layout = Layout::new(view);
-    let mut p = svg_open(view);
-    dual::draw_dual(
-        &mut p,
-        dual,
+    let (left, right) = layout.halves();
+    let scene = solid::build(
+        &checked,
         view,
-        layout.content,
+        left,
+        B::supersampling(view),
         layout.unit,
         layout.label_size,
     );
+    let mut p = B::open(view)?;
+    p.draw_scene(&scene, view, mesh);
+    dual::draw_dual(&mut p, dual, view, right, layout.unit, layout.label_size);
     layout.draw_title(&mut p);
-    Ok(svg_close(p))
+    p.finish()
 }
 
 /// Draws the solid (left half) and its dual image (right half) with the same rotation, as PNG bytes.
@@ -230,24 +294,7 @@ pub fn render_pair_png(
     dual: &DualImage,
     view: &View,
 ) -> Result<Vec<u8>, RenderError> {
-    view::check_view(view)?;
-    let checked = model::check_mesh(mesh)?;
-    model::check_dual(dual)?;
-    let layout = Layout::new(view);
-    let (left, right) = layout.halves();
-    let scene = solid::build(
-        &checked,
-        view,
-        left,
-        png_supersampling(view),
-        layout.unit,
-        layout.label_size,
-    );
-    let mut p = white_pixmap(view)?;
-    scene.draw_png(&mut p, view);
-    dual::draw_dual(&mut p, dual, view, right, layout.unit, layout.label_size);
-    layout.draw_title(&mut p);
-    encode(p)
+    render_pair::<PngPainter>(mesh, dual, view)
 }
 
 /// Draws the solid (left half) and its dual image (right half) with the same rotation, as SVG.
@@ -256,46 +303,28 @@ pub fn render_pair_svg(
     dual: &DualImage,
     view: &View,
 ) -> Result<String, RenderError> {
+    render_pair::<SvgPainter>(mesh, dual, view)
+}
+
+/// Draws a graph at the positions it carries, in either format.
+fn render_graph<B: Backend>(g: &GraphPicture, view: &View) -> Result<B::Output, RenderError> {
     view::check_view(view)?;
-    let checked = model::check_mesh(mesh)?;
-    model::check_dual(dual)?;
+    graph::check_graph(g)?;
     let layout = Layout::new(view);
-    let (left, right) = layout.halves();
-    let scene = solid::build(
-        &checked,
-        view,
-        left,
-        SVG_SUPERSAMPLING,
-        layout.unit,
-        layout.label_size,
-    );
-    let mut p = svg_open(view);
-    scene.draw_svg(&mut p, view, mesh);
-    dual::draw_dual(&mut p, dual, view, right, layout.unit, layout.label_size);
+    let mut p = B::open(view)?;
+    graph::draw_graph(&mut p, g, layout.content, layout.unit, layout.label_size);
     layout.draw_title(&mut p);
-    Ok(svg_close(p))
+    p.finish()
 }
 
 /// Draws a graph at the positions it carries as PNG bytes (`view` gives the size and the title; its angles
 /// do not apply).
 pub fn render_graph_png(g: &GraphPicture, view: &View) -> Result<Vec<u8>, RenderError> {
-    view::check_view(view)?;
-    graph::check_graph(g)?;
-    let layout = Layout::new(view);
-    let mut p = white_pixmap(view)?;
-    graph::draw_graph(&mut p, g, layout.content, layout.unit, layout.label_size);
-    layout.draw_title(&mut p);
-    encode(p)
+    render_graph::<PngPainter>(g, view)
 }
 
 /// Draws a graph as an SVG document (arcs are one path of class `graph-arcs`, nodes `<circle>`s, labels
 /// text of class `graph-label`).
 pub fn render_graph_svg(g: &GraphPicture, view: &View) -> Result<String, RenderError> {
-    view::check_view(view)?;
-    graph::check_graph(g)?;
-    let layout = Layout::new(view);
-    let mut p = svg_open(view);
-    graph::draw_graph(&mut p, g, layout.content, layout.unit, layout.label_size);
-    layout.draw_title(&mut p);
-    Ok(svg_close(p))
+    render_graph::<SvgPainter>(g, view)
 }

@@ -1,6 +1,6 @@
 //! Hand-built sample meshes (cube, L-shaped solid, box with a through-hole, box with a pocket,
-//! icosahedron) and the dual image of a convex mesh: for demos, galleries and tests.
-//! Every face is labelled with its index. Only with the cargo feature `fixtures`.
+//! icosahedron), meshes read from OFF text, and the dual image of a convex mesh: for demos, galleries
+//! and tests. Every face is labelled with its index. Only with the cargo feature `fixtures`.
 
 use std::collections::HashMap;
 
@@ -172,6 +172,87 @@ pub fn icosahedron() -> RenderMesh {
         }
     }
     b.finish()
+}
+
+/// Reads OFF text into a mesh: one single-loop face per polygon, normal by Newell's formula, edges the
+/// sides whose two faces are not coplanar (so triangulated flat faces show no diagonals). A plain reader
+/// for pictures: header keyword `OFF…`, `#` comments, counts and indices read as numbers.
+pub fn read_off(text: &str) -> Result<RenderMesh, String> {
+    let mut t = text
+        .lines()
+        .map(|l| l.split('#').next().unwrap_or(""))
+        .flat_map(str::split_whitespace);
+    if !t.next().is_some_and(|h| h.starts_with("OFF")) {
+        return Err("not an OFF file".into());
+    }
+    let mut num = || -> Result<f64, String> {
+        t.next()
+            .ok_or("file ends early")?
+            .parse::<f64>()
+            .map_err(|e| e.to_string())
+    };
+    let (nv, nf) = (num()? as usize, num()? as usize);
+    num()?;
+    let positions: Vec<[f64; 3]> = (0..nv)
+        .map(|_| Ok([num()?, num()?, num()?]))
+        .collect::<Result<_, String>>()?;
+    let mut faces = Vec::with_capacity(nf);
+    for fi in 0..nf {
+        let k = num()? as usize;
+        let l: Vec<usize> = (0..k)
+            .map(|_| num().map(|x| x as usize))
+            .collect::<Result<_, _>>()?;
+        let mut n = [0.0; 3];
+        for i in 0..k {
+            let (p, q) = (
+                positions.get(l[i]).ok_or("bad index")?,
+                positions.get(l[(i + 1) % k]).ok_or("bad index")?,
+            );
+            n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+            n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+            n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+        }
+        faces.push(RenderFace {
+            loops: vec![l],
+            normal: n,
+            label: Some(fi.to_string()),
+            color: None,
+        });
+    }
+    let edges = bent_sides(&faces);
+    Ok(RenderMesh {
+        positions,
+        faces,
+        edges,
+    })
+}
+
+/// The sides of single-loop faces that are not shared by exactly two coplanar faces, sorted.
+fn bent_sides(faces: &[RenderFace]) -> Vec<[usize; 2]> {
+    let unit = |v: [f64; 3]| {
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|c| c / n)
+    };
+    let mut sides: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
+    for (fi, f) in faces.iter().enumerate() {
+        let l = &f.loops[0];
+        for i in 0..l.len() {
+            let (a, b) = (l[i], l[(i + 1) % l.len()]);
+            sides.entry((a.min(b), a.max(b))).or_default().push(fi);
+        }
+    }
+    let mut edges: Vec<[usize; 2]> = sides
+        .iter()
+        .filter(|(_, fs)| {
+            fs.len() != 2 || {
+                let (a, b) = (unit(faces[fs[0]].normal), unit(faces[fs[1]].normal));
+                a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 1.0 - 1e-9
+            }
+        })
+        .map(|(&(a, b), _)| [a, b])
+        .collect();
+    edges.sort_unstable();
+    edges
 }
 
 /// The dual image of a mesh whose faces' planes miss the origin (e.g. a convex solid around the origin):

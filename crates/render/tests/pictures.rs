@@ -430,7 +430,7 @@ fn triangulated_hole_face_has_the_right_area() {
 }
 
 #[test]
-fn bad_input_gives_errors_naming_the_culprit() {
+fn bad_meshes_give_errors_naming_the_culprit() {
     let view = small_view();
     let empty = RenderMesh::default();
     assert!(matches!(
@@ -501,7 +501,10 @@ fn bad_input_gives_errors_naming_the_culprit() {
         render_png(&flat, &view),
         Err(RenderError::DegenerateFace { face: 0 })
     ));
+}
 
+#[test]
+fn bad_views_give_errors() {
     let tiny = View {
         width: 3,
         ..small_view()
@@ -518,7 +521,11 @@ fn bad_input_gives_errors_naming_the_culprit() {
         render_svg(&samples::cube(), &nan_view),
         Err(RenderError::BadAngles { .. })
     ));
+}
 
+#[test]
+fn bad_dual_images_give_errors_naming_the_culprit() {
+    let view = small_view();
     let dual = samples::dual_image(&samples::icosahedron());
     let mut d = dual.clone();
     d.arcs.push([0, 20]);

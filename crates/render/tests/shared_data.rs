@@ -1,5 +1,5 @@
 //! Pictures of the real solids of the shared data: every convex solid (PNG, SVG with exactly the front faces,
-//! dual image), the OpenSCAD renders (non-convex, genus 1 and 2, inner cavity) and the bunny.
+//! dual image), the `OpenSCAD` renders (non-convex, genus 1 and 2, inner cavity) and the bunny.
 
 mod common;
 

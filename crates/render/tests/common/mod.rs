@@ -2,7 +2,7 @@
 
 #![allow(dead_code)]
 
-use steinitz_render::{RenderFace, RenderMesh};
+use steinitz_render::{samples, RenderMesh};
 
 /// A decoded picture: width, height, RGBA bytes.
 pub struct Picture {
@@ -83,70 +83,11 @@ pub fn decode(bytes: &[u8]) -> Picture {
     }
 }
 
-/// Reads an OFF file into a mesh: one single-loop face per polygon, normal by Newell's formula,
-/// edges = sides whose two faces are not coplanar (so triangulated flat faces show no diagonals).
+/// Reads an OFF file into a mesh ([`samples::read_off`]: Newell normals, edges only between faces that
+/// are not coplanar).
 pub fn read_off(path: &std::path::Path) -> RenderMesh {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut tokens = text
-        .lines()
-        .map(|l| l.split('#').next().unwrap_or(""))
-        .flat_map(|l| l.split_whitespace())
-        .map(str::to_owned);
-    let head = tokens.next().expect("OFF header");
-    assert!(head.starts_with("OFF"), "{}: not OFF", path.display());
-    let mut num = || tokens.next().expect("number");
-    let nv: usize = num().parse().unwrap();
-    let nf: usize = num().parse().unwrap();
-    let _ne: usize = num().parse().unwrap();
-    let positions: Vec<[f64; 3]> = (0..nv)
-        .map(|_| [0; 3].map(|_| num().parse::<f64>().unwrap()))
-        .collect();
-    let mut faces = Vec::with_capacity(nf);
-    for fi in 0..nf {
-        let k: usize = num().parse().unwrap();
-        let l: Vec<usize> = (0..k).map(|_| num().parse().unwrap()).collect();
-        let mut n = [0.0; 3];
-        for i in 0..k {
-            let (p, q) = (positions[l[i]], positions[l[(i + 1) % k]]);
-            n[0] += (p[1] - q[1]) * (p[2] + q[2]);
-            n[1] += (p[2] - q[2]) * (p[0] + q[0]);
-            n[2] += (p[0] - q[0]) * (p[1] + q[1]);
-        }
-        faces.push(RenderFace {
-            loops: vec![l],
-            normal: n,
-            label: Some(fi.to_string()),
-            color: None,
-        });
-    }
-    let mut sides: std::collections::HashMap<(usize, usize), Vec<usize>> = Default::default();
-    for (fi, f) in faces.iter().enumerate() {
-        let l = &f.loops[0];
-        for i in 0..l.len() {
-            let (a, b) = (l[i], l[(i + 1) % l.len()]);
-            sides.entry((a.min(b), a.max(b))).or_default().push(fi);
-        }
-    }
-    let unit = |v: [f64; 3]| {
-        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        v.map(|c| c / n)
-    };
-    let mut edges: Vec<[usize; 2]> = sides
-        .iter()
-        .filter(|(_, fs)| {
-            fs.len() != 2 || {
-                let (a, b) = (unit(faces[fs[0]].normal), unit(faces[fs[1]].normal));
-                a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 1.0 - 1e-9
-            }
-        })
-        .map(|(&(a, b), _)| [a, b])
-        .collect();
-    edges.sort_unstable();
-    RenderMesh {
-        positions,
-        faces,
-        edges,
-    }
+    samples::read_off(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// The unit vector towards the eye for the view's angles (as documented on `View`).
