@@ -7,6 +7,7 @@
 
 use std::path::PathBuf;
 
+use image::AnimationDecoder;
 use steinitz_morph::{morph_meshes, MorphOptions, NamedMesh, Schedule, View};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -73,7 +74,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     m.write_contact_sheet(&out.join("sheet.png"), frames, &view)?;
     m.write_gif(&out.join("morph.gif"), frames, &view)?;
     // The middle GIF frame as a PNG, to look at the GIF's palette quality.
-    use image::AnimationDecoder;
     let gif = std::fs::File::open(out.join("morph.gif"))?;
     let decoded = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(gif))?
         .into_frames()

@@ -297,14 +297,14 @@ fn prepare(shape: &Shape) -> Result<(Topology, Centred), MorphError> {
     Ok((topo, centred))
 }
 
-/// Morphs `a` into `b`, both given with their convex realizations.
-pub fn morph_shapes(a: &Shape, b: &Shape) -> Result<Morph, MorphError> {
-    let start = Instant::now();
-    let (ta, ca) = prepare(a)?;
-    let (tb, cb0) = prepare(b)?;
-    // The first rotation in general position whose merged vertices keep a
-    // clearance of CLEARANCE from the vertices they are nearest to (in edge
-    // parameter or barycentric weight) wins; if none does, the clearest one.
+/// Tries the rotations of B in turn: the first in general position whose
+/// merged vertices keep a clearance of [`CLEARANCE`] from the vertices they
+/// are nearest to (in edge parameter or barycentric weight) wins; if none
+/// does, the clearest one. Also returns the time spent inducing.
+fn best_overlay(
+    (ca, ta): (&Centred, &Topology),
+    (cb0, tb): (&Centred, &Topology),
+) -> Result<(Candidate, Duration), MorphError> {
     let mut best: Option<Candidate> = None;
     let mut induce_time = Duration::ZERO;
     for (tries, q) in ROTATIONS.iter().enumerate() {
@@ -313,18 +313,18 @@ pub fn morph_shapes(a: &Shape, b: &Shape) -> Result<Morph, MorphError> {
         } else {
             cb0.rotated(*q)
         };
-        let b_in_a = match trace(&cb, &tb, &ca, &ta) {
+        let b_in_a = match trace(&cb, tb, ca, ta) {
             Err(Special) => continue,
             Ok(r) => r.map_err(MorphError::Internal)?,
         };
-        let a_in_b = match trace(&ca, &ta, &cb, &tb) {
+        let a_in_b = match trace(ca, ta, &cb, tb) {
             Err(Special) => continue,
             Ok(r) => r.map_err(MorphError::Internal)?,
         };
-        let map = overlay::build((&ca, &ta), (&cb, &tb), &b_in_a, &a_in_b)
-            .map_err(MorphError::Internal)?;
+        let map =
+            overlay::build((ca, ta), (&cb, tb), &b_in_a, &a_in_b).map_err(MorphError::Internal)?;
         let t0 = Instant::now();
-        let (on_a, on_b) = induce(&map, (&ca, &ta), (&cb, &tb));
+        let (on_a, on_b) = induce(&map, (ca, ta), (&cb, tb));
         induce_time += t0.elapsed();
         let c = clearance(&on_a).min(clearance(&on_b));
         if best.as_ref().is_none_or(|b| c > b.0) {
@@ -334,9 +334,54 @@ pub fn morph_shapes(a: &Shape, b: &Shape) -> Result<Morph, MorphError> {
             break;
         }
     }
-    let (_, tries, cb, map, on_a, on_b) = best.ok_or(MorphError::Degenerate {
+    let best = best.ok_or(MorphError::Degenerate {
         tries: ROTATIONS.len(),
     })?;
+    Ok((best, induce_time))
+}
+
+/// The merged polygons fanned into triangles, and per triangle its polygon.
+fn fan_triangles(polygons: &[Vec<usize>]) -> (Vec<[usize; 3]>, Vec<usize>) {
+    let mut triangles = Vec::new();
+    let mut triangle_polygon = Vec::new();
+    for (k, p) in polygons.iter().enumerate() {
+        for i in 1..p.len() - 1 {
+            triangles.push([p[0], p[i], p[i + 1]]);
+            triangle_polygon.push(k);
+        }
+    }
+    (triangles, triangle_polygon)
+}
+
+/// Per merged polygon: the triangle of A and the triangle of B that hold
+/// all its vertices.
+fn polygon_triangles(
+    polygons: &[Vec<usize>],
+    (on_a, ta): (&[SurfacePoint], &Topology),
+    (on_b, tb): (&[SurfacePoint], &Topology),
+) -> Result<Vec<[usize; 2]>, MorphError> {
+    let holder_a = Holders::new(ta);
+    let holder_b = Holders::new(tb);
+    polygons
+        .iter()
+        .map(|p| {
+            let a = holder_a.common(p.iter().map(|&v| on_a[v]));
+            let b = holder_b.common(p.iter().map(|&v| on_b[v]));
+            a.zip(b).map(|(a, b)| [a, b]).ok_or_else(|| {
+                MorphError::Internal(format!(
+                    "merged polygon {p:?} lies in no single input triangle"
+                ))
+            })
+        })
+        .collect()
+}
+
+/// Morphs `a` into `b`, both given with their convex realizations.
+pub fn morph_shapes(a: &Shape, b: &Shape) -> Result<Morph, MorphError> {
+    let start = Instant::now();
+    let (ta, ca) = prepare(a)?;
+    let (tb, cb0) = prepare(b)?;
+    let ((_, tries, cb, map, on_a, on_b), induce_time) = best_overlay((&ca, &ta), (&cb0, &tb))?;
     let overlay_time = start.elapsed().saturating_sub(induce_time);
     let start = Instant::now();
     let eval = |pts: &[SurfacePoint], pos: &[[f64; 3]], tris: &[[usize; 3]]| -> Vec<[f64; 3]> {
@@ -348,29 +393,8 @@ pub fn morph_shapes(a: &Shape, b: &Shape) -> Result<Morph, MorphError> {
     let positions_b = eval(&on_b, &b.original, &tb.triangles);
     let convex_a = eval(&on_a, &centred_a, &ta.triangles);
     let convex_b = eval(&on_b, &centred_b, &tb.triangles);
-    let mut merged_faces = Vec::new();
-    let mut triangle_polygon = Vec::new();
-    for (k, p) in map.polygons.iter().enumerate() {
-        for i in 1..p.len() - 1 {
-            merged_faces.push([p[0], p[i], p[i + 1]]);
-            triangle_polygon.push(k);
-        }
-    }
-    let holder_a = Holders::new(&ta);
-    let holder_b = Holders::new(&tb);
-    let polygon_triangles = map
-        .polygons
-        .iter()
-        .map(|p| {
-            let a = holder_a.common(p.iter().map(|&v| on_a[v]));
-            let b = holder_b.common(p.iter().map(|&v| on_b[v]));
-            a.zip(b).map(|(a, b)| [a, b]).ok_or_else(|| {
-                MorphError::Internal(format!(
-                    "merged polygon {p:?} lies in no single input triangle"
-                ))
-            })
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let (merged_faces, triangle_polygon) = fan_triangles(&map.polygons);
+    let polygon_triangles = polygon_triangles(&map.polygons, (&on_a, &ta), (&on_b, &tb))?;
     let induce_time = induce_time + start.elapsed();
     let stats = MorphStats {
         vertices_a: a.original.len(),

@@ -71,24 +71,7 @@ pub fn build(
     let (ca, ta) = a;
     let (cb, tb) = b;
     let (na, nb) = (ca.dir.len(), cb.dir.len());
-    // Crossings in the order along A's edges, numbered after all vertices.
-    let mut id: HashMap<(usize, usize), usize> = HashMap::new();
-    let mut origins: Vec<Origin> = (0..na)
-        .map(Origin::VertexA)
-        .chain((0..nb).map(Origin::VertexB))
-        .collect();
-    for (ea, list) in a_in_b.crossings.iter().enumerate() {
-        for &eb in list {
-            let next = origins.len();
-            if id.insert((ea, eb), next).is_some() {
-                return Err(format!("A edge {ea} crosses B edge {eb} twice"));
-            }
-            origins.push(Origin::Crossing {
-                edge_a: ta.edges[ea],
-                edge_b: tb.edges[eb],
-            });
-        }
-    }
+    let (id, origins) = number_crossings(na, nb, ta, tb, a_in_b)?;
     let crossings = id.len();
     let from_b: usize = b_in_a.crossings.iter().map(Vec::len).sum();
     if from_b != crossings {
@@ -121,68 +104,142 @@ pub fn build(
         c.push(na + e[1]);
         chain_b.push(c);
     }
-    // Where each crossing sits in its two chains.
-    let mut pos_a = vec![0usize; n];
-    let mut pos_b = vec![0usize; n];
-    for c in &chain_a {
-        for (i, &x) in c.iter().enumerate().take(c.len() - 1).skip(1) {
-            pos_a[x] = i;
-        }
-    }
-    for c in &chain_b {
-        for (i, &x) in c.iter().enumerate().take(c.len() - 1).skip(1) {
-            pos_b[x] = i;
-        }
-    }
-    let mut edges = Vec::new();
-    for (c, e) in chain_a.iter().zip(&ta.edges) {
-        for w in c.windows(2) {
-            edges.push(MergedEdge {
-                ends: [w[0], w[1]],
-                along: Along::A(*e),
-            });
-        }
-    }
-    for (c, e) in chain_b.iter().zip(&tb.edges) {
-        for w in c.windows(2) {
-            edges.push(MergedEdge {
-                ends: [w[0], w[1]],
-                along: Along::B(*e),
-            });
-        }
-    }
+    let mut edges = pieces(&chain_a, &ta.edges, Along::A);
+    edges.extend(pieces(&chain_b, &tb.edges, Along::B));
     // Counter-clockwise neighbours of every merged vertex.
-    let first_step = |chain: &Vec<usize>, from_low: bool| {
-        if from_low {
-            chain[1]
-        } else {
-            chain[chain.len() - 2]
-        }
-    };
     let mut rotation: Vec<Vec<usize>> = Vec::with_capacity(n);
-    for v in 0..na {
-        rotation.push(
-            ta.rotation[v]
-                .iter()
-                .map(|&w| {
-                    let e = ta.edge_id(v, w).expect("rotation lists edges");
-                    first_step(&chain_a[e], v < w)
-                })
-                .collect(),
-        );
+    rotation.extend(vertex_rotations(na, ta, &chain_a));
+    rotation.extend(vertex_rotations(nb, tb, &chain_b));
+    rotation.extend(crossing_rotations(
+        &origins[na + nb..],
+        na + nb,
+        (ca, ta, &chain_a),
+        (cb, tb, &chain_b),
+    )?);
+    let polygons = trace_faces(&rotation)?;
+    let chi = n as i64 - edges.len() as i64 + polygons.len() as i64;
+    if chi != 2 {
+        return Err(format!("merged map has V − E + F = {chi}, not 2"));
     }
-    for v in 0..nb {
-        rotation.push(
-            tb.rotation[v]
-                .iter()
-                .map(|&w| {
-                    let e = tb.edge_id(v, w).expect("rotation lists edges");
-                    first_step(&chain_b[e], v < w)
-                })
-                .collect(),
-        );
+    let mut located_in: Vec<Option<usize>> = a_in_b
+        .location
+        .iter()
+        .chain(&b_in_a.location)
+        .map(|&f| Some(f))
+        .collect();
+    located_in.resize(n, None);
+    Ok(Overlay {
+        origins,
+        located_in,
+        edges,
+        polygons,
+        crossings,
+    })
+}
+
+/// The merged vertex number of each crossing of (A edge, B edge).
+type CrossingIds = HashMap<(usize, usize), usize>;
+
+/// Numbers the merged vertices: A's `na` vertices, B's `nb`, then the
+/// crossings in their order along A's edges. Returns the number of each
+/// crossing (A edge, B edge) and every merged vertex's origin.
+fn number_crossings(
+    na: usize,
+    nb: usize,
+    ta: &Topology,
+    tb: &Topology,
+    a_in_b: &Trace,
+) -> Result<(CrossingIds, Vec<Origin>), String> {
+    let mut id = CrossingIds::new();
+    let mut origins: Vec<Origin> = (0..na)
+        .map(Origin::VertexA)
+        .chain((0..nb).map(Origin::VertexB))
+        .collect();
+    for (ea, list) in a_in_b.crossings.iter().enumerate() {
+        for &eb in list {
+            let next = origins.len();
+            if id.insert((ea, eb), next).is_some() {
+                return Err(format!("A edge {ea} crosses B edge {eb} twice"));
+            }
+            origins.push(Origin::Crossing {
+                edge_a: ta.edges[ea],
+                edge_b: tb.edges[eb],
+            });
+        }
     }
-    for (x, origin) in origins.iter().enumerate().skip(na + nb) {
+    Ok((id, origins))
+}
+
+/// The merged edges along one solid's edges: the steps of each edge's chain.
+fn pieces(
+    chains: &[Vec<usize>],
+    edges: &[[usize; 2]],
+    along: fn([usize; 2]) -> Along,
+) -> Vec<MergedEdge> {
+    chains
+        .iter()
+        .zip(edges)
+        .flat_map(|(c, e)| {
+            c.windows(2).map(|w| MergedEdge {
+                ends: [w[0], w[1]],
+                along: along(*e),
+            })
+        })
+        .collect()
+}
+
+/// The first merged vertex after the end of `chain` a walk starts from.
+fn first_step(chain: &[usize], from_low: bool) -> usize {
+    if from_low {
+        chain[1]
+    } else {
+        chain[chain.len() - 2]
+    }
+}
+
+/// The counter-clockwise merged neighbours of a solid's `count` vertices:
+/// its own rotation, each edge replaced by the first step along its chain.
+fn vertex_rotations<'a>(
+    count: usize,
+    topo: &'a Topology,
+    chains: &'a [Vec<usize>],
+) -> impl Iterator<Item = Vec<usize>> + 'a {
+    (0..count).map(move |v| {
+        topo.rotation[v]
+            .iter()
+            .map(|&w| {
+                let e = topo.edge_id(v, w).expect("rotation lists edges");
+                first_step(&chains[e], v < w)
+            })
+            .collect()
+    })
+}
+
+/// Where each merged vertex sits inside the chains (crossings only; 0 for the rest).
+fn chain_positions(chains: &[Vec<usize>], n: usize) -> Vec<usize> {
+    let mut pos = vec![0usize; n];
+    for c in chains {
+        for (i, &x) in c.iter().enumerate().take(c.len() - 1).skip(1) {
+            pos[x] = i;
+        }
+    }
+    pos
+}
+
+/// The counter-clockwise neighbours of the crossings `crossings`, merged
+/// vertices `first..`: the two neighbours along the A edge and the two along
+/// the B edge, interleaved by the exact side of the B edge's start.
+fn crossing_rotations(
+    crossings: &[Origin],
+    first: usize,
+    (ca, ta, chain_a): (&Centred, &Topology, &[Vec<usize>]),
+    (cb, tb, chain_b): (&Centred, &Topology, &[Vec<usize>]),
+) -> Result<Vec<Vec<usize>>, String> {
+    let n = first + crossings.len();
+    let (pos_a, pos_b) = (chain_positions(chain_a, n), chain_positions(chain_b, n));
+    let mut rotation = Vec::with_capacity(crossings.len());
+    for (x, origin) in crossings.iter().enumerate() {
+        let x = first + x;
         let Origin::Crossing { edge_a, edge_b } = *origin else {
             unreachable!("crossings come after the vertices")
         };
@@ -206,25 +263,7 @@ pub fn build(
             vec![to_q, to_s, to_p, to_r]
         });
     }
-    let polygons = trace_faces(&rotation)?;
-    let chi = n as i64 - edges.len() as i64 + polygons.len() as i64;
-    if chi != 2 {
-        return Err(format!("merged map has V − E + F = {chi}, not 2"));
-    }
-    let mut located_in: Vec<Option<usize>> = a_in_b
-        .location
-        .iter()
-        .chain(&b_in_a.location)
-        .map(|&f| Some(f))
-        .collect();
-    located_in.resize(n, None);
-    Ok(Overlay {
-        origins,
-        located_in,
-        edges,
-        polygons,
-        crossings,
-    })
+    Ok(rotation)
 }
 
 /// Traces the faces of a rotation system (counter-clockwise neighbour lists):

@@ -2,6 +2,7 @@
 
 mod common;
 use common::*;
+use image::AnimationDecoder;
 use steinitz_morph::{morph_shapes, Format, Morph, Schedule, Shape, View};
 
 fn snub_morph() -> (Morph, Shape, Shape) {
@@ -110,7 +111,6 @@ fn contact_sheet_and_gif_are_written() {
     let bytes = std::fs::read(&gif).unwrap();
     assert_eq!(&bytes[..6], b"GIF89a");
     let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(bytes)).unwrap();
-    use image::AnimationDecoder;
     let frames = decoder.into_frames().collect_frames().unwrap();
     // Forward and back: 6 + 4 frames.
     assert_eq!(frames.len(), 10);

@@ -80,7 +80,7 @@ fn bad_files_give_errors() {
     let dir = scratch("badfiles");
     let missing = dir.join("missing.off");
     let e = morph_files(&missing, &data("convex/cube.off"), &MorphOptions::default()).unwrap_err();
-    assert!(e.to_string().contains("missing.off"), "{e}");
+    assert!(e.contains("missing.off"), "{e}");
     let e = morph_files(
         &data("convex/cube.off"),
         &data("convex/cube.off"),
@@ -90,12 +90,12 @@ fn bad_files_give_errors() {
         },
     )
     .unwrap_err();
-    assert!(e.to_string().contains("frames"), "{e}");
+    assert!(e.contains("frames"), "{e}");
     // Genus 1 (a cube with a square tunnel) is refused by the realizer with a reason.
     let torus = dir.join("torus.off");
     std::fs::write(&torus, torus_off()).unwrap();
     let e = morph_files(&torus, &data("convex/cube.off"), &MorphOptions::default()).unwrap_err();
-    assert!(e.to_string().contains("torus.off"), "{e}");
+    assert!(e.contains("torus.off"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -45,15 +45,21 @@ enum End {
     B,
 }
 
+/// One end of the morph: the merged vertices' positions there, the points
+/// of that solid they stand for, and the solid's triangles.
+fn end_of(m: &Morph, end: End) -> (&[[f64; 3]], &[SurfacePoint], &[[usize; 3]]) {
+    match end {
+        End::A => (&m.positions_a, &m.on_a, &m.triangles_a),
+        End::B => (&m.positions_b, &m.on_b, &m.triangles_b),
+    }
+}
+
 /// Every check of one end: the merged vertices stand exactly for the points
 /// of the solid they claim, the merged edges along each input edge form a
 /// path covering it, the merged triangles cover the solid once.
 fn check_end(m: &Morph, shape: &Shape, end: End) {
-    let (frame, on, tris, t) = match end {
-        End::A => (&m.positions_a, &m.on_a, &m.triangles_a, 0.0),
-        End::B => (&m.positions_b, &m.on_b, &m.triangles_b, 1.0),
-    };
-    let tol = 1e-9 * diameter(&shape.original);
+    let (frame, _, tris) = end_of(m, end);
+    let t = if end == End::A { 0.0 } else { 1.0 };
     // Frame 0 / last frame is this end, bit for bit, with both schedules.
     for s in [Schedule::Linear, Schedule::Smooth] {
         assert_eq!(
@@ -62,6 +68,24 @@ fn check_end(m: &Morph, shape: &Shape, end: End) {
             "{end:?}: frame {t} differs from the shape"
         );
     }
+    check_points(m, shape, end);
+    check_refinement(m, shape, end);
+    // The merged triangles cover the solid once: same volume and area.
+    let (v0, a0) = volume_area(&shape.original, tris);
+    let (v1, a1) = volume_area(frame, &m.merged_faces);
+    assert!(
+        (v1 - v0).abs() <= 1e-9 * v0.abs(),
+        "{end:?}: volume {v1} vs {v0}"
+    );
+    assert!((a1 - a0).abs() <= 1e-9 * a0, "{end:?}: area {a1} vs {a0}");
+}
+
+/// The merged vertices stand for the points of the solid they claim: its own
+/// vertices unmoved, the other solid's vertices on their triangles at their
+/// barycentric weights, crossings on their edges.
+fn check_points(m: &Morph, shape: &Shape, end: End) {
+    let (frame, on, tris) = end_of(m, end);
+    let tol = 1e-9 * diameter(&shape.original);
     for (k, (origin, point)) in m.origins.iter().zip(on).enumerate() {
         let p = frame[k];
         match (end, *origin, *point) {
@@ -110,13 +134,16 @@ fn check_end(m: &Morph, shape: &Shape, end: End) {
             other => panic!("{end:?}: merged vertex {k} has inconsistent data {other:?}"),
         }
     }
-    // Refinement: the merged edges along each input edge are a path from one
-    // end to the other, monotone along the segment.
+}
+
+/// Refinement: the merged edges along each input edge are a path from one
+/// end to the other, monotone along the segment.
+fn check_refinement(m: &Morph, shape: &Shape, end: End) {
+    let (frame, _, tris) = end_of(m, end);
     let mut along: HashMap<[usize; 2], Vec<[usize; 2]>> = HashMap::new();
     for e in &m.merged_edges {
-        let key = match (end, e.along) {
-            (End::A, Along::A(k)) | (End::B, Along::B(k)) => k,
-            _ => continue,
+        let ((End::A, Along::A(key)) | (End::B, Along::B(key))) = (end, e.along) else {
+            continue;
         };
         along.entry(key).or_default().push(e.ends);
     }
@@ -156,14 +183,6 @@ fn check_end(m: &Morph, shape: &Shape, end: End) {
         );
         assert!((param - 1.0).abs() < 1e-12);
     }
-    // The merged triangles cover the solid once: same volume and area.
-    let (v0, a0) = volume_area(&shape.original, tris);
-    let (v1, a1) = volume_area(frame, &m.merged_faces);
-    assert!(
-        (v1 - v0).abs() <= 1e-9 * v0.abs(),
-        "{end:?}: volume {v1} vs {v0}"
-    );
-    assert!((a1 - a0).abs() <= 1e-9 * a0, "{end:?}: area {a1} vs {a0}");
 }
 
 /// All checks of a morph of `a` into `b`.
