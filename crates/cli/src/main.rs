@@ -114,18 +114,8 @@ enum Command {
         /// Output file.
         #[arg(short, long)]
         output: PathBuf,
-        /// Translation x,y,z (exact).
-        #[arg(long, value_name = "X,Y,Z")]
-        translate: Option<String>,
-        /// Rotation AXIS_X,AXIS_Y,AXIS_Z,DEGREES (replaced by the nearest exact rational rotation).
-        #[arg(long, value_name = "AX,AY,AZ,DEG")]
-        rotate: Option<String>,
-        /// Rotation by the rational quaternion w,x,y,z (exact).
-        #[arg(long, value_name = "W,X,Y,Z")]
-        quaternion: Option<String>,
-        /// Uniform scale factor (exact).
-        #[arg(long)]
-        scale: Option<String>,
+        #[command(flatten)]
+        steps: commands::transform::Steps,
         #[command(flatten)]
         opts: InputOptions,
     },
@@ -141,27 +131,8 @@ enum Command {
         /// Output .png or .svg.
         #[arg(short, long)]
         output: PathBuf,
-        /// Draw the dual spherical image next to the solid.
-        #[arg(long)]
-        dual: bool,
-        /// Only the dual spherical image.
-        #[arg(long, conflicts_with = "dual")]
-        dual_only: bool,
-        /// View azimuth in degrees (default: automatic).
-        #[arg(long)]
-        azimuth: Option<f64>,
-        /// View elevation in degrees (default: automatic).
-        #[arg(long)]
-        elevation: Option<f64>,
-        /// Picture size WIDTHxHEIGHT.
-        #[arg(long, default_value = "900x700")]
-        size: String,
-        /// Hidden edges: dashed or removed.
-        #[arg(long, default_value = "dashed")]
-        hidden: String,
-        /// Number the faces.
-        #[arg(long)]
-        labels: bool,
+        #[command(flatten)]
+        args: commands::render::RenderArgs,
         #[command(flatten)]
         opts: InputOptions,
     },
@@ -198,24 +169,8 @@ enum Command {
         /// Output .glb: the merged mesh at A with B as a morph target.
         #[arg(short, long)]
         output: PathBuf,
-        /// Number of frames for the frame files and pictures.
-        #[arg(long, default_value_t = 9)]
-        frames: usize,
-        /// Write OFF frames into this folder.
-        #[arg(long)]
-        frames_dir: Option<PathBuf>,
-        /// Write an animated GIF.
-        #[arg(long)]
-        gif: Option<PathBuf>,
-        /// Write a contact sheet PNG of the frames.
-        #[arg(long)]
-        sheet: Option<PathBuf>,
-        /// Realization method.
-        #[arg(long, default_value = "shapiro-tal")]
-        method: String,
-        /// Ease in and out (smoothstep) instead of linear timing.
-        #[arg(long)]
-        smooth: bool,
+        #[command(flatten)]
+        args: commands::realize::MorphArgs,
     },
     /// Planar graph tools.
     Graph {
@@ -260,48 +215,16 @@ fn main() -> ExitCode {
         Command::Transform {
             input,
             output,
-            translate,
-            rotate,
-            quaternion,
-            scale,
+            steps,
             opts,
-        } => commands::transform::run(
-            &input,
-            &output,
-            commands::transform::Steps {
-                translate,
-                rotate,
-                quaternion,
-                scale,
-            },
-            &opts,
-        ),
+        } => commands::transform::run(&input, &output, steps, &opts),
         Command::Primitive { kind } => commands::primitive::run(kind),
         Command::Render {
             input,
             output,
-            dual,
-            dual_only,
-            azimuth,
-            elevation,
-            size,
-            hidden,
-            labels,
+            args,
             opts,
-        } => commands::render::run(
-            &input,
-            &output,
-            commands::render::RenderArgs {
-                dual,
-                dual_only,
-                azimuth,
-                elevation,
-                size,
-                hidden,
-                labels,
-            },
-            &opts,
-        ),
+        } => commands::render::run(&input, &output, args, &opts),
         Command::Graph { command } => commands::graph::run(command),
         Command::Realize {
             input,
@@ -318,29 +241,7 @@ fn main() -> ExitCode {
             json,
             allow_uncertified,
         ),
-        Command::Morph {
-            a,
-            b,
-            output,
-            frames,
-            frames_dir,
-            gif,
-            sheet,
-            method,
-            smooth,
-        } => commands::realize::morph(
-            &a,
-            &b,
-            &output,
-            commands::realize::MorphArgs {
-                frames,
-                frames_dir,
-                gif,
-                sheet,
-                method,
-                smooth,
-            },
-        ),
+        Command::Morph { a, b, output, args } => commands::realize::morph(&a, &b, &output, args),
     };
     match result {
         Ok(code) => code,

@@ -1,13 +1,14 @@
 //! From solids and dual representations to the renderer's plain geometry.
 
 use steinitz_dual::Asdr;
+use steinitz_exact::Point;
 use steinitz_render::{DualImage, RenderFace, RenderMesh};
 use steinitz_solid::Solid;
 
 /// The solid as a picture mesh: its faces with holes and its edges.
 pub fn render_mesh(solid: &Solid, labels: bool) -> RenderMesh {
     RenderMesh {
-        positions: solid.vertices().iter().map(|p| p.to_f64()).collect(),
+        positions: solid.vertices().iter().map(Point::to_f64).collect(),
         faces: solid
             .faces()
             .iter()

@@ -10,10 +10,11 @@
 use crate::commands::render::{picture, RenderArgs};
 use crate::InputOptions;
 use anyhow::{anyhow, Result};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use steinitz_dual::format::{asdr_to_string, sdr_to_string};
 use steinitz_dual::{asdr::identical, Asdr, Sdr};
+use steinitz_solid::Solid;
 
 /// The example: a 4×4×2 block with a 2×2×1 pocket in the top face, as quads.
 fn example_mesh() -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
@@ -62,7 +63,23 @@ pub fn run(out: &Path) -> Result<ExitCode> {
     )?;
     println!("== 1. the example solid ({})", example.display());
     let loaded = super::load(&example, &InputOptions::default())?;
-    let v = super::info::report_json(&example, &loaded);
+    print_report(&example, &loaded, faces.len());
+    println!("== 2. spherical dual representations");
+    let asdr_path = write_duals(out, &loaded.solid)?;
+    println!("== 3. rebuild from the ASDR alone");
+    let same = rebuild(out, &asdr_path, &loaded.solid)?;
+    println!("== 4. pictures");
+    draw_pictures(out, &loaded.solid)?;
+    Ok(if same {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+/// Prints the loaded example's counts and how many of the file's `quads` were merged.
+fn print_report(example: &Path, loaded: &steinitz_files::Loaded, quads: usize) {
+    let v = super::info::report_json(example, loaded);
     println!(
         "   V {} E {} F {}  inner loops {}  shells {}  genus {}  volume {}",
         v["vertices"],
@@ -76,13 +93,16 @@ pub fn run(out: &Path) -> Result<ExitCode> {
     if let Some(b) = loaded.build.as_ref() {
         println!(
             "   the {} quads of the file became {} faces: {} merged into coplanar neighbours",
-            faces.len(),
+            quads,
             loaded.solid.faces().len(),
             b.merged_faces
         );
     }
-    println!("== 2. spherical dual representations");
-    let asdr = Asdr::of_solid(&loaded.solid, None)?;
+}
+
+/// Writes the solid's SDR and ASDR into `out`, prints a summary; returns the ASDR file.
+fn write_duals(out: &Path, solid: &Solid) -> Result<PathBuf> {
+    let asdr = Asdr::of_solid(solid, None)?;
     let sdr = Sdr {
         origin: asdr.origin.clone(),
         fcg: asdr.fcg.clone(),
@@ -106,12 +126,17 @@ pub fn run(out: &Path) -> Result<ExitCode> {
         sdr_path.display(),
         asdr_path.display()
     );
-    println!("== 3. rebuild from the ASDR alone");
+    Ok(asdr_path)
+}
+
+/// Rebuilds the solid from the ASDR file alone, writes it into `out`, and
+/// tells whether it is identical to `original`.
+fn rebuild(out: &Path, asdr_path: &Path, original: &Solid) -> Result<bool> {
     let in_file = |e: &dyn std::fmt::Display| anyhow!("{}: {e}", asdr_path.display());
-    let text = std::fs::read_to_string(&asdr_path).map_err(|e| in_file(&e))?;
+    let text = std::fs::read_to_string(asdr_path).map_err(|e| in_file(&e))?;
     let reread = steinitz_dual::format::asdr_from_str(&text).map_err(|e| in_file(&e))?;
     let rebuilt = reread.rebuild()?;
-    let same = identical(&loaded.solid, &rebuilt);
+    let same = identical(original, &rebuilt);
     let rebuilt_path = out.join("pocket_block.rebuilt.off");
     steinitz_files::save(
         &rebuilt_path,
@@ -127,7 +152,11 @@ pub fn run(out: &Path) -> Result<ExitCode> {
             "DIFFERENT from the original"
         }
     );
-    println!("== 4. pictures");
+    Ok(same)
+}
+
+/// Draws the solid (PNG, SVG) and the solid with its dual image into `out`.
+fn draw_pictures(out: &Path, solid: &Solid) -> Result<()> {
     let args = |dual: bool| RenderArgs {
         dual,
         dual_only: false,
@@ -145,19 +174,19 @@ pub fn run(out: &Path) -> Result<ExitCode> {
     let svg = out.join("pocket_block.svg");
     let pair = out.join("pocket_block_dual.png");
     picture(
-        &loaded.solid,
+        solid,
         &png,
         &args(false),
         Some("block with a pocket: a face with a hole".into()),
     )?;
     picture(
-        &loaded.solid,
+        solid,
         &svg,
         &args(false),
         Some("block with a pocket".into()),
     )?;
     picture(
-        &loaded.solid,
+        solid,
         &pair,
         &args(true),
         Some("the solid and its dual spherical image".into()),
@@ -168,9 +197,5 @@ pub fn run(out: &Path) -> Result<ExitCode> {
         svg.display(),
         pair.display()
     );
-    Ok(if same {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    Ok(())
 }

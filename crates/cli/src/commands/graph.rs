@@ -55,8 +55,8 @@ pub enum GraphCommand {
         /// Which graph of the file (1 = the first); needed when it holds several.
         #[arg(long)]
         graph: Option<usize>,
-        /// Picture size WIDTHxHEIGHT.
-        #[arg(long, default_value = "800x800")]
+        /// Picture size, `WIDTHxHEIGHT`.
+        #[arg(long, default_value = "800x800", help = "Picture size WIDTHxHEIGHT")]
         size: String,
         /// Number the nodes (the default up to 60 nodes).
         #[arg(long)]
@@ -358,7 +358,7 @@ fn write_embedding_json(out: &mut impl Write, r: &GraphRecord, outcome: &Planari
                         .map(|a| [face_of_dart[2 * a], face_of_dart[2 * a + 1]])
                         .collect(),
                 },
-            )?
+            )?;
         }
         Planarity::NonPlanar(k) => serde_json::to_writer(
             &mut *out,

@@ -36,7 +36,7 @@ pub fn report_json(path: &Path, l: &Loaded) -> Value {
         "file_vertices": l.file_counts.0,
         "file_faces": l.file_counts.1,
         "face_sizes": face_size_histogram(s),
-        "max_coordinate_bits": s.vertices().iter().map(|p| p.max_bits()).max().unwrap_or(0),
+        "max_coordinate_bits": s.vertices().iter().map(steinitz_exact::Point::max_bits).max().unwrap_or(0),
         "canonical_fingerprint": steinitz_dual::canonical::fingerprint(&steinitz_dual::canonical::canonical_form(s)),
     });
     if let Some(snap) = &l.snap {

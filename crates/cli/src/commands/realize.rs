@@ -49,6 +49,84 @@ fn realize_input(
     )
 }
 
+/// Prints the text report of a realization of `input` that took `elapsed`.
+fn print_report(input: &Path, r: &Realization, elapsed: std::time::Duration) {
+    println!(
+        "{}: {} vertices, {} faces realized by {} in {:.3} s",
+        input.display(),
+        r.positions.len(),
+        r.faces.len(),
+        r.method,
+        elapsed.as_secs_f64()
+    );
+    println!(
+        "  certificate: {} (strictly convex edges: {}, every vertex beneath every other face plane: {}, same graph and labels: {})",
+        if r.certificate.certified { "CERTIFIED" } else { "NOT certified" },
+        r.certificate.strictly_convex_edges,
+        r.certificate.vertices_beneath,
+        r.certificate.same_graph
+    );
+    println!(
+        "  conditioning: min margin {:.3e} of the diameter; coordinates up to {} bits",
+        r.min_margin, r.max_bits
+    );
+    for d in &r.certificate.details {
+        println!("  {d}");
+    }
+}
+
+/// Writes the realization of `input` to `output`: exact coordinates for
+/// `.json`, else a mesh in the format the extension names (fan-triangulated
+/// for triangle-only formats).
+fn write_realization(output: &Path, input: &Path, r: &Realization) -> Result<()> {
+    let certified = r.certificate.certified;
+    let is_json = output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.eq_ignore_ascii_case("json"))
+        == Some(true);
+    if is_json {
+        steinitz_files::save(output, &r.to_solid()?, None)?;
+        return Ok(());
+    }
+    let format = steinitz_io::Format::from_path(output)
+        .ok_or_else(|| anyhow!("{}: unknown output format", output.display()))?;
+    let positions = r.positions_f64();
+    let faces: Vec<Vec<u32>> = if format.triangles_only() {
+        r.faces
+            .iter()
+            .flat_map(|f| {
+                (1..f.len() - 1).map(move |k| vec![f[0] as u32, f[k] as u32, f[k + 1] as u32])
+            })
+            .collect()
+    } else {
+        r.faces
+            .iter()
+            .map(|f| f.iter().map(|&v| v as u32).collect())
+            .collect()
+    };
+    let comment = format!(
+        "convex realization of {} by {} ({})",
+        input.display(),
+        r.method,
+        if certified {
+            "certified"
+        } else {
+            "NOT certified"
+        }
+    );
+    steinitz_io::write_mesh(
+        output,
+        &steinitz_io::MeshOut {
+            positions: &positions,
+            faces: &faces,
+            comment: Some(&comment),
+        },
+        format,
+    )?;
+    Ok(())
+}
+
 /// Runs `realize`: exit 0 when certified (or written with --allow-uncertified), 1 when not certified.
 pub fn run(
     input: &Path,
@@ -80,28 +158,7 @@ pub fn run(
         v["file"] = serde_json::json!(input.display().to_string());
         println!("{}", serde_json::to_string(&v)?);
     } else {
-        println!(
-            "{}: {} vertices, {} faces realized by {} in {:.3} s",
-            input.display(),
-            r.positions.len(),
-            r.faces.len(),
-            r.method,
-            elapsed.as_secs_f64()
-        );
-        println!(
-            "  certificate: {} (strictly convex edges: {}, every vertex beneath every other face plane: {}, same graph and labels: {})",
-            if certified { "CERTIFIED" } else { "NOT certified" },
-            r.certificate.strictly_convex_edges,
-            r.certificate.vertices_beneath,
-            r.certificate.same_graph
-        );
-        println!(
-            "  conditioning: min margin {:.3e} of the diameter; coordinates up to {} bits",
-            r.min_margin, r.max_bits
-        );
-        for d in &r.certificate.details {
-            println!("  {d}");
-        }
+        print_report(input, &r, elapsed);
     }
     if !certified && !allow_uncertified {
         eprintln!(
@@ -110,50 +167,7 @@ pub fn run(
         );
         return Ok(ExitCode::from(1));
     }
-    let is_json = output
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(|e| e.eq_ignore_ascii_case("json"))
-        == Some(true);
-    if is_json {
-        steinitz_files::save(output, &r.to_solid()?, None)?;
-    } else {
-        let format = steinitz_io::Format::from_path(output)
-            .ok_or_else(|| anyhow!("{}: unknown output format", output.display()))?;
-        let positions = r.positions_f64();
-        let faces: Vec<Vec<u32>> = if format.triangles_only() {
-            r.faces
-                .iter()
-                .flat_map(|f| {
-                    (1..f.len() - 1).map(move |k| vec![f[0] as u32, f[k] as u32, f[k + 1] as u32])
-                })
-                .collect()
-        } else {
-            r.faces
-                .iter()
-                .map(|f| f.iter().map(|&v| v as u32).collect())
-                .collect()
-        };
-        let comment = format!(
-            "convex realization of {} by {} ({})",
-            input.display(),
-            r.method,
-            if certified {
-                "certified"
-            } else {
-                "NOT certified"
-            }
-        );
-        steinitz_io::write_mesh(
-            output,
-            &steinitz_io::MeshOut {
-                positions: &positions,
-                faces: &faces,
-                comment: Some(&comment),
-            },
-            format,
-        )?;
-    }
+    write_realization(output, input, &r)?;
     eprintln!("wrote {}", output.display());
     Ok(if certified {
         ExitCode::SUCCESS
@@ -163,18 +177,25 @@ pub fn run(
 }
 
 /// Options of `morph`.
+#[derive(clap::Args)]
 pub struct MorphArgs {
-    /// Number of frames.
+    /// Number of frames for the frame files and pictures.
+    #[arg(long, default_value_t = 9)]
     pub frames: usize,
-    /// Folder for OFF frames.
+    /// Write OFF frames into this folder.
+    #[arg(long)]
     pub frames_dir: Option<PathBuf>,
-    /// Animated GIF.
+    /// Write an animated GIF.
+    #[arg(long)]
     pub gif: Option<PathBuf>,
-    /// Contact sheet PNG.
+    /// Write a contact sheet PNG of the frames.
+    #[arg(long)]
     pub sheet: Option<PathBuf>,
     /// Realization method.
+    #[arg(long, default_value = "shapiro-tal")]
     pub method: String,
-    /// Smoothstep timing instead of linear.
+    /// Ease in and out (smoothstep) instead of linear timing.
+    #[arg(long)]
     pub smooth: bool,
 }
 

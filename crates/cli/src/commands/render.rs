@@ -8,20 +8,28 @@ use std::process::ExitCode;
 use steinitz_render::{auto_view, HiddenEdges, View};
 
 /// Picture options as given on the command line.
+#[derive(clap::Args)]
 pub struct RenderArgs {
-    /// Solid and dual side by side.
+    /// Draw the dual spherical image next to the solid.
+    #[arg(long)]
     pub dual: bool,
-    /// Only the dual image.
+    /// Only the dual spherical image.
+    #[arg(long, conflicts_with = "dual")]
     pub dual_only: bool,
-    /// Azimuth in degrees.
+    /// View azimuth in degrees (default: automatic).
+    #[arg(long)]
     pub azimuth: Option<f64>,
-    /// Elevation in degrees.
+    /// View elevation in degrees (default: automatic).
+    #[arg(long)]
     pub elevation: Option<f64>,
-    /// `WxH`.
+    /// Picture size, `WIDTHxHEIGHT`.
+    #[arg(long, default_value = "900x700", help = "Picture size WIDTHxHEIGHT")]
     pub size: String,
-    /// `dashed` or `removed`.
+    /// Hidden edges: dashed or removed.
+    #[arg(long, default_value = "dashed")]
     pub hidden: String,
     /// Number the faces.
+    #[arg(long)]
     pub labels: bool,
 }
 

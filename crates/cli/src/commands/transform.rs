@@ -8,14 +8,23 @@ use std::process::ExitCode;
 use steinitz_solid::motion::{ApplyToSolid, Motion};
 
 /// The requested steps, as given.
+#[derive(clap::Args)]
 pub struct Steps {
-    /// `x,y,z`
+    /// Translation x,y,z (exact).
+    #[arg(long, value_name = "X,Y,Z")]
     pub translate: Option<String>,
-    /// `ax,ay,az,deg`
+    /// Rotation `AXIS_X,AXIS_Y,AXIS_Z,DEGREES` (replaced by the nearest exact rational rotation).
+    #[arg(
+        long,
+        value_name = "AX,AY,AZ,DEG",
+        help = "Rotation AXIS_X,AXIS_Y,AXIS_Z,DEGREES (replaced by the nearest exact rational rotation)"
+    )]
     pub rotate: Option<String>,
-    /// `w,x,y,z`
+    /// Rotation by the rational quaternion w,x,y,z (exact).
+    #[arg(long, value_name = "W,X,Y,Z")]
     pub quaternion: Option<String>,
-    /// factor
+    /// Uniform scale factor (exact).
+    #[arg(long)]
     pub scale: Option<String>,
 }
 
