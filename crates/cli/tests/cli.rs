@@ -29,8 +29,33 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).to_string()
 }
 
+/// A path as a command-line argument.
+fn arg(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Runs the command and checks that it succeeds.
+fn run_ok(args: &[&str]) -> Output {
+    let o = run(args);
+    assert!(o.status.success(), "{args:?}: {}{}", stdout(&o), stderr(&o));
+    o
+}
+
+/// Runs the command and checks that it fails as an error (exit code 2)
+/// whose message contains `needle`.
+fn run_err(args: &[&str], needle: &str) -> Output {
+    let o = run(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(
+        err.contains(needle),
+        "{args:?}: expected \"{needle}\" in {err}"
+    );
+    o
+}
+
 fn info_json(path: &Path) -> (Value, i32) {
-    let o = run(&["info", path.to_str().unwrap(), "--json"]);
+    let o = run(&["info", arg(path), "--json"]);
     let v: Value = serde_json::from_str(stdout(&o).trim())
         .unwrap_or_else(|e| panic!("{e}: {}{}", stdout(&o), stderr(&o)));
     (v, o.status.code().unwrap())
@@ -117,41 +142,15 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
         } else {
             needle
         };
-        let o = run(&[
-            "convert",
-            p.to_str().unwrap(),
-            dir.join("out.off").to_str().unwrap(),
-        ]);
+        let o = run_err(&["convert", arg(&p), arg(&dir.join("out.off"))], needle);
         let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
         assert!(err.starts_with("error: "), "{name}: {err}");
-        assert!(
-            err.contains(name) && err.contains(needle),
-            "{name}: expected \"{needle}\" in {err}"
-        );
+        assert!(err.contains(name), "{name}: {err}");
         assert!(!err.contains("panicked"), "{name}: {err}");
         assert!(
             !dir.join("out.off").exists(),
             "{name}: an output was written"
         );
-    }
-    // a missing file: named, with the system's reason said once, by every reader
-    let missing = dir.join("missing.off");
-    for args in [
-        vec!["info", missing.to_str().unwrap()],
-        vec![
-            "convert",
-            missing.to_str().unwrap(),
-            dir.join("out.obj").to_str().unwrap(),
-        ],
-        vec!["graph", "info", missing.to_str().unwrap()],
-    ] {
-        let o = run(&args);
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains("missing.off"), "{args:?}: {err}");
-        assert_eq!(err.matches("os error").count(), 1, "{args:?}: {err}");
-        assert_eq!(err.matches("missing.off").count(), 1, "{args:?}: {err}");
     }
     // info reports an invalid solid as such
     let (v, code) = info_json(&dir.join("open.off"));
@@ -165,23 +164,37 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
         (v["valid"].as_bool(), v["closed"].as_bool()),
         (Some(false), Some(true))
     );
+}
+
+#[test]
+fn a_missing_file_is_named_with_the_reason_once_by_every_reader() {
+    let dir = scratch("missing");
+    let missing = dir.join("missing.off");
+    let out = dir.join("out.obj");
+    for args in [
+        vec!["info", arg(&missing)],
+        vec!["convert", arg(&missing), arg(&out)],
+        vec!["graph", "info", arg(&missing)],
+    ] {
+        let err = stderr(&run_err(&args, "missing.off"));
+        assert_eq!(err.matches("os error").count(), 1, "{args:?}: {err}");
+        assert_eq!(err.matches("missing.off").count(), 1, "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn bad_json_files_name_the_place_of_the_problem() {
+    let dir = scratch("bad-json");
+    let rebuilt = dir.join("r.off");
     // a bad ASDR names the JSON path
     let p = write(
         &dir,
         "bad.asdr.json",
         r#"{"format":"steinitz-asdr","version":1,"origin":["0","0","0"],"faces":[{"dual":["1","0"],"origin_inside":true}],"vertices":[],"arcs":[]}"#,
     );
-    let o = run(&[
-        "rebuild",
-        p.to_str().unwrap(),
-        "-o",
-        dir.join("r.off").to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("faces[0].dual: expected 3 numbers"),
-        "{}",
-        stderr(&o)
+    run_err(
+        &["rebuild", arg(&p), "-o", arg(&rebuilt)],
+        "faces[0].dual: expected 3 numbers",
     );
     // broken JSON: the line and column, said once
     let p = write(
@@ -189,18 +202,11 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
         "broken.asdr.json",
         "{\"format\": \"steinitz-asdr\",\n  \"version\" 1}\n",
     );
-    let o = run(&[
-        "rebuild",
-        p.to_str().unwrap(),
-        "-o",
-        dir.join("r.off").to_str().unwrap(),
-    ]);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("broken.asdr.json: line 2, column 13: expected `:`"),
-        "{err}"
+    let o = run_err(
+        &["rebuild", arg(&p), "-o", arg(&rebuilt)],
+        "broken.asdr.json: line 2, column 13: expected `:`",
     );
+    let err = stderr(&o);
     assert_eq!(err.matches("line").count(), 1, "{err}");
 }
 
@@ -213,40 +219,15 @@ fn rebuild_from_the_sdr_alone_where_the_face_graph_determines_the_solid() {
     let cube = data("convex/truncated_cube.off");
     let sdr = dir.join("t.sdr.json");
     let back = dir.join("t.off");
-    assert!(
-        run(&["dual", cube.to_str().unwrap(), "-o", sdr.to_str().unwrap()])
-            .status
-            .success()
-    );
-    let o = run(&[
-        "rebuild",
-        sdr.to_str().unwrap(),
-        "-o",
-        back.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let o = run(&["equal", cube.to_str().unwrap(), back.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    run_ok(&["dual", arg(&cube), "-o", arg(&sdr)]);
+    run_ok(&["rebuild", arg(&sdr), "-o", arg(&back)]);
+    run_ok(&["equal", arg(&cube), arg(&back)]);
     // a face with a hole: refused with the reason, nothing written
     let holed = data("openscad/hole_in_face.off");
     let refused = dir.join("h.off");
-    assert!(
-        run(&["dual", holed.to_str().unwrap(), "-o", sdr.to_str().unwrap()])
-            .status
-            .success()
-    );
-    let o = run(&[
-        "rebuild",
-        sdr.to_str().unwrap(),
-        "-o",
-        refused.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("not unique") && stderr(&o).contains("--augmented"),
-        "{}",
-        stderr(&o)
-    );
+    run_ok(&["dual", arg(&holed), "-o", arg(&sdr)]);
+    let o = run_err(&["rebuild", arg(&sdr), "-o", arg(&refused)], "not unique");
+    assert!(stderr(&o).contains("--augmented"), "{}", stderr(&o));
     assert!(!refused.exists());
 }
 
@@ -258,66 +239,29 @@ fn dual_rebuild_equal_round_trip() {
     let asdr = dir.join("h.asdr.json");
     let sdr = dir.join("h.sdr.json");
     let back = dir.join("h.obj");
-    assert!(run(&[
-        "dual",
-        src.to_str().unwrap(),
-        "-o",
-        asdr.to_str().unwrap(),
-        "--augmented"
-    ])
-    .status
-    .success());
-    assert!(run(&[
-        "dual",
-        src.to_str().unwrap(),
-        "-o",
-        sdr.to_str().unwrap(),
-        "--origin",
-        "20,20,10"
-    ])
-    .status
-    .success());
+    run_ok(&["dual", arg(&src), "-o", arg(&asdr), "--augmented"]);
+    run_ok(&["dual", arg(&src), "-o", arg(&sdr), "--origin", "20,20,10"]);
     let s: Value = serde_json::from_str(&std::fs::read_to_string(&sdr).unwrap()).unwrap();
     assert_eq!(s["origin"], serde_json::json!(["20", "20", "10"]));
-    let o = run(&[
-        "rebuild",
-        asdr.to_str().unwrap(),
-        "-o",
-        back.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let o = run(&["equal", src.to_str().unwrap(), back.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
-    let o = run(&["equal", src.to_str().unwrap(), asdr.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    run_ok(&["rebuild", arg(&asdr), "-o", arg(&back)]);
+    run_ok(&["equal", arg(&src), arg(&back)]);
+    run_ok(&["equal", arg(&src), arg(&asdr)]);
     // an origin on a face plane is refused with the face named
-    let o = run(&[
-        "dual",
-        src.to_str().unwrap(),
-        "-o",
-        sdr.to_str().unwrap(),
-        "--origin",
-        "0,5,5",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("lies on the plane of face"),
-        "{}",
-        stderr(&o)
+    run_err(
+        &["dual", arg(&src), "-o", arg(&sdr), "--origin", "0,5,5"],
+        "lies on the plane of face",
     );
     // moved: not equal
     let moved = dir.join("moved.off");
-    assert!(run(&[
+    run_ok(&[
         "transform",
-        src.to_str().unwrap(),
+        arg(&src),
         "-o",
-        moved.to_str().unwrap(),
+        arg(&moved),
         "--translate",
-        "1/3,0,0"
-    ])
-    .status
-    .success());
-    let o = run(&["equal", src.to_str().unwrap(), moved.to_str().unwrap()]);
+        "1/3,0,0",
+    ]);
+    let o = run(&["equal", arg(&src), arg(&moved)]);
     assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
 }
 
@@ -325,111 +269,80 @@ fn dual_rebuild_equal_round_trip() {
 fn primitives_transform_and_pictures() {
     let dir = scratch("prim");
     let p = dir.join("prism.json");
-    assert!(run(&[
-        "primitive",
-        "prism",
-        "--sides",
-        "6",
-        "--radius",
-        "2",
-        "--height",
-        "3",
-        "-o",
-        p.to_str().unwrap()
-    ])
-    .status
-    .success());
+    let prism = |height: &str, out: &Path| {
+        run_ok(&[
+            "primitive",
+            "prism",
+            "--sides",
+            "6",
+            "--radius",
+            "2",
+            "--height",
+            height,
+            "-o",
+            arg(out),
+        ]);
+    };
+    prism("3", &p);
     let (v, _) = info_json(&p);
     assert_eq!(
         (v["vertices"].as_u64(), v["faces"].as_u64()),
         (Some(12), Some(8))
     );
     let turned = dir.join("turned.json");
-    let o = run(&[
+    run_ok(&[
         "transform",
-        p.to_str().unwrap(),
+        arg(&p),
         "-o",
-        turned.to_str().unwrap(),
+        arg(&turned),
         "--quaternion",
         "1,2,3,4",
         "--translate",
         "1,2,3",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let (w, _) = info_json(&turned);
     assert_eq!(w["volume"], v["volume"]);
-    let o = run(&["congruent", p.to_str().unwrap(), turned.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(0), "{}{}", stdout(&o), stderr(&o));
+    let o = run_ok(&["congruent", arg(&p), arg(&turned)]);
     assert!(
         stdout(&o).contains("proper") && stdout(&o).contains("exactly rational"),
         "{}",
         stdout(&o)
     );
     let stretched = dir.join("stretched.json");
-    assert!(run(&[
-        "primitive",
-        "prism",
-        "--sides",
-        "6",
-        "--radius",
-        "2",
-        "--height",
-        "4",
-        "-o",
-        stretched.to_str().unwrap()
-    ])
-    .status
-    .success());
+    prism("4", &stretched);
     assert_eq!(
-        run(&[
-            "congruent",
-            p.to_str().unwrap(),
-            stretched.to_str().unwrap()
-        ])
-        .status
-        .code(),
+        run(&["congruent", arg(&p), arg(&stretched)]).status.code(),
         Some(1)
     );
     let png = dir.join("p.png");
-    let o = run(&[
+    run_ok(&[
         "render",
-        turned.to_str().unwrap(),
+        arg(&turned),
         "-o",
-        png.to_str().unwrap(),
+        arg(&png),
         "--dual",
         "--labels",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(&std::fs::read(&png).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
     let svg = dir.join("p.svg");
-    assert!(
-        run(&["render", p.to_str().unwrap(), "-o", svg.to_str().unwrap()])
-            .status
-            .success()
-    );
+    run_ok(&["render", arg(&p), "-o", arg(&svg)]);
     assert!(
         std::fs::read_to_string(&svg).unwrap().starts_with("<svg")
             || std::fs::read_to_string(&svg).unwrap().contains("<svg")
     );
-    let o = run(&[
-        "render",
-        p.to_str().unwrap(),
-        "-o",
-        dir.join("p.bmp").to_str().unwrap(),
-    ]);
+    let o = run(&["render", arg(&p), "-o", arg(&dir.join("p.bmp"))]);
     assert_eq!(o.status.code(), Some(2));
 }
 
 #[test]
 fn graph_info_json_per_graph() {
     steinitz_testkit::require_data!("graph_info_json_per_graph");
-    let o = run(&[
+    let o = run_ok(&[
         "graph",
         "info",
-        data("graphs/polyhedral_n06.txt").to_str().unwrap(),
+        arg(&data("graphs/polyhedral_n06.txt")),
         "--json",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let lines: Vec<Value> = stdout(&o)
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
@@ -463,7 +376,7 @@ fn graph_info_json_per_graph() {
     let o = run(&[
         "graph",
         "info",
-        data("graphs/nonplanar_random.txt").to_str().unwrap(),
+        arg(&data("graphs/nonplanar_random.txt")),
         "--json",
     ]);
     let first: Value = serde_json::from_str(stdout(&o).lines().next().unwrap()).unwrap();
@@ -474,7 +387,7 @@ fn graph_info_json_per_graph() {
     let o = run(&[
         "graph",
         "info",
-        data("graphs/planar_not3conn_random.txt").to_str().unwrap(),
+        arg(&data("graphs/planar_not3conn_random.txt")),
     ]);
     assert!(
         stdout(&o).contains("polyhedral              no: node"),
@@ -487,8 +400,7 @@ fn graph_info_json_per_graph() {
 fn graph_json(command: &str, rel: &str) -> (Vec<steinitz_graph::formats::GraphRecord>, Vec<Value>) {
     let file = data(rel);
     let graphs = steinitz_graph::formats::read_graphs(&file).unwrap();
-    let o = run(&["graph", command, file.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run_ok(&["graph", command, arg(&file)]);
     let out: Vec<Value> = stdout(&o)
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
@@ -515,8 +427,7 @@ fn graph_embed_prints_embeddings_and_verified_certificates() {
     steinitz_testkit::require_data!("graph_embed_prints_embeddings_and_verified_certificates");
     // polyhedral graphs: Whitney says the embedding is the file's up to mirror image
     let file = data("graphs/polyhedral_n07.txt");
-    let o = run(&["graph", "embed", "--plantri", file.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run_ok(&["graph", "embed", "--plantri", arg(&file)]);
     let text = std::fs::read_to_string(&file).unwrap();
     let ours: Vec<String> = stdout(&o).lines().map(str::to_string).collect();
     assert_eq!(ours.len(), text.lines().count());
@@ -602,21 +513,17 @@ fn graph_embed_prints_embeddings_and_verified_certificates() {
     }
     // plantri lines only for what plantri can say, and then nothing is printed
     let file = data("graphs/nonplanar_random.txt");
-    let o = run(&["graph", "embed", "--plantri", file.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stdout(&o).is_empty());
-    assert!(
-        stderr(&o).contains("nonplanar_random.txt:1: not planar (a K"),
-        "{}",
-        stderr(&o)
+    let o = run_err(
+        &["graph", "embed", "--plantri", arg(&file)],
+        "nonplanar_random.txt:1: not planar (a K",
     );
+    assert!(stdout(&o).is_empty());
 }
 
 #[test]
 fn demo_runs_and_rebuilds_identically() {
     let dir = scratch("demo");
-    let o = run(&["demo", "--out", dir.to_str().unwrap()]);
-    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    let o = run_ok(&["demo", "--out", arg(&dir)]);
     assert!(stdout(&o).contains("identical to the original, exactly"));
     for f in [
         "pocket_block.off",
@@ -632,8 +539,8 @@ fn demo_runs_and_rebuilds_identically() {
 
 #[test]
 fn graph_spqr_prints_a_decomposition_that_rebuilds_the_graph() {
-    steinitz_testkit::require_data!("graph_spqr_prints_a_decomposition_that_rebuilds_the_graph");
     use steinitz_graph::spqr::{is_triconnected, separation_pairs};
+    steinitz_testkit::require_data!("graph_spqr_prints_a_decomposition_that_rebuilds_the_graph");
     let nx: Value = serde_json::from_str(
         &std::fs::read_to_string(data("graphs/planar_not3conn_random.json")).unwrap(),
     )
@@ -650,7 +557,7 @@ fn graph_spqr_prints_a_decomposition_that_rebuilds_the_graph() {
             assert_eq!(v["separation_pairs"], serde_json::json!(pairs), "{what}");
             if rel.contains("not3conn") {
                 let mut expected = nx["graphs"][r.line - 1]["articulation_point_list"].clone();
-                expected.as_array_mut().unwrap().sort_by_key(|x| x.as_u64());
+                expected.as_array_mut().unwrap().sort_by_key(Value::as_u64);
                 assert_eq!(v["articulation_points"], expected, "{what}");
             }
             // every arc (no loops in these files) is real in exactly one skeleton
@@ -730,16 +637,15 @@ fn graph_draw_writes_pictures_of_polyhedral_graphs_only() {
     let dir = scratch("graph-draw");
     let file = data("graphs/polyhedral_n09.txt");
     let svg = dir.join("g.svg");
-    let o = run(&[
+    run_ok(&[
         "graph",
         "draw",
-        file.to_str().unwrap(),
+        arg(&file),
         "--graph",
         "1580",
         "-o",
-        svg.to_str().unwrap(),
+        arg(&svg),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
     assert_eq!(text.matches("<circle").count(), 9, "one dot per node");
@@ -748,47 +654,43 @@ fn graph_draw_writes_pictures_of_polyhedral_graphs_only() {
         "{text}"
     );
     let png = dir.join("g.png");
-    let o = run(&[
+    run_ok(&[
         "graph",
         "draw",
-        file.to_str().unwrap(),
+        arg(&file),
         "--graph",
         "7",
         "--size",
         "320x240",
         "-o",
-        png.to_str().unwrap(),
+        arg(&png),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
     let size = |at: usize| u32::from_be_bytes(bytes[at..at + 4].try_into().unwrap());
     assert_eq!((size(16), size(20)), (320, 240));
     // not polyhedral: the reason, and no picture
     let bad = dir.join("bad.png");
-    let o = run(&[
-        "graph",
-        "draw",
-        data("graphs/planar_not3conn_random.txt").to_str().unwrap(),
-        "--graph",
-        "2",
-        "-o",
-        bad.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o)
-            .contains("planar_not3conn_random.txt:2: cannot draw it as a polyhedral graph: node"),
-        "{}",
-        stderr(&o)
+    let not3conn = data("graphs/planar_not3conn_random.txt");
+    run_err(
+        &[
+            "graph",
+            "draw",
+            arg(&not3conn),
+            "--graph",
+            "2",
+            "-o",
+            arg(&bad),
+        ],
+        "planar_not3conn_random.txt:2: cannot draw it as a polyhedral graph: node",
     );
     assert!(!bad.exists());
 }
 
 #[test]
 fn realize_turns_graph_files_into_certified_convex_polyhedra() {
-    steinitz_testkit::require_data!("realize_turns_graph_files_into_certified_convex_polyhedra");
     use std::collections::BTreeSet;
+    steinitz_testkit::require_data!("realize_turns_graph_files_into_certified_convex_polyhedra");
     let dir = scratch("realize-graph");
     let edges_of_mesh = |path: &Path| -> BTreeSet<(usize, usize)> {
         let mesh = steinitz_io::read_mesh(path).unwrap();
@@ -811,11 +713,11 @@ fn realize_turns_graph_files_into_certified_convex_polyhedra() {
         let out = dir.join(format!("g{index}.off"));
         let o = run(&[
             "realize",
-            input.to_str().unwrap(),
+            arg(&input),
             "--graph",
             &index.to_string(),
             "-o",
-            out.to_str().unwrap(),
+            arg(&out),
             "--json",
         ]);
         assert!(o.status.success(), "{file}: {}", stderr(&o));
@@ -851,18 +753,13 @@ fn realize_turns_graph_files_into_certified_convex_polyhedra() {
             "planar_not3conn_random.txt:1: graph is not polyhedral: node",
         ),
     ] {
-        let mut args = vec![
-            "realize".to_string(),
-            data(file).to_str().unwrap().to_string(),
-        ];
+        let input = data(file);
+        let mut args = vec!["realize", arg(&input)];
         if let Some(k) = extra {
-            args.extend(["--graph".to_string(), k.to_string()]);
+            args.extend(["--graph", k]);
         }
-        args.extend(["-o".to_string(), out.to_str().unwrap().to_string()]);
-        let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = run(&args);
-        assert_eq!(o.status.code(), Some(2), "{args:?}");
-        assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
+        args.extend(["-o", arg(&out)]);
+        run_err(&args, needle);
         assert!(!out.exists());
     }
 }
@@ -872,14 +769,8 @@ fn realize_certifies_and_morph_writes_its_outputs() {
     steinitz_testkit::require_data!("realize_certifies_and_morph_writes_its_outputs");
     let dir = scratch("realize");
     let out = dir.join("ico.json");
-    let o = run(&[
-        "realize",
-        data("convex/icosahedron.off").to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-        "--json",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let ico = data("convex/icosahedron.off");
+    let o = run_ok(&["realize", arg(&ico), "-o", arg(&out), "--json"]);
     let v: Value = serde_json::from_str(stdout(&o).trim()).unwrap();
     for k in ["certified", "method", "vertices", "min_margin", "max_bits"] {
         assert!(v.get(k).is_some(), "missing {k}");
@@ -893,32 +784,26 @@ fn realize_certifies_and_morph_writes_its_outputs() {
     );
     // genus 1 cannot be realized: a clear error, nothing written
     let bad = dir.join("frame.off");
-    let o = run(&[
-        "realize",
-        data("openscad/genus1_frame.off").to_str().unwrap(),
-        "-o",
-        bad.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("genus 1"), "{}", stderr(&o));
+    let frame = data("openscad/genus1_frame.off");
+    run_err(&["realize", arg(&frame), "-o", arg(&bad)], "genus 1");
     assert!(!bad.exists());
     let glb = dir.join("m.glb");
     let gif = dir.join("m.gif");
     let frames = dir.join("frames");
-    let o = run(&[
+    let cube = data("convex/cube.off");
+    let o = run_ok(&[
         "morph",
-        data("convex/cube.off").to_str().unwrap(),
-        data("convex/icosahedron.off").to_str().unwrap(),
+        arg(&cube),
+        arg(&ico),
         "-o",
-        glb.to_str().unwrap(),
+        arg(&glb),
         "--frames",
         "5",
         "--gif",
-        gif.to_str().unwrap(),
+        arg(&gif),
         "--frames-dir",
-        frames.to_str().unwrap(),
+        arg(&frames),
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("merged"), "{}", stdout(&o));
     assert_eq!(&std::fs::read(&glb).unwrap()[..4], b"glTF");
     assert_eq!(&std::fs::read(&gif).unwrap()[..3], b"GIF");
