@@ -7,7 +7,7 @@
 //! taken from the same depth buffer, and take the visible and hidden edge pieces from it too.
 //!
 //! The cargo feature `fixtures` (off by default; the crate's own tests, examples and benchmarks turn it on)
-//! adds `samples`, small hand-built meshes and the dual image of a convex mesh.
+//! adds `samples`: small hand-built meshes, a plain OFF reader for pictures and the dual image of a convex mesh.
 //!
 //! ```
 //! use steinitz_render::{auto_view, render_png, render_svg, RenderFace, RenderMesh, View};
