@@ -262,7 +262,7 @@ pub fn polygon_moments<'a>(
 }
 
 /// The triple product `a · (b × c)`, in any ring.
-fn triple<N>(a: &[N; 3], b: &[N; 3], c: &[N; 3]) -> N
+pub(crate) fn triple<N>(a: &[N; 3], b: &[N; 3], c: &[N; 3]) -> N
 where
     N: Add<Output = N> + Sub<Output = N>,
     for<'x> &'x N: Mul<&'x N, Output = N> + Mul<N, Output = N>,

@@ -17,7 +17,9 @@
 //! Both are exact, so the answer does not depend on the path, the split or
 //! the thread count.
 
+use crate::construct::triple;
 use crate::number::{Int, Rational};
+use crate::plane::gcd_u64;
 use crate::point::Point;
 use crate::predicates::{det3_exact, det3_i128, sign_i128, Sign};
 use rayon::prelude::*;
@@ -108,7 +110,9 @@ fn scaled_points(points: &[Point]) -> Option<Vec<[i64; 3]>> {
     for p in points {
         let w = p.small_homogeneous()?[3];
         if l % w != 0 {
-            l = (l / gcd_i64(l, w)).checked_mul(w)?;
+            // l and w are positive
+            let g = gcd_u64(l.unsigned_abs(), w.unsigned_abs()) as i64;
+            l = (l / g).checked_mul(w)?;
             if l >= LIMIT {
                 return None;
             }
@@ -129,14 +133,6 @@ fn scaled_points(points: &[Point]) -> Option<Vec<[i64; 3]>> {
         scaled.push(x);
     }
     Some(scaled)
-}
-
-fn gcd_i64(a: i64, b: i64) -> i64 {
-    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a as i64
 }
 
 /// `L³` times six times the volume of the polygons, from the scaled points:
@@ -171,10 +167,7 @@ fn six_volume<'a>(polys: impl Iterator<Item = &'a [usize]>, points: &[Point]) ->
                 });
                 si += det3_exact(&m);
             } else {
-                let (a, b, c) = (a.coords(), b.coords(), c.coords());
-                s += &a[0] * (&b[1] * &c[2] - &b[2] * &c[1])
-                    - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-                    + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0]);
+                s += triple(&a.coords(), &b.coords(), &c.coords());
             }
         }
     }
@@ -186,23 +179,18 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    /// The six faces of the box `[0, a] × [0, b] × [0, c]` (vertex `i` has
-    /// coordinate bits `i & 1`, `i >> 1 & 1`, `i >> 2 & 1`), counter-clockwise
-    /// seen from outside.
-    const BOX: [[usize; 4]; 6] = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
+    /// The six faces of the box `[0, a] × [0, b] × [0, c]`, counter-clockwise
+    /// seen from outside (the cube's, over [`box_points`]).
+    const BOX: [[usize; 4]; 6] = steinitz_base::cube::FACES;
 
+    /// The corners of the box `[0, a] × [0, b] × [0, c]` for `hi = [a, b, c]`,
+    /// moved by `shift`, in the cube's corner numbering.
     fn box_points(hi: [Rational; 3], shift: [Rational; 3]) -> Vec<Point> {
         (0..8)
             .map(|i| {
+                let bits = steinitz_base::cube::corner(i);
                 let bit = |k: usize| {
-                    if i >> k & 1 == 1 {
+                    if bits[k] == 1 {
                         hi[k].clone()
                     } else {
                         Rational::ZERO
@@ -219,7 +207,7 @@ mod tests {
 
     #[test]
     fn boxes_and_their_mirror_images() {
-        let faces: Vec<&[usize]> = BOX.iter().map(|f| f.as_slice()).collect();
+        let faces: Vec<&[usize]> = BOX.iter().map(<[usize; 4]>::as_slice).collect();
         let reversed: Vec<Vec<usize>> = BOX
             .iter()
             .map(|f| f.iter().rev().copied().collect())
