@@ -17,55 +17,76 @@ pub struct Plane {
     approx: [f64; 4],
 }
 
-/// Greatest common divisor of two machine integers (binary algorithm, in
-/// `u64` when both fit).
-pub(crate) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    if a == 0 {
+/// An unsigned machine word the binary gcd runs in.
+trait Word:
+    Copy
+    + Ord
+    + Default
+    + std::ops::BitOr<Output = Self>
+    + std::ops::Shr<u32, Output = Self>
+    + std::ops::Shl<u32, Output = Self>
+    + std::ops::Sub<Output = Self>
+{
+    fn trailing_zeros(self) -> u32;
+}
+
+impl Word for u64 {
+    fn trailing_zeros(self) -> u32 {
+        u64::trailing_zeros(self)
+    }
+}
+
+impl Word for u128 {
+    fn trailing_zeros(self) -> u32 {
+        u128::trailing_zeros(self)
+    }
+}
+
+/// Greatest common divisor of `a` and `b` by the binary algorithm; after
+/// each subtraction `narrow(a, b)` may finish the job in a narrower type
+/// (returning the gcd of its odd `a` and nonzero `b`).
+#[inline(always)]
+fn binary_gcd<T: Word>(mut a: T, mut b: T, narrow: impl Fn(T, T) -> Option<T>) -> T {
+    let zero = T::default();
+    if a == zero {
         return b;
     }
-    if b == 0 {
+    if b == zero {
         return a;
     }
-    if a <= u64::MAX as u128 && b <= u64::MAX as u128 {
-        return gcd_u64(a as u64, b as u64) as u128;
-    }
     let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
+    a = a >> a.trailing_zeros();
     loop {
-        b >>= b.trailing_zeros();
+        b = b >> b.trailing_zeros();
         if a > b {
             std::mem::swap(&mut a, &mut b);
         }
-        b -= a;
-        if b == 0 {
+        b = b - a;
+        if b == zero {
             return a << shift;
         }
-        if b <= u64::MAX as u128 && a <= u64::MAX as u128 {
-            return (gcd_u64(a as u64, b as u64) as u128) << shift;
+        if let Some(g) = narrow(a, b) {
+            return g << shift;
         }
     }
 }
 
+/// Greatest common divisor of two machine integers (binary algorithm, in
+/// `u64` once both fit).
+pub(crate) fn gcd_u128(a: u128, b: u128) -> u128 {
+    let narrow = |a: u128, b: u128| {
+        (a <= u64::MAX as u128 && b <= u64::MAX as u128)
+            .then(|| gcd_u64(a as u64, b as u64) as u128)
+    };
+    if let Some(g) = narrow(a, b) {
+        return g;
+    }
+    binary_gcd(a, b, narrow)
+}
+
 /// Greatest common divisor of two `u64` (binary algorithm).
-pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
+pub(crate) fn gcd_u64(a: u64, b: u64) -> u64 {
+    binary_gcd(a, b, |_, _| None)
 }
 
 /// `values` divided by the gcd of their magnitudes (unchanged when all are 0).
