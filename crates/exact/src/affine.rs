@@ -408,12 +408,13 @@ mod tests {
         fn four_points_fix_the_map(m in map(), a in point(), b in point(), c in point(), d in point()) {
             let src = [a, b, c, d];
             let dst = src.clone().map(|p| m.apply(&p));
-            match AffineMap::from_frames(&src, &dst) {
-                Some(found) => prop_assert_eq!(found, m),
-                None => prop_assert_eq!(
+            if let Some(found) = AffineMap::from_frames(&src, &dst) {
+                prop_assert_eq!(found, m);
+            } else {
+                prop_assert_eq!(
                     crate::predicates::orient3d(&src[0], &src[1], &src[2], &src[3]),
                     crate::predicates::Sign::Zero
-                ),
+                );
             }
         }
 

@@ -77,19 +77,17 @@ pub fn intersect_planes(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> {
     // 2×2 minors of q's and r's rows (in i128 when every coefficient is
     // below 2^53: the minors stay below 2^107).
     let pc = p.coefficients();
-    let minors: [[Int; 4]; 4] = match (exact_ints(q.approx()), exact_ints(r.approx())) {
-        (Some(qs), Some(rs)) => {
+    let minors: [[Int; 4]; 4] =
+        if let (Some(qs), Some(rs)) = (exact_ints(q.approx()), exact_ints(r.approx())) {
             let m = |i: usize, j: usize| {
                 Int::from(qs[i] as i128 * rs[j] as i128 - qs[j] as i128 * rs[i] as i128)
             };
             [0, 1, 2, 3].map(|i| [0, 1, 2, 3].map(|j| if i < j { m(i, j) } else { Int::ZERO }))
-        }
-        _ => {
+        } else {
             let (qc, rc) = (q.coefficients(), r.coefficients());
             let m = |i: usize, j: usize| &qc[i] * &rc[j] - &qc[j] * &rc[i];
             [0, 1, 2, 3].map(|i| [0, 1, 2, 3].map(|j| if i < j { m(i, j) } else { Int::ZERO }))
-        }
-    };
+        };
     let minor = |i: usize, j: usize| -> Int {
         if i < j {
             minors[i][j].clone()
@@ -117,6 +115,8 @@ pub fn intersect_planes(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> {
 /// intersection. `None` when the inputs are too large or the guess fails
 /// (the caller then computes it in big integers).
 fn intersect_planes_guessed(p: &Plane, q: &Plane, r: &Plane) -> Option<Option<Point>> {
+    /// The guessed homogeneous coordinates stay below this (`2^60`).
+    const LIMIT: i128 = 1 << 60;
     let [ps, qs, rs] = [p, q, r].map(|pl| exact_ints(pl.approx()));
     let (ps, qs, rs) = (ps?, qs?, rs?);
     // minors below 2^107, split as m = hi·2^64 + lo with 0 ≤ lo < 2^64
@@ -146,7 +146,6 @@ fn intersect_planes_guessed(p: &Plane, q: &Plane, r: &Plane) -> Option<Option<Po
     let xs = [det([3, 1, 2]), det([0, 3, 2]), det([0, 1, 3])].map(|x| to_f64(x) / df);
     // a common denominator: from the first coordinate's fraction, widened
     // (lcm) by any coordinate that it does not make near-integral
-    const LIMIT: i128 = 1 << 60;
     let mut w: i128 = 1;
     for &x in &xs {
         let t = x * w as f64;
@@ -302,7 +301,7 @@ where
 /// determinants), to test the expansion against.
 #[cfg(test)]
 fn intersect_planes_by_cramer(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> {
-    let rows = [p, q, r].map(|pl| pl.coefficients());
+    let rows = [p, q, r].map(Plane::coefficients);
     let col = |j: usize| -> [[Int; 3]; 3] {
         rows.map(|c| [0, 1, 2].map(|k| if k == j { c[3].clone() } else { c[k].clone() }))
     };
@@ -322,6 +321,8 @@ fn intersect_planes_by_cramer(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> 
 mod tests {
     use super::*;
     use crate::predicates::{side, Side};
+    use proptest::prelude::*;
+    use steinitz_base::cube;
 
     #[test]
     fn plane_through_and_back() {
@@ -347,25 +348,16 @@ mod tests {
     #[test]
     fn moments_of_a_unit_cube_and_points_on_planes() {
         // the unit cube [0, 1]³ in two number types: volume 1, centroid 1/2
-        let faces: [[usize; 4]; 6] = [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ];
-        let corner = |i: usize| [(i & 1) as i64, (i >> 1 & 1) as i64, (i >> 2 & 1) as i64];
         let ints: Vec<Point> = (0..8)
             .map(|i| {
-                let c = corner(i);
+                let c = cube::corner(i).map(i64::from);
                 Point::from_ints(c[0], c[1], c[2])
             })
             .collect();
         let mut halves = ints.clone();
         halves.push(Point::from_homogeneous(1.into(), 1.into(), 1.into(), 2.into()).unwrap());
         for pts in [&ints, &halves] {
-            let (s, t) = polygon_moments(pts, faces.iter().map(|f| f.as_slice()));
+            let (s, t) = polygon_moments(pts, cube::FACES.iter().map(<[usize; 4]>::as_slice));
             assert_eq!(s, Rational::from(6));
             let half = Rational::from_parts(1.into(), 2u8.into());
             assert_eq!(
@@ -394,57 +386,59 @@ mod tests {
         assert!(intersect_planes(&x, &x.flipped(), &y).is_none());
     }
 
-    #[test]
-    fn guessed_intersections_agree_with_cramer() {
-        // planes through points with 6-decimal coordinates (the guess
-        // succeeds) and arbitrary small planes (it may fail or not apply)
-        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = |m: i64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % (2 * m as u64 + 1)) as i64 - m
-        };
-        let mut guessed = 0;
-        for _ in 0..400 {
-            // a vertex of a fine mesh and four neighbours
-            let base = [next(1_000_000), next(1_000_000), next(1_000_000)];
-            let pts: Vec<Point> = (0..5)
-                .map(|_| {
-                    let c = base.map(|b| b + next(3000));
-                    Point::from_i128([c[0] as i128, c[1] as i128, c[2] as i128, 1_000_000]).unwrap()
-                })
-                .collect();
-            let through = |a: usize, b: usize| plane_through(&pts[0], &pts[a], &pts[b]);
-            let planes: Vec<Plane> = [(1, 2), (2, 3), (3, 4), (1, 4)]
+    /// Homogeneous integers `(x, y, z, w)` of a plane with small
+    /// coefficients of mixed sizes (the guess may fail or not apply).
+    fn small_plane() -> impl Strategy<Value = (i128, i128, i128, i128)> {
+        (
+            -(1i128 << 40)..=1 << 40,
+            -9i128..=9,
+            -(1i128 << 20)..=1 << 20,
+            -(1i128 << 45)..=1 << 45,
+        )
+    }
+
+    proptest! {
+        /// Planes through a vertex of a fine mesh (6-decimal coordinates)
+        /// and four of its neighbours, and two arbitrary small planes: the
+        /// guess, where it answers, and the whole construction agree with
+        /// Cramer's rule on every triple, and the guess finds the vertex
+        /// wherever three of the mesh planes are independent.
+        #[test]
+        fn guessed_intersections_agree_with_cramer(
+            base in proptest::array::uniform3(-1_000_000i128..=1_000_000),
+            offsets in proptest::array::uniform4(proptest::array::uniform3(-3000i128..=3000)),
+            extra in proptest::array::uniform2(small_plane()),
+        ) {
+            let corner = |d: [i128; 3]| {
+                Point::from_i128([base[0] + d[0], base[1] + d[1], base[2] + d[2], 1_000_000]).unwrap()
+            };
+            let vertex = corner([0; 3]);
+            let pts: Vec<Point> = offsets.iter().map(|&d| corner(d)).collect();
+            let mesh: Vec<Plane> = [(0, 1), (1, 2), (2, 3), (0, 3)]
                 .iter()
-                .filter_map(|&(a, b)| through(a, b))
-                .chain((0..2).filter_map(|_| {
-                    Plane::from_i128(
-                        next(1 << 40) as i128,
-                        next(9) as i128,
-                        next(1 << 20) as i128,
-                        next(1 << 45) as i128,
-                    )
-                }))
+                .filter_map(|&(a, b)| plane_through(&vertex, &pts[a], &pts[b]))
                 .collect();
-            for a in &planes {
-                for b in &planes {
-                    for c in &planes {
-                        let g = intersect_planes_guessed(a, b, c);
-                        if matches!(g, Some(Some(_))) {
-                            guessed += 1;
-                        }
+            let planes: Vec<(Plane, bool)> = mesh
+                .into_iter()
+                .map(|p| (p, true))
+                .chain(extra.iter().filter_map(|&(a, b, c, d)| Plane::from_i128(a, b, c, d)).map(|p| (p, false)))
+                .collect();
+            for (a, on_a) in &planes {
+                for (b, on_b) in &planes {
+                    for (c, on_c) in &planes {
                         let exact = intersect_planes_by_cramer(a, b, c);
-                        if let Some(g) = g {
-                            assert_eq!(g, exact);
+                        let g = intersect_planes_guessed(a, b, c);
+                        if *on_a && *on_b && *on_c && exact.is_some() {
+                            prop_assert_eq!(&g, &Some(Some(vertex.clone())));
                         }
-                        assert_eq!(intersect_planes(a, b, c), exact);
+                        if let Some(g) = g {
+                            prop_assert_eq!(&g, &exact);
+                        }
+                        prop_assert_eq!(intersect_planes(a, b, c), exact);
                     }
                 }
             }
         }
-        assert!(guessed > 1000, "the guess succeeded only {guessed} times");
     }
 
     #[test]
