@@ -221,6 +221,28 @@ pub fn plane_with_normal_through(n: &[Int; 3], p: &Point) -> Option<Plane> {
     Plane::from_rationals(&nr, &d)
 }
 
+/// The plane through the first vertex of the polygon `vs` over `points`
+/// with the polygon's exact Newell normal `Σ p_i × p_(i+1)` (twice its
+/// vector area): the polygon's plane when it is planar, oriented so that its
+/// vertex order is counter-clockwise seen from the normal's side; `None`
+/// when the normal is zero. A triangle's Newell normal is
+/// `(b − a) × (c − a)`, so triangles are [`plane_through`].
+pub fn newell_plane(points: &[Point], vs: &[usize]) -> Option<Plane> {
+    if vs.len() == 3 {
+        return plane_through(&points[vs[0]], &points[vs[1]], &points[vs[2]]);
+    }
+    let c: Vec<[Rational; 3]> = vs.iter().map(|&v| points[v].coords()).collect();
+    let mut n = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
+    for i in 0..c.len() {
+        let (a, b) = (&c[i], &c[(i + 1) % c.len()]);
+        n[0] += &a[1] * &b[2] - &a[2] * &b[1];
+        n[1] += &a[2] * &b[0] - &a[0] * &b[2];
+        n[2] += &a[0] * &b[1] - &a[1] * &b[0];
+    }
+    let d = &n[0] * &c[0][0] + &n[1] * &c[0][1] + &n[2] * &c[0][2];
+    Plane::from_rationals(&n, &d)
+}
+
 /// The point of `plane` that keeps `near`'s coordinates other than `axis`
 /// and solves the plane's equation for coordinate `axis`; `None` when the
 /// normal has no component along `axis`.
@@ -374,6 +396,33 @@ mod tests {
         assert!(plane_with_normal_through(&[0, 0, 0].map(Int::from), &p).is_none());
         let vertical = Plane::new(1.into(), 0.into(), 0.into(), 3.into()).unwrap();
         assert!(point_on_plane_along_axis(&vertical, &p, 2).is_none());
+    }
+
+    #[test]
+    fn newell_planes_of_polygons() {
+        // an L-shaped hexagon in z = 2 (reflex at its fourth corner),
+        // counter-clockwise seen from +z
+        let pts: Vec<Point> = [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]]
+            .iter()
+            .map(|&[x, y]| Point::from_ints(x, y, 2))
+            .collect();
+        let l: Vec<usize> = (0..6).collect();
+        let pl = newell_plane(&pts, &l).unwrap();
+        assert_eq!(pl.to_string(), "0x + 0y + 1z = 2");
+        assert_eq!(pl.normal_norm2(), Int::ONE);
+        // (1/2, 0, 5/2): w = 2, so the value is 2 · (5/2 − 2)
+        let above = Point::from_i128([1, 0, 5, 2]).unwrap();
+        assert_eq!(crate::predicates::side_value(&pl, &above), Int::ONE);
+        let reversed: Vec<usize> = l.iter().rev().copied().collect();
+        assert_eq!(newell_plane(&pts, &reversed).unwrap(), pl.flipped());
+        // a triangle: the plane through its corners
+        assert_eq!(
+            newell_plane(&pts, &[0, 2, 4]),
+            plane_through(&pts[0], &pts[2], &pts[4])
+        );
+        // collinear corners: no plane
+        let line: Vec<Point> = (0..4).map(|i| Point::from_ints(i, 2 * i, 0)).collect();
+        assert!(newell_plane(&line, &[0, 1, 2, 3]).is_none());
     }
 
     #[test]

@@ -173,6 +173,12 @@ impl Plane {
         [&self.c[0], &self.c[1], &self.c[2]]
     }
 
+    /// The squared length of the normal, `A² + B² + C²`.
+    pub fn normal_norm2(&self) -> Int {
+        let [a, b, c, _] = &self.c;
+        a * a + b * b + c * c
+    }
+
     /// The offset `D`.
     pub fn offset(&self) -> &Int {
         &self.c[3]
@@ -229,8 +235,8 @@ impl Plane {
     pub fn signed_cos2(&self, other: &Plane) -> Rational {
         let (n0, n1) = (self.normal(), other.normal());
         let dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
-        let norm = |n: [&Int; 3]| n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-        let cos2 = Rational::from_parts_signed(&dot * &dot, norm(n0) * norm(n1));
+        let cos2 =
+            Rational::from_parts_signed(&dot * &dot, self.normal_norm2() * other.normal_norm2());
         if dot < Int::ZERO {
             -cos2
         } else {

@@ -143,9 +143,16 @@ pub fn side_sign(plane: &Plane, p: &Point) -> Sign {
         let m = |i: usize| c[i] as i128 * h[i] as i128;
         return sign_i128(m(0) + m(1) + m(2) - m(3));
     }
+    Sign::of(&side_value(plane, p))
+}
+
+/// `A x + B y + C z − D w` for the plane's coefficients and the point's
+/// homogeneous coordinates, exactly: `w` times `n·p − d`, so its sign is
+/// [`side_sign`] and `|value| / (w |n|)` is the distance of `p` from the plane.
+pub fn side_value(plane: &Plane, p: &Point) -> Int {
     let c = plane.coefficients();
     let h = p.homogeneous();
-    Sign::of(&(&c[0] * &h[0] + &c[1] * &h[1] + &c[2] * &h[2] - &c[3] * &h[3]))
+    &c[0] * &h[0] + &c[1] * &h[1] + &c[2] * &h[2] - &c[3] * &h[3]
 }
 
 /// Orientation of four points: `Positive` when `d` lies above the plane
