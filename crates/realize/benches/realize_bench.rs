@@ -146,7 +146,7 @@ fn main() {
         }
         match best {
             Some((m, f, s)) => {
-                println!("largest icosphere certified within 60 s: m={m}, {f} faces ({s:.1} s)")
+                println!("largest icosphere certified within 60 s: m={m}, {f} faces ({s:.1} s)");
             }
             None => println!("no icosphere certified within 60 s"),
         }

@@ -25,8 +25,10 @@
 use crate::triangulation::edge_key;
 use std::collections::HashMap;
 use steinitz_base::DisjointSets;
-use steinitz_exact::predicates::side_sign;
-use steinitz_exact::{plane_through, Plane, Point, Rational, Sign};
+use steinitz_exact::construct::newell_plane;
+use steinitz_exact::number::log2_abs;
+use steinitz_exact::predicates::{side_sign, side_value};
+use steinitz_exact::{Plane, Point, Sign};
 
 /// The outcome of the exact checks.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -58,45 +60,13 @@ pub struct Checked {
     pub max_bits: usize,
 }
 
-/// The exact oriented plane of a face (Newell normal for polygons).
-pub(crate) fn face_plane(pos: &[Point], f: &[usize]) -> Option<Plane> {
-    if f.len() == 3 {
-        return plane_through(&pos[f[0]], &pos[f[1]], &pos[f[2]]);
-    }
-    let c: Vec<[Rational; 3]> = f.iter().map(|&v| pos[v].coords()).collect();
-    let mut n = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
-    for i in 0..c.len() {
-        let (a, b) = (&c[i], &c[(i + 1) % c.len()]);
-        n[0] += &a[1] * &b[2] - &a[2] * &b[1];
-        n[1] += &a[2] * &b[0] - &a[0] * &b[2];
-        n[2] += &a[0] * &b[1] - &a[1] * &b[0];
-    }
-    let d = &n[0] * &c[0][0] + &n[1] * &c[0][1] + &n[2] * &c[0][2];
-    Plane::from_rationals(&n, &d)
-}
-
 /// `log2 |distance of p from plane|` and the sign of the side (from the exact
 /// value; wide range, no overflow or underflow).
 fn log2_distance(plane: &Plane, p: &Point) -> (f64, Sign) {
-    let c = plane.coefficients();
-    let h = p.homogeneous();
-    let s = &c[0] * &h[0] + &c[1] * &h[1] + &c[2] * &h[2] - &c[3] * &h[3];
-    let sign = Sign::of(&s);
-    let n2 = &c[0] * &c[0] + &c[1] * &c[1] + &c[2] * &c[2];
-    // |s| / (w · sqrt(n2))
-    let l = log2_int(&s) - log2_int(&h[3]) - 0.5 * log2_int(&n2);
-    (l, sign)
-}
-
-/// `log2 |v|` of a nonzero integer (−∞ for zero), accurate to ~1e-15 relative.
-fn log2_int(v: &steinitz_exact::Int) -> f64 {
-    let b = steinitz_exact::number::bits(v);
-    if b == 0 {
-        return f64::NEG_INFINITY;
-    }
-    let shift = b.saturating_sub(60);
-    let top = steinitz_exact::number::abs(v) >> shift;
-    steinitz_exact::number::to_f64(&top).log2() + shift as f64
+    let s = side_value(plane, p);
+    // |s| / (w · sqrt(|n|²))
+    let l = log2_abs(&s) - log2_abs(&p.homogeneous()[3]) - 0.5 * log2_abs(&plane.normal_norm2());
+    (l, Sign::of(&s))
 }
 
 /// Runs all checks. `expected_edges` are `(a, b)` with `a < b`, sorted.
@@ -104,118 +74,27 @@ pub fn certify(pos: &[Point], faces: &[Vec<usize>], expected_edges: &[(usize, us
     let mut details = Vec::new();
     let max_bits = pos.iter().map(Point::max_bits).max().unwrap_or(0);
     // 4. graph
-    let mut edge_faces: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
-    for (fi, f) in faces.iter().enumerate() {
-        for i in 0..f.len() {
-            edge_faces
-                .entry(edge_key(f[i], f[(i + 1) % f.len()]))
-                .or_default()
-                .push(fi);
-        }
-    }
-    let mut got: Vec<(usize, usize)> = edge_faces.keys().copied().collect();
-    got.sort_unstable();
-    let mut same_graph = got == expected_edges;
-    if !same_graph {
-        details.push(format!(
-            "graph differs: faces have {} edges, input has {}",
-            got.len(),
-            expected_edges.len()
-        ));
-    }
-    // the first such edge in sorted order, so that the finding does not depend on hashing
-    if let Some(e) = got.iter().find(|e| edge_faces[*e].len() != 2) {
-        same_graph = false;
-        let n = edge_faces[e].len();
-        details.push(format!("edge {}-{} lies on {n} faces", e.0, e.1));
-    }
-    if same_graph {
-        if let Err(why) = sphere_check(pos.len(), faces, edge_faces.len()) {
-            same_graph = false;
-            details.push(why);
-        }
-    }
+    let edge_faces = edge_faces(faces);
+    let same_graph = same_graph(pos.len(), faces, &edge_faces, expected_edges, &mut details);
     // 1. planes and planarity
-    let mut planes = Vec::with_capacity(faces.len());
-    let mut convex_edges = true;
-    for (fi, f) in faces.iter().enumerate() {
-        match face_plane(pos, f) {
-            Some(p) => {
-                if f.len() > 3 && f.iter().any(|&v| side_sign(&p, &pos[v]) != Sign::Zero) {
-                    convex_edges = false;
-                    details.push(format!("face {fi} is not planar"));
-                }
-                planes.push(Some(p));
-            }
-            None => {
-                convex_edges = false;
-                details.push(format!("face {fi} is degenerate (collinear or zero area)"));
-                planes.push(None);
-            }
-        }
-    }
+    let (planes, mut convex_edges) = face_planes(pos, faces, &mut details);
     // 2. edges, and the margin
-    let (lo, hi) = bbox(pos);
-    let diam = steinitz_base::vec3::norm(steinitz_base::vec3::sub(hi, lo));
     let mut min_log2 = f64::INFINITY;
-    let mut bad_edges = 0usize;
     if same_graph {
-        for (e, fs) in &edge_faces {
-            for (x, y) in [(fs[0], fs[1]), (fs[1], fs[0])] {
-                let Some(px) = &planes[x] else { continue };
-                for &q in &faces[y] {
-                    if faces[x].contains(&q) {
-                        continue;
-                    }
-                    if side_sign(px, &pos[q]) != Sign::Negative {
-                        if bad_edges < 5 {
-                            details.push(format!(
-                                "edge {}-{} is not strictly convex: vertex {q} is not beneath face {x}",
-                                e.0, e.1
-                            ));
-                        }
-                        bad_edges += 1;
-                    }
-                    let (l, sg) = log2_distance(px, &pos[q]);
-                    let m = if sg == Sign::Negative {
-                        l - diam.log2()
-                    } else {
-                        f64::NEG_INFINITY
-                    };
-                    min_log2 = min_log2.min(m);
-                }
-            }
+        let bad_edges;
+        (bad_edges, min_log2) = edge_sides(pos, faces, &edge_faces, &planes, &mut details);
+        if bad_edges > 0 {
+            convex_edges = false;
+            details.push(format!("{bad_edges} non-convex edge sides"));
         }
     }
-    if bad_edges > 0 {
-        convex_edges = false;
-        details.push(format!("{bad_edges} non-convex edge sides"));
-    }
-    // 3. all vertices beneath all face planes: local strict convexity at
-    // every vertex star, plus (small inputs) the direct all-pairs check
-    let mut beneath = convex_edges && same_graph;
-    if beneath {
-        let bad = star_violations(pos, faces, &planes, &mut details);
-        if bad > 0 {
-            beneath = false;
-            details.push(format!("{bad} vertex-star violations"));
-        } else {
-            details.push(
-                "every vertex star strictly convex: all vertices beneath all face planes by the local-to-global theorem".into(),
-            );
-        }
-        if beneath && (pos.len() as u64) * (faces.len() as u64) <= FULL_CHECK_LIMIT {
-            let bad = all_pairs_violations(pos, faces, &planes, &mut details);
-            if bad > 0 {
-                beneath = false;
-                details.push(format!("{bad} vertex-face pairs not strictly beneath"));
-            } else {
-                details.push("all vertex-face pairs checked directly".into());
-            }
-        }
+    // 3. all vertices beneath all face planes
+    let beneath = if convex_edges && same_graph {
+        vertices_beneath(pos, faces, &planes, &mut details)
     } else {
         details.push("vertex-beneath check skipped (edges or graph already fail)".into());
-    }
+        false
+    };
     let certified = same_graph && convex_edges && beneath;
     details.push(format!(
         "{} vertices, {} faces, {} edges checked exactly",
@@ -239,6 +118,151 @@ pub fn certify(pos: &[Point], faces: &[Vec<usize>], expected_edges: &[(usize, us
         min_margin_log10: min_log2 * std::f64::consts::LOG10_2,
         max_bits,
     }
+}
+
+/// The faces on each edge (`(a, b)` with `a < b`), in face order.
+fn edge_faces(faces: &[Vec<usize>]) -> HashMap<(usize, usize), Vec<usize>> {
+    let mut edge_faces: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
+    for (fi, f) in faces.iter().enumerate() {
+        for i in 0..f.len() {
+            edge_faces
+                .entry(edge_key(f[i], f[(i + 1) % f.len()]))
+                .or_default()
+                .push(fi);
+        }
+    }
+    edge_faces
+}
+
+/// Check 4: the faces' edges are the expected ones, each on two faces, and
+/// the faces form a sphere ([`sphere_check`]); what fails goes to `details`.
+fn same_graph(
+    n: usize,
+    faces: &[Vec<usize>],
+    edge_faces: &HashMap<(usize, usize), Vec<usize>>,
+    expected_edges: &[(usize, usize)],
+    details: &mut Vec<String>,
+) -> bool {
+    let mut got: Vec<(usize, usize)> = edge_faces.keys().copied().collect();
+    got.sort_unstable();
+    let mut same_graph = got == expected_edges;
+    if !same_graph {
+        details.push(format!(
+            "graph differs: faces have {} edges, input has {}",
+            got.len(),
+            expected_edges.len()
+        ));
+    }
+    // the first such edge in sorted order, so that the finding does not depend on hashing
+    if let Some(e) = got.iter().find(|e| edge_faces[*e].len() != 2) {
+        same_graph = false;
+        let n = edge_faces[e].len();
+        details.push(format!("edge {}-{} lies on {n} faces", e.0, e.1));
+    }
+    if same_graph {
+        if let Err(why) = sphere_check(n, faces, edge_faces.len()) {
+            same_graph = false;
+            details.push(why);
+        }
+    }
+    same_graph
+}
+
+/// Check 1: the exact plane of every face ([`newell_plane`]; `None` for a
+/// degenerate face), and whether every face is planar and non-degenerate.
+fn face_planes(
+    pos: &[Point],
+    faces: &[Vec<usize>],
+    details: &mut Vec<String>,
+) -> (Vec<Option<Plane>>, bool) {
+    let mut planes = Vec::with_capacity(faces.len());
+    let mut ok = true;
+    for (fi, f) in faces.iter().enumerate() {
+        let plane = newell_plane(pos, f);
+        if let Some(p) = &plane {
+            if f.len() > 3 && f.iter().any(|&v| side_sign(p, &pos[v]) != Sign::Zero) {
+                ok = false;
+                details.push(format!("face {fi} is not planar"));
+            }
+        } else {
+            ok = false;
+            details.push(format!("face {fi} is degenerate (collinear or zero area)"));
+        }
+        planes.push(plane);
+    }
+    (planes, ok)
+}
+
+/// Check 2: for every edge and each of its faces, the vertices of the other
+/// face not on it strictly beneath its plane. Returns the number of
+/// violations and `log2` of the smallest margin (distance over diameter;
+/// `−∞` when some vertex is not strictly beneath).
+fn edge_sides(
+    pos: &[Point],
+    faces: &[Vec<usize>],
+    edge_faces: &HashMap<(usize, usize), Vec<usize>>,
+    planes: &[Option<Plane>],
+    details: &mut Vec<String>,
+) -> (usize, f64) {
+    let (lo, hi) = bbox(pos);
+    let diam = steinitz_base::vec3::norm(steinitz_base::vec3::sub(hi, lo));
+    let mut min_log2 = f64::INFINITY;
+    let mut bad_edges = 0usize;
+    for (e, fs) in edge_faces {
+        for (x, y) in [(fs[0], fs[1]), (fs[1], fs[0])] {
+            let Some(px) = &planes[x] else { continue };
+            for &q in &faces[y] {
+                if faces[x].contains(&q) {
+                    continue;
+                }
+                if side_sign(px, &pos[q]) != Sign::Negative {
+                    if bad_edges < 5 {
+                        details.push(format!(
+                            "edge {}-{} is not strictly convex: vertex {q} is not beneath face {x}",
+                            e.0, e.1
+                        ));
+                    }
+                    bad_edges += 1;
+                }
+                let (l, sg) = log2_distance(px, &pos[q]);
+                let m = if sg == Sign::Negative {
+                    l - diam.log2()
+                } else {
+                    f64::NEG_INFINITY
+                };
+                min_log2 = min_log2.min(m);
+            }
+        }
+    }
+    (bad_edges, min_log2)
+}
+
+/// Check 3, once 1, 2 and 4 hold: all vertices beneath all face planes, by
+/// local strict convexity at every vertex star ([`star_violations`]), plus
+/// (small inputs) the direct all-pairs check.
+fn vertices_beneath(
+    pos: &[Point],
+    faces: &[Vec<usize>],
+    planes: &[Option<Plane>],
+    details: &mut Vec<String>,
+) -> bool {
+    let bad = star_violations(pos, faces, planes, details);
+    if bad > 0 {
+        details.push(format!("{bad} vertex-star violations"));
+        return false;
+    }
+    details.push(
+        "every vertex star strictly convex: all vertices beneath all face planes by the local-to-global theorem".into(),
+    );
+    if (pos.len() as u64) * (faces.len() as u64) <= FULL_CHECK_LIMIT {
+        let bad = all_pairs_violations(pos, faces, planes, details);
+        if bad > 0 {
+            details.push(format!("{bad} vertex-face pairs not strictly beneath"));
+            return false;
+        }
+        details.push("all vertex-face pairs checked directly".into());
+    }
+    true
 }
 
 /// The faces must form one closed oriented surface of genus 0 with disk-like

@@ -418,16 +418,14 @@ fn cone_direction(planes: &[IPlane], first_ring: usize, ring_w: &[usize]) -> Opt
             }
         }
     }
-    Some(match best {
-        Some((num, den)) => sub(&scale(&d0, &(den << 1)), &scale(&mhat, &num)),
-        None => {
-            let (m0, x0) = norm_approx(&d0)?;
-            let (mh, xh) = norm_approx(&mhat)?;
-            let e0 = x0.min(xh);
-            sub(
-                &shl(&scale(&d0, &mh), (xh - e0) as usize),
-                &shl(&scale(&mhat, &m0), (x0 - e0) as usize),
-            )
-        }
-    })
+    if let Some((num, den)) = best {
+        return Some(sub(&scale(&d0, &(den << 1)), &scale(&mhat, &num)));
+    }
+    let (m0, x0) = norm_approx(&d0)?;
+    let (mh, xh) = norm_approx(&mhat)?;
+    let e0 = x0.min(xh);
+    Some(sub(
+        &shl(&scale(&d0, &mh), (xh - e0) as usize),
+        &shl(&scale(&mhat, &m0), (x0 - e0) as usize),
+    ))
 }

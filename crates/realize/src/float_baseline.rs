@@ -29,113 +29,15 @@ pub fn float_tutte_lift(n: usize, tris: &[[usize; 3]]) -> FloatBaseline {
             adj[t[i]].push(t[(i + 1) % 3]);
         }
     }
-    let mut xy = vec![[0.0f64; 2]; n];
-    let fixed = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
-    let is_outer = |v: usize| outer.contains(&v);
-    for (i, &v) in outer.iter().enumerate() {
-        xy[v] = fixed[i];
-    }
-    // conjugate gradients on L x = b, per coordinate
-    let interior: Vec<usize> = (0..n).filter(|&v| !is_outer(v)).collect();
-    #[allow(clippy::needless_range_loop)]
-    for c in 0..2 {
-        let apply = |x: &[f64], out: &mut [f64]| {
-            for &v in &interior {
-                let mut s = adj[v].len() as f64 * x[v];
-                for &u in &adj[v] {
-                    if !is_outer(u) {
-                        s -= x[u];
-                    }
-                }
-                out[v] = s;
-            }
-        };
-        let mut b = vec![0.0; n];
-        for &v in &interior {
-            b[v] = adj[v]
-                .iter()
-                .filter(|&&u| is_outer(u))
-                .map(|&u| xy[u][c])
-                .sum();
-        }
-        let mut x = vec![0.0; n];
-        let mut r = b.clone();
-        let mut p = r.clone();
-        let mut ap = vec![0.0; n];
-        let dotv = |a: &[f64], b: &[f64]| interior.iter().map(|&v| a[v] * b[v]).sum::<f64>();
-        let mut rr = dotv(&r, &r);
-        let b2 = rr;
-        for _ in 0..20 * n + 100 {
-            if rr <= 1e-32 * b2 {
-                break;
-            }
-            apply(&p, &mut ap);
-            let alpha = rr / dotv(&p, &ap);
-            for &v in &interior {
-                x[v] += alpha * p[v];
-                r[v] -= alpha * ap[v];
-            }
-            let nr = dotv(&r, &r);
-            for &v in &interior {
-                p[v] = r[v] + nr / rr * p[v];
-            }
-            rr = nr;
-        }
-        for &v in &interior {
-            xy[v][c] = x[v];
-        }
-    }
-    // stresses and lift
-    let force = |v: usize| -> [f64; 2] {
-        let mut f = [0.0, 0.0];
-        for &u in &adj[v] {
-            if !is_outer(u) {
-                f[0] += xy[u][0] - xy[v][0];
-                f[1] += xy[u][1] - xy[v][1];
-            }
-        }
-        f
-    };
-    let (f0, f1) = (force(outer[0]), force(outer[1]));
-    let mut omega: HashMap<(usize, usize), f64> = HashMap::new();
-    omega.insert(edge_key(outer[0], outer[1]), -f0[0]);
-    omega.insert(edge_key(outer[0], outer[2]), -f0[1]);
-    omega.insert(edge_key(outer[1], outer[2]), -f1[1]);
+    let xy = tutte_positions(&adj, outer);
     let mut dart_face = HashMap::new();
     for (fi, t) in tris.iter().enumerate() {
         for i in 0..3 {
             dart_face.insert((t[i], t[(i + 1) % 3]), fi);
         }
     }
-    let mut lift: Vec<Option<[f64; 3]>> = vec![None; tris.len()];
-    lift[0] = Some([0.0; 3]);
-    let mut q = VecDeque::from([0usize]);
-    while let Some(f) = q.pop_front() {
-        let h = lift[f].expect("set");
-        let t = tris[f];
-        for i in 0..3 {
-            let (u, v) = (t[i], t[(i + 1) % 3]);
-            let g = dart_face[&(v, u)];
-            if lift[g].is_some() {
-                continue;
-            }
-            let om = *omega.get(&edge_key(u, v)).unwrap_or(&1.0);
-            let (ex, ey) = (xy[v][0] - xy[u][0], xy[v][1] - xy[u][1]);
-            lift[g] = Some([
-                h[0] - om * ey,
-                h[1] + om * ex,
-                h[2] + om * (ey * xy[u][0] - ex * xy[u][1]),
-            ]);
-            q.push_back(g);
-        }
-    }
-    let mut pos = vec![[0.0; 3]; n];
-    for (fi, t) in tris.iter().enumerate() {
-        let h = lift[fi].expect("connected");
-        for &v in t {
-            pos[v] = [xy[v][0], xy[v][1], h[0] * xy[v][0] + h[1] * xy[v][1] + h[2]];
-        }
-    }
+    let mut pos = lift(tris, &adj, &dart_face, &xy);
+    let interior: Vec<usize> = (0..n).filter(|v| !outer.contains(v)).collect();
     if interior.iter().map(|&v| pos[v][2]).sum::<f64>() > 0.0 {
         for p in &mut pos {
             p[2] = -p[2];
@@ -174,4 +76,137 @@ pub fn float_tutte_lift(n: usize, tris: &[[usize; 3]]) -> FloatBaseline {
         non_convex_edges: bad,
         edges,
     }
+}
+
+/// Tutte's barycentric positions in `f64` over the adjacency lists `adj`,
+/// the triangle `outer` fixed at `(0, 0)`, `(1, 0)`, `(0, 1)`.
+fn tutte_positions(adj: &[Vec<usize>], outer: [usize; 3]) -> Vec<[f64; 2]> {
+    let n = adj.len();
+    let mut xy = vec![[0.0f64; 2]; n];
+    let fixed = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+    for (i, &v) in outer.iter().enumerate() {
+        xy[v] = fixed[i];
+    }
+    let interior: Vec<usize> = (0..n).filter(|v| !outer.contains(v)).collect();
+    // per coordinate c: L x = b, b the pull of the fixed outer neighbours
+    let solve = |c: usize| {
+        let mut b = vec![0.0; n];
+        for &v in &interior {
+            b[v] = adj[v]
+                .iter()
+                .filter(|u| outer.contains(u))
+                .map(|&u| xy[u][c])
+                .sum();
+        }
+        conjugate_gradients(adj, &interior, outer, &b)
+    };
+    let (x, y) = (solve(0), solve(1));
+    for &v in &interior {
+        xy[v] = [x[v], y[v]];
+    }
+    xy
+}
+
+/// Solves `L x = b` on the `interior` vertices by conjugate gradients to
+/// machine precision (`L` the graph Laplacian with the `outer` vertices
+/// fixed at 0).
+fn conjugate_gradients(
+    adj: &[Vec<usize>],
+    interior: &[usize],
+    outer: [usize; 3],
+    b: &[f64],
+) -> Vec<f64> {
+    let n = adj.len();
+    let apply = |x: &[f64], out: &mut [f64]| {
+        for &v in interior {
+            let mut s = adj[v].len() as f64 * x[v];
+            for &u in &adj[v] {
+                if !outer.contains(&u) {
+                    s -= x[u];
+                }
+            }
+            out[v] = s;
+        }
+    };
+    let mut x = vec![0.0; n];
+    let mut r = b.to_vec();
+    let mut p = r.clone();
+    let mut ap = vec![0.0; n];
+    let dotv = |a: &[f64], b: &[f64]| interior.iter().map(|&v| a[v] * b[v]).sum::<f64>();
+    let mut rr = dotv(&r, &r);
+    let b2 = rr;
+    for _ in 0..20 * n + 100 {
+        if rr <= 1e-32 * b2 {
+            break;
+        }
+        apply(&p, &mut ap);
+        let alpha = rr / dotv(&p, &ap);
+        for &v in interior {
+            x[v] += alpha * p[v];
+            r[v] -= alpha * ap[v];
+        }
+        let nr = dotv(&r, &r);
+        for &v in interior {
+            p[v] = r[v] + nr / rr * p[v];
+        }
+        rr = nr;
+    }
+    x
+}
+
+/// The Maxwell–Cremona lift of the positions `xy` in `f64`: unit stresses
+/// inside, the outer edges (of triangle 0) balancing the outer vertices,
+/// a lifting function per triangle by breadth-first search from triangle 0.
+fn lift(
+    tris: &[[usize; 3]],
+    adj: &[Vec<usize>],
+    dart_face: &HashMap<(usize, usize), usize>,
+    xy: &[[f64; 2]],
+) -> Vec<[f64; 3]> {
+    let outer = tris[0];
+    let force = |v: usize| -> [f64; 2] {
+        let mut f = [0.0, 0.0];
+        for &u in &adj[v] {
+            if !outer.contains(&u) {
+                f[0] += xy[u][0] - xy[v][0];
+                f[1] += xy[u][1] - xy[v][1];
+            }
+        }
+        f
+    };
+    let (f0, f1) = (force(outer[0]), force(outer[1]));
+    let mut omega: HashMap<(usize, usize), f64> = HashMap::new();
+    omega.insert(edge_key(outer[0], outer[1]), -f0[0]);
+    omega.insert(edge_key(outer[0], outer[2]), -f0[1]);
+    omega.insert(edge_key(outer[1], outer[2]), -f1[1]);
+    let mut lift: Vec<Option<[f64; 3]>> = vec![None; tris.len()];
+    lift[0] = Some([0.0; 3]);
+    let mut q = VecDeque::from([0usize]);
+    while let Some(f) = q.pop_front() {
+        let h = lift[f].expect("set");
+        let t = tris[f];
+        for i in 0..3 {
+            let (u, v) = (t[i], t[(i + 1) % 3]);
+            let g = dart_face[&(v, u)];
+            if lift[g].is_some() {
+                continue;
+            }
+            let om = *omega.get(&edge_key(u, v)).unwrap_or(&1.0);
+            let (ex, ey) = (xy[v][0] - xy[u][0], xy[v][1] - xy[u][1]);
+            lift[g] = Some([
+                h[0] - om * ey,
+                h[1] + om * ex,
+                h[2] + om * (ey * xy[u][0] - ex * xy[u][1]),
+            ]);
+            q.push_back(g);
+        }
+    }
+    let mut pos = vec![[0.0; 3]; xy.len()];
+    for (fi, t) in tris.iter().enumerate() {
+        let h = lift[fi].expect("connected");
+        for &v in t {
+            pos[v] = [xy[v][0], xy[v][1], h[0] * xy[v][0] + h[1] * xy[v][1] + h[2]];
+        }
+    }
+    pos
 }

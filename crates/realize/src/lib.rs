@@ -223,7 +223,7 @@ fn finish(
 /// polyhedron beneath it (exact test against one vertex not on it).
 fn orient_outward(pos: &[Point], faces: &mut [Vec<usize>]) {
     let Some(f0) = faces.first() else { return };
-    let Some(pl) = certificate::face_plane(pos, f0) else {
+    let Some(pl) = steinitz_exact::construct::newell_plane(pos, f0) else {
         return;
     };
     if let Some(v) = (0..pos.len()).find(|v| !f0.contains(v)) {
@@ -290,18 +290,15 @@ pub fn realize_polyhedral_graph(
     method: Method,
 ) -> Result<Realization, RealizeError> {
     let computed;
-    let emb = match emb {
-        Some(e) => {
-            steinitz_graph::planarity::polyhedral_check(g)?;
-            if !e.matches_graph(g) || !e.is_planar() {
-                return Err(InputProblem::NotAnEmbeddingOfTheGraph.into());
-            }
-            e
+    let emb = if let Some(e) = emb {
+        steinitz_graph::planarity::polyhedral_check(g)?;
+        if !e.matches_graph(g) || !e.is_planar() {
+            return Err(InputProblem::NotAnEmbeddingOfTheGraph.into());
         }
-        None => {
-            computed = steinitz_graph::planarity::polyhedral_embedding(g)?;
-            &computed
-        }
+        e
+    } else {
+        computed = steinitz_graph::planarity::polyhedral_embedding(g)?;
+        &computed
     };
     let expected = triangulation::graph_edges(g);
     match method {

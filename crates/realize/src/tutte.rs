@@ -23,6 +23,7 @@
 use crate::error::{
     ConstructionFailure, InputProblem, ManifoldProblem, NotApplicable, RealizeError,
 };
+use crate::triangulation::edge_key;
 use std::collections::{HashMap, VecDeque};
 use steinitz_exact::{plane_through, Point, Rational};
 
@@ -76,12 +77,11 @@ pub fn tutte_lift(n: usize, faces: &[Vec<usize>]) -> Result<Vec<Point>, RealizeE
 
 /// For every vertex, the cycle of faces around it (the dual map's faces).
 fn dual_faces(n: usize, faces: &[Vec<usize>]) -> Result<Vec<Vec<usize>>, RealizeError> {
-    let mut dart_face: HashMap<(usize, usize), usize> = HashMap::new();
+    let dart_face = dart_faces(faces);
     let mut some_face = vec![usize::MAX; n];
     for (fi, f) in faces.iter().enumerate() {
-        for i in 0..f.len() {
-            dart_face.insert((f[i], f[(i + 1) % f.len()]), fi);
-            some_face[f[i]] = fi;
+        for &v in f {
+            some_face[v] = fi;
         }
     }
     let next_in = |f: usize, v: usize| -> usize {
@@ -115,6 +115,19 @@ fn dual_faces(n: usize, faces: &[Vec<usize>]) -> Result<Vec<Vec<usize>>, Realize
     Ok(out)
 }
 
+/// Every dart `(a, b)` of the faces and the face it runs in.
+fn dart_faces(faces: &[Vec<usize>]) -> HashMap<(usize, usize), usize> {
+    let mut dart_face: HashMap<(usize, usize), usize> = HashMap::new();
+    for (fi, f) in faces.iter().enumerate() {
+        for i in 0..f.len() {
+            dart_face.insert((f[i], f[(i + 1) % f.len()]), fi);
+        }
+    }
+    dart_face
+}
+
+/// [`tutte_lift`] with the triangle `faces[outer]` as the outer face: the
+/// Tutte embedding, the stresses, and the Maxwell–Cremona heights.
 fn lift_with_outer(
     n: usize,
     faces: &[Vec<usize>],
@@ -128,9 +141,27 @@ fn lift_with_outer(
             adj[a].push(b);
         }
     }
-    let is_outer = |v: usize| o.contains(&v);
+    let xy = tutte_positions(&adj, o)?;
+    let omega = outer_stresses(&adj, o, &xy);
+    let mut z = heights(faces, outer, &xy, &omega)?;
+    // make the cap hang below the outer triangle
+    if (0..n).any(|v| !o.contains(&v) && z[v] > Rational::ZERO) {
+        for v in &mut z {
+            *v = -std::mem::take(v);
+        }
+    }
+    Ok((0..n)
+        .map(|v| Point::from_rationals(&[xy[v][0].clone(), xy[v][1].clone(), z[v].clone()]))
+        .collect())
+}
+
+/// Tutte's barycentric positions over the adjacency lists `adj`, the
+/// outer triangle `o` fixed at `(0, 0)`, `(1, 0)`, `(0, 1)`: every other
+/// vertex the average of its neighbours, solved exactly.
+fn tutte_positions(adj: &[Vec<usize>], o: &[usize]) -> Result<Vec<[Rational; 2]>, RealizeError> {
+    let n = adj.len();
     let fixed: HashMap<usize, [i64; 2]> = [(o[0], [0, 0]), (o[1], [1, 0]), (o[2], [0, 1])].into();
-    let interior: Vec<usize> = (0..n).filter(|&v| !is_outer(v)).collect();
+    let interior: Vec<usize> = (0..n).filter(|v| !o.contains(v)).collect();
     let mut idx = vec![usize::MAX; n];
     for (i, &v) in interior.iter().enumerate() {
         idx[v] = i;
@@ -157,11 +188,21 @@ fn lift_with_outer(
     for (i, &v) in interior.iter().enumerate() {
         xy[v] = sol[i].clone();
     }
-    // stresses: 1 inside; the outer edges balance the outer vertices
+    Ok(xy)
+}
+
+/// The stresses of the outer triangle's edges (keyed `(a, b)` with
+/// `a < b`) that balance the outer vertices when every interior edge has
+/// stress 1.
+fn outer_stresses(
+    adj: &[Vec<usize>],
+    o: &[usize],
+    xy: &[[Rational; 2]],
+) -> HashMap<(usize, usize), Rational> {
     let force = |v: usize| -> [Rational; 2] {
         let mut f = [Rational::ZERO, Rational::ZERO];
         for &u in &adj[v] {
-            if !is_outer(u) {
+            if !o.contains(&u) {
                 f[0] += &xy[u][0] - &xy[v][0];
                 f[1] += &xy[u][1] - &xy[v][1];
             }
@@ -171,22 +212,27 @@ fn lift_with_outer(
     let f0 = force(o[0]);
     let f1 = force(o[1]);
     let mut omega: HashMap<(usize, usize), Rational> = HashMap::new();
-    let key = |a: usize, b: usize| if a < b { (a, b) } else { (b, a) };
     // at o0 = (0,0): ω01·(1,0) + ω02·(0,1) = −F0
-    omega.insert(key(o[0], o[1]), -f0[0].clone());
-    omega.insert(key(o[0], o[2]), -f0[1].clone());
+    omega.insert(edge_key(o[0], o[1]), -f0[0].clone());
+    omega.insert(edge_key(o[0], o[2]), -f0[1].clone());
     // at o1 = (1,0): ω01·(−1,0) + ω12·(−1,1) = −F1 → ω12 = −F1.y
-    omega.insert(key(o[1], o[2]), -f1[1].clone());
+    omega.insert(edge_key(o[1], o[2]), -f1[1].clone());
+    omega
+}
+
+/// The Maxwell–Cremona heights of the vertices: a lifting function per
+/// face by breadth-first search from the outer face (height 0), across each
+/// edge by its stress (`omega`, 1 where absent).
+fn heights(
+    faces: &[Vec<usize>],
+    outer: usize,
+    xy: &[[Rational; 2]],
+    omega: &HashMap<(usize, usize), Rational>,
+) -> Result<Vec<Rational>, RealizeError> {
     let w = |a: usize, b: usize| -> Rational {
-        omega.get(&key(a, b)).cloned().unwrap_or(Rational::ONE)
+        omega.get(&edge_key(a, b)).cloned().unwrap_or(Rational::ONE)
     };
-    // Maxwell–Cremona: lifting functions per face, by breadth-first search
-    let mut dart_face: HashMap<(usize, usize), usize> = HashMap::new();
-    for (fi, f) in faces.iter().enumerate() {
-        for i in 0..f.len() {
-            dart_face.insert((f[i], f[(i + 1) % f.len()]), fi);
-        }
-    }
+    let dart_face = dart_faces(faces);
     let mut lift: Vec<Option<[Rational; 3]>> = vec![None; faces.len()];
     lift[outer] = Some([Rational::ZERO, Rational::ZERO, Rational::ZERO]);
     let mut queue = VecDeque::from([outer]);
@@ -212,22 +258,14 @@ fn lift_with_outer(
             queue.push_back(g);
         }
     }
-    let mut z: Vec<Rational> = vec![Rational::ZERO; n];
+    let mut z: Vec<Rational> = vec![Rational::ZERO; xy.len()];
     for (fi, f) in faces.iter().enumerate() {
         let h = lift[fi].as_ref().ok_or(InputProblem::FacesNotConnected)?;
         for &v in f {
             z[v] = &h[0] * &xy[v][0] + &h[1] * &xy[v][1] + &h[2];
         }
     }
-    // make the cap hang below the outer triangle
-    if interior.iter().any(|&v| z[v] > Rational::ZERO) {
-        for v in z.iter_mut() {
-            *v = -std::mem::take(v);
-        }
-    }
-    Ok((0..n)
-        .map(|v| Point::from_rationals(&[xy[v][0].clone(), xy[v][1].clone(), z[v].clone()]))
-        .collect())
+    Ok(z)
 }
 
 /// Exact Gaussian elimination of the `m × (m + 2)` augmented system; returns

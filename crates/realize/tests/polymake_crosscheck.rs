@@ -357,12 +357,11 @@ fn polymake_agrees_with_our_realizations_and_with_its_tutte_lifting() {
             hulls[id] = true;
         } else {
             assert!(c.tutte, "unexpected tutte line: {line}");
-            match rest.strip_prefix("err ") {
-                Some(message) => check_tutte_refusal(c, message),
-                None => {
-                    check_tutte(c, &Reply::parse(line, rest, &TUTTE_KEYS));
-                    lifted += 1;
-                }
+            if let Some(message) = rest.strip_prefix("err ") {
+                check_tutte_refusal(c, message);
+            } else {
+                check_tutte(c, &Reply::parse(line, rest, &TUTTE_KEYS));
+                lifted += 1;
             }
             tuttes[id] = true;
         }
