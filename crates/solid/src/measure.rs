@@ -65,9 +65,11 @@ pub fn area(solid: &Solid) -> f64 {
 
 /// Exact bounding box corners.
 pub fn bounding_box(vertices: &[Point]) -> ([Rational; 3], [Rational; 3]) {
-    if let Some(b) = bounding_box_small(vertices) {
-        return b;
-    }
+    bounding_box_small(vertices).unwrap_or_else(|| bounding_box_rational(vertices))
+}
+
+/// [`bounding_box`] by comparing the rational coordinates.
+fn bounding_box_rational(vertices: &[Point]) -> ([Rational; 3], [Rational; 3]) {
     let mut lo = vertices[0].coords();
     let mut hi = lo.clone();
     for p in &vertices[1..] {
@@ -149,19 +151,8 @@ mod tests {
             h(-1, 3, -8, 2),
         ];
         let fast = bounding_box_small(&pts).unwrap();
-        let mut lo = pts[0].coords();
-        let mut hi = lo.clone();
-        for p in &pts {
-            let c = p.coords();
-            for i in 0..3 {
-                if c[i] < lo[i] {
-                    lo[i] = c[i].clone();
-                }
-                if c[i] > hi[i] {
-                    hi[i] = c[i].clone();
-                }
-            }
-        }
-        assert_eq!(fast, (lo, hi));
+        assert_eq!(fast, bounding_box_rational(&pts));
+        assert_eq!(fast.0.map(|r| r.to_string()), ["-5/3", "-4/5", "-4"]);
+        assert_eq!(fast.1.map(|r| r.to_string()), ["2", "3", "11/5"]);
     }
 }

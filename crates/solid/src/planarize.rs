@@ -264,7 +264,7 @@ fn place_vertex(near: &Point, planes: &[&Plane]) -> Option<Point> {
             // keep the coordinate along the line's dominant direction, solve the other two
             let (p, q) = (planes[0], planes[1]);
             let dir = p.normal_cross(q);
-            if dir.iter().all(|x| x.is_zero()) {
+            if dir.iter().all(steinitz_exact::Int::is_zero) {
                 return None;
             }
             let k = (0..3)

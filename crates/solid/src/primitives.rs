@@ -11,6 +11,7 @@ use crate::build::{build_solid, BuildOptions};
 use crate::error::SolidError;
 use crate::solid::Solid;
 use crate::soup::Soup;
+use steinitz_base::cube;
 use steinitz_exact::{Int, Point, Rational};
 
 /// Why a primitive's parameters are not acceptable.
@@ -62,7 +63,7 @@ pub fn parallelepiped(
     let c = |m: usize| {
         let mut p = origin.clone();
         for (k, e) in edges.iter().enumerate() {
-            if m >> k & 1 == 1 {
+            if cube::corner(m)[k] == 1 {
                 for i in 0..3 {
                     p[i] += &e[i];
                 }
@@ -71,14 +72,7 @@ pub fn parallelepiped(
         Point::from_rationals(&p)
     };
     let points = (0..8).map(c).collect();
-    let faces = vec![
-        vec![0, 2, 3, 1],
-        vec![4, 5, 7, 6],
-        vec![0, 1, 5, 4],
-        vec![2, 6, 7, 3],
-        vec![0, 4, 6, 2],
-        vec![1, 3, 7, 5],
-    ];
+    let faces = cube::FACES.iter().map(|f| f.to_vec()).collect();
     from_soup(points, faces).map_err(|e| match e {
         PrimitiveError::Solid(SolidError::ZeroVolume { .. }) => {
             PrimitiveError::Parameter("the edge vectors are coplanar".into())

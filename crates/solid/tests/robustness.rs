@@ -78,7 +78,7 @@ fn a_cube_with_one_face_split_in_two_merges_back() {
     let faces2: Vec<Vec<usize>> = s
         .faces()
         .iter()
-        .map(|f| f.loops[0].iter().rev().cloned().collect())
+        .map(|f| f.loops[0].iter().rev().copied().collect())
         .collect();
     let (t, r2) = build_solid(&Soup::new(pts2, faces2), &BuildOptions::default()).unwrap();
     assert_eq!(r2.flipped_faces, 6);

@@ -33,7 +33,7 @@ pub(super) fn remove_two_face_vertices(faces: &mut [Face], nv: usize) -> Result<
         }
     }
     for (f, face) in faces.iter_mut().enumerate() {
-        for l in face.loops.iter_mut() {
+        for l in &mut face.loops {
             l.retain(|&v| third[v] || faces_at[v][1] == usize::MAX);
             if l.len() < 3 {
                 return Err(SolidError::BadFaceBoundary {

@@ -48,11 +48,11 @@ pub fn trace_loops(
     edges: &[(usize, usize)],
     points: &[Point],
 ) -> Result<Vec<Vec<usize>>, SolidError> {
-    let axis = plane.dominant_axis();
-    let up = Sign::of(plane.normal()[axis]);
     // the edges leaving each vertex, in edge order: a linear scan for small
     // faces, a map for large ones
     const SCAN: usize = 16;
+    let axis = plane.dominant_axis();
+    let up = Sign::of(plane.normal()[axis]);
     let mut out_of: HashMap<usize, Vec<usize>> = HashMap::new();
     if edges.len() > SCAN {
         for (i, &(u, _)) in edges.iter().enumerate() {

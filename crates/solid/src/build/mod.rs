@@ -161,18 +161,10 @@ mod tests {
                 ),
             }
         };
-        let v = |i: usize| [(i & 1) as i128, (i >> 1 & 1) as i128, (i >> 2 & 1) as i128];
-        let quads = [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ];
+        let v = |i: usize| steinitz_base::cube::corner(i).map(i128::from);
         let mut points = Vec::new();
         let mut faces = Vec::new();
-        for q in quads {
+        for q in steinitz_base::cube::FACES {
             for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
                 let base = points.len();
                 for (k, &c) in t.iter().enumerate() {

@@ -74,29 +74,31 @@ pub(super) fn polygons(
         Vec::with_capacity(faces.len())
     };
     for (f, (vs, pl)) in faces.into_iter().zip(planes).enumerate() {
-        match pl {
-            Ok(plane) => polys.push(Poly {
+        if let Ok(plane) = pl {
+            polys.push(Poly {
                 verts: vs,
                 plane,
                 input: f,
-            }),
-            Err(_) => {
-                report.triangulated_faces.push(f);
-                for k in 1..vs.len() - 1 {
-                    let t = vec![vs[0], vs[k], vs[k + 1]];
-                    let plane = plane_through(&points[t[0]], &points[t[1]], &points[t[2]])
-                        .ok_or_else(|| SolidError::NonPlanarFace {
-                            face: f,
-                            line: soup.line(f),
-                            vertex: first_of[vs[k + 1]],
-                        })?;
-                    polys.push(Poly {
-                        verts: t,
-                        plane,
-                        input: f,
-                    });
-                }
-            }
+            });
+            continue;
+        }
+        // not planar: a fan of triangles
+        report.triangulated_faces.push(f);
+        for k in 1..vs.len() - 1 {
+            let t = vec![vs[0], vs[k], vs[k + 1]];
+            let plane =
+                plane_through(&points[t[0]], &points[t[1]], &points[t[2]]).ok_or_else(|| {
+                    SolidError::NonPlanarFace {
+                        face: f,
+                        line: soup.line(f),
+                        vertex: first_of[vs[k + 1]],
+                    }
+                })?;
+            polys.push(Poly {
+                verts: t,
+                plane,
+                input: f,
+            });
         }
     }
     Ok(polys)
@@ -153,9 +155,10 @@ pub(crate) fn polygon_plane(points: &[Point], vs: &[usize]) -> Option<Plane> {
         }
     }
     let plane = plane?;
-    match polygon_orientation(points, vs, &plane) {
-        Sign::Positive => Some(plane),
-        Sign::Negative => Some(plane.flipped()),
-        Sign::Zero => Some(plane), // non-planar or self-overlapping: caught later
+    // Zero: non-planar or self-overlapping, caught later
+    if polygon_orientation(points, vs, &plane) == Sign::Negative {
+        Some(plane.flipped())
+    } else {
+        Some(plane)
     }
 }
