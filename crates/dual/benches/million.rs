@@ -278,18 +278,29 @@ fn key_values(text: &str) -> HashMap<String, String> {
         .collect()
 }
 
+/// The figure `k` of a `key=value` listing (NaN when missing).
+fn figure(m: &HashMap<String, String>, k: &str) -> f64 {
+    m.get(k).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
+}
+
+/// Bytes as MiB.
+fn mb(b: f64) -> f64 {
+    b / (1024.0 * 1024.0)
+}
+
+/// The verdict column of a row.
+fn verdict(ok: bool) -> &'static str {
+    if ok {
+        "ok"
+    } else {
+        "OVER"
+    }
+}
+
+/// Our figures (`ours`) and trimesh's (`theirs`, when measured) as the
+/// benchmark's report.
 fn print_table(ours: &HashMap<String, String>, theirs: Option<&HashMap<String, String>>) {
-    let f = |m: &HashMap<String, String>, k: &str| -> f64 {
-        m.get(k).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
-    };
     let s = |k: &str| ours.get(k).cloned().unwrap_or_default();
-    let (read, exact, build) = (f(ours, "read"), f(ours, "exact"), f(ours, "build"));
-    let import = read + exact + build;
-    let (of_solid, rebuild) = (f(ours, "of_solid"), f(ours, "rebuild"));
-    let dual = of_solid + rebuild;
-    let peak = f(ours, "peak_import").max(f(ours, "peak_dual"));
-    let mb = |b: f64| b / (1024.0 * 1024.0);
-    let verdict = |ok: bool| if ok { "ok" } else { "OVER" };
     println!();
     println!(
         "solid: V = {}, E = {}, F = {} (from {} triangles, {} merged into coplanar neighbours), \
@@ -314,16 +325,68 @@ fn print_table(ours: &HashMap<String, String>, theirs: Option<&HashMap<String, S
         s("arcs"),
         s("identical"),
         s("geometry_ok"),
-        f(ours, "check"),
+        figure(ours, "check"),
     );
     println!();
+    print_phases(ours);
+    println!();
+    print_comparison(ours, theirs);
+}
+
+/// Loading and validating the same file with trimesh, beside our figures.
+fn print_comparison(ours: &HashMap<String, String>, theirs: Option<&HashMap<String, String>>) {
+    let f = figure;
+    let import = f(ours, "read") + f(ours, "exact") + f(ours, "build");
+    let peak = f(ours, "peak_import").max(f(ours, "peak_dual"));
+    match theirs {
+        Some(t) => {
+            let (load, check) = (f(t, "load"), f(t, "check"));
+            let total = load + check;
+            println!(
+                "| same file                       | steinitz  | trimesh   | trimesh / steinitz |"
+            );
+            println!(
+                "|---------------------------------|-----------|-----------|--------------------|"
+            );
+            println!(
+                "| load + validate                 | {import:>7.3} s | {total:>7.3} s | {:>17.2}× |",
+                total / import
+            );
+            println!(
+                "| peak memory                     | {:>5.0} MB  | {:>5.0} MB  |                    |",
+                mb(peak),
+                f(t, "peak_kb") / 1024.0
+            );
+            println!(
+                "trimesh: load {load:.3} s, is_watertight + euler_number {check:.3} s; \
+                 watertight = {}, euler = {}, {} vertices, {} faces \
+                 (steinitz decides exactly and also builds planes, orientation, shells)",
+                t.get("watertight").map_or("?", String::as_str),
+                t.get("euler").map_or("?", String::as_str),
+                t.get("vertices").map_or("?", String::as_str),
+                t.get("faces").map_or("?", String::as_str),
+            );
+        }
+        None => println!("trimesh: not measured"),
+    }
+}
+
+/// The timing table: wall and CPU time of every phase, peak memory, verdicts.
+fn print_phases(ours: &HashMap<String, String>) {
+    let f = figure;
+    let s = |k: &str| ours.get(k).cloned().unwrap_or_default();
+    let (read, exact, build) = (f(ours, "read"), f(ours, "exact"), f(ours, "build"));
+    let import = read + exact + build;
+    let (of_solid, rebuild) = (f(ours, "of_solid"), f(ours, "rebuild"));
+    let dual = of_solid + rebuild;
+    let peak = f(ours, "peak_import").max(f(ours, "peak_dual"));
     let c = |k: &str| f(ours, &format!("{k}_cpu"));
     let import_cpu = c("read") + c("exact") + c("build");
     let dual_cpu = c("of_solid") + c("rebuild");
     println!("| phase                           | wall      | CPU       | target    |        |");
     println!("|---------------------------------|-----------|-----------|-----------|--------|");
     let row = |name: &str, wall: f64, cpu: f64, target: &str, verdict: &str| {
-        println!("| {name:<31} | {wall:>7.3} s | {cpu:>7.3} s | {target:<9} | {verdict:<6} |")
+        println!("| {name:<31} | {wall:>7.3} s | {cpu:>7.3} s | {target:<9} | {verdict:<6} |");
     };
     row("  read OFF", read, c("read"), "", "");
     row("  exact coordinates (soup)", exact, c("exact"), "", "");
@@ -363,36 +426,4 @@ fn print_table(ours: &HashMap<String, String>, theirs: Option<&HashMap<String, S
         "(wall = elapsed time; CPU = time the measuring thread ran: on a machine shared with \
          other jobs it is the better estimate of the unloaded time; verdicts use wall time)"
     );
-    println!();
-    match theirs {
-        Some(t) => {
-            let (load, check) = (f(t, "load"), f(t, "check"));
-            let total = load + check;
-            println!(
-                "| same file                       | steinitz  | trimesh   | trimesh / steinitz |"
-            );
-            println!(
-                "|---------------------------------|-----------|-----------|--------------------|"
-            );
-            println!(
-                "| load + validate                 | {import:>7.3} s | {total:>7.3} s | {:>17.2}× |",
-                total / import
-            );
-            println!(
-                "| peak memory                     | {:>5.0} MB  | {:>5.0} MB  |                    |",
-                mb(peak),
-                f(t, "peak_kb") / 1024.0
-            );
-            println!(
-                "trimesh: load {load:.3} s, is_watertight + euler_number {check:.3} s; \
-                 watertight = {}, euler = {}, {} vertices, {} faces \
-                 (steinitz decides exactly and also builds planes, orientation, shells)",
-                t.get("watertight").map_or("?", String::as_str),
-                t.get("euler").map_or("?", String::as_str),
-                t.get("vertices").map_or("?", String::as_str),
-                t.get("faces").map_or("?", String::as_str),
-            );
-        }
-        None => println!("trimesh: not measured"),
-    }
 }

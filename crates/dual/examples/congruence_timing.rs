@@ -4,7 +4,7 @@
 //! Run: `cargo run --release -p steinitz-dual --example congruence_timing [FILE]`
 //! (default: the bunny of ../shared/data, 1839 vertices).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use steinitz_dual::congruence::{congruence, symmetry_count};
@@ -56,13 +56,7 @@ fn main() {
     let path = std::env::args()
         .nth(1)
         .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            Path::new(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/data/mesh/bunny.off"
-            ))
-            .to_path_buf()
-        });
+        .unwrap_or_else(|| steinitz_testkit::data_path().join("mesh/bunny.off"));
     let raw = match steinitz_io::read_mesh(&path) {
         Ok(r) => r,
         Err(e) => {

@@ -41,7 +41,7 @@ pub struct TextPosition {
 /// Displays as `line 3, column 14: faces[2].dual[1]: "x/y" is not an exact
 /// rational` when read from text, `faces[2].dual[1]: …` for a document
 /// given as a [`Value`] or for a check made after reading, and
-/// `line 2, column 13: expected `:`` for text that is not JSON.
+/// ``line 2, column 13: expected `:` `` for text that is not JSON.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub struct JsonDocumentError {
     /// Where in the text reading stopped, for problems found while reading
@@ -82,7 +82,7 @@ fn located(e: serde_path_to_error::Error<serde_json::Error>) -> JsonDocumentErro
     in_text(path, e.into_inner())
 }
 
-/// A serde_json error found at `path` while reading text.
+/// A `serde_json` error found at `path` while reading text.
 fn in_text(path: String, inner: serde_json::Error) -> JsonDocumentError {
     // serde_json ends its message with the place; it is said once, first
     let message = inner.to_string();

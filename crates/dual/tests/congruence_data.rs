@@ -109,7 +109,7 @@ fn check(a: &Solid, b: &Solid, c: &Congruence, name: &str) {
     let scale = b
         .vertices()
         .iter()
-        .flat_map(|p| p.to_f64())
+        .flat_map(steinitz_exact::Point::to_f64)
         .fold(1.0f64, |m, x| m.max(x.abs()));
     for (v, p) in a.vertices().iter().enumerate() {
         let w = c.vertex_map[v];
