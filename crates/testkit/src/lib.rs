@@ -79,7 +79,7 @@ pub fn data_files(sub: &str, ext: &str) -> Vec<PathBuf> {
     out
 }
 
-/// Every solid (`.off`) of the shared data: the convex, OpenSCAD and mesh folders, sorted.
+/// Every solid (`.off`) of the shared data: the folders `convex`, `openscad` and `mesh`, sorted.
 pub fn solid_files() -> Vec<PathBuf> {
     let mut out: Vec<PathBuf> = ["convex", "openscad", "mesh"]
         .iter()
