@@ -51,9 +51,44 @@ pub enum EmbeddingError {
     /// Some dart of the graph is missing from the rotation system.
     #[error("dart {0} is not listed at its tail")]
     MissingDart(DartId),
-    /// A neighbour list names a node outside the graph, or is not symmetric.
+    /// Neighbour lists (as in plantri's format) that describe no simple graph.
     #[error("neighbour lists are inconsistent: {0}")]
-    Inconsistent(String),
+    Inconsistent(NeighbourListProblem),
+}
+
+/// What is wrong with neighbour lists given for a simple graph
+/// ([`Embedding::from_neighbour_lists`]): the first problem found.
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum NeighbourListProblem {
+    /// A list names a node beyond the last list.
+    #[error("node {node} names neighbour {neighbour}, outside 0..{nodes}")]
+    OutsideGraph {
+        /// The node whose list it is.
+        node: NodeId,
+        /// The neighbour it names.
+        neighbour: NodeId,
+        /// The number of lists (nodes).
+        nodes: usize,
+    },
+    /// A node is in its own list.
+    #[error("node {0} is its own neighbour")]
+    OwnNeighbour(NodeId),
+    /// A node is in a list twice.
+    #[error("node {node} lists neighbour {neighbour} twice")]
+    Repeated {
+        /// The node whose list it is.
+        node: NodeId,
+        /// The neighbour listed twice.
+        neighbour: NodeId,
+    },
+    /// A node lists a neighbour that does not list it back.
+    #[error("node {node} lists {neighbour}, but {neighbour} does not list {node}")]
+    OneSided {
+        /// The node whose list names `neighbour`.
+        node: NodeId,
+        /// The neighbour whose list lacks `node`.
+        neighbour: NodeId,
+    },
 }
 
 /// A rotation system of a multigraph: for every node the cyclic order of the
@@ -142,20 +177,22 @@ impl Embedding {
         let mut arc_at: Vec<Vec<usize>> = lists.iter().map(|l| vec![usize::MAX; l.len()]).collect();
         for (u, list) in lists.iter().enumerate() {
             for (i, &v) in list.iter().enumerate() {
+                use NeighbourListProblem as P;
                 if v >= n {
-                    return Err(EmbeddingError::Inconsistent(format!(
-                        "node {u} names neighbour {v}, outside 0..{n}"
-                    )));
+                    return Err(EmbeddingError::Inconsistent(P::OutsideGraph {
+                        node: u,
+                        neighbour: v,
+                        nodes: n,
+                    }));
                 }
                 if v == u {
-                    return Err(EmbeddingError::Inconsistent(format!(
-                        "node {u} is its own neighbour"
-                    )));
+                    return Err(EmbeddingError::Inconsistent(P::OwnNeighbour(u)));
                 }
                 if list[..i].contains(&v) {
-                    return Err(EmbeddingError::Inconsistent(format!(
-                        "node {u} lists neighbour {v} twice"
-                    )));
+                    return Err(EmbeddingError::Inconsistent(P::Repeated {
+                        node: u,
+                        neighbour: v,
+                    }));
                 }
                 if u < v {
                     arc_at[u][i] = g.add_arc(u, v);
@@ -165,11 +202,12 @@ impl Embedding {
         for (u, list) in lists.iter().enumerate() {
             for (i, &v) in list.iter().enumerate() {
                 if u > v {
-                    let j = lists[v].iter().position(|&x| x == u).ok_or_else(|| {
-                        EmbeddingError::Inconsistent(format!(
-                            "node {u} lists {v}, but {v} does not list {u}"
-                        ))
-                    })?;
+                    let j = lists[v].iter().position(|&x| x == u).ok_or(
+                        EmbeddingError::Inconsistent(NeighbourListProblem::OneSided {
+                            node: u,
+                            neighbour: v,
+                        }),
+                    )?;
                     arc_at[u][i] = arc_at[v][j];
                 }
             }
@@ -448,6 +486,51 @@ mod tests {
         // plantri line "4 bcd,adc,abd,acb"
         let lists = vec![vec![1, 2, 3], vec![0, 3, 2], vec![0, 1, 3], vec![0, 2, 1]];
         Embedding::from_neighbour_lists(&lists).unwrap()
+    }
+
+    #[test]
+    fn inconsistent_neighbour_lists_say_which_nodes() {
+        use NeighbourListProblem as P;
+        let cases: [(Vec<Vec<NodeId>>, P, &str); 4] = [
+            (
+                vec![vec![1], vec![0, 5]],
+                P::OutsideGraph {
+                    node: 1,
+                    neighbour: 5,
+                    nodes: 2,
+                },
+                "node 1 names neighbour 5, outside 0..2",
+            ),
+            (
+                vec![vec![1], vec![1]],
+                P::OwnNeighbour(1),
+                "node 1 is its own neighbour",
+            ),
+            (
+                vec![vec![1, 2, 1], vec![0], vec![0]],
+                P::Repeated {
+                    node: 0,
+                    neighbour: 1,
+                },
+                "node 0 lists neighbour 1 twice",
+            ),
+            (
+                vec![vec![1, 2], vec![0], vec![1]],
+                P::OneSided {
+                    node: 2,
+                    neighbour: 1,
+                },
+                "node 2 lists 1, but 1 does not list 2",
+            ),
+        ];
+        for (lists, problem, text) in cases {
+            let e = Embedding::from_neighbour_lists(&lists).unwrap_err();
+            assert_eq!(e, EmbeddingError::Inconsistent(problem));
+            assert_eq!(
+                e.to_string(),
+                format!("neighbour lists are inconsistent: {text}")
+            );
+        }
     }
 
     #[test]

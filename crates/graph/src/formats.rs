@@ -514,7 +514,7 @@ pub fn parse_graph6(s: &str) -> Result<Graph, LineError> {
 fn push_size(out: &mut Vec<u8>, n: usize) {
     if n < 63 {
         out.push(n as u8 + 63);
-    } else if n < 258048 {
+    } else if n < 258_048 {
         out.push(126);
         for s in [12, 6, 0] {
             out.push(((n >> s) & 63) as u8 + 63);
@@ -640,6 +640,7 @@ pub fn to_edge_list_line(g: &Graph) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::embedding::NeighbourListProblem;
 
     #[test]
     fn sparse6_as_nauty_writes_it() {
@@ -718,11 +719,19 @@ mod tests {
         assert_eq!(why.to_string(), "no nodes; plantri lists at least one");
     }
 
-    /// Each parser's error, as a value and as the text users read.
+    /// Each case's error as a value and as the text users read.
+    fn check_line_errors(cases: &[(Result<Graph, LineError>, LineError, &str)]) {
+        for (got, want, text) in cases {
+            let e = got.clone().unwrap_err();
+            assert_eq!(&e, want);
+            assert_eq!(e.to_string(), *text);
+        }
+    }
+
     #[test]
-    fn line_errors_say_what_is_wrong() {
+    fn edge_list_errors_say_what_is_wrong() {
         use LineError as E;
-        let cases: [(Result<Graph, LineError>, LineError, &str); 20] = [
+        check_line_errors(&[
             (parse_edge_list_line(""), E::Empty, "empty line"),
             (
                 parse_edge_list_line("x"),
@@ -754,6 +763,13 @@ mod tests {
                 E::NodeOutOfRange { u: 1, v: 7, n: 3 },
                 "arc (1, 7) names a node outside 0..3",
             ),
+        ]);
+    }
+
+    #[test]
+    fn plantri_errors_say_what_is_wrong() {
+        use LineError as E;
+        check_line_errors(&[
             (
                 parse_plantri_line("x bc").map(|p| p.0),
                 E::NodeCountNotANumber,
@@ -782,10 +798,17 @@ mod tests {
             (
                 parse_plantri_line("2 a,a").map(|p| p.0),
                 E::Embedding(EmbeddingError::Inconsistent(
-                    "node 0 is its own neighbour".into(),
+                    NeighbourListProblem::OwnNeighbour(0),
                 )),
                 "neighbour lists are inconsistent: node 0 is its own neighbour",
             ),
+        ]);
+    }
+
+    #[test]
+    fn graph6_errors_say_what_is_wrong() {
+        use LineError as E;
+        check_line_errors(&[
             (
                 parse_graph6(":Fa@x^"),
                 E::Sparse6,
@@ -824,12 +847,12 @@ mod tests {
                 },
                 "4 nodes need 1 bytes of adjacency, found 2",
             ),
-        ];
-        for (got, want, text) in cases {
-            let e = got.unwrap_err();
-            assert_eq!(e, want);
-            assert_eq!(e.to_string(), text);
-        }
+        ]);
+    }
+
+    /// The errors of whole files and of format detection, as values and as text.
+    #[test]
+    fn file_errors_say_what_is_wrong() {
         let e = parse_graphs("0 1\n1 2 3\n", "x.txt").unwrap_err();
         assert!(matches!(
             e,
