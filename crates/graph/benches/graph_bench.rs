@@ -172,8 +172,8 @@ for line in open(sys.argv[1]):
 print(tp, tb, tg)
 "#;
 
-/// networkx seconds summed over the file's graphs: check_planarity,
-/// biconnected_components, and building the graph from its edge list, each
+/// networkx seconds summed over the file's graphs: `check_planarity`,
+/// `biconnected_components`, and building the graph from its edge list, each
 /// the best of its repetitions per graph (planarity `reps.0` times, blocks
 /// `reps.1` times), as ours are the best of several runs.
 fn networkx_times(path: &Path, reps: (usize, usize)) -> Option<(f64, f64, f64)> {

@@ -12,7 +12,7 @@ pub(crate) fn prefetch<T>(x: &T) {
         // valid reference anyway.
         #[allow(unused_unsafe)]
         unsafe {
-            _mm_prefetch::<_MM_HINT_T0>((x as *const T).cast::<i8>())
+            _mm_prefetch::<_MM_HINT_T0>((x as *const T).cast::<i8>());
         };
     }
     #[cfg(not(target_arch = "x86_64"))]

@@ -383,23 +383,7 @@ mod tests {
     fn tetrahedron_and_cube_automorphisms() {
         let (g, _) = plantri(&["bcd", "adc", "abd", "acb"]);
         assert_eq!(automorphism_count(&g), Some(24));
-        let cube = Graph::from_arcs(
-            8,
-            [
-                (0, 1),
-                (1, 2),
-                (2, 3),
-                (3, 0),
-                (4, 5),
-                (5, 6),
-                (6, 7),
-                (7, 4),
-                (0, 4),
-                (1, 5),
-                (2, 6),
-                (3, 7),
-            ],
-        );
+        let cube = crate::fixtures::cube();
         assert_eq!(automorphism_count(&cube), Some(48));
         assert!(canonical_code(&Graph::from_arcs(3, [(0, 1), (1, 2), (2, 0)])).is_none());
     }

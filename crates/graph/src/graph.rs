@@ -269,13 +269,12 @@ impl Graph {
                 continue;
             }
             let key = (u.min(v), u.max(v));
-            match index.get(&key) {
-                Some(&id) => mult[id] += 1,
-                None => {
-                    let id = g.add_arc(u, v);
-                    index.insert(key, id);
-                    mult.push(1);
-                }
+            if let Some(&id) = index.get(&key) {
+                mult[id] += 1;
+            } else {
+                let id = g.add_arc(u, v);
+                index.insert(key, id);
+                mult.push(1);
             }
         }
         (g, mult)

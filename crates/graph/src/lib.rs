@@ -13,6 +13,8 @@ pub mod canonical;
 pub mod drawing;
 pub mod embedding;
 pub mod embedding_count;
+#[cfg(test)]
+mod fixtures;
 pub mod formats;
 pub mod graph;
 pub mod planarity;

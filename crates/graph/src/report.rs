@@ -360,7 +360,7 @@ impl fmt::Display for GraphReport {
             let s: Vec<String> = self
                 .rigid_part_sizes
                 .iter()
-                .map(|x| x.to_string())
+                .map(ToString::to_string)
                 .collect();
             writeln!(f, "3-connected parts       sizes {}", s.join(", "))?;
         }
@@ -388,23 +388,7 @@ mod tests {
 
     #[test]
     fn cube_report() {
-        let cube = Graph::from_arcs(
-            8,
-            [
-                (0, 1),
-                (1, 2),
-                (2, 3),
-                (3, 0),
-                (4, 5),
-                (5, 6),
-                (6, 7),
-                (7, 4),
-                (0, 4),
-                (1, 5),
-                (2, 6),
-                (3, 7),
-            ],
-        );
+        let cube = crate::fixtures::cube();
         let r = report(&cube);
         assert!(r.planar && r.polyhedral && r.triconnected && r.biconnected);
         assert_eq!(r.faces, Some(6));

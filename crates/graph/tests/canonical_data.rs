@@ -2,6 +2,10 @@
 //! plantri's counts, invariant under relabelling, automorphism counts
 //! confirmed by brute force for small n.
 
+mod choices;
+mod spqr_support;
+
+use spqr_support::shuffle;
 use std::collections::HashSet;
 use std::path::Path;
 use steinitz_graph::canonical::{
@@ -20,31 +24,6 @@ fn read(data: &Path, name: &str) -> Vec<GraphRecord> {
 fn counts(data: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(data.join("graphs/counts.json")).unwrap())
         .unwrap()
-}
-
-/// A copy of `g` with nodes permuted, arcs shuffled and arc ends swapped at random.
-fn relabel(g: &Graph, rng: &mut Rng) -> Graph {
-    let n = g.node_count();
-    let mut perm: Vec<usize> = (0..n).collect();
-    for i in (1..n).rev() {
-        perm.swap(i, rng.below(i + 1));
-    }
-    let mut arcs: Vec<(usize, usize)> = g
-        .arcs()
-        .iter()
-        .map(|a| {
-            let (u, v) = (perm[a.ends[0]], perm[a.ends[1]]);
-            if rng.below(2) == 0 {
-                (u, v)
-            } else {
-                (v, u)
-            }
-        })
-        .collect();
-    for i in (1..arcs.len()).rev() {
-        arcs.swap(i, rng.below(i + 1));
-    }
-    Graph::from_arcs(n, arcs)
 }
 
 fn files() -> Vec<(String, &'static str, usize)> {
@@ -86,7 +65,7 @@ fn relabelled_copies_get_the_same_code_and_automorphism_count() {
         // every graph of the small files, a sample of the big ones
         let step = (recs.len() / 300).max(1);
         for r in recs.iter().step_by(step) {
-            let h = relabel(&r.graph, &mut rng);
+            let h = shuffle(&r.graph, &mut rng);
             assert_eq!(
                 canonical_code(&r.graph),
                 canonical_code(&h),
@@ -110,6 +89,7 @@ fn different_graphs_are_not_isomorphic() {
     }
 }
 
+/// The number of node permutations of `g` that keep its adjacency.
 fn brute_force_automorphisms(g: &Graph) -> u128 {
     let n = g.node_count();
     let mut adj = vec![vec![false; n]; n];
@@ -119,26 +99,28 @@ fn brute_force_automorphisms(g: &Graph) -> u128 {
     }
     let mut perm: Vec<usize> = (0..n).collect();
     let mut count = 0;
-    // Heap's algorithm over all permutations
-    fn rec(k: usize, perm: &mut Vec<usize>, adj: &[Vec<bool>], count: &mut u128) {
-        if k == 1 {
-            let n = perm.len();
-            if (0..n).all(|u| (0..n).all(|v| adj[u][v] == adj[perm[u]][perm[v]])) {
-                *count += 1;
-            }
-            return;
+    count_adjacency_keeping(n, &mut perm, &adj, &mut count);
+    count
+}
+
+/// Heap's algorithm over all permutations of `perm[..k]`: adds to `count`
+/// those under which the adjacency matrix `adj` stays the same.
+fn count_adjacency_keeping(k: usize, perm: &mut [usize], adj: &[Vec<bool>], count: &mut u128) {
+    if k == 1 {
+        let n = perm.len();
+        if (0..n).all(|u| (0..n).all(|v| adj[u][v] == adj[perm[u]][perm[v]])) {
+            *count += 1;
         }
-        for i in 0..k {
-            rec(k - 1, perm, adj, count);
-            if k.is_multiple_of(2) {
-                perm.swap(i, k - 1);
-            } else {
-                perm.swap(0, k - 1);
-            }
+        return;
+    }
+    for i in 0..k {
+        count_adjacency_keeping(k - 1, perm, adj, count);
+        if k.is_multiple_of(2) {
+            perm.swap(i, k - 1);
+        } else {
+            perm.swap(0, k - 1);
         }
     }
-    rec(n, &mut perm, &adj, &mut count);
-    count
 }
 
 #[test]
@@ -176,7 +158,7 @@ fn general_canonical_form_separates_plantri_classes_and_ignores_labels() {
         let mut seen = HashSet::new();
         for r in &recs {
             let c = graph_canonical_form(&r.graph, GRAPH_CANON_BUDGET).unwrap();
-            let h = relabel(&r.graph, &mut rng);
+            let h = shuffle(&r.graph, &mut rng);
             assert_eq!(c, graph_canonical_form(&h, GRAPH_CANON_BUDGET).unwrap());
             assert!(seen.insert(c), "{file}:{}", r.line);
         }
@@ -192,7 +174,7 @@ fn general_canonical_form_on_not_3_connected_graphs() {
         assert!(canonical_code(&r.graph).is_none());
         let c = graph_canonical_form(&r.graph, GRAPH_CANON_BUDGET).unwrap();
         for _ in 0..2 {
-            let h = relabel(&r.graph, &mut rng);
+            let h = shuffle(&r.graph, &mut rng);
             assert_eq!(
                 c,
                 graph_canonical_form(&h, GRAPH_CANON_BUDGET).unwrap(),

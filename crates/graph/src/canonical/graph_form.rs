@@ -1,5 +1,5 @@
 //! Canonical labelling of small multigraphs by individualisation–refinement
-//! (the scheme of McKay's nauty, much simplified): colour refinement to an
+//! (the scheme of nauty, much simplified): colour refinement to an
 //! equitable partition, branching on the first non-singleton cell, every
 //! discrete partition (leaf) giving a labelling; the canonical form is the
 //! smallest relabelled arc list over all leaves. Automorphisms found from
