@@ -415,38 +415,7 @@ fn random_graph_row(
     let (t_dfs, reached) = best_of(reps, || bare_traversal(&g));
     assert_eq!(reached, n);
     let per = |t: Duration| t.as_secs_f64() * 1e9 / m as f64;
-    let nx_here = peers.networkx && (m <= 200_000 || std::env::var("GRAPH_BENCH_NX_1M").is_ok());
-    if peers.networkx && !nx_here {
-        println!("{:>9}   networkx skipped at this size (takes minutes; set GRAPH_BENCH_NX_1M=1 to run it)", "");
-    }
-    let nx = if nx_here {
-        let path = tmp("nx.txt");
-        std::fs::write(&path, edge_line(n, edges) + "\n").expect("temp file");
-        // planarity once at 1M, where it takes a minute
-        let r = networkx_times(&path, (if m > 200_000 { 1 } else { 3 }, 3));
-        let _ = std::fs::remove_file(&path);
-        r
-    } else {
-        None
-    };
-    let pg = peers.planarg.and_then(|bin| {
-        let path = tmp("pg.s6");
-        std::fs::write(&path, to_sparse6(&g) + "\n").expect("temp file");
-        let r = planarg_time(bin, &path, reps.min(3));
-        let _ = std::fs::remove_file(&path);
-        r
-    });
-    let e2e = {
-        let path = tmp("e2e.txt");
-        std::fs::write(&path, edge_line(n, edges) + "\n").expect("temp file");
-        let (t, ok) = best_of(reps.min(3), || {
-            let recs = read_graphs(&path).expect("own edge list");
-            planar_embedding(&recs[0].graph).is_some()
-        });
-        assert!(ok);
-        let _ = std::fs::remove_file(&path);
-        t.as_secs_f64()
-    };
+    let (nx, pg, e2e) = peer_times(peers, &g, edges, reps);
     let (nx_s, nx_ratio) = match nx {
         Some((p, ..)) => (ms(p), format!("{:7.0}x", p / t_emb.as_secs_f64())),
         None => ("n/a".into(), "n/a".into()),
@@ -513,6 +482,53 @@ fn random_graph_row(
             pg.map(ns),
         ],
     )
+}
+
+/// The peers' times on `g` (built from `edges`): networkx's planarity,
+/// blocks and construction (`None` when not run), planarg's (`None` when
+/// not installed), and ours end to end from an edge-list file (read,
+/// build, embed: what planarg's time covers), each the best of up to
+/// `reps` runs.
+fn peer_times(
+    peers: &Peers,
+    g: &Graph,
+    edges: &[(usize, usize)],
+    reps: usize,
+) -> (Option<(f64, f64, f64)>, Option<f64>, f64) {
+    let (n, m) = (g.node_count(), g.arc_count());
+    let nx_here = peers.networkx && (m <= 200_000 || std::env::var("GRAPH_BENCH_NX_1M").is_ok());
+    if peers.networkx && !nx_here {
+        println!("{:>9}   networkx skipped at this size (takes minutes; set GRAPH_BENCH_NX_1M=1 to run it)", "");
+    }
+    let nx = if nx_here {
+        let path = tmp("nx.txt");
+        std::fs::write(&path, edge_line(n, edges) + "\n").expect("temp file");
+        // planarity once at 1M, where it takes a minute
+        let r = networkx_times(&path, (if m > 200_000 { 1 } else { 3 }, 3));
+        let _ = std::fs::remove_file(&path);
+        r
+    } else {
+        None
+    };
+    let pg = peers.planarg.and_then(|bin| {
+        let path = tmp("pg.s6");
+        std::fs::write(&path, to_sparse6(g) + "\n").expect("temp file");
+        let r = planarg_time(bin, &path, reps.min(3));
+        let _ = std::fs::remove_file(&path);
+        r
+    });
+    let e2e = {
+        let path = tmp("e2e.txt");
+        std::fs::write(&path, edge_line(n, edges) + "\n").expect("temp file");
+        let (t, ok) = best_of(reps.min(3), || {
+            let recs = read_graphs(&path).expect("own edge list");
+            planar_embedding(&recs[0].graph).is_some()
+        });
+        assert!(ok);
+        let _ = std::fs::remove_file(&path);
+        t.as_secs_f64()
+    };
+    (nx, pg, e2e)
 }
 
 /// The table of the two largest plantri sets of the shared data (all graphs
