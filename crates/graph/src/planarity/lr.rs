@@ -593,22 +593,8 @@ impl<'g> Lr<'g> {
             }
         }
         if let Some(mut p) = self.stack.pop() {
-            while p.left.high != NONE && self.dst[p.left.high as usize] == u {
-                p.left.high = self.refs[p.left.high as usize];
-            }
-            if p.left.high == NONE && p.left.low != NONE {
-                self.refs[p.left.low as usize] = p.right.low;
-                self.side[p.left.low as usize] = -1;
-                p.left.low = NONE;
-            }
-            while p.right.high != NONE && self.dst[p.right.high as usize] == u {
-                p.right.high = self.refs[p.right.high as usize];
-            }
-            if p.right.high == NONE && p.right.low != NONE {
-                self.refs[p.right.low as usize] = p.left.low;
-                self.side[p.right.low as usize] = -1;
-                p.right.low = NONE;
-            }
+            self.trim_interval(&mut p.left, p.right.low, u);
+            self.trim_interval(&mut p.right, p.left.low, u);
             self.stack.push(p);
         }
         if self.lowpt[e] < hu {
@@ -622,6 +608,21 @@ impl<'g> Lr<'g> {
                     hr
                 };
             }
+        }
+    }
+
+    /// Drops the return edges to `u` from the top of `iv`; once none is
+    /// left, its lowest edge is referred to `other_low`, the low end of the
+    /// other interval of its pair, on the opposite side.
+    #[inline(always)]
+    fn trim_interval(&mut self, iv: &mut Interval, other_low: u32, u: u32) {
+        while iv.high != NONE && self.dst[iv.high as usize] == u {
+            iv.high = self.refs[iv.high as usize];
+        }
+        if iv.high == NONE && iv.low != NONE {
+            self.refs[iv.low as usize] = other_low;
+            self.side[iv.low as usize] = -1;
+            iv.low = NONE;
         }
     }
 
@@ -645,12 +646,34 @@ impl<'g> Lr<'g> {
     /// Phase 3, after a successful [`Lr::run_test`]: the rotation system.
     pub(crate) fn embed(mut self) -> SimpleRotation {
         let m = self.m;
+        self.order_by_nesting();
+        // doubly linked cyclic lists of darts: dart 2e at src, 2e+1 at dst
+        let mut cw = take(2 * m, NONE);
+        let mut ccw = take(2 * m, NONE);
+        let mut first = take(self.n, NONE);
+        self.link_out_darts(&mut cw, &mut ccw, &mut first);
+        self.link_in_darts(&mut cw, &mut ccw, &mut first);
+        let (start, darts) = self.read_rotation(&ccw, &first);
+        give(cw);
+        give(ccw);
+        give(first);
+        SimpleRotation {
+            node: std::mem::take(&mut self.old_vertex),
+            start,
+            darts,
+        }
+    }
+
+    /// Gives every edge its side (the sign of its nesting depth) and lists
+    /// each node's outgoing edges in `out` by signed nesting depth, ties by
+    /// edge id.
+    fn order_by_nesting(&mut self) {
+        let m = self.m;
         let mut chain = Vec::new();
         for e in 0..m {
             let s = self.sign(e, &mut chain) as i32;
             self.nesting[e] *= s;
         }
-        // each node's edges by signed nesting depth, ties by edge id
         let offset = 2 * self.n as i32 + 2;
         let mut out = take_from(0..m as u32);
         let (nesting, out_start) = (&self.nesting, &self.out_start);
@@ -662,17 +685,11 @@ impl<'g> Lr<'g> {
             SHORT_RANGE,
         );
         self.out = out;
-        // doubly linked cyclic lists of darts: dart 2e at src, 2e+1 at dst
-        let mut cw = take(2 * m, NONE);
-        let mut ccw = take(2 * m, NONE);
-        let mut first = take(self.n, NONE);
-        fn insert_cw_after(cw: &mut [u32], ccw: &mut [u32], reference: u32, d: u32) {
-            let after = cw[reference as usize];
-            cw[reference as usize] = d;
-            cw[d as usize] = after;
-            ccw[after as usize] = d;
-            ccw[d as usize] = reference;
-        }
+    }
+
+    /// Links the outgoing darts of every node in the order of `out`, the
+    /// first of them as the node's `first` dart.
+    fn link_out_darts(&self, cw: &mut [u32], ccw: &mut [u32], first: &mut [u32]) {
         for (v, first_v) in first.iter_mut().enumerate() {
             let mut prev = NONE;
             for k in self.out_start[v]..self.out_start[v + 1] {
@@ -682,11 +699,17 @@ impl<'g> Lr<'g> {
                     ccw[d as usize] = d;
                     *first_v = d;
                 } else {
-                    insert_cw_after(&mut cw, &mut ccw, prev, d);
+                    insert_cw_after(cw, ccw, prev, d);
                 }
                 prev = d;
             }
         }
+    }
+
+    /// Inserts the incoming dart of every edge at its DFS head, walking the
+    /// DFS forest again: a tree edge's dart first at the child, a back
+    /// edge's beside the reference dart of its side.
+    fn link_in_darts(&mut self, cw: &mut [u32], ccw: &mut [u32], first: &mut [u32]) {
         let mut left_ref = take(self.n, NONE);
         let mut right_ref = take(self.n, NONE);
         let mut frames: Vec<(u32, u32)> = Vec::new();
@@ -711,18 +734,18 @@ impl<'g> Lr<'g> {
                         ccw[d as usize] = d;
                     } else {
                         let before = ccw[first[w] as usize];
-                        insert_cw_after(&mut cw, &mut ccw, before, d);
+                        insert_cw_after(cw, ccw, before, d);
                     }
                     first[w] = d;
                     left_ref[vu] = 2 * ei;
                     right_ref[vu] = 2 * ei;
                     frames.push((w as u32, self.out_start[w]));
                 } else if self.side[ei as usize] == 1 {
-                    insert_cw_after(&mut cw, &mut ccw, right_ref[w], d);
+                    insert_cw_after(cw, ccw, right_ref[w], d);
                 } else {
                     let reference = left_ref[w];
                     let before = ccw[reference as usize];
-                    insert_cw_after(&mut cw, &mut ccw, before, d);
+                    insert_cw_after(cw, ccw, before, d);
                     if first[w] == reference {
                         first[w] = d;
                     }
@@ -730,17 +753,21 @@ impl<'g> Lr<'g> {
                 }
             }
         }
-        // read the lists counter-clockwise (the order in which faces are traced
-        // by "next after the twin")
         give(left_ref);
         give(right_ref);
         self.roots = roots;
+    }
+
+    /// The darts of every node read counter-clockwise from its `first` (the
+    /// order in which faces are traced by "next after the twin"), in the
+    /// caller's edge ids: the `start` and `darts` of a [`SimpleRotation`].
+    fn read_rotation(&self, ccw: &[u32], first: &[u32]) -> (Vec<u32>, Vec<u32>) {
         let mut start = take(0, 0);
         start.reserve(self.n + 1);
-        let mut darts = take(2 * m, 0);
+        let mut darts = take(2 * self.m, 0);
         darts.clear();
         start.push(0u32);
-        for &f in &first {
+        for &f in first {
             if f != NONE {
                 let mut d = f;
                 loop {
@@ -753,15 +780,18 @@ impl<'g> Lr<'g> {
             }
             start.push(darts.len() as u32);
         }
-        give(cw);
-        give(ccw);
-        give(first);
-        SimpleRotation {
-            node: std::mem::take(&mut self.old_vertex),
-            start,
-            darts,
-        }
+        (start, darts)
     }
+}
+
+/// Links dart `d` into a cyclic list of darts (`cw`/`ccw`: the next
+/// clockwise and counter-clockwise) just clockwise after `reference`.
+fn insert_cw_after(cw: &mut [u32], ccw: &mut [u32], reference: u32, d: u32) {
+    let after = cw[reference as usize];
+    cw[reference as usize] = d;
+    cw[d as usize] = after;
+    ccw[after as usize] = d;
+    ccw[d as usize] = reference;
 }
 
 impl Drop for Lr<'_> {
