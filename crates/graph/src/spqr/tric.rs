@@ -852,11 +852,36 @@ impl Tric {
     /// type-2 pairs, then a type-1 pair, then triple-stack maintenance.
     fn after_tree_arc(&mut self, f: &mut Frame) {
         let v = f.v;
+        self.estack.push(self.nodes[f.w as usize].tree_arc);
+        let w = self.split_type2_pairs(f);
+        self.split_type1_pair(f, w);
+
+        if f.starts_path() {
+            while self.top().a != 0 {
+                self.tpop();
+            }
+            self.tpop();
+        }
+        loop {
+            let t = self.top();
+            if t.a == 0 || t.b == v || self.high(v) <= t.h {
+                break;
+            }
+            self.tpop();
+        }
+        f.outv -= 1;
+    }
+
+    /// Splits off the components of the type-2 separation pairs `(a, b)`
+    /// with `a = v` found on the triple stack or at a child `w` of degree 2
+    /// (`f.v = v`, returning from the tree arc at `f.it` to `f.w`). Returns
+    /// the node that tree arc leads to afterwards (the last pair's `b`, or
+    /// `f.w` when there is none).
+    #[inline(always)]
+    fn split_type2_pairs(&mut self, f: &Frame) -> u32 {
+        let v = f.v;
         let it = f.it;
         let mut w = f.w;
-        self.estack.push(self.nodes[w as usize].tree_arc);
-
-        // Type-2 separation pairs.
         while v != ROOT && (self.top().a == v || self.deg2_down(w)) {
             let Triple { a, b, .. } = self.top();
             if a == v && self.nodes[b as usize].father == a {
@@ -927,8 +952,16 @@ impl Tric {
             self.nodes[x as usize].tree_arc = evirt;
             w = x;
         }
+        w
+    }
 
-        // Type-1 separation pair (lowpt1(w), v).
+    /// Splits off the component of the type-1 separation pair
+    /// `(lowpt1(w), v)` when there is one (`f.v = v`, `w` the child the
+    /// tree arc at `f.it` leads to).
+    #[inline(always)]
+    fn split_type1_pair(&mut self, f: &Frame, w: u32) {
+        let v = f.v;
+        let it = f.it;
         let wn = self.nodes[w as usize];
         let l1 = wn.low1;
         if wn.low2 >= v && l1 < v && (self.nodes[v as usize].father != ROOT || f.outv >= 2) {
@@ -982,21 +1015,6 @@ impl Tric {
                 self.set_slot(s, ev2);
             }
         }
-
-        if f.starts_path() {
-            while self.top().a != 0 {
-                self.tpop();
-            }
-            self.tpop();
-        }
-        loop {
-            let t = self.top();
-            if t.a == 0 || t.b == v || self.high(v) <= t.h {
-                break;
-            }
-            self.tpop();
-        }
-        f.outv -= 1;
     }
 
     /// Joins bonds with bonds and polygons with polygons across shared
