@@ -2,7 +2,12 @@
 //!
 //! One iterative depth-first search (Hopcroft–Tarjan with an arc stack), so
 //! the running time is `O(n + m)` and deep graphs (long paths with a million
-//! arcs) cannot overflow the call stack.
+//! arcs) cannot overflow the call stack. It reads the graph's own flat
+//! adjacency, whose entries carry the neighbour's range, keeps the nodes of
+//! its path in its frames and asks the processor early for the entries it
+//! goes to next; its `u32` arrays come from the crate's scratch pool. Blocks
+//! come out sorted, and list their nodes in a given order, without sorting
+//! (one pass over the labelled arcs).
 //!
 //! Conventions for multigraphs:
 //! - parallel arcs belong to the same block (two nodes joined by `k ≥ 2`

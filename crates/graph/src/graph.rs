@@ -1,4 +1,18 @@
 //! The undirected multigraph that every algorithm of this crate works on.
+//!
+//! A [`Graph`] is a node count and an arc list: node and arc ids are stable
+//! `usize`s (nodes and arc ends below 2³²), and parallel arcs and self-loops
+//! are kept apart, each with its own id. Beside the arc list it keeps one
+//! flat `u32` adjacency, built on the first query and dropped by any change:
+//! node by node in insertion order, per arc end the arc, the neighbour and
+//! the neighbour's own range of entries (a self-loop is listed twice).
+//! [`Graph::incident`], [`Graph::neighbours`] and [`Graph::degree`], the
+//! block search and the planarity test (on a simple graph) read it. The
+//! neighbour's range lets a depth-first step go on to the neighbour's
+//! entries without reading the neighbour's record first: one dependent
+//! cache miss per step instead of two, which is what a search over a graph
+//! bigger than the cache waits for. Equality compares the node count and
+//! the arcs only, never the adjacency.
 
 use std::sync::OnceLock;
 

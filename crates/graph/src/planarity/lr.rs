@@ -2,6 +2,14 @@
 //! formulation of U. Brandes, "The Left-Right Planarity Test", 2009) on a
 //! simple graph given as an edge list. Every phase is an iterative DFS over
 //! flat arrays, so the whole test runs in O(n + m) time and memory.
+//!
+//! The orientation DFS walks the graph's own adjacency when the graph is
+//! simple, else one built from the edge list with the same neighbour ranges.
+//! It writes every edge into a slot of its DFS tail's range, so that the
+//! renumbering that follows (nodes in DFS preorder, edges grouped by tail)
+//! is one pass in order and the testing and embedding DFS walk memory
+//! mostly sequentially. The nesting-depth orders are `sort_ranges`'s, the
+//! index arrays come from the scratch pool and go back to it on drop.
 
 use crate::cache::prefetch;
 use crate::graph::{Adjacency, Entry};

@@ -11,9 +11,11 @@
 //! 1. bundles of parallel arcs are split off as bonds (bucket sort, run only
 //!    when the incidence lists show two arcs on the same pair of nodes);
 //! 2. first DFS: numbering, `LOWPT1`, `LOWPT2`, `ND`, tree arcs and fronds;
-//! 3. adjacency lists, gathered by the first DFS, sorted by the
-//!    Hopcroft–Tarjan key `φ` (insertion sort for short lists, one bucket
-//!    sort for all the long ones);
+//! 3. adjacency lists, gathered by the first DFS (each node's outgoing
+//!    arcs at the front of its incidence range, which becomes its slot
+//!    range, so the later passes read each node's arcs together), sorted by
+//!    the Hopcroft–Tarjan key `φ` (insertion sort for short lists, one
+//!    bucket sort for all the long ones);
 //! 4. second DFS (path finder): the final numbering and `HIGHPT` (where
 //!    paths start follows from the slot order, see `Frame::starts_path`);
 //!    every node is then renamed to its final number, so the path search
