@@ -7,7 +7,7 @@
 //! instead, so the full run cannot pass by skipping.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
 /// The environment variable that turns every skip into a failure.
@@ -28,8 +28,14 @@ pub fn skip(test: &str, what: &str) {
 }
 
 /// The workspace root (two levels above any crate's manifest folder).
+///
+/// Cargo sets `CARGO_MANIFEST_DIR` when it runs a test or benchmark, so the root is found at run time; the folder this
+/// crate was compiled in is only the fallback, because a target folder reused by another checkout (a shared
+/// `CARGO_TARGET_DIR`) would otherwise point the tests at the other checkout's files.
 pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    let manifest = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")), PathBuf::from);
+    manifest.join("../..")
 }
 
 /// `../shared/data` beside the repository, whether or not it is there.
