@@ -1,5 +1,7 @@
 //! Exact constructions: new points and planes from old ones.
 
+pub mod triangles;
+
 use crate::number::{Int, Rational};
 use crate::plane::Plane;
 use crate::point::Point;

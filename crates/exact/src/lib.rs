@@ -18,7 +18,8 @@
 //! themselves.
 //!
 //! - [`predicates`]: signs, each a float filter with an exact fallback;
-//!   [`predicates::volume`]: the sign of the volume of a closed polygon set.
+//!   [`predicates::volume`]: the sign of the volume of a closed polygon set;
+//!   [`predicates::triangles`]: whether closed triangles and segments meet.
 //! - [`construct`]: new points and planes, volume and centroid sums.
 //! - [`vector`]: exact integer 3-vectors.
 //! - [`affine`]: exact affine maps ([`AffineMap`]) and their integer form.

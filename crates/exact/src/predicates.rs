@@ -13,6 +13,7 @@ use crate::number::{Int, Rational};
 use crate::plane::Plane;
 use crate::point::Point;
 
+pub mod triangles;
 pub mod volume;
 
 /// The sign of an exact quantity.
