@@ -27,11 +27,18 @@ pub(super) fn trace_region_loops(
     let region_of = &regions.region_of;
     let mut boundary: Vec<(usize, usize)> = Vec::new();
     for &p in members {
-        for k in 0..polys[p].verts.len() {
+        // the half-edges were recorded before orientation, which may have
+        // reversed the polygon since: then its boundary runs the other way
+        let v = &polys[p].verts;
+        let n = v.len();
+        let (a, b) = (adj.half[base[p]].0, adj.half[base[p]].1);
+        let reversed = !(0..n).any(|k| v[k] == a && v[(k + 1) % n] == b);
+        for k in 0..n {
             let h = base[p] + k;
             let t = adj.twin[h];
             if region_of[adj.half[t].2] != ri {
-                boundary.push((adj.half[h].0, adj.half[h].1));
+                let (from, to) = (adj.half[h].0, adj.half[h].1);
+                boundary.push(if reversed { (to, from) } else { (from, to) });
             }
         }
     }
