@@ -129,24 +129,35 @@ pub fn side(plane: &Plane, p: &Point) -> Side {
 /// point's homogeneous coordinates (`w > 0`, so this is the sign of
 /// `n·p − d`).
 pub fn side_sign(plane: &Plane, p: &Point) -> Sign {
-    let a = plane.approx();
-    let x = p.homogeneous_approx();
+    if let Some(s) = side_sign_from_approx(plane.approx(), p.homogeneous_approx()) {
+        return s;
+    }
+    let c = plane.coefficients();
+    let h = p.homogeneous();
+    Sign::of(&(&c[0] * &h[0] + &c[1] * &h[1] + &c[2] * &h[2] - &c[3] * &h[3]))
+}
+
+/// [`side_sign`] from the nearest `f64`s alone — of the plane's
+/// coefficients ([`Plane::approx`]) and of the point's homogeneous
+/// coordinates ([`Point::homogeneous_approx`]) — when they decide it: by the
+/// float filter, or exactly in `i128` when every integer is below `2^53`
+/// (then the `f64`s are the integers). `None` when only the exact integers
+/// can tell.
+pub fn side_sign_from_approx(a: &[f64; 4], x: &[f64; 4]) -> Option<Sign> {
     let t = [a[0] * x[0], a[1] * x[1], a[2] * x[2], -(a[3] * x[3])];
     let value = (t[0] + t[1]) + (t[2] + t[3]);
     let perm = t[0].abs() + t[1].abs() + t[2].abs() + t[3].abs();
     // inputs ≤ 2u each (two factors), product u, three sums 3u: 8u; 12u leaves room
     if let Some(s) = filtered(value, 12.0 * U * perm) {
-        return s;
+        return Some(s);
     }
     // exact in i128 when every integer is below 2^53: four products below
     // 2^106 and their sum below 2^108
     if let (Some(c), Some(h)) = (exact_ints(a), exact_ints(x)) {
         let m = |i: usize| c[i] as i128 * h[i] as i128;
-        return sign_i128(m(0) + m(1) + m(2) - m(3));
+        return Some(sign_i128(m(0) + m(1) + m(2) - m(3)));
     }
-    let c = plane.coefficients();
-    let h = p.homogeneous();
-    Sign::of(&(&c[0] * &h[0] + &c[1] * &h[1] + &c[2] * &h[2] - &c[3] * &h[3]))
+    None
 }
 
 /// Orientation of four points: `Positive` when `d` lies above the plane

@@ -16,7 +16,8 @@
 //! it keeps every incidence and every orientation sign up to one common
 //! factor.
 
-use super::{orient2d_in_plane, orient3d, Sign};
+use super::{orient2d_in_plane, orient3d, side_sign, side_sign_from_approx, Sign};
+use crate::plane::Plane;
 use crate::point::Point;
 use std::cmp::Ordering;
 
@@ -196,14 +197,35 @@ pub fn segments_meet(a: &Point, b: &Point, c: &Point, d: &Point) -> bool {
 
 /// Whether the closed non-degenerate triangles `t` and `u` have a point in common.
 pub fn triangles_meet(t: [&Point; 3], u: [&Point; 3]) -> bool {
-    let su = u.map(|x| orient3d(t[0], t[1], t[2], x));
+    triangles_meet_in(t, None, u, None)
+}
+
+/// The side of `x` relative to the plane of triangle `t`: from `plane`
+/// when given (a plane through `t`, either way round), else from `t`'s
+/// corners. Only whether two such signs are equal, or zero, is ever used,
+/// so the plane's orientation does not matter.
+fn side_of(t: [&Point; 3], plane: Option<&Plane>, x: &Point) -> Sign {
+    match plane {
+        Some(p) => side_sign(p, x),
+        None => orient3d(t[0], t[1], t[2], x),
+    }
+}
+
+/// [`triangles_meet`], with the triangles' planes when known.
+fn triangles_meet_in(
+    t: [&Point; 3],
+    tp: Option<&Plane>,
+    u: [&Point; 3],
+    up: Option<&Plane>,
+) -> bool {
+    let su = u.map(|x| side_of(t, tp, x));
     if one_side(su) {
         return false;
     }
     if su == [Sign::Zero; 3] {
         return Flat::of(t).triangles_meet(t, u);
     }
-    let st = t.map(|x| orient3d(u[0], u[1], u[2], x));
+    let st = t.map(|x| side_of(u, up, x));
     if one_side(st) {
         return false;
     }
@@ -248,10 +270,77 @@ pub fn triangle_contact_sharing(
     u: [&Point; 3],
     common: &[(usize, usize)],
 ) -> Contact {
+    contact_in(t, None, u, None, common)
+}
+
+/// [`triangle_contact_sharing`] for triangles whose planes are known: `tp`
+/// is a plane through `t`'s corners, `up` one through `u`'s, each either
+/// way round (a face's plane, say). The plane tests then take the cheap
+/// [`side_sign`] instead of [`orient3d`] of four points; the answer is the same.
+pub fn triangle_contact_in_planes(
+    t: [&Point; 3],
+    tp: &Plane,
+    u: [&Point; 3],
+    up: &Plane,
+    common: &[(usize, usize)],
+) -> Contact {
+    debug_assert!(t.iter().all(|x| side_sign(tp, x) == Sign::Zero));
+    debug_assert!(u.iter().all(|x| side_sign(up, x) == Sign::Zero));
+    contact_in(t, Some(tp), u, Some(up), common)
+}
+
+/// What [`triangle_contact_in_planes`] answers, when the nearest `f64`s
+/// alone tell it — of the corners' homogeneous coordinates
+/// ([`Point::homogeneous_approx`]) and of the planes' coefficients
+/// ([`Plane::approx`]), through [`side_sign_from_approx`]: `Disjoint` when
+/// one triangle lies strictly on one side of the other's plane, `Shared`
+/// when the corners besides the common ones lie strictly on one side of the
+/// other triangle's plane (or, for a common edge, off it). `None` when that
+/// does not decide; then ask [`triangle_contact_in_planes`]. It never
+/// answers `Crossing`.
+pub fn quick_contact(
+    t: [&[f64; 4]; 3],
+    tp: &[f64; 4],
+    u: [&[f64; 4]; 3],
+    up: &[f64; 4],
+    common: &[(usize, usize)],
+) -> Option<Contact> {
+    // all of `pts` strictly on one side of `plane`
+    let strictly = |plane: &[f64; 4], pts: &[&[f64; 4]]| {
+        let first = side_sign_from_approx(plane, pts[0]);
+        first.is_some_and(|s| s != Sign::Zero)
+            && pts[1..]
+                .iter()
+                .all(|x| side_sign_from_approx(plane, x) == first)
+    };
+    match *common {
+        [] => (strictly(tp, &u) || strictly(up, &t)).then_some(Contact::Disjoint),
+        [(i, j)] => {
+            let ab = [t[(i + 1) % 3], t[(i + 2) % 3]];
+            let cd = [u[(j + 1) % 3], u[(j + 2) % 3]];
+            (strictly(tp, &cd) || strictly(up, &ab)).then_some(Contact::Shared)
+        }
+        [(_, j0), (_, j1)] => {
+            let b = u[3 - j0 - j1];
+            matches!(side_sign_from_approx(tp, b), Some(s) if s != Sign::Zero)
+                .then_some(Contact::Shared)
+        }
+        _ => None,
+    }
+}
+
+/// [`triangle_contact_sharing`], with the triangles' planes when known.
+fn contact_in(
+    t: [&Point; 3],
+    tp: Option<&Plane>,
+    u: [&Point; 3],
+    up: Option<&Plane>,
+    common: &[(usize, usize)],
+) -> Contact {
     debug_assert_eq!(common, common_corners(t, u).as_slice());
     match *common {
         [] => {
-            if triangles_meet(t, u) {
+            if triangles_meet_in(t, tp, u, up) {
                 Contact::Crossing
             } else {
                 Contact::Disjoint
@@ -259,14 +348,14 @@ pub fn triangle_contact_sharing(
         }
         [(i, j)] => {
             let (t, u) = (rotated(t, i), rotated(u, j));
-            shared_corner_contact(t[0], [t[1], t[2]], [u[1], u[2]])
+            shared_corner_contact([t, u], [tp, up])
         }
         [(i0, j0), (i1, j1)] => {
             let (x, y) = (t[i0], t[i1]);
             let (a, b) = (t[3 - i0 - i1], u[3 - j0 - j1]);
             // in two planes they meet only on the planes' common line,
             // which each meets in the common edge
-            if orient3d(x, y, a, b) != Sign::Zero {
+            if side_of(t, tp, b) != Sign::Zero {
                 return Contact::Shared;
             }
             // in one plane: they overlap unless on opposite sides of the edge
@@ -287,12 +376,12 @@ fn rotated(s: [&Point; 3], k: usize) -> [&Point; 3] {
 }
 
 /// The contact of the triangles `v a b` and `v c d`, which have only the
-/// corner `v` in common.
-fn shared_corner_contact(v: &Point, ab: [&Point; 2], cd: [&Point; 2]) -> Contact {
-    let [a, b] = ab;
-    let [c, d] = cd;
-    let sc = orient3d(v, a, b, c);
-    let sd = orient3d(v, a, b, d);
+/// corner `v` in common, with their planes when known.
+fn shared_corner_contact(tri: [[&Point; 3]; 2], planes: [Option<&Plane>; 2]) -> Contact {
+    let [[v, a, b], [_, c, d]] = tri;
+    let (ab, cd) = ([a, b], [c, d]);
+    let sc = side_of(tri[0], planes[0], c);
+    let sd = side_of(tri[0], planes[0], d);
     if sc == sd && sc != Sign::Zero {
         // the second triangle meets the first one's plane in `v` alone
         return Contact::Shared;
@@ -304,8 +393,8 @@ fn shared_corner_contact(v: &Point, ab: [&Point; 2], cd: [&Point; 2]) -> Contact
             Contact::Shared
         };
     }
-    let ta = orient3d(v, c, d, a);
-    let tb = orient3d(v, c, d, b);
+    let ta = side_of(tri[1], planes[1], a);
+    let tb = side_of(tri[1], planes[1], b);
     if ta == tb && ta != Sign::Zero {
         return Contact::Shared;
     }

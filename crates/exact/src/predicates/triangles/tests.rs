@@ -301,6 +301,18 @@ proptest! {
         let c = triangle_contact(t, u);
         prop_assert_eq!(c, brute_contact(t, u));
         prop_assert_eq!(triangles_meet(t, u), c != Contact::Disjoint);
+        // the same from the triangles' planes, either way round
+        let tp = crate::construct::plane_through(t[0], t[1], t[2]).unwrap();
+        let up = crate::construct::plane_through(u[2], u[1], u[0]).unwrap();
+        prop_assert_eq!(triangle_contact_in_planes(t, &tp, u, &up, &common_corners(t, u)), c);
+        let quick = quick_contact(
+            t.map(Point::homogeneous_approx),
+            tp.approx(),
+            u.map(Point::homogeneous_approx),
+            up.approx(),
+            &common_corners(t, u),
+        );
+        prop_assert!(quick.is_none_or(|q| q == c), "{:?} for {:?}", quick, c);
     }
 
     #[test]
@@ -324,4 +336,31 @@ proptest! {
         prop_assert_eq!(segments_meet(seg[0], seg[1], other[0], other[1]), meets);
         prop_assert_eq!(segments_meet(other[1], other[0], seg[0], seg[1]), meets);
     }
+}
+
+#[test]
+fn quick_answers_the_plain_cases_and_leaves_the_rest() {
+    let quick = |t: &[Point; 3], u: &[Point; 3]| {
+        let plane = |s: &[Point; 3]| crate::construct::plane_through(&s[0], &s[1], &s[2]).unwrap();
+        let (tp, up) = (plane(t), plane(u));
+        quick_contact(
+            refs(t).map(Point::homogeneous_approx),
+            tp.approx(),
+            refs(u).map(Point::homogeneous_approx),
+            up.approx(),
+            &common_corners(refs(t), refs(u)),
+        )
+    };
+    let t = tri(&[0, 0, 0], &[4, 0, 0], &[0, 4, 0]);
+    let above = tri(&[1, 1, 1], &[1, 2, 1], &[2, 1, 3]);
+    assert_eq!(quick(&t, &above), Some(Contact::Disjoint));
+    let hinge = tri(&[4, 0, 0], &[0, 0, 0], &[1, 0, 3]);
+    assert_eq!(quick(&t, &hinge), Some(Contact::Shared));
+    let corner = tri(&[0, 0, 0], &[1, 0, 3], &[0, 1, 3]);
+    assert_eq!(quick(&t, &corner), Some(Contact::Shared));
+    // crossing, or in one plane: not for the quick test
+    let through = tri(&[0, 0, 0], &[1, 1, 1], &[1, 1, -1]);
+    assert_eq!(quick(&t, &through), None);
+    let flat = tri(&[4, 0, 0], &[0, 0, 0], &[2, -3, 0]);
+    assert_eq!(quick(&t, &flat), None);
 }
