@@ -114,4 +114,20 @@ pub enum SolidError {
     /// A face loop uses an edge in both directions or is otherwise inconsistent.
     #[error("invalid face list: {0}")]
     Invalid(String),
+    /// Two faces have a common point on no edge or vertex they share: the
+    /// surface intersects itself, or two shells touch or cross.
+    #[error("{}", crate::embedded::describe(.faces, .input, .lines, .shells, .at))]
+    NotEmbedded {
+        /// The two faces: input faces when `input`, else faces of the built solid.
+        faces: [usize; 2],
+        /// Whether `faces` number the input's faces (each of the two faces
+        /// of the solid came from one input face).
+        input: bool,
+        /// Their source lines (0 when unknown).
+        lines: [usize; 2],
+        /// The shells of the solid the two faces belong to.
+        shells: [usize; 2],
+        /// An exact common point, as `(x, y, z)`.
+        at: String,
+    },
 }

@@ -9,6 +9,7 @@
 //! here too.
 
 pub mod build;
+pub mod embedded;
 pub mod error;
 pub mod inside;
 pub mod measure;

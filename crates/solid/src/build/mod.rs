@@ -134,6 +134,8 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         .map(|&w| (new_id[w] != usize::MAX).then_some(new_id[w]))
         .collect();
     let solid = Solid::from_faces(vertices, faces)?;
+    crate::embedded::check_embedded(&solid)
+        .map_err(|e| crate::embedded::build_error(e, &solid, &report, soup))?;
     Ok((solid, report))
 }
 
