@@ -77,23 +77,39 @@ pub fn triangulate_face(points: &[Point], face: &Face) -> Result<Vec<[usize; 3]>
         up: Sign::of(face.plane.normal()[face.plane.dominant_axis()]),
     };
     let mut poly: Vec<usize> = face.loops[0].clone();
-    for hole in &face.loops[1..] {
-        poly = bridge(&frame, &poly, hole)?;
+    // the holes in order, each joined by a bridge that also misses the
+    // holes not joined yet; a hole with no such bridge waits for the others
+    let mut waiting: Vec<&[usize]> = face.loops[1..].iter().map(Vec::as_slice).collect();
+    while !waiting.is_empty() {
+        let joined = (0..waiting.len()).find_map(|k| {
+            let others: Vec<&[usize]> = (0..waiting.len())
+                .filter(|&j| j != k)
+                .map(|j| waiting[j])
+                .collect();
+            bridge(&frame, &poly, waiting[k], &others).map(|p| (k, p))
+        });
+        let Some((k, joined)) = joined else {
+            return Err("no bridge from a hole to the outer boundary".into());
+        };
+        poly = joined;
+        waiting.remove(k);
     }
     ear_clip(&frame, poly)
 }
 
-/// Joins a hole to the polygon with a pair of coincident bridge edges.
-fn bridge(frame: &FaceFrame, poly: &[usize], hole: &[usize]) -> Result<Vec<usize>, String> {
-    let edges: Vec<(usize, usize)> = poly
-        .iter()
-        .enumerate()
-        .map(|(i, &a)| (a, poly[(i + 1) % poly.len()]))
-        .chain(
-            hole.iter()
-                .enumerate()
-                .map(|(i, &a)| (a, hole[(i + 1) % hole.len()])),
-        )
+/// Joins a hole to the polygon with a pair of coincident bridge edges that
+/// meet no edge of the polygon, of the hole, or of the `others` holes;
+/// `None` when there is no such bridge.
+fn bridge(
+    frame: &FaceFrame,
+    poly: &[usize],
+    hole: &[usize],
+    others: &[&[usize]],
+) -> Option<Vec<usize>> {
+    let edges: Vec<(usize, usize)> = [poly, hole]
+        .into_iter()
+        .chain(others.iter().copied())
+        .flat_map(|l| (0..l.len()).map(move |i| (l[i], l[(i + 1) % l.len()])))
         .collect();
     for (hi, &h) in hole.iter().enumerate() {
         for (pi, &p) in poly.iter().enumerate() {
@@ -119,11 +135,11 @@ fn bridge(frame: &FaceFrame, poly: &[usize], hole: &[usize]) -> Result<Vec<usize
                     out.push(hole[(hi + k) % hole.len()]);
                 }
                 out.extend_from_slice(&poly[pi..]);
-                return Ok(out);
+                return Some(out);
             }
         }
     }
-    Err("no bridge from a hole to the outer boundary".into())
+    None
 }
 
 fn ear_clip(frame: &FaceFrame, mut poly: Vec<usize>) -> Result<Vec<[usize; 3]>, String> {
