@@ -227,6 +227,16 @@ fn rebuilt(
 }
 
 fn load_json(path: &Path) -> Result<Loaded, FileError> {
+    let loaded = load_json_unchecked(path)?;
+    // exact files and rebuilt solids are held to the same rule as meshes
+    steinitz_solid::embedded::check_embedded(&loaded.solid).map_err(|e| FileError::Solid {
+        file: name(path),
+        source: e.into_solid_error(&loaded.solid),
+    })?;
+    Ok(loaded)
+}
+
+fn load_json_unchecked(path: &Path) -> Result<Loaded, FileError> {
     let text = read_text(path)?;
     let format = steinitz_dual::format::document_format(&text).map_err(json_err(path))?;
     match format.as_deref().unwrap_or("") {

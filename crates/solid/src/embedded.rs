@@ -503,6 +503,15 @@ fn on_segment(x: &Point, a: &Point, b: &Point) -> bool {
         })
 }
 
+impl NotEmbedded {
+    /// The error for a solid that was not built from a soup (read from an
+    /// exact file, or rebuilt from a dual representation): its faces are
+    /// named by their numbers in the solid, which are the file's.
+    pub fn into_solid_error(self, solid: &Solid) -> SolidError {
+        solid_error(self, solid, None)
+    }
+}
+
 /// The builder's error for a solid whose surface is not embedded: faces
 /// named by the input face they came from when each came from one (with
 /// its source line), else by their number in the solid.
@@ -512,6 +521,11 @@ pub(crate) fn build_error(
     report: &BuildReport,
     soup: &Soup,
 ) -> SolidError {
+    solid_error(e, solid, Some((report, soup)))
+}
+
+/// The error, faces named through the build's face map when there is one.
+fn solid_error(e: NotEmbedded, solid: &Solid, built: Option<(&BuildReport, &Soup)>) -> SolidError {
     let (faces, at) = match e {
         NotEmbedded::Face { face, reason } => {
             return SolidError::BadFaceBoundary {
@@ -528,17 +542,21 @@ pub(crate) fn build_error(
             .position(|s| s.faces.binary_search(&f).is_ok())
             .unwrap_or(0)
     };
-    let sources = |f: FaceId| -> Vec<usize> {
-        (0..report.face_map.len())
-            .filter(|&i| report.face_map[i].contains(&f))
-            .collect()
-    };
-    let (s0, s1) = (sources(faces[0]), sources(faces[1]));
-    let input = s0.len() == 1 && s1.len() == 1;
-    let (mut named, mut lines) = if input {
-        ([s0[0], s1[0]], [soup.line(s0[0]), soup.line(s1[0])])
-    } else {
-        (faces, [0, 0])
+    let (input, mut named, mut lines) = match built {
+        None => (true, faces, [0, 0]),
+        Some((report, soup)) => {
+            let sources = |f: FaceId| -> Vec<usize> {
+                (0..report.face_map.len())
+                    .filter(|&i| report.face_map[i].contains(&f))
+                    .collect()
+            };
+            let (s0, s1) = (sources(faces[0]), sources(faces[1]));
+            if s0.len() == 1 && s1.len() == 1 {
+                (true, [s0[0], s1[0]], [soup.line(s0[0]), soup.line(s1[0])])
+            } else {
+                (false, faces, [0, 0])
+            }
+        }
     };
     let mut shells = faces.map(shell_of);
     if named[0] > named[1] {
