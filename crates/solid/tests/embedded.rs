@@ -1,6 +1,7 @@
 //! Solids whose surface is not embedded are refused by name: crossing
 //! shells, a shell that crosses itself, and shells that touch.
 
+use steinitz_base::cube;
 use steinitz_exact::Rational;
 use steinitz_io::{read_mesh_from, Format};
 use steinitz_solid::{build_solid, measure, BuildOptions, Solid, SolidError, Soup};
@@ -18,17 +19,11 @@ fn boxes_off(boxes: &[([f64; 3], [f64; 3], bool)]) -> String {
     let mut f = String::new();
     for (b, (lo, hi, inward)) in boxes.iter().enumerate() {
         for i in 0..8 {
-            let c = |k: usize| if i >> k & 1 == 1 { hi[k] } else { lo[k] };
-            v += &format!("{} {} {}\n", c(0), c(1), c(2));
+            let c = cube::corner(i).map(usize::from);
+            let at = |k: usize| if c[k] == 1 { hi[k] } else { lo[k] };
+            v += &format!("{} {} {}\n", at(0), at(1), at(2));
         }
-        for q in [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ] {
+        for q in cube::FACES {
             let mut q = q.map(|i| i + 8 * b);
             if *inward {
                 q.reverse();
