@@ -132,10 +132,7 @@ fn write_duals(out: &Path, solid: &Solid) -> Result<PathBuf> {
 /// Rebuilds the solid from the ASDR file alone, writes it into `out`, and
 /// tells whether it is identical to `original`.
 fn rebuild(out: &Path, asdr_path: &Path, original: &Solid) -> Result<bool> {
-    let in_file = |e: &dyn std::fmt::Display| anyhow!("{}: {e}", asdr_path.display());
-    let text = std::fs::read_to_string(asdr_path).map_err(|e| in_file(&e))?;
-    let reread = steinitz_dual::format::asdr_from_str(&text).map_err(|e| in_file(&e))?;
-    let rebuilt = reread.rebuild()?;
+    let rebuilt = steinitz_files::load(asdr_path, &steinitz_files::LoadOptions::default())?.solid;
     let same = identical(original, &rebuilt);
     let rebuilt_path = out.join("pocket_block.rebuilt.off");
     steinitz_files::save(
