@@ -67,7 +67,9 @@ pub enum NotEmbedded {
 
 /// Decides exactly whether the surface of `solid` is embedded (see the
 /// module documentation); the error names two faces and a point where they
-/// meet.
+/// meet. The faces' planes are taken as given: each must contain its
+/// face's loops, as the builder makes them and [`Solid::check_geometry`]
+/// verifies.
 pub fn check_embedded(solid: &Solid) -> Result<(), NotEmbedded> {
     let points = solid.vertices();
     let tris = triangles(solid)?;
@@ -372,7 +374,8 @@ impl Checker<'_> {
         if fine {
             return None;
         }
-        let meet = triangle_intersection(ps, pt).expect("triangles that meet");
+        // (`None` only if a face's plane missed its corners: nothing then)
+        let meet = triangle_intersection(ps, pt)?;
         if same_face {
             // a face's triangles meet in their common corners only; any
             // other common point is inner to their intersection
