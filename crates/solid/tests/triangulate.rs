@@ -31,7 +31,10 @@ fn holes_in_any_order_are_covered_once() {
         (40, 10),
         (40, 20),
     ];
-    let points: Vec<Point> = corners.iter().map(|&(x, y)| Point::from_ints(x, y, 8)).collect();
+    let points: Vec<Point> = corners
+        .iter()
+        .map(|&(x, y)| Point::from_ints(x, y, 8))
+        .collect();
     let outer = vec![0, 1, 2, 3];
     let (left, right) = (vec![4, 5, 6, 7], vec![8, 9, 10, 11]);
     for holes in [[&left, &right], [&right, &left]] {
@@ -42,7 +45,9 @@ fn holes_in_any_order_are_covered_once() {
         let tris = triangulate_face(&points, &face).unwrap();
         // 12 corners, 2 holes: 12 + 2·2 − 2 triangles
         assert_eq!(tris.len(), 14);
-        let total = tris.iter().fold(Rational::ZERO, |s, &t| s + area2(&points, t));
+        let total = tris
+            .iter()
+            .fold(Rational::ZERO, |s, &t| s + area2(&points, t));
         assert_eq!(total, Rational::from(2 * (60 * 30 - 2 * 100)));
         for (i, t) in tris.iter().enumerate() {
             assert!(area2(&points, *t) > Rational::ZERO);
