@@ -53,8 +53,12 @@ pub fn data_dir(test: &str) -> Option<PathBuf> {
 
 /// The shared data folder, or an early `return` from the calling test (with the skip said).
 ///
-/// ```ignore
-/// let data = steinitz_testkit::require_data!("my_test");
+/// ```no_run
+/// fn my_test() {
+///     let data = steinitz_testkit::require_data!("my_test");
+///     assert!(data.join("MANIFEST.md").is_file());
+/// }
+/// # my_test();
 /// ```
 #[macro_export]
 macro_rules! require_data {
