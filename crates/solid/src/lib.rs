@@ -12,6 +12,7 @@ pub mod build;
 pub mod diagnose;
 pub mod embedded;
 pub mod error;
+pub mod hull;
 pub mod inside;
 pub mod measure;
 pub mod motion;
