@@ -27,6 +27,12 @@ if ! python3 -c "import trimesh" 2>/dev/null; then
   python3 -m pip install --quiet trimesh
 fi
 
+# scipy (PyPI): qhull, behind trimesh's convex_hull, the peer of the exact hull's volumes in
+# crates/csg/tests/hull_data.rs.
+if ! python3 -c "import scipy" 2>/dev/null; then
+  python3 -m pip install --quiet scipy
+fi
+
 # polymake (Debian package): recomputes the convex hulls of the realizations and runs its own Tutte lifting in
 # crates/realize/tests/polymake_crosscheck.rs. A large package: a few minutes to install.
 if ! command -v polymake >/dev/null 2>&1; then

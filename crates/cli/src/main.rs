@@ -197,6 +197,33 @@ enum Command {
         #[command(flatten)]
         args: commands::realize::MorphArgs,
     },
+    /// Evaluates a CSG tree (.csg.json) exactly and writes the solid.
+    Csg {
+        /// The tree: a .csg.json file (docs/formats.md).
+        input: PathBuf,
+        /// Output solid; its extension chooses the format.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Print the report as one JSON object.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
+    /// Writes the exact convex hull of the vertices of one or more solids.
+    Hull {
+        /// Input solids.
+        #[arg(required = true)]
+        inputs: Vec<PathBuf>,
+        /// Output solid; its extension chooses the format.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Print the report as one JSON object.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
     /// Planar graph tools.
     Graph {
         #[command(subcommand)]
@@ -257,6 +284,18 @@ fn main() -> ExitCode {
             opts,
         } => commands::render::run(&input, &output, args, &opts),
         Command::Graph { command } => commands::graph::run(command),
+        Command::Csg {
+            input,
+            output,
+            json,
+            opts,
+        } => commands::csg::run_csg(&input, &output, json, &opts),
+        Command::Hull {
+            inputs,
+            output,
+            json,
+            opts,
+        } => commands::csg::run_hull(&inputs, &output, json, &opts),
         Command::Realize {
             input,
             output,

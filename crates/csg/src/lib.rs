@@ -8,7 +8,11 @@
 //! planes, so the operations never round.
 
 pub mod boolean;
+pub mod eval;
+pub mod json;
 pub mod tree;
 
 pub use boolean::{boolean, BooleanError, BooleanOp, BooleanReport, BooleanResult};
+pub use eval::{evaluate, CsgError, EvalCounts, Evaluated};
+pub use json::{csg_from_str, CsgDocument, CsgJsonError};
 pub use tree::{Csg, MeshLeaf};
