@@ -18,10 +18,13 @@
 //! unique plane embedding.
 //!
 //! Equality of solids in one frame is decided by [`canonical::canonical_form`].
+//! [`Decomposition`] splices the face graph into combinatorially convex parts at its articulation faces and
+//! separation pairs (block–cut tree, SPQR trees).
 
 pub mod asdr;
 pub mod canonical;
 pub mod congruence;
+pub mod decompose;
 mod face_graph_rebuild;
 mod face_subgraphs;
 pub mod fcg;
@@ -33,5 +36,6 @@ pub mod reconstruct;
 pub mod solve;
 
 pub use asdr::{Asdr, AsdrArc, AsdrVertex};
+pub use decompose::Decomposition;
 pub use fcg::{Fcg, FcgArc, FcgNode, Sdr};
 pub use frame::{choose_origin, DualError};
