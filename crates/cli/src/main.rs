@@ -197,6 +197,21 @@ enum Command {
         #[command(flatten)]
         args: commands::realize::MorphArgs,
     },
+    /// Splices a solid's face graph into combinatorially convex parts: blocks at the articulation faces, and in
+    /// each block its SPQR tree (S: a cycle of faces, P: two faces sharing several edges, R: 3-connected).
+    Decompose {
+        /// Mesh (.off .obj .stl .ply), native .json, .asdr.json or .sdr.json file (an SDR's face graph is the
+        /// file's own; nothing is rebuilt).
+        input: PathBuf,
+        /// Print one JSON object instead of the tree.
+        #[arg(long)]
+        json: bool,
+        /// Also draw the parts, one panel each (virtual arcs dashed), into this .png or .svg.
+        #[arg(short, long, value_name = "PICTURE")]
+        output: Option<PathBuf>,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
     /// Planar graph tools.
     Graph {
         #[command(subcommand)]
@@ -257,6 +272,12 @@ fn main() -> ExitCode {
             opts,
         } => commands::render::run(&input, &output, args, &opts),
         Command::Graph { command } => commands::graph::run(command),
+        Command::Decompose {
+            input,
+            json,
+            output,
+            opts,
+        } => commands::decompose::run(&input, json, output.as_deref(), &opts),
         Command::Realize {
             input,
             output,

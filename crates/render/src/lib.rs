@@ -49,6 +49,7 @@ mod graph;
 mod layout;
 mod model;
 mod painter;
+mod panels;
 mod raster;
 #[cfg(feature = "fixtures")]
 pub mod samples;
@@ -59,6 +60,7 @@ mod view;
 pub use error::RenderError;
 pub use graph::GraphPicture;
 pub use model::{DualImage, RenderFace, RenderMesh};
+pub use panels::{graph_panel_grid, GraphPanel};
 pub use solid::DEFAULT_FACE_COLOR;
 pub use triangulate::{triangulate_face, triangulate_polygon};
 pub use view::{auto_view, HiddenEdges, View};
@@ -335,4 +337,30 @@ pub fn render_graph_png(g: &GraphPicture, view: &View) -> Result<Vec<u8>, Render
 /// text of class `graph-label`).
 pub fn render_graph_svg(g: &GraphPicture, view: &View) -> Result<String, RenderError> {
     render_graph::<SvgPainter>(g, view)
+}
+
+/// Draws several graphs side by side in a grid of panels ([`graph_panel_grid`]), in either format.
+fn render_graph_panels<B: Backend>(
+    panels: &[GraphPanel],
+    view: &View,
+) -> Result<B::Output, RenderError> {
+    view::check_view(view)?;
+    panels::check_panels(panels)?;
+    let layout = Layout::new(view);
+    let mut p = B::open(view)?;
+    panels::draw_panels(&mut p, panels, layout.content);
+    layout.draw_title(&mut p);
+    p.finish()
+}
+
+/// Draws several graphs, each in its panel with its title and its dashed arcs, as PNG bytes (`view` gives the
+/// size and the title over all panels; its angles do not apply).
+pub fn render_graph_panels_png(panels: &[GraphPanel], view: &View) -> Result<Vec<u8>, RenderError> {
+    render_graph_panels::<PngPainter>(panels, view)
+}
+
+/// Draws several graphs in panels as an SVG document (panel titles are text of class `panel-title`, solid arcs
+/// paths of class `graph-arcs`, dashed arcs of class `virtual-arcs`, labels of class `graph-label`).
+pub fn render_graph_panels_svg(panels: &[GraphPanel], view: &View) -> Result<String, RenderError> {
+    render_graph_panels::<SvgPainter>(panels, view)
 }

@@ -18,9 +18,9 @@ use steinitz_render::{GraphPicture, View};
 /// Graph commands.
 #[derive(Subcommand)]
 pub enum GraphCommand {
-    /// Reports each graph of a file (edge list, plantri ASCII or graph6).
+    /// Reports each graph of a file (edge list, plantri ASCII or graph6), or the face graph of an SDR or ASDR.
     Info {
-        /// The graph file.
+        /// The graph file, or a .sdr.json / .asdr.json file (its face graph: one node per face, one arc per edge).
         file: PathBuf,
         /// One JSON object per graph per line.
         #[arg(long)]
@@ -30,7 +30,7 @@ pub enum GraphCommand {
     /// when it is not planar, its Kuratowski subgraph: one JSON object per
     /// graph per line.
     Embed {
-        /// The graph file.
+        /// The graph file, or a .sdr.json / .asdr.json file (its face graph).
         file: PathBuf,
         /// Plantri ASCII lines instead (planar simple graphs of at most 52
         /// nodes; any other graph is an error and nothing is printed).
@@ -41,7 +41,7 @@ pub enum GraphCommand {
     /// pairs, and every block's SPQR tree with the skeletons of its nodes;
     /// one JSON object per graph per line.
     Spqr {
-        /// The graph file.
+        /// The graph file, or a .sdr.json / .asdr.json file (its face graph).
         file: PathBuf,
     },
     /// Draws a polyhedral graph as Tutte's straight-line drawing (a largest
@@ -71,7 +71,7 @@ pub enum GraphCommand {
 pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
     match cmd {
         GraphCommand::Info { file, json } => {
-            let records = read_graphs(&file)?;
+            let records = read_input(&file)?;
             for (i, r) in records.iter().enumerate() {
                 let rep = steinitz_graph::report::report(&r.graph);
                 if json {
@@ -88,7 +88,7 @@ pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         GraphCommand::Embed { file, plantri } => {
-            let records = read_graphs(&file)?;
+            let records = read_input(&file)?;
             let mut out = std::io::BufWriter::new(std::io::stdout().lock());
             if plantri {
                 // every line is made before any is printed: all or nothing
@@ -157,13 +157,22 @@ pub fn run(cmd: GraphCommand) -> Result<ExitCode> {
         }
         GraphCommand::Spqr { file } => {
             let mut out = std::io::BufWriter::new(std::io::stdout().lock());
-            for r in &read_graphs(&file)? {
+            for r in &read_input(&file)? {
                 write_decomposition_json(&mut out, r)?;
             }
             out.flush()?;
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// The graphs of a graph file, or the face graph of an SDR or ASDR file (a name ending in `.json`) as one graph
+/// at line 1.
+fn read_input(file: &Path) -> Result<Vec<GraphRecord>> {
+    if let Some(r) = super::decompose::face_graph_record(file)? {
+        return Ok(vec![r]);
+    }
+    Ok(read_graphs(file)?)
 }
 
 /// One graph's decomposition as `graph spqr` prints it (see `docs/formats.md`).

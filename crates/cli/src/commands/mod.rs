@@ -2,6 +2,7 @@
 
 pub mod compare;
 pub mod convert;
+pub mod decompose;
 pub mod demo;
 pub mod dual;
 pub mod graph;
