@@ -1,6 +1,6 @@
 //! The decomposition of face graphs into combinatorially convex parts on the shared data: every convex solid is
-//! one R part; the OpenSCAD solids split at separation pairs and articulation faces; the invariants hold on every
-//! solid and on its SDR and ASDR forms.
+//! one R part; the `openscad/` solids split at separation pairs and articulation faces; the invariants hold on
+//! every solid and on its SDR and ASDR forms.
 
 use std::path::Path;
 use steinitz_dual::decompose::Decomposition;

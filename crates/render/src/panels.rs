@@ -59,10 +59,9 @@ pub(crate) fn draw_panels(painter: &mut dyn Painter, panels: &[GraphPanel], cont
     }
 }
 
-/// Draws one panel into `cell`: a light frame, the title at the top, the graph below it.
-fn draw_panel(painter: &mut dyn Painter, panel: &GraphPanel, cell: Rect) {
+/// Draws the light frame of `cell` and `title` at its top; returns the height of the title band.
+fn draw_frame_and_title(painter: &mut dyn Painter, title: &str, cell: Rect, unit: f64) -> f64 {
     let short = cell.w.min(cell.h);
-    let unit = (short / 420.0).clamp(0.5, 4.0);
     let corners = [
         [cell.x, cell.y],
         [cell.x + cell.w, cell.y],
@@ -81,20 +80,28 @@ fn draw_panel(painter: &mut dyn Painter, panel: &GraphPanel, cell: Rect) {
             dash: None,
         },
     );
-    let per_pixel = text_width(&panel.title, 1.0).max(1e-9);
+    let per_pixel = text_width(title, 1.0).max(1e-9);
     let title_size = (short * 0.045)
         .clamp(6.0, 28.0)
         .min(0.92 * cell.w / per_pixel);
     let band = title_size * 2.4;
     painter.text(
         "panel-title",
-        &panel.title,
+        title,
         [cell.x + cell.w / 2.0, cell.y + band / 2.0],
         title_size,
         LABEL_COLOR,
         Align::Center,
         false,
     );
+    band
+}
+
+/// Draws one panel into `cell`: a light frame, the title at the top, the graph below it.
+fn draw_panel(painter: &mut dyn Painter, panel: &GraphPanel, cell: Rect) {
+    let short = cell.w.min(cell.h);
+    let unit = (short / 420.0).clamp(0.5, 4.0);
+    let band = draw_frame_and_title(painter, &panel.title, cell, unit);
     let label_size = (short * 0.05).clamp(7.0, 26.0);
     let body = Rect {
         x: cell.x,

@@ -32,9 +32,8 @@ pub(crate) enum FaceGraphInput {
 
 /// Whether the file name ends with `.json` (any case): the JSON forms, told apart by their content.
 fn is_json(path: &Path) -> bool {
-    path.file_name()
-        .map(|n| n.to_string_lossy().to_ascii_lowercase())
-        .is_some_and(|n| n.ends_with(".json"))
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"))
 }
 
 /// The face graph input of a solid file: an SDR as it is, any other solid loaded. A graph file is refused with a

@@ -1,7 +1,8 @@
 //! `steinitz graph info`: connectivity, planarity, SPQR tree, canonical
 //! form; `steinitz graph embed`: the plane embedding or the Kuratowski
 //! subgraph itself; `steinitz graph spqr`: the decomposition itself;
-//! `steinitz graph draw`: a picture of a polyhedral graph.
+//! `steinitz graph draw`: a picture of a polyhedral graph. `info`, `embed`
+//! and `spqr` also read the face graph of an SDR or ASDR file.
 
 use anyhow::{bail, Result};
 use clap::Subcommand;
