@@ -18,11 +18,12 @@
 //! each block as a tree rooted at the block's first part. What [`Decomposition::check`] verifies, and the tests
 //! assert on the shared data:
 //!
-//! - every real arc (every edge of the solid) lies in exactly one part;
+//! - every real arc (every edge of the solid) lies in exactly one part: the parts' real arcs together are the face
+//!   graph's arcs, each once (parts name faces by their ids, so gluing them is taking this union);
 //! - the virtual arcs come in twins, one in each of two parts of the same block, joining the same two faces and
-//!   naming each other's part; the parts of a block and their virtual arcs form a tree;
-//! - gluing the parts along their virtual arcs and dropping these gives back the block, and the blocks the graph;
-//! - every R part is 3-connected.
+//!   naming each other's part; the parts of a block and their virtual arcs form a tree, rooted as the `parent`
+//!   fields say, and the parts cover the block's faces; the shells hold every face once;
+//! - every R part is 3-connected, and each part's `triconnected` and `planar` say what its graph is.
 //!
 //! An R part of a genus-0 solid is planar, so by Steinitz' theorem it is the graph of a convex polyhedron (a
 //! *combinatorially convex* part) with one plane embedding up to mirror image (Whitney). A solid of higher genus
