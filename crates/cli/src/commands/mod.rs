@@ -3,6 +3,7 @@
 pub mod compare;
 pub mod convert;
 pub mod csg;
+pub mod decompose;
 pub mod demo;
 pub mod dual;
 pub mod graph;
