@@ -586,6 +586,11 @@ impl Ev {
     }
 
     fn bind(&mut self, params: &[&str], args: &Args, span: Span, what: &str) -> Bound {
+        self.bind_limited(params, params.len(), args, span, what)
+    }
+
+    /// Binds arguments to `params`, of which only the first `positional` can be given by position.
+    fn bind_limited(&mut self, params: &[&str], positional: usize, args: &Args, span: Span, what: &str) -> Bound {
         let mut m = HashMap::new();
         let mut pos = 0;
         for (name, v) in args {
@@ -600,7 +605,7 @@ impl Ev {
                     m.insert(k.clone(), v.clone());
                 }
                 None => {
-                    if let Some(p) = params.get(pos) {
+                    if let Some(p) = params[..positional].get(pos) {
                         m.entry((*p).to_string()).or_insert_with(|| v.clone());
                     } else {
                         self.warn(span, format!("{what}: too many unnamed arguments supplied"));
@@ -1135,16 +1140,7 @@ impl Ev {
             "cylinder" => 4,
             _ => params.len(),
         };
-        let b = self.bind(&params[..positional], a, span, name);
-        let b = {
-            let mut m = b.0;
-            for (k, v) in a {
-                if let Some(k) = k {
-                    m.insert(k.clone(), v.clone());
-                }
-            }
-            Bound(m)
-        };
+        let b = self.bind_limited(params, positional, a, span, name);
         let (fn_, fs, fa) = self.fn_fs_fa(env, span);
         let center = matches!(b.get("center"), Value::Bool(true));
         let mut mb = MeshBuilder::default();
