@@ -200,3 +200,110 @@ impl Scope {
         self.insts.is_empty()
     }
 }
+
+fn list<T: std::fmt::Display>(f: &mut std::fmt::Formatter<'_>, items: &[T]) -> std::fmt::Result {
+    for (i, x) in items.iter().enumerate() {
+        if i > 0 {
+            f.write_str(", ")?;
+        }
+        write!(f, "{x}")?;
+    }
+    Ok(())
+}
+
+impl std::fmt::Display for Arg {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.name {
+            Some(n) => write!(f, "{n} = {}", self.expr),
+            None => write!(f, "{}", self.expr),
+        }
+    }
+}
+
+/// Expressions print as OpenSCAD prints them in messages: binary operations and conditionals parenthesized.
+impl std::fmt::Display for Expr {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Expr::Lit(v) => write!(f, "{}", v.to_echo()),
+            Expr::Var(n, _) => f.write_str(n),
+            Expr::Range(b, s, e, _) => match s {
+                Some(s) => write!(f, "[{b} : {s} : {e}]"),
+                None => write!(f, "[{b} : {e}]"),
+            },
+            Expr::Vector(v) => {
+                f.write_str("[")?;
+                list(f, v)?;
+                f.write_str("]")
+            }
+            Expr::Unary(op, x, _) => write!(f, "{}{x}", if *op == UnOp::Neg { "-" } else { "!" }),
+            Expr::Binary(op, a, b, _) => {
+                let s = match op {
+                    BinOp::Or => "||",
+                    BinOp::And => "&&",
+                    BinOp::Eq => "==",
+                    BinOp::Ne => "!=",
+                    BinOp::Lt => "<",
+                    BinOp::Le => "<=",
+                    BinOp::Gt => ">",
+                    BinOp::Ge => ">=",
+                    BinOp::Add => "+",
+                    BinOp::Sub => "-",
+                    BinOp::Mul => "*",
+                    BinOp::Div => "/",
+                    BinOp::Mod => "%",
+                    BinOp::Pow => "^",
+                };
+                write!(f, "({a} {s} {b})")
+            }
+            Expr::Ternary(c, a, b) => write!(f, "({c} ? {a} : {b})"),
+            Expr::Call(c, args, _) => {
+                write!(f, "{c}(")?;
+                list(f, args)?;
+                f.write_str(")")
+            }
+            Expr::Index(a, i) => write!(f, "{a}[{i}]"),
+            Expr::Member(a, m) => write!(f, "{a}.{m}"),
+            Expr::Let(args, b) | Expr::LcLet(args, b) => {
+                f.write_str("let(")?;
+                list(f, args)?;
+                write!(f, ") {b}")
+            }
+            Expr::Assert(args, b, _) | Expr::Echo(args, b) => {
+                f.write_str(if matches!(self, Expr::Assert(..)) {
+                    "assert("
+                } else {
+                    "echo("
+                })?;
+                list(f, args)?;
+                f.write_str(")")?;
+                match b {
+                    Some(b) => write!(f, " {b}"),
+                    None => Ok(()),
+                }
+            }
+            Expr::FuncLit(d) => {
+                f.write_str("function(")?;
+                for (i, p) in d.params.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(", ")?;
+                    }
+                    f.write_str(&p.name)?;
+                }
+                write!(f, ") {}", d.body)
+            }
+            Expr::LcFor(n, l, b, _) => write!(f, "for({n} = {l}) {b}"),
+            Expr::LcForC(i, c, u, b, _) => {
+                f.write_str("for(")?;
+                list(f, i)?;
+                write!(f, "; {c}; ")?;
+                list(f, u)?;
+                write!(f, ") {b}")
+            }
+            Expr::LcIf(c, a, b) => match b {
+                Some(b) => write!(f, "if({c}) {a} else {b}"),
+                None => write!(f, "if({c}) {a}"),
+            },
+            Expr::LcEach(x, _) => write!(f, "each {x}"),
+        }
+    }
+}

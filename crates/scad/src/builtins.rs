@@ -134,14 +134,8 @@ impl Ev {
             "len" => match a(0) {
                 Value::Vector(v) => n(v.len() as f64),
                 Value::Str(s) => n(s.chars().count() as f64),
-                other => {
-                    self.warn(
-                        span,
-                        format!(
-                            "len() parameter could not be converted: {}",
-                            other.to_echo()
-                        ),
-                    );
+                _ => {
+                    self.warn(span, "len() parameter could not be converted".into());
                     Value::Undef
                 }
             },
@@ -264,26 +258,23 @@ fn lookup(key: &Value, table: &Value) -> Value {
     if rows.is_empty() {
         return Value::Undef;
     }
-    let (mut lo, mut hi) = (rows[0], rows[0]);
-    for &r in &rows {
-        if r.0 <= k && (r.0 >= lo.0 || lo.0 > k) {
-            lo = r;
+    let mut rows = rows;
+    rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (first, last) = (rows[0], rows[rows.len() - 1]);
+    if k <= first.0 {
+        return n(first.1);
+    }
+    if k >= last.0 {
+        return n(last.1);
+    }
+    for w in rows.windows(2) {
+        let (lo, hi) = (w[0], w[1]);
+        if k >= lo.0 && k <= hi.0 && hi.0 > lo.0 {
+            let f = (k - lo.0) / (hi.0 - lo.0);
+            return n(lo.1 + f * (hi.1 - lo.1));
         }
-        if r.0 >= k && (r.0 <= hi.0 || hi.0 < k) {
-            hi = r;
-        }
     }
-    if lo.0 > k {
-        return n(lo.1);
-    }
-    if hi.0 < k {
-        return n(hi.1);
-    }
-    if hi.0 == lo.0 {
-        return n(lo.1);
-    }
-    let f = (k - lo.0) / (hi.0 - lo.0);
-    n(lo.1 + f * (hi.1 - lo.1))
+    n(last.1)
 }
 
 /// `search(match, in, num_returns)` for numbers, strings and lists of them, column 0 of rows.

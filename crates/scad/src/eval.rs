@@ -590,7 +590,14 @@ impl Ev {
     }
 
     /// Binds arguments to `params`, of which only the first `positional` can be given by position.
-    fn bind_limited(&mut self, params: &[&str], positional: usize, args: &Args, span: Span, what: &str) -> Bound {
+    fn bind_limited(
+        &mut self,
+        params: &[&str],
+        positional: usize,
+        args: &Args,
+        span: Span,
+        what: &str,
+    ) -> Bound {
         let mut m = HashMap::new();
         let mut pos = 0;
         for (name, v) in args {
@@ -617,15 +624,29 @@ impl Ev {
         Bound(m)
     }
 
+    /// `assert(condition, message)`: stops with OpenSCAD's message when the condition is false.
+    fn check_assert(&mut self, args: &[Arg], env: &Rc<Env>, span: Span) -> Result<(), ScadError> {
+        let a = self.eval_args(args, env)?;
+        let b = self.bind(&["condition", "message"], &a, span, "assert");
+        if b.get("condition").truthy() {
+            return Ok(());
+        }
+        let cond = args
+            .iter()
+            .find(|x| x.name.as_deref() == Some("condition"))
+            .or_else(|| args.iter().find(|x| x.name.is_none()))
+            .map_or_else(|| "undef".to_string(), |x| x.expr.to_string());
+        let msg = match b.get("message") {
+            Value::Undef => String::new(),
+            m => format!(": {}", m.to_echo()),
+        };
+        Err(self.fatal(span, format!("Assertion '{cond}' failed{msg}")))
+    }
+
     fn depth_in(&mut self, span: Span, what: &str) -> Result<(), ScadError> {
         self.depth += 1;
         if self.depth > MAX_CALL_DEPTH {
-            return Err(self.fatal(
-                span,
-                format!(
-                    "Recursion detected calling {what} (more than {MAX_CALL_DEPTH} nested calls)"
-                ),
-            ));
+            return Err(self.fatal(span, format!("Recursion detected calling {what}")));
         }
         Ok(())
     }
@@ -708,15 +729,7 @@ impl Ev {
                 return Ok(union_of(self.eval_scope(children, &e)?));
             }
             "assert" => {
-                let a = self.eval_args(args, env)?;
-                let b = self.bind(&["condition", "message"], &a, span, "assert");
-                if !b.get("condition").truthy() {
-                    let msg = match b.get("message") {
-                        Value::Undef => String::new(),
-                        m => format!(": {}", m.to_echo()),
-                    };
-                    return Err(self.fatal(span, format!("Assertion failed{msg}")));
-                }
+                self.check_assert(args, env, span)?;
                 return Ok(union_of(self.eval_scope(children, &Self::child_env(env))?));
             }
             "echo" => {
@@ -1020,6 +1033,11 @@ impl Ev {
             match k.dim() {
                 Some(d) if Some(d) != dim => {
                     self.warn(span, "Mixing 2D and 3D objects is not supported".into());
+                    let (child, parent) = if d == 2 { ("2D", "3D") } else { ("3D", "2D") };
+                    self.warn(
+                        span,
+                        format!("Ignoring {child} child object for {parent} operation"),
+                    );
                 }
                 None if op != Op::Difference || i > 0 => {
                     if op == Op::Intersection {
@@ -1160,8 +1178,8 @@ impl Ev {
                         }
                     },
                 };
+                // unchecked ranges, as OpenSCAD by default: an empty object, silently
                 if s.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
-                    self.warn(span, format!("{name}(size={}, ...)", size.to_echo()));
                     return Ok(Node::empty());
                 }
                 if dims == 3 {
@@ -1183,7 +1201,6 @@ impl Ev {
             "sphere" | "circle" => {
                 let r = self.radius(&b, "d", "r", span).unwrap_or(1.0);
                 if !(r.is_finite() && r > 0.0) {
-                    self.warn(span, format!("{name}(r={})", crate::value::fmt_num(r)));
                     return Ok(Node::empty());
                 }
                 let f = geom::fragments(r, fn_, fs, fa);
@@ -1205,27 +1222,14 @@ impl Ev {
                 }
                 let r1 = r1v.or(r).unwrap_or(1.0);
                 let r2 = r2v.or(r).unwrap_or(1.0);
-                if !(h.is_finite() && h > 0.0) {
-                    self.warn(
-                        span,
-                        format!("cylinder(h={}, ...)", crate::value::fmt_num(h)),
-                    );
-                    return Ok(Node::empty());
-                }
-                if r1 < 0.0
+                // OpenSCAD checks ranges only when asked (--check-parameter-ranges): an empty object, silently
+                if !(h.is_finite() && h > 0.0)
+                    || r1 < 0.0
                     || r2 < 0.0
                     || (r1 == 0.0 && r2 == 0.0)
                     || !r1.is_finite()
                     || !r2.is_finite()
                 {
-                    self.warn(
-                        span,
-                        format!(
-                            "cylinder(r1={}, r2={}, ...)",
-                            crate::value::fmt_num(r1),
-                            crate::value::fmt_num(r2)
-                        ),
-                    );
                     return Ok(Node::empty());
                 }
                 let f = geom::fragments(r1.max(r2), fn_, fs, fa);
@@ -1558,9 +1562,7 @@ impl Ev {
             if k.dim() == Some(3) {
                 self.warn(
                     span,
-                    format!(
-                        "{what}() of a 3D object: it is left out (only 2D children are extruded)"
-                    ),
+                    format!("Ignoring 3D child object for 2D operation ({what})"),
                 );
             } else {
                 keep.push(k);
@@ -2027,15 +2029,7 @@ impl Ev {
                 self.eval(body, &e)?
             }
             Expr::Assert(args, body, span) => {
-                let a = self.eval_args(args, env)?;
-                let b = self.bind(&["condition", "message"], &a, *span, "assert");
-                if !b.get("condition").truthy() {
-                    let msg = match b.get("message") {
-                        Value::Undef => String::new(),
-                        m => format!(": {}", m.to_echo()),
-                    };
-                    return Err(self.fatal(*span, format!("Assertion failed{msg}")));
-                }
+                self.check_assert(args, env, *span)?;
                 match body {
                     Some(b) => self.eval(b, env)?,
                     None => Value::Undef,
@@ -2219,6 +2213,18 @@ impl Ev {
             } else if let Some(Value::Function(def, denv)) = lookup_var(env, name) {
                 Some((def, denv))
             } else {
+                if name == "is_undef" {
+                    // OpenSCAD's is_undef looks a variable up without warning
+                    if let [Arg {
+                        name: None,
+                        expr: Expr::Var(v, _),
+                    }] = args
+                    {
+                        return Ok(Value::Bool(
+                            lookup_var(env, v).is_none_or(|x| matches!(x, Value::Undef)),
+                        ));
+                    }
+                }
                 let a = self.eval_args(args, env)?;
                 return self.builtin_fn(name, &a, span);
             }

@@ -27,7 +27,11 @@ struct Parser<'a, 'b> {
     include: &'a mut IncludeFn<'b>,
     uses: Vec<(String, Span)>,
     warnings: &'a mut Vec<ScadWarning>,
+    depth: usize,
 }
+
+/// The deepest nesting of expressions and statements the parser accepts.
+pub const MAX_NESTING: usize = 2000;
 
 /// Parses the tokens of one file.
 ///
@@ -46,6 +50,7 @@ pub fn parse(
         include,
         uses: Vec::new(),
         warnings,
+        depth: 0,
     };
     let mut scope = Scope::default();
     loop {
@@ -153,8 +158,8 @@ impl Parser<'_, '_> {
                 a.span.line as usize,
                 Some(a.span.col as usize),
                 format!(
-                    "{} was assigned on line {} but was overwritten on line {}",
-                    a.name, old.span.line, a.span.line
+                    "{} was assigned on line {} but was overwritten",
+                    a.name, old.span.line
                 ),
             ));
             old.expr = a.expr;
@@ -164,6 +169,13 @@ impl Parser<'_, '_> {
     }
 
     fn statement(&mut self, scope: &mut Scope) -> Result<(), ScadError> {
+        self.enter()?;
+        let r = self.statement_inner(scope);
+        self.depth -= 1;
+        r
+    }
+
+    fn statement_inner(&mut self, scope: &mut Scope) -> Result<(), ScadError> {
         self.expand_includes()?;
         if self.eat(";") {
             return Ok(());
@@ -238,6 +250,13 @@ impl Parser<'_, '_> {
     }
 
     fn instantiation(&mut self) -> Result<Option<Inst>, ScadError> {
+        self.enter()?;
+        let r = self.instantiation_inner();
+        self.depth -= 1;
+        r
+    }
+
+    fn instantiation_inner(&mut self) -> Result<Option<Inst>, ScadError> {
         self.expand_includes()?;
         for (p, which) in [("!", 0), ("#", 1), ("%", 2), ("*", 3)] {
             if self.eat(p) {
@@ -348,6 +367,27 @@ impl Parser<'_, '_> {
 
     /// `let`, `assert`, `echo` and function literals are expressions of the lowest precedence.
     fn expr(&mut self) -> Result<Expr, ScadError> {
+        self.enter()?;
+        let r = self.expr_inner();
+        self.depth -= 1;
+        r
+    }
+
+    fn enter(&mut self) -> Result<(), ScadError> {
+        self.depth += 1;
+        if self.depth > MAX_NESTING {
+            let s = self.span();
+            return Err(ScadError::new(
+                &(self.file_name)(s.file),
+                s.line as usize,
+                Some(s.col as usize),
+                format!("Parser error: nesting deeper than {MAX_NESTING} levels"),
+            ));
+        }
+        Ok(())
+    }
+
+    fn expr_inner(&mut self) -> Result<Expr, ScadError> {
         let span = self.span();
         if self.is_kw("function") && matches!(self.peek_at(1), Tok::Punct("(")) {
             self.pos += 2;
@@ -431,6 +471,13 @@ impl Parser<'_, '_> {
     }
 
     fn unary(&mut self) -> Result<Expr, ScadError> {
+        self.enter()?;
+        let r = self.unary_inner();
+        self.depth -= 1;
+        r
+    }
+
+    fn unary_inner(&mut self) -> Result<Expr, ScadError> {
         let span = self.span();
         if self.eat("+") {
             return self.unary();
@@ -539,6 +586,13 @@ impl Parser<'_, '_> {
 
     /// A vector element: an expression or a list-comprehension element.
     fn element(&mut self) -> Result<Expr, ScadError> {
+        self.enter()?;
+        let r = self.element_inner();
+        self.depth -= 1;
+        r
+    }
+
+    fn element_inner(&mut self) -> Result<Expr, ScadError> {
         let span = self.span();
         let next_paren = matches!(self.peek_at(1), Tok::Punct("("));
         if self.is_kw("for") && next_paren {
@@ -658,6 +712,7 @@ pub fn parse_expr(toks: Vec<Token>, file_name: &dyn Fn(u32) -> String) -> Result
         include: &mut none,
         uses: Vec::new(),
         warnings: &mut warnings,
+        depth: 0,
     };
     let e = p.expr()?;
     if !matches!(p.peek(), Tok::Eof) {

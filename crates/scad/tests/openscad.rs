@@ -22,11 +22,21 @@ fn read_off(path: &Path) -> Vec<[f64; 3]> {
     let text = std::fs::read_to_string(path).expect("openscad wrote the OFF file");
     let mut words = text.split_whitespace();
     assert_eq!(words.next(), Some("OFF"));
-    let nv: usize = words.next().and_then(|w| w.parse().ok()).expect("vertex count");
+    let nv: usize = words
+        .next()
+        .and_then(|w| w.parse().ok())
+        .expect("vertex count");
     let _nf = words.next();
     let _ne = words.next();
     (0..nv)
-        .map(|_| [0, 1, 2].map(|_| words.next().and_then(|w| w.parse().ok()).expect("a coordinate")))
+        .map(|_| {
+            [0, 1, 2].map(|_| {
+                words
+                    .next()
+                    .and_then(|w| w.parse().ok())
+                    .expect("a coordinate")
+            })
+        })
         .collect()
 }
 
@@ -50,7 +60,11 @@ fn compare(name: &str, src: &str, dir: &Path) {
         .arg(&scad)
         .output()
         .expect("openscad runs");
-    assert!(status.status.success(), "{name}: openscad failed: {}", String::from_utf8_lossy(&status.stderr));
+    assert!(
+        status.status.success(),
+        "{name}: openscad failed: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
     let theirs = read_off(&off);
     let p = steinitz_scad::evaluate_str(src, name, &[]).expect("evaluates");
     let mut ours = Vec::new();
@@ -64,7 +78,8 @@ fn compare(name: &str, src: &str, dir: &Path) {
     );
     for t in &theirs {
         assert!(
-            ours.iter().any(|o| (0..3).all(|i| same_printed(o[i], t[i]))),
+            ours.iter()
+                .any(|o| (0..3).all(|i| same_printed(o[i], t[i]))),
             "{name}: OpenSCAD's vertex {t:?} is not among ours"
         );
     }

@@ -81,7 +81,11 @@ const EXPECTED: &[(&str, &str)] = &[
 fn shared_openscad_models() {
     let data = steinitz_testkit::require_data!("shared_openscad_models");
     let files = steinitz_testkit::data_files("openscad", "scad");
-    assert_eq!(files.len(), EXPECTED.len(), "a model without an expected tree");
+    assert_eq!(
+        files.len(),
+        EXPECTED.len(),
+        "a model without an expected tree"
+    );
     for f in &files {
         let stem = f.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
         let want = EXPECTED
@@ -108,19 +112,26 @@ fn shared_openscad_models() {
 #[test]
 fn prism_cylinder_vertices_are_openscads() {
     let data = steinitz_testkit::require_data!("prism_cylinder_vertices_are_openscads");
-    let p = steinitz_scad::evaluate_file(&data.join("openscad/prism_cylinder.scad"), &[]).expect("evaluates");
+    let p = steinitz_scad::evaluate_file(&data.join("openscad/prism_cylinder.scad"), &[])
+        .expect("evaluates");
     let Csg::Difference(k) = &p.tree else {
         panic!("a difference")
     };
-    let Csg::Mesh(outer) = &k[0] else { panic!("a mesh") };
+    let Csg::Mesh(outer) = &k[0] else {
+        panic!("a mesh")
+    };
     // the outer cylinder's 48 vertices are vertices of the render, which keeps them
-    let text = std::fs::read_to_string(data.join("openscad/prism_cylinder.off")).expect("the render");
+    let text =
+        std::fs::read_to_string(data.join("openscad/prism_cylinder.off")).expect("the render");
     let render: Vec<[f64; 3]> = text
         .lines()
         .skip(1)
         .take(72)
         .map(|l| {
-            let v: Vec<f64> = l.split_whitespace().map(|x| x.parse().expect("number")).collect();
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .map(|x| x.parse().expect("number"))
+                .collect();
             [v[0], v[1], v[2]]
         })
         .collect();
