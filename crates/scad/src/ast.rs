@@ -1,4 +1,4 @@
-//! The syntax tree of an OpenSCAD program.
+//! The syntax tree of an `OpenSCAD` program.
 
 use std::rc::Rc;
 
@@ -180,7 +180,7 @@ pub struct Assignment {
     pub span: Span,
 }
 
-/// What a block of statements declares: OpenSCAD evaluates every assignment of a scope first (a name assigned twice
+/// What a block of statements declares: `OpenSCAD` evaluates every assignment of a scope first (a name assigned twice
 /// keeps its first place and takes its last value), then instantiates the modules in order.
 #[derive(Debug, Default)]
 pub struct Scope {
@@ -220,7 +220,7 @@ impl std::fmt::Display for Arg {
     }
 }
 
-/// Expressions print as OpenSCAD prints them in messages: binary operations and conditionals parenthesized.
+/// Expressions print as `OpenSCAD` prints them in messages: binary operations and conditionals parenthesized.
 impl std::fmt::Display for Expr {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {

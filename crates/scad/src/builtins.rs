@@ -1,4 +1,4 @@
-//! OpenSCAD's built-in functions.
+//! `OpenSCAD`'s built-in functions.
 
 use crate::eval::{range_count, range_iter, Ev};
 use crate::geom::{cos_degrees, sin_degrees, tan_degrees};
@@ -9,7 +9,7 @@ fn n(x: f64) -> Value {
     Value::Num(x)
 }
 
-/// OpenSCAD's inverse trigonometry: a whole number of degrees when the forward function gives `x` back exactly.
+/// `OpenSCAD`'s inverse trigonometry: a whole number of degrees when the forward function gives `x` back exactly.
 fn snap(degs: f64, back: impl Fn(f64) -> f64, x: f64) -> f64 {
     let whole = degs.round();
     if back(whole) == x {
@@ -196,7 +196,7 @@ impl Ev {
     }
 
     /// `rands(min, max, count, seed)`: uniform numbers from a fixed generator (splitmix64), the same for the same
-    /// seed; not OpenSCAD's sequence.
+    /// seed; not `OpenSCAD`'s sequence.
     fn rands(&mut self, x: &[Option<f64>], span: Span) -> Result<Value, ScadError> {
         let (Some(Some(lo)), Some(Some(hi)), Some(Some(count))) = (x.first(), x.get(1), x.get(2))
         else {
@@ -235,11 +235,9 @@ fn chr_into(v: &Value, s: &mut String) {
                 chr_into(x, s);
             }
         }
-        Value::Range(b, st, e) => {
-            if range_count(*b, *st, *e) <= 10_000 {
-                for x in range_iter(*b, *st, *e) {
-                    chr_into(&Value::Num(x), s);
-                }
+        Value::Range(b, st, e) if range_count(*b, *st, *e) <= 10_000 => {
+            for x in range_iter(*b, *st, *e) {
+                chr_into(&Value::Num(x), s);
             }
         }
         _ => {}

@@ -388,7 +388,7 @@ fn run_here(
     let scope = Rc::new(parsed.scope);
     let nodes = ev.eval_scope(&scope, &top)?;
     let node = ev.root.take().unwrap_or_else(|| union_of(nodes));
-    let tree = ev.to_csg(node, true);
+    let tree = ev.csg_of(node, true);
     Ok(Program {
         tree,
         warnings: ev.warnings,
@@ -601,30 +601,27 @@ impl Ev {
         let mut m = HashMap::new();
         let mut pos = 0;
         for (name, v) in args {
-            match name {
-                Some(k) => {
-                    if !k.starts_with('$') && !params.contains(&k.as_str()) {
-                        self.warn(
-                            span,
-                            format!("{what}: variable {k} not specified as parameter"),
-                        );
-                    }
-                    m.insert(k.clone(), v.clone());
+            if let Some(k) = name {
+                if !k.starts_with('$') && !params.contains(&k.as_str()) {
+                    self.warn(
+                        span,
+                        format!("{what}: variable {k} not specified as parameter"),
+                    );
                 }
-                None => {
-                    if let Some(p) = params[..positional].get(pos) {
-                        m.entry((*p).to_string()).or_insert_with(|| v.clone());
-                    } else {
-                        self.warn(span, format!("{what}: too many unnamed arguments supplied"));
-                    }
-                    pos += 1;
+                m.insert(k.clone(), v.clone());
+            } else {
+                if let Some(p) = params[..positional].get(pos) {
+                    m.entry((*p).to_string()).or_insert_with(|| v.clone());
+                } else {
+                    self.warn(span, format!("{what}: too many unnamed arguments supplied"));
                 }
+                pos += 1;
             }
         }
         Bound(m)
     }
 
-    /// `assert(condition, message)`: stops with OpenSCAD's message when the condition is false.
+    /// `assert(condition, message)`: stops with `OpenSCAD`'s message when the condition is false.
     fn check_assert(&mut self, args: &[Arg], env: &Rc<Env>, span: Span) -> Result<(), ScadError> {
         let a = self.eval_args(args, env)?;
         let b = self.bind(&["condition", "message"], &a, span, "assert");
@@ -879,29 +876,26 @@ impl Ev {
         let mut given: Vec<Option<Value>> = vec![None; params.len()];
         let mut pos = 0;
         for (name, v) in args {
-            match name {
-                Some(k) => {
-                    if let Some(i) = params.iter().position(|p| p.name == *k) {
-                        given[i] = Some(v.clone());
-                    } else if k.starts_with('$') {
-                        env.set(k, v.clone());
-                    } else {
-                        self.warn(
-                            span,
-                            format!("{what}: variable {k} not specified as parameter"),
-                        );
-                    }
+            if let Some(k) = name {
+                if let Some(i) = params.iter().position(|p| p.name == *k) {
+                    given[i] = Some(v.clone());
+                } else if k.starts_with('$') {
+                    env.set(k, v.clone());
+                } else {
+                    self.warn(
+                        span,
+                        format!("{what}: variable {k} not specified as parameter"),
+                    );
                 }
-                None => {
-                    if pos < params.len() {
-                        if given[pos].is_none() {
-                            given[pos] = Some(v.clone());
-                        }
-                    } else {
-                        self.warn(span, format!("{what}: too many unnamed arguments supplied"));
+            } else {
+                if pos < params.len() {
+                    if given[pos].is_none() {
+                        given[pos] = Some(v.clone());
                     }
-                    pos += 1;
+                } else {
+                    self.warn(span, format!("{what}: too many unnamed arguments supplied"));
                 }
+                pos += 1;
             }
         }
         for (p, g) in params.iter().zip(given) {
@@ -1065,7 +1059,7 @@ impl Ev {
             })
     }
 
-    /// `$fn`, `$fs`, `$fa` as OpenSCAD reads them for a primitive, clamping `$fs` and `$fa` to 0.01.
+    /// `$fn`, `$fs`, `$fa` as `OpenSCAD` reads them for a primitive, clamping `$fs` and `$fa` to 0.01.
     fn fn_fs_fa(&mut self, env: &Rc<Env>, span: Span) -> (f64, f64, f64) {
         let fn_ = self.special(env, "$fn");
         let mut fs = self.special(env, "$fs");
@@ -1121,7 +1115,7 @@ impl Ev {
         Ok(())
     }
 
-    /// OpenSCAD's `lookup_radius`: the diameter wins over the radius, with a warning when both are given.
+    /// `OpenSCAD`'s `lookup_radius`: the diameter wins over the radius, with a warning when both are given.
     fn radius(&mut self, b: &Bound, d: &str, r: &str, span: Span) -> Option<f64> {
         let rv = b.num(r);
         if let Some(dv) = b.num(d) {
@@ -1169,14 +1163,15 @@ impl Ev {
                 let s: Vec<f64> = match &size {
                     Value::Undef => vec![1.0; dims],
                     Value::Num(x) => vec![*x; dims],
-                    v => match v.nums(dims, true) {
-                        Some(s) => s,
-                        None => {
+                    v => {
+                        if let Some(s) = v.nums(dims, true) {
+                            s
+                        } else {
                             let kind = if dims == 3 { "vec3" } else { "vec2" };
                             self.warn(span, format!("Unable to convert {name}(size={}, ...) parameter to a number or a {kind} of numbers", size.to_echo()));
                             vec![1.0; dims]
                         }
-                    },
+                    }
                 };
                 // unchecked ranges, as OpenSCAD by default: an empty object, silently
                 if s.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
@@ -1653,7 +1648,7 @@ impl Ev {
         let b = self.bind(&["angle", "convexity"], a, span, "rotate_extrude");
         let (fn_, fs, fa) = self.fn_fs_fa(env, span);
         let mut angle = b.num("angle").filter(|x| x.is_finite()).unwrap_or(360.0);
-        if angle > 360.0 || angle < -360.0 {
+        if !(-360.0..=360.0).contains(&angle) {
             angle = 360.0;
         }
         let shape = self.shapes_of(kids, span, "rotate_extrude");
@@ -1732,7 +1727,7 @@ impl Ev {
         }
     }
 
-    fn to_csg(&mut self, node: Node, top: bool) -> Csg {
+    fn csg_of(&mut self, node: Node, top: bool) -> Csg {
         match node {
             Node::Solid(l) => {
                 let nf = l.faces.len();
@@ -1766,7 +1761,7 @@ impl Ev {
                 Csg::empty()
             }
             Node::Op(op, c) => {
-                let kids: Vec<Csg> = c.into_iter().map(|k| self.to_csg(k, top)).collect();
+                let kids: Vec<Csg> = c.into_iter().map(|k| self.csg_of(k, top)).collect();
                 match op {
                     Op::Union => Csg::Union(kids),
                     Op::Intersection => Csg::Intersection(kids),
@@ -1793,7 +1788,7 @@ fn point3(v: &Value) -> Option<[f64; 3]> {
     vec3(v, 0.0).filter(|p| p.iter().all(|x| x.is_finite()))
 }
 
-/// OpenSCAD's `RangeType::numValues`.
+/// `OpenSCAD`'s `RangeType::numValues`.
 pub fn range_count(b: f64, s: f64, e: f64) -> u64 {
     if b.is_nan() || s.is_nan() || e.is_nan() {
         return 0;
@@ -1946,13 +1941,14 @@ impl Ev {
                 let v = self.eval(x, env)?;
                 match op {
                     UnOp::Not => Value::Bool(!v.truthy()),
-                    UnOp::Neg => match neg(&v) {
-                        Some(r) => r,
-                        None => {
+                    UnOp::Neg => {
+                        if let Some(r) = neg(&v) {
+                            r
+                        } else {
                             self.warn(*span, format!("undefined operation (-{})", v.type_name()));
                             Value::Undef
                         }
-                    },
+                    }
                 }
             }
             Expr::Binary(op, a, b, span) => {
@@ -1967,9 +1963,10 @@ impl Ev {
                     _ => {}
                 }
                 let bv = self.eval(b, env)?;
-                match binary(*op, &av, &bv) {
-                    Some(v) => v,
-                    None => {
+                if let Some(v) = binary(*op, &av, &bv) {
+                    v
+                } else {
+                    {
                         let sym = match op {
                             BinOp::Add => "+",
                             BinOp::Sub => "-",
@@ -2065,6 +2062,7 @@ impl Ev {
     }
 
     /// Evaluates a vector element, pushing its values (none, one, or many for comprehensions) onto `out`.
+    #[allow(clippy::too_many_lines)]
     fn element(&mut self, e: &Expr, env: &Rc<Env>, out: &mut Vec<Value>) -> Result<(), ScadError> {
         match e {
             Expr::LcFor(name, list, body, span) => {
@@ -2412,7 +2410,7 @@ fn index(a: &Value, i: &Value) -> Value {
     let Some(i) = i.num() else {
         return Value::Undef;
     };
-    if !(i >= 0.0) {
+    if i.is_nan() || i < 0.0 {
         return Value::Undef;
     }
     let i = i as usize;

@@ -1,14 +1,14 @@
-//! Geometry in doubles as OpenSCAD builds it: primitives, 2-D shapes, extrusions and affine maps.
+//! Geometry in doubles as `OpenSCAD` builds it: primitives, 2-D shapes, extrusions and affine maps.
 //!
-//! Vertex placement follows OpenSCAD 2021.01 (`primitives.cc`, `GeometryEvaluator.cc`, `calc.cc`,
-//! `degree_trig.cc`) operation for operation, so that leaves have OpenSCAD's vertices.
+//! Vertex placement follows `OpenSCAD` 2021.01 (`primitives.cc`, `GeometryEvaluator.cc`, `calc.cc`,
+//! `degree_trig.cc`) operation for operation, so that leaves have `OpenSCAD`'s vertices.
 
 use std::collections::HashMap;
 
-/// OpenSCAD's `GRID_FINE`: radii below it give 3 fragments.
+/// `OpenSCAD`'s `GRID_FINE`: radii below it give 3 fragments.
 const GRID_FINE: f64 = 0.000_000_953_674_316_406_25;
 
-/// `sin` of an angle in degrees, exact at multiples of 30° and 45° as OpenSCAD's `sin_degrees`.
+/// `sin` of an angle in degrees, exact at multiples of 30° and 45° as `OpenSCAD`'s `sin_degrees`.
 pub fn sin_degrees(x: f64) -> f64 {
     let mut x = x;
     if !(0.0..360.0).contains(&x) {
@@ -45,7 +45,7 @@ pub fn sin_degrees(x: f64) -> f64 {
     }
 }
 
-/// `cos` of an angle in degrees, exact at multiples of 30° and 45° as OpenSCAD's `cos_degrees`.
+/// `cos` of an angle in degrees, exact at multiples of 30° and 45° as `OpenSCAD`'s `cos_degrees`.
 pub fn cos_degrees(x: f64) -> f64 {
     let mut x = x;
     if !(0.0..360.0).contains(&x) {
@@ -83,7 +83,7 @@ pub fn cos_degrees(x: f64) -> f64 {
     }
 }
 
-/// `tan` of an angle in degrees as OpenSCAD's `tan_degrees`.
+/// `tan` of an angle in degrees as `OpenSCAD`'s `tan_degrees`.
 pub fn tan_degrees(x: f64) -> f64 {
     let cycles = (x / 180.0).floor();
     let mut x = x;
@@ -135,13 +135,13 @@ trait DegToRad {
 }
 
 impl DegToRad for f64 {
-    /// `x * M_PI / 180` computed as OpenSCAD does (`x * M_DEG2RAD`).
+    /// `x * M_PI / 180` computed as `OpenSCAD` does (`x * M_DEG2RAD`).
     fn to_radians_like(self) -> f64 {
         self * (std::f64::consts::PI / 180.0)
     }
 }
 
-/// OpenSCAD's `get_fragments_from_r`: how many segments a full circle of radius `r` gets.
+/// `OpenSCAD`'s `get_fragments_from_r`: how many segments a full circle of radius `r` gets.
 pub fn fragments(r: f64, fn_: f64, fs: f64, fa: f64) -> u64 {
     if r < GRID_FINE || fn_.is_infinite() || fn_.is_nan() {
         return 3;
@@ -187,14 +187,14 @@ impl Mat {
         [0, 1, 2].map(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3])
     }
 
-    /// The image of the point `(p, 0)` of the plane, as OpenSCAD maps 2-D geometry (x and y rows, z dropped).
+    /// The image of the point `(p, 0)` of the plane, as `OpenSCAD` maps 2-D geometry (x and y rows, z dropped).
     pub fn apply2(&self, p: [f64; 2]) -> [f64; 2] {
         let m = &self.0;
         [0, 1].map(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][3])
     }
 }
 
-/// OpenSCAD's `angle_axis_degrees`: the rotation by `a` degrees about `v` (the identity for `v = 0`).
+/// `OpenSCAD`'s `angle_axis_degrees`: the rotation by `a` degrees about `v` (the identity for `v = 0`).
 pub fn angle_axis_degrees(a: f64, v: [f64; 3]) -> [[f64; 3]; 3] {
     let s = sin_degrees(a);
     let c = cos_degrees(a);
@@ -214,7 +214,7 @@ pub fn angle_axis_degrees(a: f64, v: [f64; 3]) -> [[f64; 3]; 3] {
     }
 }
 
-/// OpenSCAD's rotation by Euler angles `[x, y, z]` in degrees: about x, then y, then z.
+/// `OpenSCAD`'s rotation by Euler angles `[x, y, z]` in degrees: about x, then y, then z.
 pub fn euler_degrees(x: f64, y: f64, z: f64) -> [[f64; 3]; 3] {
     let (sx, cx) = (sin_degrees(x), cos_degrees(x));
     let (sy, cy) = (sin_degrees(y), cos_degrees(y));
@@ -251,7 +251,7 @@ impl MeshBuilder {
     }
 
     /// Adds the polygon through `points` in order; repeated consecutive vertices are merged, and a polygon left
-    /// with fewer than 3 vertices is dropped (OpenSCAD drops such degenerate polygons too).
+    /// with fewer than 3 vertices is dropped (`OpenSCAD` drops such degenerate polygons too).
     pub fn face(&mut self, points: &[[f64; 3]]) {
         let mut f: Vec<u32> = Vec::with_capacity(points.len());
         for p in points {
@@ -269,7 +269,7 @@ impl MeshBuilder {
     }
 }
 
-/// `cube(size, center)`, faces as OpenSCAD lists them (outward, counter-clockwise).
+/// `cube(size, center)`, faces as `OpenSCAD` lists them (outward, counter-clockwise).
 pub fn cube(b: &mut MeshBuilder, size: [f64; 3], center: bool) {
     let (x1, y1, z1, x2, y2, z2) = if center {
         (
@@ -291,7 +291,7 @@ pub fn cube(b: &mut MeshBuilder, size: [f64; 3], center: bool) {
     b.face(&[[x1, y2, z1], [x1, y1, z1], [x1, y1, z2], [x1, y2, z2]]);
 }
 
-/// OpenSCAD's `generate_circle`: `n` points of radius `r` at angles `360 i / n`.
+/// `OpenSCAD`'s `generate_circle`: `n` points of radius `r` at angles `360 i / n`.
 pub fn circle_points(r: f64, n: u64) -> Vec<[f64; 2]> {
     (0..n)
         .map(|i| {
@@ -408,7 +408,7 @@ fn rot_scale(p: [f64; 2], rot: f64, s: [f64; 2]) -> [f64; 2] {
     ]
 }
 
-/// OpenSCAD's `sgn_vdiff`: compares lengths with a 10 ppm tolerance (only chooses a diagonal).
+/// `OpenSCAD`'s `sgn_vdiff`: compares lengths with a 10 ppm tolerance (only chooses a diagonal).
 fn sgn_vdiff(a: [f64; 2], b: [f64; 2]) -> i32 {
     let l1 = a[0].hypot(a[1]);
     let l2 = b[0].hypot(b[1]);
@@ -423,9 +423,9 @@ fn sgn_vdiff(a: [f64; 2], b: [f64; 2]) -> i32 {
     }
 }
 
-/// `linear_extrude` of one counter-clockwise outline (OpenSCAD's `extrudePolygon` and `add_slice`); straight
+/// `linear_extrude` of one counter-clockwise outline (`OpenSCAD`'s `extrudePolygon` and `add_slice`); straight
 /// slices keep their planar side quads whole, twisted or unevenly scaled ones are split into triangles along the
-/// diagonal OpenSCAD chooses.
+/// diagonal `OpenSCAD` chooses.
 pub fn linear_extrude(b: &mut MeshBuilder, o: &[[f64; 2]], e: &LinearExtrude) {
     let n = o.len();
     b.face(
@@ -497,7 +497,7 @@ pub fn linear_extrude(b: &mut MeshBuilder, o: &[[f64; 2]], e: &LinearExtrude) {
     }
 }
 
-/// `rotate_extrude` of one outline (OpenSCAD's `rotatePolygon`), `fragments` steps over `angle` degrees.
+/// `rotate_extrude` of one outline (`OpenSCAD`'s `rotatePolygon`), `fragments` steps over `angle` degrees.
 pub fn rotate_extrude(b: &mut MeshBuilder, o: &[[f64; 2]], angle: f64, fragments: u64, min_x: f64) {
     let full = angle == 360.0;
     let flip = (min_x >= 0.0 && angle > 0.0 && !full) || (min_x < 0.0 && (angle < 0.0 || full));
@@ -541,7 +541,7 @@ pub fn rotate_extrude(b: &mut MeshBuilder, o: &[[f64; 2]], angle: f64, fragments
     }
 }
 
-/// The convex hull of points in the plane, counter-clockwise (Andrew's monotone chain in doubles, as OpenSCAD
+/// The convex hull of points in the plane, counter-clockwise (Andrew's monotone chain in doubles, as `OpenSCAD`
 /// builds 2-D hulls in doubles); collinear points are dropped.
 pub fn hull2(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
     let mut p: Vec<[f64; 2]> = points.to_vec();

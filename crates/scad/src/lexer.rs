@@ -1,8 +1,8 @@
-//! The OpenSCAD lexer: source text to tokens with their line and column.
+//! The `OpenSCAD` lexer: source text to tokens with their line and column.
 
 use crate::{ScadError, Span};
 
-/// One token of OpenSCAD source.
+/// One token of `OpenSCAD` source.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Tok {
     /// A number literal.
@@ -38,7 +38,8 @@ const PUNCT1: &[&str] = &[
 /// Splits `src` (from file `file`, number `file_id` in the evaluator's file table) into tokens, ending with [`Tok::Eof`].
 ///
 /// # Errors
-/// [`ScadError`] for an unterminated string, comment, `use` or `include`, or a character OpenSCAD does not accept.
+/// [`ScadError`] for an unterminated string, comment, `use` or `include`, or a character `OpenSCAD` does not accept.
+#[allow(clippy::too_many_lines)]
 pub fn lex(src: &str, file: &str, file_id: u32) -> Result<Vec<Token>, ScadError> {
     let chars: Vec<char> = src.chars().collect();
     let mut out = Vec::new();

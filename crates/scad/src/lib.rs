@@ -1,10 +1,10 @@
-//! An OpenSCAD front end: `.scad` programs evaluated into a [`steinitz_csg::Csg`] tree.
+//! An `OpenSCAD` front end: `.scad` programs evaluated into a [`steinitz_csg::Csg`] tree.
 //!
-//! The language is OpenSCAD 2021.01's (lexer, grammar, precedence, scoping, built-in functions and modules); the
-//! primitives place their vertices as OpenSCAD does, in doubles, and every affine map is applied in doubles to
-//! the leaves below it, innermost first, as OpenSCAD applies it to their meshes. The leaves become exact through
+//! The language is `OpenSCAD` 2021.01's (lexer, grammar, precedence, scoping, built-in functions and modules); the
+//! primitives place their vertices as `OpenSCAD` does, in doubles, and every affine map is applied in doubles to
+//! the leaves below it, innermost first, as `OpenSCAD` applies it to their meshes. The leaves become exact through
 //! the mesh import rule of the CSG evaluator. `docs/openscad.md` lists what is covered and where results differ
-//! from OpenSCAD's.
+//! from `OpenSCAD`'s.
 
 use std::fmt;
 use std::path::Path;
@@ -51,7 +51,7 @@ impl Span {
 }
 
 /// Why a program could not be evaluated: a syntax error, a missing include, a failed assertion, recursion too
-/// deep or a size limit. OpenSCAD stops on these too.
+/// deep or a size limit. `OpenSCAD` stops on these too.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ScadError {
     /// The file, as given or as found on the include path.
@@ -60,7 +60,7 @@ pub struct ScadError {
     pub line: usize,
     /// The column, from 1, where known.
     pub column: Option<usize>,
-    /// The message, worded like OpenSCAD's, without the `ERROR: ` prefix.
+    /// The message, worded like `OpenSCAD`'s, without the `ERROR: ` prefix.
     pub message: String,
 }
 
@@ -92,7 +92,7 @@ impl fmt::Display for ScadError {
 
 impl std::error::Error for ScadError {}
 
-/// Something OpenSCAD reports and goes on after: an unknown variable, a bad parameter, a dropped face.
+/// Something `OpenSCAD` reports and goes on after: an unknown variable, a bad parameter, a dropped face.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ScadWarning {
     /// The file.
@@ -101,13 +101,13 @@ pub struct ScadWarning {
     pub line: usize,
     /// The column, from 1, where known.
     pub column: Option<usize>,
-    /// The message, worded like OpenSCAD's, without the `WARNING: ` prefix.
+    /// The message, worded like `OpenSCAD`'s, without the `WARNING: ` prefix.
     pub message: String,
-    /// How OpenSCAD labels it.
+    /// How `OpenSCAD` labels it.
     pub level: Level,
 }
 
-/// The label OpenSCAD prints before a message it goes on after.
+/// The label `OpenSCAD` prints before a message it goes on after.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Level {
     /// `WARNING:`
@@ -151,13 +151,13 @@ impl fmt::Display for ScadWarning {
 pub struct Program {
     /// The solid: the implicit union of the top-level objects (or the `!` subtree).
     pub tree: steinitz_csg::Csg,
-    /// What OpenSCAD would warn about, in order.
+    /// What `OpenSCAD` would warn about, in order.
     pub warnings: Vec<ScadWarning>,
-    /// The `echo` lines, each as OpenSCAD prints it (`ECHO: ...`).
+    /// The `echo` lines, each as `OpenSCAD` prints it (`ECHO: ...`).
     pub echoes: Vec<String>,
 }
 
-/// Evaluates the OpenSCAD file at `path`; `defines` are `-D name=value` pairs whose values are OpenSCAD expressions
+/// Evaluates the `OpenSCAD` file at `path`; `defines` are `-D name=value` pairs whose values are `OpenSCAD` expressions
 /// that override top-level assignments. `include` and `use` are resolved relative to the including file, then
 /// along `OPENSCADPATH`.
 ///
@@ -179,7 +179,7 @@ pub fn evaluate_file(path: &Path, defines: &[(String, String)]) -> Result<Progra
     eval::run(source, name, dir, defines.to_vec())
 }
 
-/// Evaluates OpenSCAD `source` named `name` in messages; `include` and `use` are resolved relative to the current
+/// Evaluates `OpenSCAD` `source` named `name` in messages; `include` and `use` are resolved relative to the current
 /// directory, then along `OPENSCADPATH`. See [`evaluate_file`].
 ///
 /// # Errors

@@ -1,4 +1,4 @@
-//! The OpenSCAD parser: tokens to a [`Scope`], following the grammar and precedence of OpenSCAD's `parser.y`.
+//! The `OpenSCAD` parser: tokens to a [`Scope`], following the grammar and precedence of `OpenSCAD`'s `parser.y`.
 
 use std::rc::Rc;
 

@@ -1,4 +1,4 @@
-//! OpenSCAD values and their operators.
+//! `OpenSCAD` values and their operators.
 
 use std::fmt::Write;
 use std::rc::Rc;
@@ -6,7 +6,7 @@ use std::rc::Rc;
 use crate::ast::FunctionDef;
 use crate::eval::Env;
 
-/// A value of the OpenSCAD language.
+/// A value of the `OpenSCAD` language.
 #[derive(Clone, Debug)]
 pub enum Value {
     /// `undef`
@@ -25,7 +25,7 @@ pub enum Value {
     Function(Rc<FunctionDef>, Rc<Env>),
 }
 
-/// OpenSCAD's number formatting: 6 significant digits, exponent form (`1e+6`, `1e-6`) below `1e-5` and from `1e6`.
+/// `OpenSCAD`'s number formatting: 6 significant digits, exponent form (`1e+6`, `1e-6`) below `1e-5` and from `1e6`.
 pub fn fmt_num(x: f64) -> String {
     if x.is_nan() {
         return "nan".into();
@@ -63,7 +63,7 @@ impl Value {
         Value::Vector(Rc::new(v))
     }
 
-    /// OpenSCAD's truth: `undef`, `false`, `0`, `""`, `[]` and NaN are false.
+    /// `OpenSCAD`'s truth: `undef`, `false`, `0`, `""`, `[]` and NaN are false.
     pub fn truthy(&self) -> bool {
         match self {
             Value::Undef => false,
@@ -101,7 +101,7 @@ impl Value {
         l[..n].iter().map(Value::num).collect()
     }
 
-    /// The type name OpenSCAD uses in messages.
+    /// The type name `OpenSCAD` uses in messages.
     pub fn type_name(&self) -> &'static str {
         match self {
             Value::Undef => "undefined",
@@ -165,7 +165,7 @@ impl Value {
         }
     }
 
-    /// OpenSCAD's `==`: same type and same value (vectors element by element); numbers by IEEE equality.
+    /// `OpenSCAD`'s `==`: same type and same value (vectors element by element); numbers by IEEE equality.
     pub fn equals(&self, other: &Value) -> bool {
         match (self, other) {
             (Value::Undef, Value::Undef) => true,

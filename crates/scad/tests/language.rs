@@ -1,5 +1,5 @@
 //! The language: precedence, scoping, modules and children, control flow, comprehensions, built-in functions.
-//! Expected echo lines are OpenSCAD 2021.01's own output for the same programs.
+//! Expected echo lines are `OpenSCAD` 2021.01's own output for the same programs.
 
 use steinitz_csg::Csg;
 use steinitz_scad::{evaluate_str, Level, Program};
@@ -225,8 +225,6 @@ fn operations_and_modifiers_shape_the_tree() {
 
 #[test]
 fn rotations_by_right_angles_are_exact() {
-    let p = run("rotate([0, 0, 90]) cube([1, 2, 3]); rotate([90, 180, 270]) cube(1); rotate(a = 90, v = [1, 0, 0]) cube(1);");
-    let mut all = Vec::new();
     fn leaves(c: &Csg, out: &mut Vec<[f64; 3]>) {
         match c {
             Csg::Mesh(m) => out.extend_from_slice(&m.mesh.positions),
@@ -234,6 +232,8 @@ fn rotations_by_right_angles_are_exact() {
             _ => panic!(),
         }
     }
+    let p = run("rotate([0, 0, 90]) cube([1, 2, 3]); rotate([90, 180, 270]) cube(1); rotate(a = 90, v = [1, 0, 0]) cube(1);");
+    let mut all = Vec::new();
     leaves(&p.tree, &mut all);
     assert_eq!(all.len(), 24);
     for q in &all {
@@ -291,7 +291,7 @@ fn include_and_use_resolve_relative_to_the_file() {
     assert_eq!(shape(&p.tree), "8v");
     let Csg::Mesh(m) = &p.tree else { panic!() };
     assert!(
-        m.mesh.positions.iter().any(|q| *q == [7.0, 7.0, 7.0]),
+        m.mesh.positions.contains(&[7.0, 7.0, 7.0]),
         "the used file's variable sizes the box"
     );
     assert_eq!(p.warnings.len(), 1, "{:?}", p.warnings);

@@ -1,4 +1,4 @@
-//! Leaves compared with OpenSCAD 2021.01's own output (`openscad -o x.off`) for single-object programs, when
+//! Leaves compared with `OpenSCAD` 2021.01's own output (`openscad -o x.off`) for single-object programs, when
 //! `openscad` is installed.
 
 use std::path::Path;
@@ -40,7 +40,7 @@ fn read_off(path: &Path) -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// Whether `ours` prints as `theirs` at OpenSCAD's `%g` precision: within half a unit of the sixth significant
+/// Whether `ours` prints as `theirs` at `OpenSCAD`'s `%g` precision: within half a unit of the sixth significant
 /// digit (with a little slack for values that round either way).
 fn same_printed(ours: f64, theirs: f64) -> bool {
     if theirs == 0.0 {

@@ -1,5 +1,5 @@
-//! Every `.scad` model of the shared data evaluates to the expected tree, with OpenSCAD's primitive vertices, and
-//! the bounding box of OpenSCAD's render beside it.
+//! Every `.scad` model of the shared data evaluates to the expected tree, with `OpenSCAD`'s primitive vertices, and
+//! the bounding box of `OpenSCAD`'s render beside it.
 
 use std::path::Path;
 
@@ -54,11 +54,10 @@ fn off_bbox(path: &Path) -> [[f64; 3]; 2] {
     w.next();
     let mut b = [[f64::INFINITY; 3], [f64::NEG_INFINITY; 3]];
     for _ in 0..nv {
-        for i in 0..3 {
-            let x: f64 = w.next().and_then(|x| x.parse().ok()).expect("a coordinate");
-            b[0][i] = b[0][i].min(x);
-            b[1][i] = b[1][i].max(x);
-        }
+        let p: [f64; 3] =
+            [0, 1, 2].map(|_| w.next().and_then(|x| x.parse().ok()).expect("a coordinate"));
+        b[0] = [0, 1, 2].map(|i| b[0][i].min(p[i]));
+        b[1] = [0, 1, 2].map(|i| b[1][i].max(p[i]));
     }
     b
 }
