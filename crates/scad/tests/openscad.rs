@@ -41,16 +41,17 @@ fn read_off(path: &Path) -> Vec<[f64; 3]> {
 }
 
 /// Whether `ours` prints as `theirs` at `OpenSCAD`'s `%g` precision: within half a unit of the sixth significant
-/// digit (with a little slack for values that round either way).
-fn same_printed(ours: f64, theirs: f64) -> bool {
+/// digit (with a little slack for values that round either way), plus `grid` for programs whose objects
+/// `OpenSCAD` unions: its CGAL union moves vertices by a few 1e-6 (snapping to a grid of 2^-20 among others).
+fn same_printed(ours: f64, theirs: f64, grid: f64) -> bool {
     if theirs == 0.0 {
-        return ours.abs() < 1e-12;
+        return ours.abs() <= 1e-12 + grid;
     }
     let unit = 10f64.powf(theirs.abs().log10().floor() - 5.0);
-    (ours - theirs).abs() <= 0.51 * unit
+    (ours - theirs).abs() <= 0.51 * unit + grid
 }
 
-fn compare(name: &str, src: &str, dir: &Path) {
+fn compare(name: &str, src: &str, dir: &Path, grid: f64) {
     let scad = dir.join(format!("{name}.scad"));
     let off = dir.join(format!("{name}.off"));
     std::fs::write(&scad, src).expect("scratch file");
@@ -79,7 +80,7 @@ fn compare(name: &str, src: &str, dir: &Path) {
     for t in &theirs {
         assert!(
             ours.iter()
-                .any(|o| (0..3).all(|i| same_printed(o[i], t[i]))),
+                .any(|o| (0..3).all(|i| same_printed(o[i], t[i], grid))),
             "{name}: OpenSCAD's vertex {t:?} is not among ours"
         );
     }
@@ -125,6 +126,32 @@ const CASES: &[(&str, &str)] = &[
     ),
 ];
 
+/// A model with modules, loops, functions and most primitives and transforms, its parts placed apart so that
+/// OpenSCAD's union keeps every vertex of every part.
+const MODEL: &str = r#"// a bracket-like model: parts placed apart so the render keeps every primitive's vertices
+$fn = 24;
+wall = 2;
+holes = [[5, 5], [25, 5], [15, 20]];
+module plate(size = [30, 25, wall]) cube(size);
+module post(h = 10, r = 3) cylinder(h = h, r = r);
+module ring(n = 6, radius = 20) {
+    for (i = [0 : n - 1]) rotate([0, 0, i * 360 / n]) translate([radius, 0, 0]) children();
+}
+function offsets(v, d) = [for (p = v) p + [d, d]];
+translate([0, 0, 0]) plate();
+for (p = offsets(holes, 100)) translate([p[0], p[1], 0]) post(h = 5 + p[0] / 50);
+translate([0, 100, 0]) ring(5, 30) sphere(r = 4, $fn = 10);
+translate([100, 100, 0]) mirror([1, 0, 0]) rotate([10, 20, 30]) cube([4, 5, 6], center = true);
+translate([-100, 0, 0]) linear_extrude(height = 8, twist = 45, scale = 0.8) square([6, 4], center = true);
+translate([-100, 100, 0]) rotate_extrude(angle = 270, $fn = 20) translate([8, 0]) circle(r = 2, $fn = 8);
+translate([0, -100, 0]) scale([1, 2, 0.5]) polyhedron(
+    points = [[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 0], [5, 5, 8]],
+    faces = [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4], [1, 0, 3], [2, 1, 3]]);
+translate([-100, -100, 0]) multmatrix([[1, 0.2, 0, 0], [0, 1, 0.3, 0], [0, 0, 1, 0]]) cylinder(h = 6, r1 = 3, r2 = 1, center = true);
+translate([100, -100, 0]) resize([10, 0, 7], auto = [false, true, false]) sphere(3, $fn = 12);
+if (len(holes) == 3) translate([200, 0, 0]) cube(1); else translate([200, 0, 0]) cube(2);
+"#;
+
 #[test]
 fn primitives_match_openscad() {
     if !steinitz_testkit::program("primitives_match_openscad", "openscad", &["--version"]) {
@@ -132,7 +159,8 @@ fn primitives_match_openscad() {
     }
     let dir = steinitz_testkit::scratch("scad-openscad");
     for (name, src) in CASES {
-        compare(name, src, &dir);
+        compare(name, src, &dir, 0.0);
     }
+    compare("model", MODEL, &dir, 1e-5);
     let _ = std::fs::remove_dir_all(&dir);
 }
