@@ -285,3 +285,48 @@ pub fn lex(src: &str, file: &str, file_id: u32) -> Result<Vec<Token>, ScadError>
     });
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tokens_numbers_strings_and_places() {
+        let t = lex(
+            "a1 = .5e1; // c\n/* d */ $fn=\"x\\ty\\u263A\"; use <l/m.scad>",
+            "t",
+            3,
+        )
+        .expect("lexes");
+        let toks: Vec<&Tok> = t.iter().map(|t| &t.tok).collect();
+        assert_eq!(
+            toks,
+            [
+                &Tok::Ident("a1".into()),
+                &Tok::Punct("="),
+                &Tok::Number(5.0),
+                &Tok::Punct(";"),
+                &Tok::Ident("$fn".into()),
+                &Tok::Punct("="),
+                &Tok::Str("x\ty\u{263a}".into()),
+                &Tok::Punct(";"),
+                &Tok::Use("l/m.scad".into()),
+                &Tok::Eof,
+            ]
+        );
+        assert_eq!(t[4].span, Span::new(3, 2, 9));
+    }
+
+    #[test]
+    fn operators_of_two_characters() {
+        let t = lex("a<=b>=c==d!=e&&f||!g", "t", 0).expect("lexes");
+        let p: Vec<&str> = t
+            .iter()
+            .filter_map(|t| match t.tok {
+                Tok::Punct(p) => Some(p),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(p, ["<=", ">=", "==", "!=", "&&", "||", "!"]);
+    }
+}

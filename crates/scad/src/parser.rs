@@ -720,3 +720,86 @@ pub fn parse_expr(toks: Vec<Token>, file_name: &dyn Fn(u32) -> String) -> Result
     }
     Ok(e)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lexer::lex;
+
+    fn expr(src: &str) -> String {
+        let toks = lex(src, "t", 0).expect("lexes");
+        parse_expr(toks, &|_| "t".to_string())
+            .expect("parses")
+            .to_string()
+    }
+
+    fn scope(src: &str) -> (Scope, Vec<ScadWarning>) {
+        let toks = lex(src, "t", 0).expect("lexes");
+        let mut none = |_: &str, _: Span| -> Result<Vec<Token>, ScadError> { Ok(Vec::new()) };
+        let mut w = Vec::new();
+        let f = parse(toks, &|_| "t".to_string(), &mut none, &mut w).expect("parses");
+        (f.scope, w)
+    }
+
+    #[test]
+    fn precedence_follows_openscad() {
+        assert_eq!(expr("1 + 2 * 3 ^ 2"), "(1 + (2 * (3 ^ 2)))");
+        assert_eq!(expr("-2 ^ 2"), "-(2 ^ 2)");
+        assert_eq!(expr("2 ^ 3 ^ 2"), "(2 ^ (3 ^ 2))");
+        assert_eq!(
+            expr("a || b && c == d < e + f * g"),
+            "(a || (b && (c == (d < (e + (f * g))))))"
+        );
+        assert_eq!(expr("1 - 2 - 3"), "((1 - 2) - 3)");
+        assert_eq!(expr("a ? b : c ? d : e"), "(a ? b : (c ? d : e))");
+        assert_eq!(expr("!a == b"), "(!a == b)");
+        assert_eq!(expr("f(1, x = 2)[0].y"), "f(1, x = 2)[0].y");
+        assert_eq!(expr("[1 : 2 : 5]"), "[1 : 2 : 5]");
+        assert_eq!(
+            expr("[for (i = [0 : 3], j = v) if (i > j) i else j]"),
+            "[for(i = [0 : 3]) for(j = v) if((i > j)) i else j]"
+        );
+        assert_eq!(expr("let (a = 1) a + 1"), "let(a = 1) (a + 1)");
+        assert_eq!(expr("function (x) x * 2"), "function(x) (x * 2)");
+        assert_eq!(expr("[1, 2, ]"), "[1, 2]");
+    }
+
+    #[test]
+    fn scopes_collect_assignments_first_place_last_value() {
+        let (s, w) = scope("a = 1; cube(a); b = 2; a = 3; module m() {} function f() = 1;");
+        let names: Vec<(&str, String)> = s
+            .assignments
+            .iter()
+            .map(|a| (a.name.as_str(), a.expr.to_string()))
+            .collect();
+        assert_eq!(names, [("a", "3".to_string()), ("b", "2".to_string())]);
+        assert_eq!(
+            (s.insts.len(), s.modules.len(), s.functions.len()),
+            (1, 1, 1)
+        );
+        assert_eq!(w.len(), 1);
+    }
+
+    #[test]
+    fn modifiers_and_else_attach_to_instantiations() {
+        let (s, _) =
+            scope("!cube(1); #sphere(); %cylinder(); *cube(2); if (a) cube(); else { sphere(); }");
+        assert_eq!(s.insts.len(), 4, "the disabled one is gone");
+        let m = |i: usize| match &s.insts[i] {
+            Inst::Call { modifiers, .. } | Inst::If { modifiers, .. } => *modifiers,
+        };
+        assert!(m(0).root && m(1).highlight && m(2).background);
+        assert!(matches!(&s.insts[3], Inst::If { otherwise: Some(o), .. } if o.insts.len() == 1));
+    }
+
+    #[test]
+    fn syntax_errors_name_line_and_column() {
+        let toks = lex("cube(1);\n  sphere(;", "t.scad", 0).expect("lexes");
+        let mut none = |_: &str, _: Span| -> Result<Vec<Token>, ScadError> { Ok(Vec::new()) };
+        let e = parse(toks, &|_| "t.scad".to_string(), &mut none, &mut Vec::new())
+            .err()
+            .expect("an error");
+        assert_eq!((e.line, e.column), (2, Some(10)));
+        assert_eq!(e.message, "Parser error: syntax error, unexpected ';'");
+    }
+}

@@ -127,7 +127,7 @@ const CASES: &[(&str, &str)] = &[
 ];
 
 /// A model with modules, loops, functions and most primitives and transforms, its parts placed apart so that
-/// OpenSCAD's union keeps every vertex of every part.
+/// `OpenSCAD`'s union keeps every vertex of every part.
 const MODEL: &str = r#"// a bracket-like model: parts placed apart so the render keeps every primitive's vertices
 $fn = 24;
 wall = 2;
