@@ -219,6 +219,29 @@ impl Node {
         }
     }
 
+    /// The x range of the 2-D result: the union of the children's for unions and hulls, the first operand's for
+    /// a difference, the overlap for an intersection (an upper bound where operands cut into each other).
+    fn x_extent(&self) -> Option<[f64; 2]> {
+        match self {
+            Node::Solid(_) => None,
+            Node::Shape(l) => l.outline.iter().fold(None, |r: Option<[f64; 2]>, p| {
+                Some(r.map_or([p[0], p[0]], |[a, b]| [a.min(p[0]), b.max(p[0])]))
+            }),
+            Node::Op(Op::Difference, c) => c.first().and_then(Node::x_extent),
+            Node::Op(Op::Intersection, c) => {
+                let mut r: Option<[f64; 2]> = None;
+                for k in c {
+                    let e = k.x_extent()?;
+                    r = Some(r.map_or(e, |[a, b]| [a.max(e[0]), b.min(e[1])]));
+                }
+                r.filter(|[a, b]| a <= b)
+            }
+            Node::Op(_, c) => c.iter().filter_map(Node::x_extent).fold(None, |r, e| {
+                Some(r.map_or(e, |[a, b]: [f64; 2]| [a.min(e[0]), b.max(e[1])]))
+            }),
+        }
+    }
+
     fn points2(&self, out: &mut Vec<[f64; 2]>) {
         match self {
             Node::Solid(_) => {}
@@ -306,6 +329,8 @@ pub(crate) struct Ev {
     depth: usize,
     root: Option<Node>,
     includes: usize,
+    /// Whether the top-level 2-D object has been warned about.
+    warned_2d: bool,
     pub(crate) rng: u64,
 }
 
@@ -351,6 +376,7 @@ fn run_here(
         depth: 0,
         root: None,
         includes: 0,
+        warned_2d: false,
         rng: 0x853c_49e6_748f_ea9b,
     };
     let toks = lex(source, name, 0)?;
@@ -1657,15 +1683,17 @@ impl Ev {
         }
         let mut pts = Vec::new();
         shape.points2(&mut pts);
-        let (mut min_x, mut max_x) = (0.0f64, 0.0f64);
-        for p in &pts {
-            min_x = min_x.min(p[0]);
-            max_x = max_x.max(p[0]);
-            if (max_x - min_x) > max_x && (max_x - min_x) > min_x.abs() {
-                self.error_msg(span, format!("all points for rotate_extrude() must have the same X coordinate sign (range is {min_x:.2} -> {max_x:.2})"));
-                return Node::empty();
-            }
+        // the x range of the 2-D result: a difference's first operand, the overlap of an intersection's
+        let Some([lo, hi]) = shape.x_extent() else {
+            return Node::empty();
+        };
+        let (min_x, max_x) = (lo.min(0.0), hi.max(0.0));
+        if (max_x - min_x) > max_x && (max_x - min_x) > min_x.abs() {
+            self.error_msg(span, format!("all points for rotate_extrude() must have the same X coordinate sign (range is {min_x:.2} -> {max_x:.2})"));
+            return Node::empty();
         }
+        // operands reaching over the axis (cut away by the 2-D Boolean) are clipped to the result's side
+        let positive = max_x > 0.0;
         let f = geom::fragments(max_x - min_x, fn_, fs, fa) as f64 * angle.abs() / 360.0;
         let frags = f.max(1.0) as u64;
         if frags.saturating_mul(pts.len() as u64) > MAX_LEAF_VERTICES {
@@ -1679,7 +1707,12 @@ impl Ev {
             shape,
             span,
             false,
-            &mut |b, o| geom::rotate_extrude(b, o, angle, frags, min_x),
+            &mut |b, o| {
+                let o = geom::clip_half_plane(o, positive);
+                if o.len() >= 3 {
+                    geom::rotate_extrude(b, &o, angle, frags, min_x);
+                }
+            },
             "rotate_extrude",
         )
     }
@@ -1748,7 +1781,8 @@ impl Ev {
                 }))
             }
             Node::Shape(l) => {
-                if top {
+                if top && !self.warned_2d {
+                    self.warned_2d = true;
                     let file = l.origin.split(':').next().unwrap_or("").to_string();
                     self.warnings.push(ScadWarning::new(
                         &file,

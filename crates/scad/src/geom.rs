@@ -571,3 +571,27 @@ pub fn hull2(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
     }
     h
 }
+
+/// The part of a polygon on one side of the y axis (`x >= 0` when `positive`), by Sutherland–Hodgman clipping;
+/// crossing points get `x = 0` exactly. A non-convex polygon may keep zero-width bridges along the axis, which
+/// collapse to nothing when revolved.
+pub fn clip_half_plane(o: &[[f64; 2]], positive: bool) -> Vec<[f64; 2]> {
+    let inside = |p: &[f64; 2]| if positive { p[0] >= 0.0 } else { p[0] <= 0.0 };
+    if o.iter().all(inside) {
+        return o.to_vec();
+    }
+    let n = o.len();
+    let mut out = Vec::with_capacity(n + 2);
+    for i in 0..n {
+        let (p, q) = (o[i], o[(i + 1) % n]);
+        if inside(&p) {
+            out.push(p);
+        }
+        if inside(&p) != inside(&q) && p[0] != q[0] {
+            let t = p[0] / (p[0] - q[0]);
+            out.push([0.0, p[1] + (q[1] - p[1]) * t]);
+        }
+    }
+    out.dedup();
+    out
+}

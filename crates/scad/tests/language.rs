@@ -416,3 +416,26 @@ fn missing_include_and_library_warn_and_go_on() {
     );
     assert_eq!(shape(&p.tree), "8v");
 }
+
+#[test]
+fn rotate_extrude_clips_operands_reaching_over_the_axis() {
+    // the circle crosses the axis, the intersection does not: OpenSCAD accepts it, and so must the operands here
+    let p = run("rotate_extrude($fn = 8) intersection() { square([2, 2]); translate([0, 1]) circle(1.5, $fn = 12); }");
+    assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+    // 8 fragments from the x range [0, 1.5]; the square keeps 2 points off the axis, the clipped 12-gon 5
+    assert_eq!(shape(&p.tree), "I(18v,42v)");
+    let Csg::Intersection(k) = &p.tree else {
+        panic!()
+    };
+    let Csg::Mesh(c) = &k[1] else { panic!() };
+    // the clipped circle meets the axis: its revolution has vertices on it, none beyond the circle's reach
+    assert!(c.mesh.positions.iter().any(|q| q[0] == 0.0 && q[1] == 0.0));
+    assert!(c
+        .mesh
+        .positions
+        .iter()
+        .all(|q| q[0].hypot(q[1]) <= 1.5 + 1e-12));
+    let e = run("rotate_extrude() translate([-1, 0]) square(2);");
+    assert_eq!(e.warnings.len(), 1);
+    assert_eq!(e.warnings[0].level, Level::Error);
+}
