@@ -107,6 +107,17 @@ const CASES: &[(&str, &str)] = &[
     ("rotate_extrude_torus", "rotate_extrude($fn=12) translate([5, 0]) circle(1, $fn=8);"),
     ("rotate_extrude_angle", "rotate_extrude(angle=90, $fn=16) translate([3, 0]) square(1);"),
     ("rotate_extrude_axis", "rotate_extrude($fn=10) polygon([[0,0],[2,0],[0,3]]);"),
+    (
+        "extrude_polygon_hole",
+        "linear_extrude(2) polygon([[0,0],[10,0],[10,10],[0,10],[2,2],[6,2],[4,5]], paths=[[0,1,2,3],[4,5,6]]);",
+    ),
+    (
+        "rotate_extrude_difference",
+        "rotate_extrude($fn=12) difference() { translate([2, 0]) square(4); translate([3, 1]) square(1); }",
+    ),
+    ("extrude_to_apex", "linear_extrude(5, scale=0) square(2, center=true);"),
+    ("sphere_fn3", "sphere(2, $fn=3);"),
+    ("cylinder_fn2", "cylinder(h=1, r=1, $fn=2);"),
     ("rotate_euler", "rotate([30, 45, 60]) cube([1, 2, 3]);"),
     ("rotate_90", "rotate(90) cube([1, 2, 3]);"),
     (
