@@ -404,6 +404,10 @@ fn run_here(
         ("$fs", Value::Num(2.0)),
         ("$t", Value::Num(0.0)),
         ("$preview", Value::Bool(false)),
+        ("$vpr", Value::vector(vec![Value::Num(0.0); 3])),
+        ("$vpt", Value::vector(vec![Value::Num(0.0); 3])),
+        ("$vpd", Value::Num(500.0)),
+        ("$parent_modules", Value::Num(0.0)),
         ("$children", Value::Num(0.0)),
         ("PI", Value::Num(std::f64::consts::PI)),
     ] {
@@ -1415,9 +1419,6 @@ impl Ev {
                     self.warn(span, format!("Unable to convert scale({}) parameter to a number, a vec3 or vec2 of numbers or a number", v.to_echo()));
                     [1.0; 3]
                 });
-                if s.iter().any(|x| *x == 0.0 || !x.is_finite()) {
-                    self.warn(span, format!("scale({})", v.to_echo()));
-                }
                 Some(Mat::linear([
                     [s[0], 0.0, 0.0],
                     [0.0, s[1], 0.0],

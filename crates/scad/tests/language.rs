@@ -439,3 +439,21 @@ fn rotate_extrude_clips_operands_reaching_over_the_axis() {
     assert_eq!(e.warnings.len(), 1);
     assert_eq!(e.warnings[0].level, Level::Error);
 }
+
+#[test]
+fn viewport_specials_are_defined_and_missing_files_are_errors() {
+    let p = run("echo($vpr, $vpt, $vpd, $preview, $t, PI);");
+    assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+    // what `openscad -o model.off` gives (a render, no viewport)
+    assert_eq!(
+        p.echoes,
+        ["ECHO: [0, 0, 0], [0, 0, 0], 500, false, 0, 3.14159"]
+    );
+    let e = steinitz_scad::evaluate_file(std::path::Path::new("/nonexistent/model.scad"), &[])
+        .expect_err("no file");
+    assert!(
+        e.message
+            .starts_with("Can't open input file '/nonexistent/model.scad'"),
+        "{e}"
+    );
+}
