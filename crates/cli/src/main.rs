@@ -197,9 +197,9 @@ enum Command {
         #[command(flatten)]
         args: commands::realize::MorphArgs,
     },
-    /// Evaluates a CSG tree (.csg.json) exactly and writes the solid.
+    /// Evaluates a CSG tree (an OpenSCAD .scad program or a .csg.json tree) exactly and writes the solid.
     Csg {
-        /// The tree: a .csg.json file (docs/formats.md).
+        /// The tree: a .scad file (docs/openscad.md) or a .csg.json file (docs/formats.md).
         input: PathBuf,
         /// Output solid; its extension chooses the format.
         #[arg(short, long)]
@@ -207,6 +207,9 @@ enum Command {
         /// Print the report as one JSON object.
         #[arg(long)]
         json: bool,
+        /// For a .scad file: set a top-level variable, as OpenSCAD's -D does (VALUE is an OpenSCAD expression).
+        #[arg(short = 'D', value_name = "NAME=VALUE")]
+        define: Vec<String>,
         #[command(flatten)]
         opts: InputOptions,
     },
@@ -303,8 +306,9 @@ fn main() -> ExitCode {
             input,
             output,
             json,
+            define,
             opts,
-        } => commands::csg::run_csg(&input, &output, json, &opts),
+        } => commands::csg::run_csg(&input, &output, json, &define, &opts),
         Command::Hull {
             inputs,
             output,

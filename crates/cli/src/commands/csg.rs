@@ -76,34 +76,47 @@ pub fn finish(
     }
 }
 
-/// Runs `csg`: reads and evaluates a `.csg.json` tree.
+/// Runs `csg`: reads a `.scad` program or a `.csg.json` tree and evaluates it.
 pub fn run_csg(
     input: &Path,
     output: &Path,
     json_out: bool,
+    defines: &[String],
     opts: &InputOptions,
 ) -> Result<ExitCode> {
     check_file(output, "-o", Writes::Solid)?;
     let started = Instant::now();
     let name = input.display().to_string();
-    let is_json = input
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    if !is_json {
-        bail!("{name}: csg reads .csg.json files");
-    }
-    let bytes = steinitz_base::input::read_bounded(input).map_err(|e| anyhow!("{name}: {e}"))?;
-    let text = steinitz_base::input::utf8_text(bytes).map_err(|e| anyhow!("{name}: {e}"))?;
-    let base = input.parent().map(Path::to_path_buf).unwrap_or_default();
-    let load = |p: &str| -> std::result::Result<Csg, String> {
-        let path: PathBuf = base.join(p);
-        super::load(&path, opts)
-            .map(|l| Csg::Solid(Box::new(l.solid)))
-            .map_err(|e| crate::describe(&super::in_file(&path, &e)))
+    let has_ext = |ext: &str| {
+        input
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case(ext))
     };
-    let doc = csg_from_str(&text, &load).map_err(|e| anyhow!("{name}: {e}"))?;
-    let mut warnings = doc.warnings;
-    let evaluated = with_progress(&doc.tree, |progress| evaluate(&doc.tree, progress))
+    let (tree, mut warnings) = if has_ext("scad") {
+        let defines = defines
+            .iter()
+            .map(|d| {
+                d.split_once('=')
+                    .map(|(n, v)| (n.trim().to_string(), v.to_string()))
+                    .ok_or_else(|| anyhow!("-D takes NAME=VALUE, not {d:?}"))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let program = steinitz_scad::evaluate_file(input, &defines).map_err(|e| anyhow!("{e}"))?;
+        for echo in &program.echoes {
+            eprintln!("{echo}");
+        }
+        let warnings = program.warnings.iter().map(ToString::to_string).collect();
+        (program.tree, warnings)
+    } else if has_ext("json") {
+        if !defines.is_empty() {
+            bail!("{name}: -D applies to .scad files only");
+        }
+        let doc = read_csg_json(input, opts)?;
+        (doc.tree, doc.warnings)
+    } else {
+        bail!("{name}: csg reads .scad and .csg.json files");
+    };
+    let evaluated = with_progress(&tree, |progress| evaluate(&tree, progress))
         .map_err(|e| anyhow!("{name}: {}", crate::describe(&e.into())))?;
     warnings.extend(evaluated.warnings);
     finish(
@@ -113,6 +126,21 @@ pub fn run_csg(
         &warnings,
         json_out,
     )
+}
+
+/// Reads a `.csg.json` tree; its `file` leaves are loaded relative to it.
+fn read_csg_json(input: &Path, opts: &InputOptions) -> Result<steinitz_csg::CsgDocument> {
+    let name = input.display().to_string();
+    let bytes = steinitz_base::input::read_bounded(input).map_err(|e| anyhow!("{name}: {e}"))?;
+    let text = steinitz_base::input::utf8_text(bytes).map_err(|e| anyhow!("{name}: {e}"))?;
+    let base = input.parent().map(Path::to_path_buf).unwrap_or_default();
+    let load = |p: &str| -> std::result::Result<Csg, String> {
+        let path: PathBuf = base.join(p);
+        super::load(&path, opts)
+            .map(|l| Csg::Solid(Box::new(l.solid)))
+            .map_err(|e| crate::describe(&super::in_file(&path, &e)))
+    };
+    csg_from_str(&text, &load).map_err(|e| anyhow!("{name}: {e}"))
 }
 
 /// Runs `hull`: the exact convex hull of the vertices of every input.
