@@ -124,8 +124,17 @@ enum Command {
         opts: InputOptions,
     },
     /// Moves, turns or scales a solid exactly.
+    ///
+    /// The solid moves in a fixed frame: its coordinates are mapped (scale
+    /// about the origin, then rotate about the origin, then translate), the
+    /// coordinate system stays. An SDR or ASDR input written as an SDR, or an
+    /// ASDR written as an ASDR, is moved from its dual points in its own
+    /// frame (the origin keeps its coordinates), with no rebuild, so any SDR
+    /// the format holds can be moved; a motion that puts a face plane
+    /// through that origin is refused, naming the face. Other outputs
+    /// rebuild the solid first and choose their frame as `dual` does.
     Transform {
-        /// Input solid.
+        /// Input solid (a mesh, .json, .asdr.json or .sdr.json).
         input: PathBuf,
         /// Output file (.off .obj .stl .ply .glb .json .asdr.json .sdr.json).
         #[arg(short, long)]

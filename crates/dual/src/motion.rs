@@ -73,23 +73,20 @@ fn dual_after_motion(
 
 /// The FCG nodes of `fcg` (in the frame with origin `origin`) after the
 /// solid is moved by `m` in the fixed frame.
-fn nodes_moved(
-    fcg: &Fcg,
-    origin: &[Rational; 3],
-    m: &Motion,
-) -> Result<Vec<FcgNode>, MotionError> {
+fn nodes_moved(fcg: &Fcg, origin: &[Rational; 3], m: &Motion) -> Result<Vec<FcgNode>, MotionError> {
     let inv = inverse(&m.matrix).ok_or(MotionError::Singular)?;
     let o = Point::from_rationals(origin);
     let image = m.apply(&o).coords();
     let t = [0, 1, 2].map(|i| &image[i] - &origin[i]);
     map_in_order(fcg.nodes.len(), |f| {
         let n = &fcg.nodes[f];
-        let (dual, inside) = dual_after_motion(&n.dual, n.origin_inside, &inv, &t).ok_or_else(
-            || MotionError::FacePlaneThroughOrigin {
-                face: f,
-                origin: vector_to_string(origin),
-            },
-        )?;
+        let (dual, inside) =
+            dual_after_motion(&n.dual, n.origin_inside, &inv, &t).ok_or_else(|| {
+                MotionError::FacePlaneThroughOrigin {
+                    face: f,
+                    origin: vector_to_string(origin),
+                }
+            })?;
         Ok(FcgNode::from_dual(dual, inside).expect("a moved dual point is not zero"))
     })
 }

@@ -38,7 +38,8 @@ fn shared_solids() -> &'static [(String, Solid)] {
 fn motion() -> impl Strategy<Value = Motion> {
     let scale = prop_oneof![
         Just(None),
-        (1i64..9, 1i64..5, any::<bool>()).prop_map(|(n, d, neg)| Some(q(if neg { -n } else { n }, d)))
+        (1i64..9, 1i64..5, any::<bool>())
+            .prop_map(|(n, d, neg)| Some(q(if neg { -n } else { n }, d)))
     ];
     let quaternion = prop_oneof![
         Just(None),
@@ -104,12 +105,21 @@ fn check(name: &str, solid: &Solid, m: &Motion) -> Result<(), TestCaseError> {
             let moved_asdr = asdr.moved(m).unwrap();
             if mirror {
                 // the mirror's writer may start cycles elsewhere and list an arc's edges in another order
-                prop_assert_eq!(normalized(&moved_asdr), normalized(&direct_asdr), "{}", name);
+                prop_assert_eq!(
+                    normalized(&moved_asdr),
+                    normalized(&direct_asdr),
+                    "{}",
+                    name
+                );
             } else {
                 prop_assert_eq!(&moved_asdr, &direct_asdr, "{}", name);
             }
             // either way the ASDR moved directly rebuilds the moved solid, numbering included
-            prop_assert!(identical(&moved_asdr.rebuild().unwrap(), &moved), "{}", name);
+            prop_assert!(
+                identical(&moved_asdr.rebuild().unwrap(), &moved),
+                "{}",
+                name
+            );
         }
         (Err(DualError::OriginOnFacePlane { face, .. }), Err(_)) => {
             let refused = sdr.moved(m).unwrap_err();

@@ -1,4 +1,10 @@
-//! `steinitz transform`: exact motions, applied in the order scale, rotate, translate.
+//! `steinitz transform`: exact motions, applied in the order scale, quaternion, rotate, translate.
+//!
+//! The solid moves in a fixed frame: its coordinates are mapped, the
+//! coordinate system stays. For an SDR or ASDR written from an SDR or ASDR
+//! that means the frame's origin keeps its coordinates and the dual points
+//! move ([`steinitz_dual::Sdr::moved`]), so every SDR the format holds can be
+//! moved, also those no method rebuilds.
 
 use crate::args::{floats, rational, vector};
 use crate::outputs::{check_file, Writes};
@@ -6,6 +12,10 @@ use crate::InputOptions;
 use anyhow::{anyhow, Result};
 use std::path::Path;
 use std::process::ExitCode;
+use steinitz_dual::format::{self, asdr_to_string, sdr_to_string};
+use steinitz_dual::motion::MotionError;
+use steinitz_dual::{Asdr, Sdr};
+use steinitz_files::FileError;
 use steinitz_solid::motion::{ApplyToSolid, Motion};
 
 /// The requested steps, as given.
@@ -31,10 +41,8 @@ pub struct Steps {
     pub scale: Option<String>,
 }
 
-/// Runs `transform`.
-pub fn run(input: &Path, output: &Path, steps: Steps, opts: &InputOptions) -> Result<ExitCode> {
-    check_file(output, "-o", Writes::Solid)?;
-    let l = super::load(input, opts)?;
+/// The exact motion the steps ask for: scale, then quaternion, then rotate, then translate.
+fn motion(steps: &Steps) -> Result<Motion> {
     let mut m = Motion::identity();
     if let Some(s) = &steps.scale {
         let s = rational(s)?;
@@ -74,6 +82,82 @@ pub fn run(input: &Path, output: &Path, steps: Steps, opts: &InputOptions) -> Re
     if let Some(t) = &steps.translate {
         m = Motion::translation(vector(t)?).after(&m);
     }
+    Ok(m)
+}
+
+/// A dual representation read from a file, not rebuilt.
+enum Dual {
+    Sdr(Sdr),
+    Asdr(Asdr),
+}
+
+/// The SDR or ASDR in `path`, read and checked as a document but not
+/// rebuilt; `None` when the file is not a JSON file or holds another kind
+/// of document.
+fn read_dual(path: &Path) -> Result<Option<Dual>> {
+    let json = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    if !json {
+        return Ok(None);
+    }
+    let file = || path.display().to_string();
+    let bytes = steinitz_base::input::read_bounded(path).map_err(|source| FileError::Input {
+        file: file(),
+        source,
+    })?;
+    let text = steinitz_base::input::utf8_text(bytes).map_err(|source| FileError::NotText {
+        file: file(),
+        source,
+    })?;
+    let in_file = |source| FileError::Json {
+        file: file(),
+        source,
+    };
+    let format = steinitz_dual::format::document_format(&text).map_err(in_file)?;
+    Ok(match format.as_deref() {
+        Some(format::SDR_FORMAT) => Some(Dual::Sdr(format::sdr_from_str(&text).map_err(in_file)?)),
+        Some(format::ASDR_FORMAT) => {
+            Some(Dual::Asdr(format::asdr_from_str(&text).map_err(in_file)?))
+        }
+        _ => None,
+    })
+}
+
+/// Runs `transform`.
+///
+/// An SDR or ASDR written from an SDR or ASDR of at least as much (SDR or
+/// ASDR to SDR, ASDR to ASDR) is moved from its dual points, in its own
+/// frame, with no rebuild; every other pair loads the solid (rebuilding a
+/// dual input), moves it and writes it.
+pub fn run(input: &Path, output: &Path, steps: Steps, opts: &InputOptions) -> Result<ExitCode> {
+    let ext = check_file(output, "-o", Writes::Solid)?;
+    let m = motion(&steps)?;
+    if ext == ".sdr.json" || ext == ".asdr.json" {
+        let moved_text = |e: MotionError| anyhow!("{}: {e}", input.display());
+        let text = match (read_dual(input)?, ext) {
+            (Some(Dual::Sdr(sdr)), ".sdr.json") => {
+                Some(sdr_to_string(&sdr.moved(&m).map_err(moved_text)?))
+            }
+            (Some(Dual::Asdr(asdr)), ".sdr.json") => {
+                let moved = asdr.moved(&m).map_err(moved_text)?;
+                Some(sdr_to_string(&Sdr {
+                    origin: moved.origin,
+                    fcg: moved.fcg,
+                }))
+            }
+            (Some(Dual::Asdr(asdr)), _) => {
+                Some(asdr_to_string(&asdr.moved(&m).map_err(moved_text)?))
+            }
+            _ => None,
+        };
+        if let Some(text) = text {
+            steinitz_files::write_text(output, &text)?;
+            eprintln!("wrote {} (moved in the input's frame)", output.display());
+            return Ok(ExitCode::SUCCESS);
+        }
+    }
+    let l = super::load(input, opts)?;
     let moved = m.apply_to_solid(&l.solid)?;
     steinitz_files::save(output, &moved, Some("transformed by steinitz"))?;
     eprintln!("wrote {}", output.display());
