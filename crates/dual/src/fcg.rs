@@ -149,11 +149,12 @@ impl Sdr {
         let solid = Solid::from_faces(vertices, faces)?;
         solid.check_geometry()?;
         steinitz_solid::embedded::check_embedded(&solid).map_err(|e| e.into_solid_error(&solid))?;
-        if Fcg::of_solid(&solid, &self.origin)? != self.fcg {
-            return Err(DualError::Inconsistent(
-                "the rebuilt faces have another face graph than the SDR (arcs or edge counts)"
-                    .into(),
-            ));
+        let rebuilt = Fcg::of_solid(&solid, &self.origin)?;
+        if rebuilt != self.fcg {
+            return Err(DualError::Inconsistent(format!(
+                "the rebuilt faces have another face graph than the SDR ({})",
+                first_difference(&self.fcg, &rebuilt)
+            )));
         }
         Ok(solid)
     }
@@ -165,6 +166,41 @@ impl Sdr {
             fcg: Fcg::of_solid(solid, &origin)?,
             origin,
         })
+    }
+}
+
+/// Where the face graph `rebuilt` first differs from `sdr`'s: the first arc
+/// (by faces) that one has and the other has not, or has with another
+/// edge count; else the first face whose node differs.
+fn first_difference(sdr: &Fcg, rebuilt: &Fcg) -> String {
+    let (mut i, mut j) = (0, 0);
+    loop {
+        match (sdr.arcs.get(i), rebuilt.arcs.get(j)) {
+            (Some(a), Some(b)) if a == b => (i, j) = (i + 1, j + 1),
+            (Some(a), Some(b)) if a.faces == b.faces => {
+                return format!(
+                    "faces {} and {} share {} edges in the SDR, {} in the rebuilt faces",
+                    a.faces[0], a.faces[1], a.edges, b.edges
+                )
+            }
+            (Some(a), b) if b.is_none_or(|b| a.faces < b.faces) => {
+                return format!(
+                    "faces {} and {} share {} edges in the SDR, none in the rebuilt faces",
+                    a.faces[0], a.faces[1], a.edges
+                )
+            }
+            (_, Some(b)) => {
+                return format!(
+                    "faces {} and {} share {} edges in the rebuilt faces, none in the SDR",
+                    b.faces[0], b.faces[1], b.edges
+                )
+            }
+            _ => break,
+        }
+    }
+    match (0..sdr.nodes.len()).find(|&f| sdr.nodes.get(f) != rebuilt.nodes.get(f)) {
+        Some(f) => format!("face {f} has another plane"),
+        None => "arcs or edge counts".into(),
     }
 }
 

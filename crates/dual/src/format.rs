@@ -402,9 +402,23 @@ fn read_nodes(faces: Vec<FaceDoc>) -> Result<Vec<FcgNode>, JsonDocumentError> {
         .into_iter()
         .enumerate()
         .map(|(i, f)| {
+            if let Some(JsonPlane(plane)) = &f.plane {
+                if plane.through_origin() {
+                    return Err(err(
+                        format!("faces[{i}].plane"),
+                        "the plane passes through the frame's origin, which has no dual point: \
+                         the origin of a frame lies on no face plane",
+                    ));
+                }
+            }
             let dual = Point::from_rationals(&f.dual.map(|r| r.0));
-            let node = FcgNode::from_dual(dual, f.origin_inside)
-                .ok_or_else(|| err(format!("faces[{i}].dual"), "the dual point is the origin"))?;
+            let node = FcgNode::from_dual(dual, f.origin_inside).ok_or_else(|| {
+                err(
+                    format!("faces[{i}].dual"),
+                    "the dual point is the origin, which stands for no plane (a face plane \
+                     through the frame's origin has no dual point)",
+                )
+            })?;
             if let Some(JsonPlane(plane)) = f.plane {
                 if plane != node.plane {
                     return Err(err(
@@ -438,6 +452,146 @@ fn check_face_pair(
         check_index(f, || format!("arcs[{arc}].faces[{k}]"), bound)?;
     }
     Ok(faces)
+}
+
+/// Refuses an arc from a face to itself.
+fn check_two_faces(faces: [usize; 2], arc: usize) -> Result<(), JsonDocumentError> {
+    if faces[0] == faces[1] {
+        return Err(err(
+            format!("arcs[{arc}].faces"),
+            format!(
+                "an arc joins two different faces, not face {} with itself",
+                faces[0]
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The arcs' indices sorted by their unordered face pairs, stably; refuses
+/// two arcs of one pair, naming both (each pair of adjacent faces has one
+/// arc, listing or counting all their common edges).
+fn arcs_by_pair(pairs: &[[usize; 2]]) -> Result<Vec<usize>, JsonDocumentError> {
+    let key = |i: usize| {
+        let [a, b] = pairs[i];
+        [a.min(b), a.max(b)]
+    };
+    let mut order: Vec<usize> = (0..pairs.len()).collect();
+    order.sort_by_key(|&i| key(i));
+    for w in order.windows(2) {
+        let (i, j) = (w[0].min(w[1]), w[0].max(w[1]));
+        if key(i) == key(j) {
+            let [a, b] = key(i);
+            return Err(err(
+                format!("arcs[{j}].faces"),
+                format!(
+                    "faces {a} and {b} already have an arc (arcs[{i}]): each pair of adjacent faces \
+                     has one arc, with all their common edges"
+                ),
+            ));
+        }
+    }
+    Ok(order)
+}
+
+/// Refuses a face on fewer than 3 edges (summed over its arcs): a face is
+/// bounded by a polygon.
+fn check_face_degrees(
+    faces: usize,
+    arcs: impl Iterator<Item = ([usize; 2], usize)>,
+) -> Result<(), JsonDocumentError> {
+    let mut degree = vec![0usize; faces];
+    for (pair, edges) in arcs {
+        for f in pair {
+            degree[f] = degree[f].saturating_add(edges);
+        }
+    }
+    if let Some(f) = degree.iter().position(|&d| d < 3) {
+        return Err(err(
+            format!("faces[{f}]"),
+            format!(
+                "face {f} has {} edge{} in the arcs, and a face needs at least 3 (its boundary is a polygon)",
+                degree[f],
+                if degree[f] == 1 { "" } else { "s" }
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses an SDR arc between two faces in one plane (equal dual points):
+/// no line of the SDR separates them, so no edge between them can be told.
+fn check_distinct_planes(
+    nodes: &[FcgNode],
+    arcs: &[FcgArc],
+    index: &[usize],
+) -> Result<(), JsonDocumentError> {
+    for (a, &i) in arcs.iter().zip(index) {
+        let [f, g] = a.faces;
+        if nodes[f].dual == nodes[g].dual {
+            return Err(err(
+                format!("arcs[{i}]"),
+                format!(
+                    "faces {f} and {g} are adjacent but lie in one plane (their dual points are \
+                     equal), so no edge between them can be told: adjacent faces in one plane are \
+                     one face"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses an ASDR whose arcs and vertex cycles disagree on how many edges
+/// two faces share: every edge has two ends, and at each its two faces are
+/// side by side in the end's cycle, so faces `f` and `g` are side by side
+/// in the cycles exactly twice as often as their arc lists edges.
+fn check_edge_counts(vertices: &[AsdrVertex], arcs: &[AsdrArc]) -> Result<(), JsonDocumentError> {
+    let mut sides: std::collections::HashMap<[usize; 2], (usize, usize)> =
+        std::collections::HashMap::new();
+    for (v, vx) in vertices.iter().enumerate() {
+        let c = &vx.cycle;
+        for k in 0..c.len() {
+            let (f, g) = (c[k], c[(k + 1) % c.len()]);
+            let e = sides.entry([f.min(g), f.max(g)]).or_insert((0, v));
+            e.0 += 1;
+        }
+    }
+    for (i, a) in arcs.iter().enumerate() {
+        let [f, g] = a.faces;
+        if a.edges.is_empty() {
+            return Err(err(
+                format!("arcs[{i}].edges"),
+                format!(
+                    "faces {f} and {g} have an arc but no edges: an arc lists at least one edge"
+                ),
+            ));
+        }
+        let found = sides.remove(&[f.min(g), f.max(g)]).map_or(0, |e| e.0);
+        if found != 2 * a.edges.len() {
+            return Err(err(
+                format!("arcs[{i}].edges"),
+                format!(
+                    "faces {f} and {g} list {} edge{}, but the vertex cycles put them side by side \
+                     {found} time{} (two per edge, one at each end)",
+                    a.edges.len(),
+                    if a.edges.len() == 1 { "" } else { "s" },
+                    if found == 1 { "" } else { "s" }
+                ),
+            ));
+        }
+    }
+    // side by side in some cycle with no arc at all: named by the first such vertex
+    if let Some((pair, (_, v))) = sides.into_iter().min_by_key(|(_, (_, v))| *v) {
+        return Err(err(
+            format!("vertices[{v}].cycle"),
+            format!(
+                "faces {} and {} are side by side in the cycle, but no arc joins them",
+                pair[0], pair[1]
+            ),
+        ));
+    }
+    Ok(())
 }
 
 fn sdr_doc(sdr: &Sdr) -> SdrDoc {
@@ -497,17 +651,25 @@ fn sdr_from(source: Source<'_>) -> Result<Sdr, JsonDocumentError> {
     let doc: SdrDoc = source.read()?;
     let nodes = read_nodes(doc.faces)?;
     let n = nodes.len();
-    let arcs = doc
+    let listed = doc
         .arcs
         .into_iter()
         .enumerate()
         .map(|(i, a)| {
+            let [f, g] = check_face_pair(a.faces, i, n)?;
+            check_two_faces([f, g], i)?;
             Ok(FcgArc {
-                faces: check_face_pair(a.faces, i, n)?,
+                faces: [f.min(g), f.max(g)],
                 edges: a.edges,
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    // the FCG keeps its arcs sorted by their faces, as they are written
+    let pairs: Vec<[usize; 2]> = listed.iter().map(|a| a.faces).collect();
+    let index = arcs_by_pair(&pairs)?;
+    check_face_degrees(n, listed.iter().map(|a| (a.faces, a.edges)))?;
+    let arcs: Vec<FcgArc> = index.iter().map(|&i| listed[i].clone()).collect();
+    check_distinct_planes(&nodes, &arcs, &index)?;
     Ok(Sdr {
         origin: doc.origin.map(|r| r.0),
         fcg: Fcg { nodes, arcs },
@@ -563,15 +725,7 @@ fn asdr_from(source: Source<'_>) -> Result<Asdr, JsonDocumentError> {
         .enumerate()
         .map(|(i, a)| {
             let faces = check_face_pair(a.faces, i, nf)?;
-            if faces[0] == faces[1] {
-                return Err(err(
-                    format!("arcs[{i}].faces"),
-                    format!(
-                        "an arc joins two different faces, not face {} with itself",
-                        faces[0]
-                    ),
-                ));
-            }
+            check_two_faces(faces, i)?;
             let edges = a
                 .edges
                 .into_iter()
@@ -595,6 +749,9 @@ fn asdr_from(source: Source<'_>) -> Result<Asdr, JsonDocumentError> {
             Ok(AsdrArc { faces, edges })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    arcs_by_pair(&arcs.iter().map(|a| a.faces).collect::<Vec<_>>())?;
+    check_face_degrees(nf, arcs.iter().map(|a| (a.faces, a.edges.len())))?;
+    check_edge_counts(&vertices, &arcs)?;
     let fcg_arcs = arcs
         .iter()
         .map(|a| FcgArc {

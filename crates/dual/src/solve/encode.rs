@@ -47,7 +47,7 @@ impl Encoding {
                 Some(lits) => e.clauses.push(lits),
                 None => {
                     return Err(DualError::Inconsistent(format!(
-                    "faces {} and {}: the line where their planes meet bounds no region of both",
+                    "no solid has this SDR: the arc of faces {} and {}: the line where their planes meet bounds no region of both",
                     a.faces[0], a.faces[1]
                 )))
                 }

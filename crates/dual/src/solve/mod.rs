@@ -192,7 +192,7 @@ impl Problem {
                 .collect();
             Arrangement::build(&fcg.nodes[f].plane, &n).map_err(|e| match e {
                 ArrangementError::ParallelNeighbour(g) => DualError::Inconsistent(format!(
-                    "faces {} and {} are adjacent but their planes are parallel",
+                    "no solid has this SDR: faces {} and {} are adjacent but their planes are parallel",
                     f.min(g),
                     f.max(g)
                 )),
@@ -200,7 +200,7 @@ impl Problem {
         })?;
         if let Some(f) = (0..nf).find(|&f| arrangements[f].cells == 0) {
             return Err(DualError::Inconsistent(format!(
-                "face {f}: the lines where its neighbours' planes cut its plane enclose no region"
+                "no solid has this SDR: face {f}: the lines where its neighbours' planes cut its plane enclose no region"
             )));
         }
         let mut problem = Problem {
