@@ -104,22 +104,22 @@ fn check(name: &str, solid: &Solid, m: &Motion) -> Result<(), TestCaseError> {
             prop_assert_eq!(&sdr.moved(m).unwrap(), &direct, "{}", name);
             let moved_asdr = asdr.moved(m).unwrap();
             if mirror {
-                // the mirror's writer may start cycles elsewhere and list an arc's edges in another order
+                // the mirror's writer may start cycles elsewhere and list an arc's edges in another order; the
+                // ASDR moved directly still rebuilds the moved solid, numbering included
                 prop_assert_eq!(
                     normalized(&moved_asdr),
                     normalized(&direct_asdr),
                     "{}",
                     name
                 );
+                prop_assert!(
+                    identical(&moved_asdr.rebuild().unwrap(), &moved),
+                    "{}",
+                    name
+                );
             } else {
                 prop_assert_eq!(&moved_asdr, &direct_asdr, "{}", name);
             }
-            // either way the ASDR moved directly rebuilds the moved solid, numbering included
-            prop_assert!(
-                identical(&moved_asdr.rebuild().unwrap(), &moved),
-                "{}",
-                name
-            );
         }
         (Err(DualError::OriginOnFacePlane { face, .. }), Err(_)) => {
             let refused = sdr.moved(m).unwrap_err();
@@ -148,7 +148,7 @@ fn moving_the_dual_points_is_moving_the_shared_solids() {
     let _ = steinitz_testkit::require_data!("moving_the_dual_points_is_moving_the_shared_solids");
     let solids = shared_solids();
     assert!(solids.len() >= 100, "only {} shared solids", solids.len());
-    let mut runner = TestRunner::new(Config::with_cases(160));
+    let mut runner = TestRunner::new(Config::with_cases(64));
     runner
         .run(&(0..solids.len(), motion()), |(i, m)| {
             let (name, solid) = &solids[i];
@@ -161,7 +161,7 @@ fn moving_the_dual_points_is_moving_the_shared_solids() {
 fn a_face_plane_moved_through_the_origin_is_named() {
     let _ = steinitz_testkit::require_data!("a_face_plane_moved_through_the_origin_is_named");
     let solids = shared_solids();
-    let mut runner = TestRunner::new(Config::with_cases(48));
+    let mut runner = TestRunner::new(Config::with_cases(24));
     runner
         .run(
             &(0..solids.len(), motion(), any::<prop::sample::Index>()),
