@@ -132,33 +132,35 @@ fn read_dual(path: &Path) -> Result<Option<Dual>> {
 /// dual input), moves it and writes it.
 pub fn run(input: &Path, output: &Path, steps: Steps, opts: &InputOptions) -> Result<ExitCode> {
     let ext = check_file(output, "-o", Writes::Solid)?;
-    let m = motion(&steps)?;
-    if ext == ".sdr.json" || ext == ".asdr.json" {
-        let moved_text = |e: MotionError| anyhow!("{}: {e}", input.display());
-        let text = match (read_dual(input)?, ext) {
-            (Some(Dual::Sdr(sdr)), ".sdr.json") => {
-                Some(sdr_to_string(&sdr.moved(&m).map_err(moved_text)?))
-            }
-            (Some(Dual::Asdr(asdr)), ".sdr.json") => {
-                let moved = asdr.moved(&m).map_err(moved_text)?;
-                Some(sdr_to_string(&Sdr {
-                    origin: moved.origin,
-                    fcg: moved.fcg,
-                }))
-            }
-            (Some(Dual::Asdr(asdr)), _) => {
-                Some(asdr_to_string(&asdr.moved(&m).map_err(moved_text)?))
-            }
-            _ => None,
-        };
-        if let Some(text) = text {
-            steinitz_files::write_text(output, &text)?;
-            eprintln!("wrote {} (moved in the input's frame)", output.display());
-            return Ok(ExitCode::SUCCESS);
+    // the input is read before the motion is made, so that its errors come first
+    let dual = match ext {
+        ".sdr.json" | ".asdr.json" => read_dual(input)?,
+        _ => None,
+    };
+    let moved_text = |e: MotionError| anyhow!("{}: {e}", input.display());
+    let text = match (dual, ext) {
+        (Some(Dual::Sdr(sdr)), ".sdr.json") => Some(sdr_to_string(
+            &sdr.moved(&motion(&steps)?).map_err(moved_text)?,
+        )),
+        (Some(Dual::Asdr(asdr)), ".sdr.json") => {
+            let moved = asdr.moved(&motion(&steps)?).map_err(moved_text)?;
+            Some(sdr_to_string(&Sdr {
+                origin: moved.origin,
+                fcg: moved.fcg,
+            }))
         }
+        (Some(Dual::Asdr(asdr)), _) => Some(asdr_to_string(
+            &asdr.moved(&motion(&steps)?).map_err(moved_text)?,
+        )),
+        _ => None,
+    };
+    if let Some(text) = text {
+        steinitz_files::write_text(output, &text)?;
+        eprintln!("wrote {} (moved in the input's frame)", output.display());
+        return Ok(ExitCode::SUCCESS);
     }
     let l = super::load(input, opts)?;
-    let moved = m.apply_to_solid(&l.solid)?;
+    let moved = motion(&steps)?.apply_to_solid(&l.solid)?;
     steinitz_files::save(output, &moved, Some("transformed by steinitz"))?;
     eprintln!("wrote {}", output.display());
     Ok(ExitCode::SUCCESS)
