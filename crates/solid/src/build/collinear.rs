@@ -11,7 +11,15 @@ use steinitz_exact::Point;
 
 /// Removes from the loops every vertex that only two faces meet at: such a
 /// vertex lies inside the straight edge between them.
-pub(super) fn remove_two_face_vertices(faces: &mut [Face], nv: usize) -> Result<(), SolidError> {
+///
+/// On a surface that is not embedded such a vertex can be the tip of a
+/// fold (the boundary runs out along a line and back); that is refused,
+/// naming the face, rather than dropped, which would turn the loop around.
+pub(super) fn remove_two_face_vertices(
+    faces: &mut [Face],
+    points: &[Point],
+) -> Result<(), SolidError> {
+    let nv = points.len();
     // the first two distinct faces at each vertex, and whether there is a third
     let mut faces_at: Vec<[usize; 2]> = vec![[usize::MAX; 2]; nv];
     let mut third = vec![false; nv];
@@ -32,9 +40,11 @@ pub(super) fn remove_two_face_vertices(faces: &mut [Face], nv: usize) -> Result<
             }
         }
     }
+    let removed = |v: usize| !third[v] && faces_at[v][1] != usize::MAX;
     for (f, face) in faces.iter_mut().enumerate() {
         for l in &mut face.loops {
-            l.retain(|&v| third[v] || faces_at[v][1] == usize::MAX);
+            check_runs_inside_edges(l, points, &removed, f)?;
+            l.retain(|&v| !removed(v));
             if l.len() < 3 {
                 return Err(SolidError::BadFaceBoundary {
                     face: f,
@@ -45,6 +55,66 @@ pub(super) fn remove_two_face_vertices(faces: &mut [Face], nv: usize) -> Result<
         }
     }
     Ok(())
+}
+
+/// Checks that every run of vertices to be removed from loop `l` lies
+/// strictly inside the segment between the kept vertices on either side,
+/// in order along it.
+fn check_runs_inside_edges(
+    l: &[usize],
+    points: &[Point],
+    removed: &dyn Fn(usize) -> bool,
+    face: usize,
+) -> Result<(), SolidError> {
+    let n = l.len();
+    let Some(start) = (0..n).find(|&i| !removed(l[i])) else {
+        return Ok(()); // the whole loop goes: reported by the caller
+    };
+    let mut i = start;
+    loop {
+        let a = l[i];
+        let mut j = (i + 1) % n;
+        let mut run = Vec::new();
+        while removed(l[j]) {
+            run.push(l[j]);
+            j = (j + 1) % n;
+        }
+        let b = l[j];
+        if !run.is_empty() && !strictly_along(&points[a], &run, &points[b], points) {
+            return Err(SolidError::BadFaceBoundary {
+                face,
+                reason:
+                    "its boundary folds back along a straight edge (the surface is not embedded)"
+                        .into(),
+            });
+        }
+        if j == start {
+            return Ok(());
+        }
+        i = j;
+    }
+}
+
+/// Whether the points of `run` lie on the segment from `a` to `b`, strictly
+/// inside it and in order from `a`.
+fn strictly_along(a: &Point, run: &[usize], b: &Point, points: &[Point]) -> bool {
+    let Some(axis) = (0..3).find(|&k| a.coord(k) != b.coord(k)) else {
+        return false;
+    };
+    let increasing = a.coord(axis) < b.coord(axis);
+    let mut last = a.coord(axis);
+    for &v in run {
+        let p = &points[v];
+        if !steinitz_exact::predicates::collinear(a, p, b) {
+            return false;
+        }
+        let c = p.coord(axis);
+        if (c > last) != increasing || c == last {
+            return false;
+        }
+        last = c;
+    }
+    (b.coord(axis) > last) == increasing && b.coord(axis) != last
 }
 
 /// Keeps the points some loop uses, renumbered in their old order; the

@@ -124,7 +124,7 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
     report.face_map = merge::face_map(&polys, &regions.region_of, soup.faces.len());
     drop((polys, adjacency, regions));
     if opts.remove_collinear_vertices {
-        collinear::remove_two_face_vertices(&mut faces, points.len())?;
+        collinear::remove_two_face_vertices(&mut faces, &points)?;
     }
     let nv = points.len();
     let (vertices, new_id) = collinear::compact_vertices(points, &mut faces);

@@ -1,0 +1,48 @@
+//! Every shared OpenSCAD model through `steinitz csg` matches OpenSCAD's own
+//! render of it (the `.off` beside each `.scad`, written by OpenSCAD
+//! 2021.01): volume to 1e-6 relative, shells, genus per shell.
+
+mod common;
+
+use common::{arg, run_ok, stdout};
+use serde_json::Value;
+
+fn json(o: &std::process::Output) -> Value {
+    serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("{e}: {}", stdout(o)))
+}
+
+fn sorted(v: &Value) -> Vec<i64> {
+    let mut g: Vec<i64> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_i64().unwrap())
+        .collect();
+    g.sort_unstable();
+    g
+}
+
+#[test]
+fn shared_models_match_openscad_renders() {
+    let _data = steinitz_testkit::require_data!("shared_models_match_openscad_renders");
+    let dir = steinitz_testkit::scratch("cli-csg-openscad");
+    let models = steinitz_testkit::data_files("openscad", "scad");
+    assert!(models.len() >= 10);
+    for scad in &models {
+        let render = scad.with_extension("off");
+        let out = dir.join(scad.with_extension("json").file_name().unwrap());
+        let ours = json(&run_ok(&["csg", arg(scad), "-o", arg(&out), "--json"]));
+        let theirs = json(&run_ok(&["info", arg(&render), "--json"]));
+        let name = scad.display();
+        assert_eq!(ours["shells"], theirs["shells"], "{name}");
+        assert_eq!(sorted(&ours["genus"]), sorted(&theirs["genus"]), "{name}");
+        let ours_v = json(&run_ok(&["info", arg(&out), "--json"]))["volume_approx"]
+            .as_f64()
+            .unwrap();
+        let theirs_v = theirs["volume_approx"].as_f64().unwrap();
+        assert!(
+            (ours_v - theirs_v).abs() <= 1e-6 * theirs_v.abs(),
+            "{name}: volume {ours_v} vs OpenSCAD's {theirs_v}"
+        );
+    }
+}
