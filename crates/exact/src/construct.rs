@@ -559,3 +559,40 @@ mod tests {
         }
     }
 }
+
+/// The plane through the distinct points `a` and `b` of `plane` that is
+/// perpendicular to `plane` (it contains `plane`'s normal direction), so
+/// that it meets `plane` exactly in the line `ab`; oriented so that the
+/// points of `plane` to the left of `a → b`, seen from `plane`'s normal
+/// side, are below it. `None` when `a == b`.
+pub fn plane_across(plane: &Plane, a: &Point, b: &Point) -> Option<Plane> {
+    let n = plane.normal().map(|x| Rational::from(x.clone()));
+    let c = a.translated(&n);
+    // (b − a) × n points to the right of a → b seen from the normal side
+    plane_through(a, b, &c)
+}
+
+/// The average of the points (their centroid as a point set); `None` for
+/// no points.
+pub fn average(points: &[&Point]) -> Option<Point> {
+    let first = points.first()?;
+    let mut s = first.coords();
+    for p in &points[1..] {
+        let c = p.coords();
+        for k in 0..3 {
+            s[k] += &c[k];
+        }
+    }
+    let n = Rational::from(points.len() as u64);
+    Some(Point::from_rationals(&s.map(|x| x / &n)))
+}
+
+/// `(w·p + q) / (w + 1)`: the point of the segment `pq` at parameter
+/// `1 / (w + 1)` from `p`.
+pub fn weighted_towards(p: &Point, q: &Point, w: u64) -> Point {
+    let (cp, cq) = (p.coords(), q.coords());
+    let wr = Rational::from(w);
+    let d = Rational::from(w + 1);
+    let c = [0, 1, 2].map(|k| (&cp[k] * &wr + &cq[k]) / &d);
+    Point::from_rationals(&c)
+}

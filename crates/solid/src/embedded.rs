@@ -29,7 +29,7 @@
 //! test runs over faces that are not a solid's (`FaceSet`): the diagnosis
 //! of a soup ([`crate::diagnose`]) lists every failing pair of its faces.
 
-mod bvh;
+pub mod bvh;
 
 use crate::build::BuildReport;
 use crate::error::SolidError;

@@ -15,7 +15,7 @@
 use rayon::prelude::*;
 
 /// A closed axis-aligned box: `[lo_x, lo_y, lo_z, hi_x, hi_y, hi_z]`.
-pub(super) type Aabb = [f32; 6];
+pub type Aabb = [f32; 6];
 
 /// Boxes per leaf.
 const LEAF: usize = 8;
@@ -24,7 +24,7 @@ const LEAF: usize = 8;
 const PAR_ITEMS: u32 = 8192;
 
 /// Whether two closed boxes have a point in common.
-pub(super) fn overlap(a: &Aabb, b: &Aabb) -> bool {
+pub fn overlap(a: &Aabb, b: &Aabb) -> bool {
     // all six comparisons, without a branch between them: which one fails
     // is unpredictable, and a mispredicted branch costs more than the rest
     (a[0] <= b[3])
@@ -67,7 +67,7 @@ struct Node {
 }
 
 /// The hierarchy over a list of boxes.
-pub(super) struct Bvh {
+pub struct Bvh {
     /// The items (indices into the boxes given) in tree order.
     items: Vec<u32>,
     /// Their boxes, in the same order.
@@ -78,7 +78,7 @@ pub(super) struct Bvh {
 
 impl Bvh {
     /// The hierarchy over `boxes` (fewer than `2^32`).
-    pub(super) fn new(boxes: &[Aabb]) -> Bvh {
+    pub fn new(boxes: &[Aabb]) -> Bvh {
         let (codes, items) = morton_order(boxes);
         let sorted: Vec<Aabb> = items.iter().map(|&i| boxes[i as usize]).collect();
         let mut bvh = Bvh {
@@ -124,7 +124,7 @@ impl Bvh {
 
     /// The items (indices into the boxes given) in tree order: item
     /// `items()[a]` is at position `a`.
-    pub(super) fn items(&self) -> &[u32] {
+    pub fn items(&self) -> &[u32] {
         &self.items
     }
 
@@ -143,7 +143,7 @@ impl Bvh {
     /// Every key that `f(a, b)` gives over the pairs of items whose boxes
     /// overlap (each unordered pair once, named as for [`Bvh::least_pair`]),
     /// sorted: the same list whatever the thread count.
-    pub(super) fn all_pairs<K, F>(&self, f: &F) -> Vec<K>
+    pub fn all_pairs<K, F>(&self, f: &F) -> Vec<K>
     where
         K: Ord + Send,
         F: Fn(u32, u32) -> Option<K> + Sync,
