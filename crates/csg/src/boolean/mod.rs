@@ -460,9 +460,6 @@ fn cut_face(
                     None => continue 'probe,
                 }
             }
-            if std::env::var_os("DBG_BOOL").is_some() {
-                eprintln!("op {i} face {f} probe {p} front {front:?} back {back:?}");
-            }
             if let Some(reverse) = decide(op.indicator(&front), op.indicator(&back)) {
                 let mut poly = piece.points;
                 if reverse {
