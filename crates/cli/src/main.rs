@@ -102,6 +102,25 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Exact union, intersection or difference (the first minus all the others) of solids, in one pass. An empty
+    /// result is reported, writes nothing and exits with 1.
+    Boolean {
+        /// union, intersection or difference.
+        #[arg(value_enum)]
+        op: commands::boolean::OpName,
+        /// The input solids (two or more).
+        #[arg(required = true, num_args = 2..)]
+        inputs: Vec<PathBuf>,
+        /// Output file (.off .obj .stl .ply .glb .json .asdr.json .sdr.json).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Print one JSON object: `vertices`, `faces`, `shells`, `genus`, `volume` (exact), `valid`, `seconds`,
+        /// `warnings`, ….
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        opts: InputOptions,
+    },
     /// Decides whether two files describe the same solid in the same frame.
     Equal {
         /// First file.
@@ -239,6 +258,13 @@ fn main() -> ExitCode {
             all,
             json,
         } => commands::dual::rebuild(&input, &output, &method, all.as_deref(), json),
+        Command::Boolean {
+            op,
+            inputs,
+            output,
+            json,
+            opts,
+        } => commands::boolean::run(op, &inputs, &output, json, &opts),
         Command::Equal { a, b, opts } => commands::compare::equal(&a, &b, &opts),
         Command::Congruent { a, b, mirror, opts } => {
             commands::compare::congruent(&a, &b, mirror, &opts)

@@ -1,5 +1,6 @@
 //! One module per command; shared input handling here.
 
+pub mod boolean;
 pub mod compare;
 pub mod convert;
 pub mod demo;
