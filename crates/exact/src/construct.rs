@@ -573,18 +573,28 @@ pub fn plane_across(plane: &Plane, a: &Point, b: &Point) -> Option<Plane> {
 }
 
 /// The average of the points (their centroid as a point set); `None` for
-/// no points.
+/// no points. Computed on the homogeneous integers (one normalization).
 pub fn average(points: &[&Point]) -> Option<Point> {
     let first = points.first()?;
-    let mut s = first.coords();
+    // running sum as homogeneous (X, Y, Z, W): x/w + X/W = (x W + X w) / (w W)
+    let mut acc: [Int; 4] = first.homogeneous().clone();
     for p in &points[1..] {
-        let c = p.coords();
-        for k in 0..3 {
-            s[k] += &c[k];
+        let h = p.homogeneous();
+        if h[3] == acc[3] {
+            for k in 0..3 {
+                acc[k] += &h[k];
+            }
+        } else {
+            let (w, big_w) = (h[3].clone(), acc[3].clone());
+            for k in 0..3 {
+                acc[k] = &acc[k] * &w + &h[k] * &big_w;
+            }
+            acc[3] = &w * &big_w;
         }
     }
-    let n = Rational::from(points.len() as u64);
-    Some(Point::from_rationals(&s.map(|x| x / &n)))
+    acc[3] *= Int::from(points.len() as u64);
+    let [x, y, z, w] = acc;
+    Point::from_homogeneous(x, y, z, w)
 }
 
 /// `(w·p + q) / (w + 1)`: the point of the segment `pq` at parameter

@@ -422,7 +422,9 @@ fn cut_face(
     }
     let mut out = Vec::new();
     'piece: for piece in pieces {
-        let centre = average(&piece.points.iter().collect::<Vec<_>>()).expect("corners");
+        // a convex piece has no three corners on a line, so the centroid
+        // of its first three is inside it
+        let centre = average(&piece.points.iter().take(3).collect::<Vec<_>>()).expect("corners");
         let probes = std::iter::once(centre.clone()).chain(
             (1..4u64)
                 .flat_map(|w| piece.points.iter().map(move |v| (v, w)).collect::<Vec<_>>())
