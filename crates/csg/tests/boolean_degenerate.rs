@@ -1,6 +1,6 @@
 //! Booleans in the degenerate cases: coplanar faces, shared edges and
 //! vertices, identical operands, nesting, cavities, holes, genus, slivers,
-//! large coordinates, and the shared OpenSCAD solids.
+//! large coordinates, and the shared `OpenSCAD` solids.
 
 use steinitz_csg::{boolean, BooleanError, BooleanOp};
 use steinitz_dual::canonical::canonical_form;
@@ -251,7 +251,7 @@ fn n_ary_in_one_pass() {
     assert!(run(Union, &[]).is_none());
 }
 
-/// The shared OpenSCAD renders, combined with moved copies of themselves.
+/// The shared `OpenSCAD` renders, combined with moved copies of themselves.
 #[test]
 fn shared_solids_with_moved_copies() {
     let Some(dir) = steinitz_testkit::data_dir("shared_solids_with_moved_copies") else {

@@ -341,6 +341,53 @@ fn intersect_planes_by_cramer(p: &Plane, q: &Plane, r: &Plane) -> Option<Point> 
     )
 }
 
+/// The plane through the distinct points `a` and `b` of `plane` that is
+/// perpendicular to `plane` (it contains `plane`'s normal direction), so
+/// that it meets `plane` exactly in the line `ab`; oriented so that the
+/// points of `plane` to the left of `a → b`, seen from `plane`'s normal
+/// side, are below it. `None` when `a == b`.
+pub fn plane_across(plane: &Plane, a: &Point, b: &Point) -> Option<Plane> {
+    let n = plane.normal().map(|x| Rational::from(x.clone()));
+    let c = a.translated(&n);
+    // (b − a) × n points to the right of a → b seen from the normal side
+    plane_through(a, b, &c)
+}
+
+/// The average of the points (their centroid as a point set); `None` for
+/// no points. Computed on the homogeneous integers (one normalization).
+pub fn average(points: &[&Point]) -> Option<Point> {
+    let first = points.first()?;
+    // running sum as homogeneous (X, Y, Z, W): x/w + X/W = (x W + X w) / (w W)
+    let mut acc: [Int; 4] = first.homogeneous().clone();
+    for p in &points[1..] {
+        let h = p.homogeneous();
+        if h[3] == acc[3] {
+            for k in 0..3 {
+                acc[k] += &h[k];
+            }
+        } else {
+            let (w, big_w) = (h[3].clone(), acc[3].clone());
+            for k in 0..3 {
+                acc[k] = &acc[k] * &w + &h[k] * &big_w;
+            }
+            acc[3] = &w * &big_w;
+        }
+    }
+    acc[3] *= Int::from(points.len() as u64);
+    let [x, y, z, w] = acc;
+    Point::from_homogeneous(x, y, z, w)
+}
+
+/// `(w·p + q) / (w + 1)`: the point of the segment `pq` at parameter
+/// `1 / (w + 1)` from `p`.
+pub fn weighted_towards(p: &Point, q: &Point, w: u64) -> Point {
+    let (cp, cq) = (p.coords(), q.coords());
+    let wr = Rational::from(w);
+    let d = Rational::from(w + 1);
+    let c = [0, 1, 2].map(|k| (&cp[k] * &wr + &cq[k]) / &d);
+    Point::from_rationals(&c)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -558,51 +605,4 @@ mod tests {
             }
         }
     }
-}
-
-/// The plane through the distinct points `a` and `b` of `plane` that is
-/// perpendicular to `plane` (it contains `plane`'s normal direction), so
-/// that it meets `plane` exactly in the line `ab`; oriented so that the
-/// points of `plane` to the left of `a → b`, seen from `plane`'s normal
-/// side, are below it. `None` when `a == b`.
-pub fn plane_across(plane: &Plane, a: &Point, b: &Point) -> Option<Plane> {
-    let n = plane.normal().map(|x| Rational::from(x.clone()));
-    let c = a.translated(&n);
-    // (b − a) × n points to the right of a → b seen from the normal side
-    plane_through(a, b, &c)
-}
-
-/// The average of the points (their centroid as a point set); `None` for
-/// no points. Computed on the homogeneous integers (one normalization).
-pub fn average(points: &[&Point]) -> Option<Point> {
-    let first = points.first()?;
-    // running sum as homogeneous (X, Y, Z, W): x/w + X/W = (x W + X w) / (w W)
-    let mut acc: [Int; 4] = first.homogeneous().clone();
-    for p in &points[1..] {
-        let h = p.homogeneous();
-        if h[3] == acc[3] {
-            for k in 0..3 {
-                acc[k] += &h[k];
-            }
-        } else {
-            let (w, big_w) = (h[3].clone(), acc[3].clone());
-            for k in 0..3 {
-                acc[k] = &acc[k] * &w + &h[k] * &big_w;
-            }
-            acc[3] = &w * &big_w;
-        }
-    }
-    acc[3] *= Int::from(points.len() as u64);
-    let [x, y, z, w] = acc;
-    Point::from_homogeneous(x, y, z, w)
-}
-
-/// `(w·p + q) / (w + 1)`: the point of the segment `pq` at parameter
-/// `1 / (w + 1)` from `p`.
-pub fn weighted_towards(p: &Point, q: &Point, w: u64) -> Point {
-    let (cp, cq) = (p.coords(), q.coords());
-    let wr = Rational::from(w);
-    let d = Rational::from(w + 1);
-    let c = [0, 1, 2].map(|k| (&cp[k] * &wr + &cq[k]) / &d);
-    Point::from_rationals(&c)
 }

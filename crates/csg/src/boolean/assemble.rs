@@ -174,11 +174,11 @@ fn non_manifold_vertex(polys: &Polygons) -> Option<usize> {
     let mut seen: HashSet<(usize, usize)> = HashSet::new();
     let mut fans: HashMap<usize, u32> = HashMap::new();
     for (p, f) in polys.faces.iter().enumerate() {
-        for i in 0..f.len() {
+        for (i, &v) in f.iter().enumerate() {
             if seen.contains(&(p, i)) {
                 continue;
             }
-            *fans.entry(f[i]).or_default() += 1;
+            *fans.entry(v).or_default() += 1;
             let mut c = (p, i);
             loop {
                 if !seen.insert(c) {

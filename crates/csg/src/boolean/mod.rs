@@ -27,14 +27,14 @@ mod assemble;
 mod operand;
 mod split;
 
-use operand::{boxes_meet, Operand};
+use operand::{box_union, boxes_meet, Operand};
 use split::{cut_piece, Piece};
-use std::collections::HashSet;
+use std::collections::HashMap;
 use steinitz_base::parallel::map_in_order;
 use steinitz_base::DisjointSets;
 use steinitz_exact::construct::{average, weighted_towards};
 use steinitz_exact::{side, Plane, Point, Side};
-use steinitz_solid::embedded::bvh::Bvh;
+use steinitz_solid::embedded::bvh::{Aabb, Bvh};
 use steinitz_solid::{FaceId, Solid, SolidError};
 
 /// Which regularized Boolean to take.
@@ -153,7 +153,7 @@ pub fn boolean(op: BooleanOp, operands: &[&Solid]) -> Result<BooleanResult, Bool
     }
     let partners = partners(&ops);
     let mut polys: Vec<Vec<Point>> = Vec::new();
-    let mut touched: Vec<(usize, FaceId, Vec<Plane>, Vec<(usize, FaceId)>)> = Vec::new();
+    let mut touched: Vec<Touched> = Vec::new();
     for (i, o) in ops.iter().enumerate() {
         let mut whole = vec![false; o.solid.faces().len()];
         for f in 0..o.solid.faces().len() {
@@ -190,6 +190,14 @@ pub fn boolean(op: BooleanOp, operands: &[&Solid]) -> Result<BooleanResult, Bool
     let solid = assemble::build(welded)?;
     Ok(BooleanResult { solid, report })
 }
+
+/// A face cut by others: its operand, its number, the planes that cut it
+/// and the coplanar faces of other operands.
+type Touched = (usize, FaceId, Vec<Cut>, Vec<(usize, FaceId)>);
+
+/// A cutting plane and a box holding every face it comes from: pieces
+/// outside the box are not cut by it (those faces do not meet them).
+type Cut = (Plane, Aabb);
 
 /// For every face of every operand, the faces of other operands whose
 /// boxes meet its box, sorted.
@@ -238,17 +246,20 @@ fn cutting_planes(
     i: usize,
     f: FaceId,
     partners: &[(usize, FaceId)],
-) -> (Vec<Plane>, Vec<(usize, FaceId)>) {
+) -> (Vec<Cut>, Vec<(usize, FaceId)>) {
     let solid = ops[i].solid;
     let face = &solid.faces()[f];
     let pts = solid.vertices();
-    let mut seen: HashSet<Plane> = HashSet::new();
-    let mut cuts = Vec::new();
+    let mut seen: HashMap<Plane, usize> = HashMap::new();
+    let mut cuts: Vec<Cut> = Vec::new();
     let mut coplanar = Vec::new();
-    let mut add = |p: &Plane, cuts: &mut Vec<Plane>| {
-        if !seen.contains(p) && !seen.contains(&p.flipped()) {
-            seen.insert(p.clone());
-            cuts.push(p.clone());
+    let mut add = |p: &Plane, b: &Aabb, cuts: &mut Vec<Cut>| {
+        let known = seen.get(p).or_else(|| seen.get(&p.flipped())).copied();
+        if let Some(c) = known {
+            cuts[c].1 = box_union(&cuts[c].1, b);
+        } else {
+            seen.insert(p.clone(), cuts.len());
+            cuts.push((p.clone(), *b));
         }
     };
     for &(k, g) in partners {
@@ -256,8 +267,9 @@ fn cutting_planes(
         let gf = &other.faces()[g];
         if gf.plane.same_unoriented(&face.plane) {
             coplanar.push((k, g));
+            let gb = ops[k].face_boxes[g];
             for (a, b) in gf.directed_edges() {
-                add(ops[k].plane_across_edge(a, b), &mut cuts);
+                add(ops[k].plane_across_edge(a, b), &gb, &mut cuts);
             }
             continue;
         }
@@ -285,7 +297,7 @@ fn cutting_planes(
         {
             continue;
         }
-        add(&gf.plane, &mut cuts);
+        add(&gf.plane, &ops[k].face_boxes[g], &mut cuts);
     }
     (cuts, coplanar)
 }
@@ -310,19 +322,15 @@ fn whole_faces(
             sets.union(a as u32, b as u32);
         }
     }
-    let mut keep_of: std::collections::HashMap<u32, Option<bool>> = Default::default();
-    for f in 0..nf {
-        if !whole[f] {
-            continue;
-        }
+    let mut keep_of: HashMap<u32, Option<bool>> = HashMap::new();
+    for (f, _) in whole.iter().enumerate().filter(|(_, &w)| w) {
         let root = sets.find(f as u32);
-        let keep = match keep_of.get(&root) {
-            Some(&k) => k,
-            None => {
-                let k = whole_face_keep(op, ops, i, f)?;
-                keep_of.insert(root, k);
-                k
-            }
+        let keep = if let Some(&k) = keep_of.get(&root) {
+            k
+        } else {
+            let k = whole_face_keep(op, ops, i, f)?;
+            keep_of.insert(root, k);
+            k
         };
         // Some(false): kept as it is; Some(true): kept reversed
         let Some(reverse) = keep else { continue };
@@ -363,12 +371,11 @@ fn whole_face_keep(
             if k == i {
                 continue;
             }
-            match other.contains(&p) {
-                Some(x) => inside[k] = x,
-                None => {
-                    ok = false;
-                    break;
-                }
+            if let Some(x) = other.contains(&p) {
+                inside[k] = x;
+            } else {
+                ok = false;
+                break;
             }
         }
         if !ok {
@@ -398,7 +405,7 @@ fn cut_face(
     ops: &[Operand<'_>],
     i: usize,
     f: FaceId,
-    cuts: &[Plane],
+    cuts: &[Cut],
     coplanar: &[(usize, FaceId)],
 ) -> Result<Vec<Vec<Point>>, BooleanError> {
     let o = &ops[i];
@@ -413,10 +420,14 @@ fn cut_face(
             })
         })
         .collect();
-    for c in cuts {
+    for (c, b) in cuts {
         let mut next = Vec::with_capacity(pieces.len() + 4);
         for p in pieces {
-            cut_piece(&face.plane, p, c, &mut next);
+            if boxes_meet(&p.bbox, b) {
+                cut_piece(&face.plane, p, c, &mut next);
+            } else {
+                next.push(p);
+            }
         }
         pieces = next;
     }

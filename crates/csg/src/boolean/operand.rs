@@ -71,7 +71,7 @@ pub(crate) fn boxes_meet(a: &Aabb, b: &Aabb) -> bool {
 }
 
 /// The box holding nothing.
-const EMPTY: Aabb = [
+pub(crate) const EMPTY: Aabb = [
     f32::INFINITY,
     f32::INFINITY,
     f32::INFINITY,

@@ -7,8 +7,10 @@
 //! so that every new vertex is the common point of three planes, made by
 //! [`intersect_planes`] and never rounded.
 
+use super::operand::{box_union, point_box, EMPTY};
 use steinitz_exact::construct::plane_across;
 use steinitz_exact::{intersect_planes, side, Plane, Point, Side};
+use steinitz_solid::embedded::bvh::Aabb;
 
 /// A convex polygon of a face, counter-clockwise seen from the face's
 /// outside, with the supporting plane of each edge (edge `i` runs from
@@ -19,6 +21,15 @@ pub(crate) struct Piece {
     pub points: Vec<Point>,
     /// The supporting plane of each edge.
     pub planes: Vec<Plane>,
+    /// A box holding the piece.
+    pub bbox: Aabb,
+}
+
+/// The box of the points.
+fn points_box(points: &[Point]) -> Aabb {
+    points
+        .iter()
+        .fold(EMPTY, |acc, p| box_union(&acc, &point_box(p)))
 }
 
 impl Piece {
@@ -37,8 +48,10 @@ impl Piece {
                 })
             })
             .collect();
+        let points: Vec<Point> = t.iter().map(|&p| p.clone()).collect();
         Piece {
-            points: t.iter().map(|&p| p.clone()).collect(),
+            bbox: points_box(&points),
+            points,
             planes,
         }
     }
@@ -87,7 +100,11 @@ pub(crate) fn cut_piece(face: &Plane, piece: Piece, cut: &Plane, out: &mut Vec<P
             });
             points.push(pts[k].0.clone());
         }
-        out.push(Piece { points, planes });
+        out.push(Piece {
+            bbox: points_box(&points),
+            points,
+            planes,
+        });
     }
 }
 
