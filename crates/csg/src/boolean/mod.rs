@@ -431,6 +431,11 @@ fn cut_face(
         }
         pieces = next;
     }
+    // only operands whose boxes meet the face's can hold its pieces
+    let fbox = o.face_boxes[f];
+    let near: Vec<usize> = (0..ops.len())
+        .filter(|&k| k != i && boxes_meet(&ops[k].bbox, &fbox))
+        .collect();
     let mut out = Vec::new();
     'piece: for piece in pieces {
         // a convex piece has no three corners on a line, so the centroid
@@ -445,10 +450,9 @@ fn cut_face(
             let mut front = vec![false; ops.len()];
             let mut back = vec![false; ops.len()];
             back[i] = true;
-            for (k, other) in ops.iter().enumerate() {
-                if k == i {
-                    continue;
-                }
+            let pbox = operand::point_box(&p);
+            for &k in &near {
+                let other = &ops[k];
                 if let Some(&(_, g)) = coplanar
                     .iter()
                     .find(|&&(kk, g)| kk == k && other.face_contains(g, &p))
@@ -462,7 +466,7 @@ fn cut_face(
                     back[k] = same;
                     continue;
                 }
-                if !boxes_meet(&operand::point_box(&p), &other.bbox) {
+                if !boxes_meet(&pbox, &other.bbox) {
                     continue;
                 }
                 match other.contains(&p) {

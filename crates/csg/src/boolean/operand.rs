@@ -185,6 +185,10 @@ struct ShadowGrid {
     items: Vec<u32>,
     /// Each triangle's plane (its face's).
     planes: Vec<Plane>,
+    /// Each triangle's box.
+    boxes: Vec<Aabb>,
+    /// Each triangle's orientation seen along `+x`.
+    turns: Vec<Sign>,
 }
 
 impl ShadowGrid {
@@ -242,6 +246,15 @@ impl ShadowGrid {
             .iter()
             .map(|&f| solid.faces()[f].plane.clone())
             .collect();
+        let pts = solid.vertices();
+        let boxes = tris
+            .iter()
+            .map(|t| t.iter().fold(EMPTY, |acc, &v| box_union(&acc, &vboxes[v])))
+            .collect();
+        let turns = tris
+            .iter()
+            .map(|t| orient2d_in_plane(&pts[t[0]], &pts[t[1]], &pts[t[2]], 0))
+            .collect();
         ShadowGrid {
             lo,
             cell,
@@ -249,6 +262,8 @@ impl ShadowGrid {
             start: count,
             items,
             planes,
+            boxes,
+            turns,
         }
     }
 
@@ -267,11 +282,16 @@ impl ShadowGrid {
             }
         };
         let cid = cell(c[1], 0) * self.n + cell(c[2], 1);
+        let pb = point_box(p);
         let (mut ahead, mut behind) = (0usize, 0usize);
         let (mut ahead_bad, mut behind_bad) = (false, false);
         for &t in &self.items[self.start[cid] as usize..self.start[cid + 1] as usize] {
+            let tb = &self.boxes[t as usize];
+            if pb[1] > tb[4] || pb[4] < tb[1] || pb[2] > tb[5] || pb[5] < tb[2] {
+                continue; // the shadows cannot meet
+            }
             let [a, b, d] = op.tris[t as usize].map(|i| &pts[i]);
-            let o = orient2d_in_plane(a, b, d, 0);
+            let o = self.turns[t as usize];
             if o == Sign::Zero {
                 // parallel to the ray: its edges are other triangles' too,
                 // so only a point on it matters
