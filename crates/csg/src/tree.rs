@@ -1,4 +1,4 @@
-//! The CSG tree: what a `.csg.json` file or an `OpenSCAD` program describes.
+//! The CSG tree: what a `.csg.json` file or an OpenSCAD program describes.
 
 use steinitz_exact::AffineMap;
 use steinitz_io::RawMesh;
@@ -7,13 +7,13 @@ use steinitz_solid::Solid;
 /// A solid described by combining others.
 ///
 /// The empty set is a valid value (`Union(vec![])`): an intersection of
-/// disjoint solids, a difference that removes everything, or an `OpenSCAD`
+/// disjoint solids, a difference that removes everything, or an OpenSCAD
 /// module with no children.
 #[derive(Clone, Debug)]
 pub enum Csg {
     /// A solid given exactly.
     Solid(Box<Solid>),
-    /// A polyhedron given in doubles: an `OpenSCAD` primitive or
+    /// A polyhedron given in doubles: an OpenSCAD primitive or
     /// `polyhedron`, or a mesh file. It becomes exact by the mesh import
     /// rule ([`steinitz_solid::Soup::from_mesh`], then
     /// [`steinitz_solid::build_solid`]).
@@ -34,7 +34,7 @@ pub enum Csg {
 /// A polyhedron in doubles and where it was described, for messages.
 #[derive(Clone, Debug)]
 pub struct MeshLeaf {
-    /// Vertex positions and faces (any orientation; `OpenSCAD`'s `polyhedron`
+    /// Vertex positions and faces (any orientation; OpenSCAD's `polyhedron`
     /// lists faces clockwise seen from outside, which the import rule
     /// accepts as it accepts either orientation).
     pub mesh: RawMesh,
