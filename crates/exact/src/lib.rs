@@ -45,6 +45,6 @@ pub use plane::Plane;
 pub use point::Point;
 pub use predicates::volume::VolumeFrame;
 pub use predicates::{
-    collinear, det3_sign, edge_convexity, orient2d_in_plane, orient3d, polygon_orientation, side,
-    Side, Sign,
+    collinear, det3_sign, edge_convexity, order_around_edge, orient2d_in_plane, orient3d,
+    polygon_orientation, side, Side, Sign,
 };

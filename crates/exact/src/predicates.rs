@@ -358,6 +358,74 @@ pub fn edge_convexity(first: &Plane, second: &Plane, from: &Point, to: &Point) -
     Sign::of(&(&cross[0] * &d[0] + &cross[1] * &d[1] + &cross[2] * &d[2]))
 }
 
+/// The counter-clockwise order around the directed line `from → to` (by the
+/// right-hand rule about `to − from`) of the half-planes of faces that
+/// contain the segment `from`–`to` on their boundary. Face `i` is given by
+/// its oriented plane `faces[i].0` (normal out of its material, boundary
+/// counter-clockwise seen from outside) and whether its boundary runs
+/// `from → to` (`faces[i].1`); its half-plane leaves the line in the
+/// direction `±(n × (to − from))`, `+` when it runs `from → to`.
+///
+/// The answer is a permutation of `0..faces.len()`, read cyclically,
+/// counted from face 0's half-plane. Faces in one half-plane (coplanar, on the same side of the line) are
+/// consecutive: those running `from → to` first, then by index, so that two
+/// coincident faces of opposite sense have no material between them. Every
+/// comparison is an exact sign (`from ≠ to`, and each plane contains both
+/// points).
+pub fn order_around_edge(from: &Point, to: &Point, faces: &[(&Plane, bool)]) -> Vec<usize> {
+    let (p, q) = (from.homogeneous(), to.homogeneous());
+    // the direction scaled by the positive factor w_p·w_q
+    let u: [Int; 3] = [0, 1, 2].map(|i| &q[i] * &p[3] - &p[i] * &q[3]);
+    let normal = |i: usize| -> [Int; 3] { faces[i].0.normal().map(Int::clone) };
+    let sense = |i: usize| if faces[i].1 { Sign::Positive } else { Sign::Negative };
+    let times = |a: Sign, b: Sign| if a == b { Sign::Positive } else { Sign::Negative };
+    // sign of u · (d_i × d_j) = s_i s_j |u|² det(u, n_i, n_j)
+    let turn = |i: usize, j: usize| -> Sign {
+        let m = [u.clone(), normal(i), normal(j)];
+        let s = Sign::of(&det3_exact(&m));
+        if s == Sign::Zero {
+            s
+        } else {
+            times(times(sense(i), sense(j)), s)
+        }
+    };
+    // sign of d_i · d_j = s_i s_j |u|² (n_i · n_j), for parallel d_i, d_j
+    let along = |i: usize, j: usize| -> Sign {
+        let (a, b) = (normal(i), normal(j));
+        let dot = &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2];
+        times(times(sense(i), sense(j)), Sign::of(&dot))
+    };
+    // 0: along face 0's half-plane, 1: the open half turn after it,
+    // 2: opposite to it, 3: the open half turn before it
+    let half: Vec<u8> = (0..faces.len())
+        .map(|i| match turn(0, i) {
+            Sign::Positive => 1,
+            Sign::Negative => 3,
+            Sign::Zero if i == 0 || along(0, i) == Sign::Positive => 0,
+            Sign::Zero => 2,
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..faces.len()).collect();
+    order.sort_by(|&i, &j| {
+        half[i]
+            .cmp(&half[j])
+            .then_with(|| {
+                if half[i] % 2 == 1 && i != j {
+                    match turn(i, j) {
+                        Sign::Positive => std::cmp::Ordering::Less,
+                        Sign::Negative => std::cmp::Ordering::Greater,
+                        Sign::Zero => std::cmp::Ordering::Equal,
+                    }
+                } else {
+                    std::cmp::Ordering::Equal
+                }
+            })
+            .then_with(|| faces[j].1.cmp(&faces[i].1))
+            .then_with(|| i.cmp(&j))
+    });
+    order
+}
+
 /// Orientation of the planar polygon `points[l[0]], points[l[1]], …` seen
 /// from the side `plane`'s normal points to: `Positive` for
 /// counter-clockwise, `Negative` for clockwise, `Zero` for zero signed area
@@ -588,5 +656,36 @@ mod tests {
         assert_eq!(side(&z1, &p(3, 4, 2)), Side::Above);
         assert_eq!(side(&z1, &p(3, 4, 1)), Side::On);
         assert_eq!(side(&z1, &p(3, 4, 0)), Side::Below);
+    }
+
+    #[test]
+    fn faces_around_an_edge_in_counter_clockwise_order() {
+        // the edge along +z through the origin; each face a half-plane
+        // leaving the axis in direction d, given by a plane and a sense
+        let (o, t) = (Point::from_ints(0, 0, 0), Point::from_ints(0, 0, 1));
+        // planes through the z axis: normal (a, b, 0)
+        let pl = |a: i128, b: i128| Plane::from_i128(a, b, 0, 0).unwrap();
+        // d = ±(n × z): (0, -1, 0) × (0, 0, 1) = (-1, 0, 0)
+        let west = (pl(0, -1), true);
+        // (0,1,0) × z = (1, 0, 0)
+        let east = (pl(0, 1), true);
+        // (1,0,0) × z = (0, -1, 0)
+        let south = (pl(1, 0), true);
+        // (-1,0,0) × z = (0, 1, 0); running to → from flips it to south
+        let north = (pl(1, 0), false);
+        let faces = [
+            (&east.0, east.1),
+            (&south.0, south.1),
+            (&west.0, west.1),
+            (&north.0, north.1),
+        ];
+        // counter-clockwise about +z: east, north, west, south
+        assert_eq!(order_around_edge(&o, &t, &faces), vec![0, 3, 2, 1]);
+        // about -z the turn reverses
+        assert_eq!(order_around_edge(&t, &o, &faces), vec![0, 1, 2, 3]);
+        // a coincident face of the other sense comes after one running from → to
+        let east_back = (pl(0, -1), false);
+        let faces = [(&east_back.0, east_back.1), (&west.0, west.1), (&east.0, east.1)];
+        assert_eq!(order_around_edge(&o, &t, &faces), vec![2, 0, 1]);
     }
 }
