@@ -377,8 +377,20 @@ pub fn order_around_edge(from: &Point, to: &Point, faces: &[(&Plane, bool)]) -> 
     // the direction scaled by the positive factor w_p·w_q
     let u: [Int; 3] = [0, 1, 2].map(|i| &q[i] * &p[3] - &p[i] * &q[3]);
     let normal = |i: usize| -> [Int; 3] { faces[i].0.normal().map(Int::clone) };
-    let sense = |i: usize| if faces[i].1 { Sign::Positive } else { Sign::Negative };
-    let times = |a: Sign, b: Sign| if a == b { Sign::Positive } else { Sign::Negative };
+    let sense = |i: usize| {
+        if faces[i].1 {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        }
+    };
+    let times = |a: Sign, b: Sign| {
+        if a == b {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        }
+    };
     // sign of u · (d_i × d_j) = s_i s_j |u|² det(u, n_i, n_j)
     let turn = |i: usize, j: usize| -> Sign {
         let m = [u.clone(), normal(i), normal(j)];
@@ -685,7 +697,11 @@ mod tests {
         assert_eq!(order_around_edge(&t, &o, &faces), vec![0, 1, 2, 3]);
         // a coincident face of the other sense comes after one running from → to
         let east_back = (pl(0, -1), false);
-        let faces = [(&east_back.0, east_back.1), (&west.0, west.1), (&east.0, east.1)];
+        let faces = [
+            (&east_back.0, east_back.1),
+            (&west.0, west.1),
+            (&east.0, east.1),
+        ];
         assert_eq!(order_around_edge(&o, &t, &faces), vec![2, 0, 1]);
     }
 }

@@ -1,8 +1,9 @@
 //! Whether a solid's surface is embedded: no two faces have a common point
 //! except on the edges and vertices they share, and no face meets itself.
 //!
-//! Then the shells are pairwise disjoint — shells that touch, even in one
-//! point, are refused like faces that cross — and therefore nested: the
+//! Then the shells are pairwise disjoint except at copies of one vertex —
+//! shells that touch anywhere else, even in one point, are refused like
+//! faces that cross — and therefore nested: the
 //! builder's orientation by exact ray parity makes every shell at an odd
 //! depth a cavity, so every cavity lies inside exactly one outer shell (the
 //! shell around it) and every shell inside a cavity is an outer shell again.
@@ -11,7 +12,10 @@
 //! triangulation ([`crate::triangulate`]); two triangles are compared with
 //! [`triangle_contact_in_planes`] (their faces' planes are theirs), their
 //! common corners read off the vertex numbers (equal points are one
-//! vertex). Most pairs are settled first by [`quick_contact`] from `f64`
+//! vertex, or copies of one point: distinct vertices at one point, which
+//! the builder's repair makes where shells or sheets touch, count as one
+//! corner, and a side between copies of two points as a shared edge — so
+//! surfaces may touch exactly there and nowhere else). Most pairs are settled first by [`quick_contact`] from `f64`
 //! approximations kept side by side in the hierarchy's order — certified
 //! answers of the same float filter as [`steinitz_exact::predicates::side_sign`]. Two triangles of different faces
 //! may meet only in the hull of their common corners, and a common edge
@@ -73,8 +77,13 @@ pub enum NotEmbedded {
 /// face's loops, as the builder makes them and [`Solid::check_geometry`]
 /// verifies.
 pub fn check_embedded(solid: &Solid) -> Result<(), NotEmbedded> {
-    let tris = triangles(solid)?;
-    let faces = SolidFaces { solid, tris: &tris };
+    let classes = point_classes(solid.vertices());
+    let tris = triangles(solid, classes.as_deref())?;
+    let faces = SolidFaces {
+        solid,
+        tris: &tris,
+        classes: classes.as_deref(),
+    };
     let (bvh, check) = Checker::new(solid.vertices(), &tris, &faces);
     let items = bvh.items();
     let found = bvh.least_pair(&|a, b| {
@@ -148,6 +157,44 @@ pub(crate) trait FaceSet: Sync {
 struct SolidFaces<'a> {
     solid: &'a Solid,
     tris: &'a [Tri],
+    /// Each vertex's first vertex at the same point, when two share one.
+    classes: Option<&'a [u32]>,
+}
+
+/// For each vertex the smallest vertex at the same point, or `None` when
+/// all points are distinct (sorted by their `f64` approximations, which
+/// equal points share, then compared exactly within runs of equal ones).
+fn point_classes(points: &[Point]) -> Option<Vec<u32>> {
+    let approx = |v: u32| points[v as usize].homogeneous_approx();
+    let same_approx = |a: &u32, b: &u32| {
+        let (x, y) = (approx(*a), approx(*b));
+        (0..4)
+            .map(|k| x[k].total_cmp(&y[k]))
+            .find(|o| o.is_ne())
+            .unwrap_or(Ordering::Equal)
+    };
+    // by approximation, then by number: the first of equal points is the smallest
+    let cmp = |a: &u32, b: &u32| same_approx(a, b).then(a.cmp(b));
+    let n = u32::try_from(points.len()).expect("fewer than 2^32 vertices");
+    let mut order: Vec<u32> = (0..n).collect();
+    if order.len() < PAR_MIN {
+        order.sort_unstable_by(cmp);
+    } else {
+        order.par_sort_unstable_by(cmp);
+    }
+    let mut classes: Option<Vec<u32>> = None;
+    for run in order.chunk_by(|a, b| same_approx(a, b) == Ordering::Equal) {
+        for (k, &v) in run.iter().enumerate().skip(1) {
+            let earlier = run[..k]
+                .iter()
+                .find(|&&u| points[u as usize] == points[v as usize]);
+            if let Some(&u) = earlier {
+                let c = classes.get_or_insert_with(|| (0..n).collect());
+                c[v as usize] = c[u as usize];
+            }
+        }
+    }
+    classes
 }
 
 impl FaceSet for SolidFaces<'_> {
@@ -155,7 +202,20 @@ impl FaceSet for SolidFaces<'_> {
         &self.solid.faces()[self.tris[t as usize].face as usize].plane
     }
     fn shared(&self, f: u32, g: u32) -> SharedBoundary {
-        SharedBoundary::of(self.solid, f as usize, g as usize)
+        match self.classes {
+            None => SharedBoundary::of(self.solid, f as usize, g as usize),
+            Some(c) => {
+                let faces = self.solid.faces();
+                let cycles = |f: u32| -> Vec<Vec<u32>> {
+                    faces[f as usize]
+                        .loops
+                        .iter()
+                        .map(|l| l.iter().map(|&v| c[v]).collect())
+                        .collect()
+                };
+                SharedBoundary::of_loops(&cycles(f), &cycles(g))
+            }
+        }
     }
 }
 
@@ -205,11 +265,15 @@ impl Tri {
     }
 }
 
-/// Every face cut into triangles, face by face.
-fn triangles(solid: &Solid) -> Result<Vec<Tri>, NotEmbedded> {
+/// Every face cut into triangles, face by face; corners named by their
+/// class (`classes`) when vertices share points.
+fn triangles(solid: &Solid, classes: Option<&[u32]>) -> Result<Vec<Tri>, NotEmbedded> {
     let points = solid.vertices();
     let faces = solid.faces();
-    let small = |v: VertexId| u32::try_from(v).expect("fewer than 2^32 vertices");
+    let small = |v: VertexId| match classes {
+        Some(c) => c[v],
+        None => u32::try_from(v).expect("fewer than 2^32 vertices"),
+    };
     let face_no = |f: FaceId| u32::try_from(f).expect("fewer than 2^32 faces");
     // a face that is one triangle needs no triangulation (and no allocation)
     let cut: Vec<Option<Vec<Tri>>> = map_in_order(faces.len(), |f| {
@@ -500,6 +564,25 @@ pub(crate) struct SharedBoundary {
 }
 
 impl SharedBoundary {
+    /// What two faces share, given as their loops: the vertices of both,
+    /// and each side of `f` that is a side of `g` too.
+    fn of_loops(f: &[Vec<u32>], g: &[Vec<u32>]) -> SharedBoundary {
+        let mut out = SharedBoundary {
+            vertices: Vec::new(),
+            edges: Vec::new(),
+        };
+        for a in f {
+            for b in g {
+                let s = SharedBoundary::of_polygons(a, b);
+                out.vertices.extend(s.vertices);
+                out.edges.extend(s.edges);
+            }
+        }
+        out.vertices.sort_unstable();
+        out.vertices.dedup();
+        out
+    }
+
     /// What two polygons share: the vertices of both, and each side of
     /// `f` that is a side of `g` too (the polygons as vertex cycles).
     pub(crate) fn of_polygons(f: &[u32], g: &[u32]) -> SharedBoundary {

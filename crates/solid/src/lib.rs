@@ -21,7 +21,7 @@ pub mod solid;
 pub mod soup;
 pub mod triangulate;
 
-pub use build::{assemble_face, build_solid, trace_loops, BuildOptions, BuildReport};
+pub use build::{assemble_face, build_solid, trace_loops, BuildOptions, BuildReport, RepairCounts};
 pub use error::SolidError;
 pub use measure::Measures;
 pub use solid::{Edge, EdgeId, Face, FaceId, Shell, Solid, VertexId};

@@ -186,8 +186,8 @@ pub fn pyramid(n: usize, r: Rational, h: Rational) -> Result<Solid, PrimitiveErr
 
 /// The union of the unit cubes `[x, x + 1] × [y, y + 1] × [z, z + 1]` for the integer corners in `cells`: an
 /// orthogonal solid, with faces that have holes, pairs of faces sharing several edges and tunnels as the cells
-/// make them. Cells that meet only along an edge or at a corner do not make a valid solid and give the kernel's
-/// error.
+/// make them. Cells that meet only along an edge or at a corner are split there by the builder's repair (each
+/// keeps its own copies of the shared edge or corner).
 ///
 /// # Errors
 /// [`PrimitiveError::Parameter`] for no cells; [`PrimitiveError::Solid`] when the union is not a valid solid.

@@ -17,10 +17,14 @@ fn diagnosed(raw: &RawMesh, examples: usize) -> Diagnosis {
     diagnose_mesh(raw, None, examples).unwrap()
 }
 
-/// The error the builder gives for `raw`.
+/// The error the builder gives for `raw` when it repairs nothing.
 fn build_error(raw: &RawMesh) -> SolidError {
     let (soup, _) = Soup::from_mesh(raw, None).unwrap();
-    match build_solid(&soup, &BuildOptions::default()) {
+    let strict = BuildOptions {
+        repair: false,
+        ..BuildOptions::default()
+    };
+    match build_solid(&soup, &strict) {
         Ok(_) => panic!("a valid solid"),
         Err(e) => e,
     }
@@ -188,6 +192,10 @@ fn a_bunny_with_a_doubled_face_has_a_duplicate_that_lies_on_it() {
         build_error(&bunny),
         SolidError::NonManifoldEdge { .. }
     ));
+    // repaired, the copy is dropped
+    let (soup, _) = Soup::from_mesh(&bunny, None).unwrap();
+    let (_, report) = build_solid(&soup, &BuildOptions::default()).unwrap();
+    assert_eq!(report.repairs.removed_duplicates, 1);
 }
 
 /// Two bunnies in one mesh, the second moved by `shift` (so that they cross).

@@ -1,5 +1,6 @@
 //! Solids whose surface is not embedded are refused by name: crossing
-//! shells, a shell that crosses itself, and shells that touch.
+//! shells, a shell that crosses itself, and shells that touch (except at
+//! the copies of a vertex or edge that the builder's repair splits).
 
 use steinitz_base::cube;
 use steinitz_exact::Rational;
@@ -10,6 +11,17 @@ fn load(text: &str, format: Format) -> Result<Solid, SolidError> {
     let raw = read_mesh_from(text.as_bytes(), format, "test").expect("a readable mesh");
     let (soup, _) = Soup::from_mesh(&raw, None).expect("exact coordinates");
     build_solid(&soup, &BuildOptions::default()).map(|(s, _)| s)
+}
+
+/// `load` without the builder's repairs.
+fn load_strict(text: &str, format: Format) -> Result<Solid, SolidError> {
+    let raw = read_mesh_from(text.as_bytes(), format, "test").expect("a readable mesh");
+    let (soup, _) = Soup::from_mesh(&raw, None).expect("exact coordinates");
+    let strict = BuildOptions {
+        repair: false,
+        ..BuildOptions::default()
+    };
+    build_solid(&soup, &strict).map(|(s, _)| s)
 }
 
 /// An OFF file of axis-aligned boxes `(lo, hi)`, each as six quads with
@@ -186,7 +198,7 @@ fn a_cavity_touching_the_outer_boundary_is_refused() {
 }
 
 #[test]
-fn a_cavity_touching_the_outer_boundary_at_a_vertex_is_refused() {
+fn a_cavity_touching_the_outer_boundary_at_a_vertex_is_split_there() {
     // a tetrahedral cavity with a corner at the box's corner: one vertex of
     // two shells, whose faces around it form two fans
     let mut off = boxes_off(&[([0.0; 3], [3.0; 3], false)]);
@@ -198,11 +210,15 @@ fn a_cavity_touching_the_outer_boundary_at_a_vertex_is_refused() {
     for t in [[0, 8, 9], [0, 9, 10], [0, 10, 8], [8, 10, 9]] {
         text += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
     }
-    let e = load(&text, Format::Off).unwrap_err();
+    let e = load_strict(&text, Format::Off).unwrap_err();
     assert!(
         matches!(e, SolidError::NonManifoldVertex { vertex: 0, fans: 2 }),
         "{e}"
     );
+    // repaired, the vertex becomes one copy per shell
+    let s = load(&text, Format::Off).unwrap();
+    assert_eq!(s.shells().len(), 2);
+    assert_eq!(s.vertices().len(), 12);
 }
 
 #[test]
@@ -212,8 +228,12 @@ fn cubes_touching_along_a_face() {
         ([0.0; 3], [1.0; 3], false),
         ([1.0, 0.0, 0.0], [2.0, 1.0, 1.0], false),
     ]);
-    let e = load(&off, Format::Off).unwrap_err();
+    let e = load_strict(&off, Format::Off).unwrap_err();
     assert!(matches!(e, SolidError::NonManifoldEdge { .. }), "{e}");
+    // repaired, the square between them is an internal wall: one box
+    let s = load(&off, Format::Off).unwrap();
+    assert_eq!((s.shells().len(), s.faces().len()), (1, 6));
+    assert_eq!(volume(&s), Rational::from(2));
     // the second cube shifted within the plane: the squares overlap, no vertex in common
     let off = boxes_off(&[
         ([0.0; 3], [1.0; 3], false),
@@ -268,12 +288,15 @@ fn disjoint_cubes_and_a_proper_cavity_are_valid() {
         assert_eq!(cavity.shells().len(), 2);
         assert_eq!(volume(&cavity), Rational::from(26));
     }
-    // two cubes sharing only a corner point would weld it into a vertex of two fans
+    // two cubes sharing only a corner point would weld it into a vertex of
+    // two fans; repaired, each cube has its own copy of it
     let corner = boxes_off(&[([0.0; 3], [1.0; 3], false), ([1.0; 3], [2.0; 3], false)]);
     assert!(matches!(
-        load(&corner, Format::Off),
+        load_strict(&corner, Format::Off),
         Err(SolidError::NonManifoldVertex { .. })
     ));
+    let s = load(&corner, Format::Off).unwrap();
+    assert_eq!((s.shells().len(), s.vertices().len()), (2, 16));
 }
 
 #[test]

@@ -6,7 +6,10 @@
 //!    realization when faces are planar only to rounding; faces that stay
 //!    non-planar are triangulated), giving the polygons.
 //! 3. `pairing`: the polygons' half-edges are paired across edges; every
-//!    edge must have exactly two.
+//!    edge must have exactly two. When repairing (`repair`, the default),
+//!    zero-area faces are dissolved before, and exact duplicates dropped,
+//!    edges with more faces split by the faces' exact angular order and
+//!    vertices with several circuits of faces split into copies here.
 //! 4. `orient`: polygons are oriented consistently and outward (cavities
 //!    inward), decided by exact volume signs and ray parity.
 //! 5. `merge`: adjacent coplanar polygons merge into regions, whose
@@ -22,11 +25,13 @@ mod merge;
 mod orient;
 mod pairing;
 mod planes;
+mod repair;
 mod weld;
 
 pub use loops::{assemble_face, trace_loops};
 pub(crate) use pairing::order_by_keys;
 pub(crate) use planes::polygon_plane;
+pub use repair::RepairCounts;
 pub(crate) use weld::{weld, Welded};
 
 use crate::error::SolidError;
@@ -48,6 +53,13 @@ pub struct BuildOptions {
     /// planar realization before falling back to triangulating them
     /// (default true).
     pub planarize: bool,
+    /// Repair what real meshes get wrong while still bounding a solid
+    /// (default true): zero-area faces dissolved, exact duplicate faces
+    /// dropped (opposite ones cancel), edges used by more than two faces and
+    /// vertices whose faces form several circuits split so that each part is
+    /// a manifold. With `false` such soups are refused (the same errors as
+    /// `diagnose` names). What was done is in [`BuildReport::repairs`].
+    pub repair: bool,
 }
 
 impl Default for BuildOptions {
@@ -56,6 +68,7 @@ impl Default for BuildOptions {
             merge_coplanar: true,
             remove_collinear_vertices: true,
             planarize: true,
+            repair: true,
         }
     }
 }
@@ -80,9 +93,13 @@ pub struct BuildReport {
     pub planarized: Option<PlanarizeReport>,
     /// Input faces that were not planar and were triangulated instead.
     pub triangulated_faces: Vec<usize>,
-    /// For each soup point, the solid vertex it became (if it survived).
+    /// The repairs made (see [`BuildOptions::repair`]).
+    pub repairs: RepairCounts,
+    /// For each soup point, the solid vertex it became (if it survived; for
+    /// a split vertex, the copy of its first circuit of faces).
     pub vertex_map: Vec<Option<VertexId>>,
-    /// For each soup face, the solid face it became part of.
+    /// For each soup face, the solid face it became part of (none for a face
+    /// dropped by a repair).
     pub face_map: Vec<Vec<FaceId>>,
 }
 
@@ -104,20 +121,68 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         ..Default::default()
     };
     weld::check_vertex_indices(soup)?;
-    let welded = weld::weld(soup);
+    let mut welded = weld::weld(soup);
     report.welded_points = soup.points.len() - welded.points.len();
-    let faces = weld::welded_faces(soup, &welded.remap)?;
-    let (points, planes) = planes::face_planes_or_planarized(
+    let (mut faces, mut input_of, degenerate) =
+        weld::welded_faces(soup, &welded.remap, opts.repair)?;
+    report.repairs.dissolved_slivers = degenerate;
+    if faces.is_empty() {
+        return Err(SolidError::Empty);
+    }
+    let (mut points, planes) = planes::face_planes_or_planarized(
         welded.points,
-        &faces,
+        &mut faces,
+        &mut input_of,
         &welded.approx,
         soup,
         opts,
         &mut report,
     )?;
-    let mut polys = planes::polygons(faces, planes, &points, soup, &welded.first_of, &mut report)?;
-    let adjacency = pairing::pair_edges(&polys, soup, &welded.first_of)?;
-    orient::orient(&mut polys, &adjacency, &points, soup, &mut report)?;
+    let mut polys = planes::polygons(
+        faces,
+        planes,
+        &points,
+        soup,
+        (&welded.first_of, &input_of),
+        &mut report,
+    )?;
+    drop(input_of);
+    let (mut adjacency, mut crowded) =
+        pairing::pair_edges(&polys, soup, &welded.first_of, opts.repair)?;
+    if !crowded.is_empty() {
+        let (duplicates, walls) = repair::remove_duplicates(&mut polys, &adjacency, &crowded);
+        report.repairs.removed_duplicates = duplicates;
+        report.repairs.removed_walls = walls;
+        if duplicates + walls > 0 {
+            if polys.is_empty() {
+                return Err(SolidError::Empty);
+            }
+            (adjacency, crowded) = pairing::pair_edges(&polys, soup, &welded.first_of, true)?;
+        }
+        repair::split_edges(&polys, &mut adjacency, &crowded, &points, &welded.first_of)?;
+        report.repairs.split_edges = crowded.len();
+    }
+    drop(crowded);
+    let shared = if opts.repair {
+        let (count, shared) = repair::split_vertices(
+            &mut polys,
+            &mut adjacency,
+            &mut points,
+            &mut welded.first_of,
+        );
+        report.repairs.split_vertices = count;
+        shared
+    } else {
+        None
+    };
+    orient::orient(
+        &mut polys,
+        &adjacency,
+        &points,
+        shared.as_deref(),
+        soup,
+        &mut report,
+    )?;
     let regions = merge::coplanar_regions(&polys, &adjacency, opts.merge_coplanar);
     report.merged_faces = polys.len() - regions.count;
     let mut faces = merge::region_faces(&mut polys, &adjacency, &regions, &points)?;
@@ -134,6 +199,7 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
         .iter()
         .map(|&w| (new_id[w] != usize::MAX).then_some(new_id[w]))
         .collect();
+    drop(shared);
     let solid = Solid::from_faces(vertices, faces)?;
     crate::embedded::check_embedded(&solid)
         .map_err(|e| crate::embedded::build_error(e, &solid, &report, soup))?;
@@ -249,9 +315,11 @@ mod tests {
             soup.faces[f][1] = v;
         }
         for threads in [1, 2, 4] {
-            match steinitz_base::parallel::with_threads(threads, || {
-                build_solid(&soup, &BuildOptions::default())
-            }) {
+            let strict = BuildOptions {
+                repair: false,
+                ..BuildOptions::default()
+            };
+            match steinitz_base::parallel::with_threads(threads, || build_solid(&soup, &strict)) {
                 Err(SolidError::ZeroAreaFace { face, .. }) => assert_eq!(face, 777),
                 other => panic!("{threads} threads: {:?}", other.map(|_| ())),
             }

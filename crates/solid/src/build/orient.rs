@@ -21,11 +21,15 @@ use steinitz_base::parallel::PAR_MIN;
 use steinitz_exact::{Point, Sign, VolumeFrame};
 
 /// Orients the polygons consistently and outward; `report.flipped_faces`
-/// counts the polygons reversed in the end.
+/// counts the polygons reversed in the end. `shared` marks the vertices
+/// whose point another vertex has too (split copies, which may lie on
+/// another shell), never used to probe a shell's nesting depth when
+/// another vertex can be.
 pub(super) fn orient(
     polys: &mut [Poly],
     adj: &Adjacency,
     points: &[Point],
+    shared: Option<&[bool]>,
     soup: &Soup,
     report: &mut BuildReport,
 ) -> Result<(), SolidError> {
@@ -46,7 +50,7 @@ pub(super) fn orient(
             .zip(&parts.flip)
             .for_each(flip_consistent);
     }
-    let reverse = shell_reversals(polys, &parts.components, points)?;
+    let reverse = shell_reversals(polys, &parts.components, points, shared)?;
     // each polygon reversed once more if its shell is; counted when
     // reversed an odd number of times in all
     let flip_outward = |((poly, f), &c): ((&mut Poly, &Option<bool>), &usize)| {
@@ -198,6 +202,7 @@ fn shell_reversals(
     polys: &[Poly],
     components: &[Vec<usize>],
     points: &[Point],
+    shared: Option<&[bool]>,
 ) -> Result<Vec<bool>, SolidError> {
     let frame = VolumeFrame::new(points);
     let volumes: Vec<Sign> = components
@@ -214,7 +219,12 @@ fn shell_reversals(
         if components.len() == 1 {
             return 0;
         }
-        let probe = &points[polys[components[c][0]].verts[0]];
+        let first = polys[components[c][0]].verts[0];
+        let own = |v: &usize| shared.is_none_or(|s| !s[*v]);
+        let probe = &points[components[c]
+            .iter()
+            .find_map(|&p| polys[p].verts.iter().copied().find(own))
+            .unwrap_or(first)];
         (0..components.len())
             .filter(|&d| d != c)
             .filter(|&d| {

@@ -2,8 +2,11 @@
 //!
 //! Half-edges are sorted by their undirected edge (a stable order, the same
 //! on any number of threads); every edge must be used by exactly two
-//! half-edges, else the soup is open or non-manifold there. Afterwards each
-//! half-edge knows its twin, and [`Adjacency::pairs`] lists each edge once.
+//! half-edges, else the soup is open or non-manifold there. When repairing,
+//! edges with more than two are handed back unpaired, for
+//! [`super::repair`] to pair by their angular order. Afterwards each
+//! half-edge of a two-face edge knows its twin, and [`Adjacency::pairs`]
+//! lists each such edge once.
 
 use super::Poly;
 use crate::error::SolidError;
@@ -57,12 +60,15 @@ pub(super) struct Adjacency {
 }
 
 /// Pairs the half-edges of `polys`; the first open or non-manifold edge in
-/// edge order is the error.
+/// edge order is the error. With `repair`, an edge used by more than two
+/// half-edges is not an error: its half-edges (in edge order) are the
+/// second value, left without twins.
 pub(super) fn pair_edges(
     polys: &[Poly],
     soup: &Soup,
     first_of: &[usize],
-) -> Result<Adjacency, SolidError> {
+    repair: bool,
+) -> Result<(Adjacency, Vec<Vec<usize>>), SolidError> {
     let mut half = Vec::with_capacity(polys.iter().map(|p| p.verts.len()).sum());
     for (p, poly) in polys.iter().enumerate() {
         let l = &poly.verts;
@@ -79,6 +85,7 @@ pub(super) fn pair_edges(
     let order = order_by_keys(&keys);
     let mut twin = vec![usize::MAX; half.len()];
     let mut pairs = Vec::with_capacity(half.len() / 2);
+    let mut crowded = Vec::new();
     let mut i = 0;
     while i < order.len() {
         let k = keys[order[i] as usize];
@@ -103,20 +110,31 @@ pub(super) fn pair_edges(
                 twin[b] = a;
                 pairs.push((a, b));
             }
+            _ if repair => crowded.push(order[i..j].iter().map(|&h| h as usize).collect()),
             _ => {
-                let mut faces: Vec<usize> = order[i..j]
-                    .iter()
-                    .map(|&h| polys[half[h as usize].2].input)
-                    .collect();
-                faces.dedup();
-                return Err(SolidError::NonManifoldEdge {
-                    a: first_of[h0.0.min(h0.1)],
-                    b: first_of[h0.0.max(h0.1)],
-                    faces,
-                });
+                let group: Vec<usize> = order[i..j].iter().map(|&h| h as usize).collect();
+                return Err(non_manifold_edge(&group, &half, polys, first_of));
             }
         }
         i = j;
     }
-    Ok(Adjacency { half, pairs, twin })
+    Ok((Adjacency { half, pairs, twin }, crowded))
+}
+
+/// The error for an edge used by the half-edges `group` (more than two):
+/// its ends and the input faces using it.
+pub(super) fn non_manifold_edge(
+    group: &[usize],
+    half: &[(usize, usize, usize)],
+    polys: &[Poly],
+    first_of: &[usize],
+) -> SolidError {
+    let h0 = half[group[0]];
+    let mut faces: Vec<usize> = group.iter().map(|&h| polys[half[h].2].input).collect();
+    faces.dedup();
+    SolidError::NonManifoldEdge {
+        a: first_of[h0.0.min(h0.1)],
+        b: first_of[h0.0.max(h0.1)],
+        faces,
+    }
 }

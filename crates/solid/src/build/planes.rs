@@ -21,20 +21,36 @@ pub(super) type FacePlanes = Vec<Result<Plane, usize>>;
 /// The plane of each face, or the first vertex off it; when some face is
 /// not planar (and `opts.planarize`), the points of a nearby exact
 /// realization in which every face is planar, if one is found.
+///
+/// With `opts.repair`, faces whose vertices all lie on one line are first
+/// dissolved into their neighbours ([`super::repair::dissolve_slivers`]);
+/// `faces` and `input_of` (the soup face of each) change with them.
 pub(super) fn face_planes_or_planarized(
     points: Vec<Point>,
-    faces: &[Vec<usize>],
+    faces: &mut Vec<Vec<usize>>,
+    input_of: &mut Vec<usize>,
     approx: &[[f64; 3]],
     soup: &Soup,
     opts: &BuildOptions,
     report: &mut BuildReport,
 ) -> Result<(Vec<Point>, FacePlanes), SolidError> {
-    let planes = face_planes(&points, faces, soup)?;
+    let mut planes = face_planes(&points, faces, input_of, soup, opts.repair)?;
+    if opts.repair {
+        let slivers: Vec<usize> = (0..faces.len())
+            .filter(|&f| planes[f] == Err(COLLINEAR))
+            .collect();
+        if !slivers.is_empty() {
+            report.repairs.dissolved_slivers +=
+                super::repair::dissolve_slivers(faces, input_of, &slivers, &points);
+            planes = face_planes(&points, faces, input_of, soup, false)?;
+        }
+    }
+    let faces: &[Vec<usize>] = faces;
     if planes.iter().all(Result::is_ok) || !opts.planarize {
         return Ok((points, planes));
     }
     if let Ok((new_points, pr)) = planarize(&points, faces, approx) {
-        let candidate = face_planes(&new_points, faces, soup)?;
+        let candidate = face_planes(&new_points, faces, input_of, soup, false)?;
         if candidate.iter().all(Result::is_ok) && distinct(&new_points) {
             report.planarized = Some(pr);
             return Ok((new_points, candidate));
@@ -50,7 +66,7 @@ pub(super) fn polygons(
     mut planes: FacePlanes,
     points: &[Point],
     soup: &Soup,
-    first_of: &[usize],
+    (first_of, input_of): (&[usize], &[usize]),
     report: &mut BuildReport,
 ) -> Result<Vec<Poly>, SolidError> {
     let all_planar = planes.iter().all(Result::is_ok);
@@ -64,7 +80,7 @@ pub(super) fn polygons(
                 pl.ok().map(|plane| Poly {
                     verts,
                     plane,
-                    input: f,
+                    input: input_of[f],
                 })
             })
             .collect();
@@ -73,7 +89,8 @@ pub(super) fn polygons(
     } else {
         Vec::with_capacity(faces.len())
     };
-    for (f, (vs, pl)) in faces.into_iter().zip(planes).enumerate() {
+    for (i, (vs, pl)) in faces.into_iter().zip(planes).enumerate() {
+        let f = input_of[i];
         if let Ok(plane) = pl {
             polys.push(Poly {
                 verts: vs,
@@ -109,20 +126,33 @@ fn distinct(points: &[Point]) -> bool {
     points.iter().all(|p| seen.insert(p))
 }
 
+/// Marks a face whose vertices all lie on one line in [`FacePlanes`] (when
+/// such faces are to be repaired).
+const COLLINEAR: usize = usize::MAX;
+
 /// The exact plane of each face (oriented by the face's vertex order), or
-/// the first vertex off it. Faces whose vertices are all collinear are errors.
+/// the first vertex off it. Faces whose vertices are all collinear are
+/// errors (naming soup face `input_of[f]`), or marked [`COLLINEAR`] when
+/// `repair`.
 fn face_planes(
     points: &[Point],
     faces: &[Vec<usize>],
+    input_of: &[usize],
     soup: &Soup,
+    repair: bool,
 ) -> Result<FacePlanes, SolidError> {
     map_in_order(faces.len(), |f| {
         let vs = &faces[f];
-        let plane = polygon_plane(points, vs).ok_or_else(|| SolidError::ZeroAreaFace {
-            face: f,
-            line: soup.line(f),
-            reason: "all its vertices lie on one line".into(),
-        })?;
+        let Some(plane) = polygon_plane(points, vs) else {
+            if repair {
+                return Ok(Err(COLLINEAR));
+            }
+            return Err(SolidError::ZeroAreaFace {
+                face: input_of[f],
+                line: soup.line(input_of[f]),
+                reason: "all its vertices lie on one line".into(),
+            });
+        };
         if vs.len() == 3 {
             // the plane was constructed exactly through these three points
             return Ok(Ok(plane));

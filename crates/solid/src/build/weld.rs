@@ -73,17 +73,29 @@ pub(crate) fn weld(soup: &Soup) -> Welded {
     }
 }
 
+/// The faces over welded vertices, the soup face each one is, and how many
+/// soup faces were dropped for having fewer than three vertices.
+pub(super) type WeldedFaces = (Vec<Vec<usize>>, Vec<usize>, usize);
+
 /// The soup's faces over the welded vertices, repeated consecutive vertices
-/// (and a closing repeat of the first) dropped; a face left with fewer than
-/// three is an error.
-pub(super) fn welded_faces(soup: &Soup, remap: &[usize]) -> Result<Vec<Vec<usize>>, SolidError> {
-    map_in_order(soup.faces.len(), |f| {
+/// (and a closing repeat of the first) dropped, with the soup face each one
+/// is. A face left with fewer than three is an error, or dropped when
+/// `repair` (it has no area; the count is the third value).
+pub(super) fn welded_faces(
+    soup: &Soup,
+    remap: &[usize],
+    repair: bool,
+) -> Result<WeldedFaces, SolidError> {
+    let all = map_in_order(soup.faces.len(), |f| {
         let mut vs: Vec<usize> = soup.faces[f].iter().map(|&v| remap[v]).collect();
         vs.dedup();
         while vs.len() > 1 && vs.first() == vs.last() {
             vs.pop();
         }
         if vs.len() < 3 {
+            if repair {
+                return Ok(Vec::new());
+            }
             return Err(SolidError::ZeroAreaFace {
                 face: f,
                 line: soup.line(f),
@@ -91,7 +103,18 @@ pub(super) fn welded_faces(soup: &Soup, remap: &[usize]) -> Result<Vec<Vec<usize
             });
         }
         Ok(vs)
-    })
+    })?;
+    let dropped = all.iter().filter(|vs| vs.is_empty()).count();
+    if dropped == 0 {
+        let n = all.len();
+        return Ok((all, (0..n).collect(), 0));
+    }
+    let (input_of, faces): (Vec<usize>, Vec<Vec<usize>>) = all
+        .into_iter()
+        .enumerate()
+        .filter(|(_, vs)| !vs.is_empty())
+        .unzip();
+    Ok((faces, input_of, dropped))
 }
 
 /// A point as a welding key: equal as exact points, hashed by the bits of

@@ -185,6 +185,7 @@ fn triangles_of_one_face_may_meet_only_in_common_corners() {
     let faces = SolidFaces {
         solid: &cube,
         tris: &tris,
+        classes: None,
     };
     let check = Checker {
         faces: &faces,
