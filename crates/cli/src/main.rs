@@ -35,6 +35,10 @@ pub struct InputOptions {
     /// Keep adjacent coplanar faces apart instead of merging them.
     #[arg(long)]
     no_merge: bool,
+    /// Refuse meshes that need repair (edges of more than two faces, vertices
+    /// where shells touch, zero-area or duplicate faces) instead of repairing them.
+    #[arg(long)]
+    strict: bool,
 }
 
 #[derive(Subcommand)]

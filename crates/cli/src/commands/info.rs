@@ -63,8 +63,57 @@ pub fn report_json(path: &Path, l: &Loaded) -> Value {
                 "max_plane_bits": p.max_plane_bits,
             })),
         });
+        // only when something was repaired: reports of clean meshes stay as they were
+        let r = &b.repairs;
+        if r.any() {
+            v["repairs"] = json!({
+                "split_edges": r.split_edges,
+                "split_vertices": r.split_vertices,
+                "dissolved_slivers": r.dissolved_slivers,
+                "removed_duplicates": r.removed_duplicates,
+                "removed_walls": r.removed_walls,
+            });
+        }
     }
     v
+}
+
+/// The text line of the repairs in a report's `repairs` object: each
+/// repair made, with its count.
+fn repairs_text(r: &Value) -> String {
+    let n = |k: &str| r[k].as_u64().unwrap_or(0);
+    [
+        (
+            "split_edges",
+            "edge of more than two faces split",
+            "edges of more than two faces split",
+        ),
+        (
+            "split_vertices",
+            "vertex where shells or sheets touch split",
+            "vertices where shells or sheets touch split",
+        ),
+        (
+            "dissolved_slivers",
+            "zero-area face dissolved",
+            "zero-area faces dissolved",
+        ),
+        (
+            "removed_duplicates",
+            "duplicate face removed",
+            "duplicate faces removed",
+        ),
+        (
+            "removed_walls",
+            "internal wall (opposite face pair) removed",
+            "internal walls (opposite face pairs) removed",
+        ),
+    ]
+    .iter()
+    .filter(|(k, _, _)| n(k) > 0)
+    .map(|(k, one, many)| format!("{} {}", n(k), if n(k) == 1 { one } else { many }))
+    .collect::<Vec<_>>()
+    .join(", ")
 }
 
 fn face_size_histogram(s: &steinitz_solid::Solid) -> Value {
@@ -148,6 +197,9 @@ fn print_text(path: &Path, v: &Value) {
         } else {
             println!("  coordinates: all {} exact", c["exact"]);
         }
+    }
+    if let Some(r) = v.get("repairs") {
+        println!("  repaired: {}", repairs_text(r));
     }
     if let Some(b) = v.get("build") {
         let n = |k: &str| b[k].as_u64().unwrap_or(0);

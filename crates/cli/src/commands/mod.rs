@@ -26,6 +26,7 @@ pub fn load(path: &Path, opts: &InputOptions) -> Result<Loaded> {
         lo.grid = Some(crate::args::grid(g)?);
     }
     lo.build.merge_coplanar = !opts.no_merge;
+    lo.build.repair = !opts.strict;
     let big = std::fs::metadata(path)
         .map(|m| m.len() > SPINNER_BYTES)
         .unwrap_or(false);
