@@ -1,5 +1,5 @@
 //! Meshes that need repair: `info` reports each repair with its count (text
-//! and JSON), `--strict` refuses them as before; OpenSCAD's output for
+//! and JSON), `--strict` refuses them as before; the output of `openscad` for
 //! touching solids loads with the volume its mesh has.
 
 use serde_json::Value;
