@@ -142,7 +142,13 @@ fn bad_input_gets_a_clear_error_and_no_panic() {
         } else {
             needle
         };
-        let o = run_err(&["convert", arg(&p), arg(&dir.join("out.off"))], needle);
+        // a zero-area face is dissolved unless the load is strict
+        let out = dir.join("out.off");
+        let mut args = vec!["convert", arg(&p), arg(&out)];
+        if *name == "zero_area.off" {
+            args.push("--strict");
+        }
+        let o = run_err(&args, needle);
         let err = stderr(&o);
         assert!(err.starts_with("error: "), "{name}: {err}");
         assert!(err.contains(name), "{name}: {err}");

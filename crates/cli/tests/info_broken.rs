@@ -17,9 +17,11 @@ fn arg(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
-/// `info --json` on `path`: the report, checked to come with exit status 1.
+/// `info --json --strict` on `path` (strict: the meshes here that the
+/// builder could repair are to be diagnosed as they are): the report,
+/// checked to come with exit status 1.
 fn broken_json(path: &Path) -> Value {
-    let o = run(&["info", arg(path), "--json"]);
+    let o = run(&["info", arg(path), "--json", "--strict"]);
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(
         o.status.code(),
@@ -30,9 +32,9 @@ fn broken_json(path: &Path) -> Value {
     serde_json::from_str(out.trim()).unwrap_or_else(|e| panic!("{e}: {out}"))
 }
 
-/// `info` on `path` as text, checked to come with exit status 1.
+/// `info --strict` on `path` as text, checked to come with exit status 1.
 fn broken_text(path: &Path) -> String {
-    let o = run(&["info", arg(path)]);
+    let o = run(&["info", arg(path), "--strict"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(
         o.stderr.is_empty(),
