@@ -38,6 +38,17 @@ if ! command -v polymake >/dev/null 2>&1; then
   fi
 fi
 
+# openscad (Debian package): renders the small models of crates/cli/tests/repair.rs (touching cubes and the like),
+# whose meshes the builder must repair to load.
+if ! command -v openscad >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ]; then
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq openscad >/dev/null
+  else
+    echo "openscad is missing: sudo apt-get update && sudo apt-get install -y openscad" >&2
+  fi
+fi
+
 # gltf-validator (npm, into tools/node/node_modules, ignored by git): the Khronos glTF validator that the GLB tests
 # of crates/io and crates/morph run through node (crates/io/tests/validate_glb.mjs). Node itself comes from Debian's
 # nodejs and npm packages when it is missing.
