@@ -186,8 +186,8 @@ pub fn pyramid(n: usize, r: Rational, h: Rational) -> Result<Solid, PrimitiveErr
 
 /// The union of the unit cubes `[x, x + 1] × [y, y + 1] × [z, z + 1]` for the integer corners in `cells`: an
 /// orthogonal solid, with faces that have holes, pairs of faces sharing several edges and tunnels as the cells
-/// make them. Cells that meet only along an edge or at a corner are split there by the builder's repair (each
-/// keeps its own copies of the shared edge or corner).
+/// make them. Cells that meet only along an edge or at a corner do not make a valid solid and give the kernel's
+/// error (the union is built without the builder's repair, which would split it there).
 ///
 /// # Errors
 /// [`PrimitiveError::Parameter`] for no cells; [`PrimitiveError::Solid`] when the union is not a valid solid.
@@ -224,7 +224,11 @@ pub fn union_of_unit_cubes(cells: &[[i64; 3]]) -> Result<Solid, PrimitiveError> 
             faces.push(quad);
         }
     }
-    from_soup(points, faces)
+    let strict = BuildOptions {
+        repair: false,
+        ..BuildOptions::default()
+    };
+    Ok(build_solid(&Soup::new(points, faces), &strict)?.0)
 }
 
 /// The [`octahedral_sphere`] of frequency `n` read as a file would be

@@ -344,6 +344,23 @@ fn inconsistent_orientation_around_an_edge_stays_an_error() {
     ));
 }
 
+/// The cells as separate unit cubes (the squares between neighbours given
+/// twice, as walls), built with repair; `union_of_unit_cubes` refuses the
+/// cells when the repair splits something.
+fn polycube(cells: &[[i64; 3]]) -> Solid {
+    let mut p = Pieces::default();
+    for &c in cells {
+        p.cube(c);
+    }
+    let (s, r) = build_solid(&p.soup(), &BuildOptions::default()).expect("repaired");
+    s.check_geometry().unwrap();
+    assert!(s.euler_holds());
+    steinitz_solid::embedded::check_embedded(&s).unwrap();
+    let split = r.repairs.split_edges + r.repairs.split_vertices > 0;
+    assert_eq!(union_of_unit_cubes(cells).is_err(), split, "{cells:?}");
+    s
+}
+
 #[test]
 fn polycubes_with_diagonal_contacts() {
     // a 3 × 3 × 3 checkerboard of cubes: every two touch along an edge or at a corner
@@ -351,20 +368,19 @@ fn polycubes_with_diagonal_contacts() {
         .map(|i| [i % 3, i / 3 % 3, i / 9])
         .filter(|c| (c[0] + c[1] + c[2]) % 2 == 0)
         .collect();
-    let s = union_of_unit_cubes(&cells).expect("repaired");
+    let s = polycube(&cells);
     assert_eq!(measure::volume(&s), Rational::from(cells.len() as i64));
     assert_eq!(s.shells().len(), cells.len());
     assert!(genera(&s).iter().all(|&g| g == 0));
-    steinitz_solid::embedded::check_embedded(&s).unwrap();
     // a ring of four cubes, consecutive ones sharing an edge: four shells
     let ring = [[0, 0, 0], [1, 1, 0], [2, 0, 0], [1, -1, 0]];
-    let s = union_of_unit_cubes(&ring).unwrap();
+    let s = polycube(&ring);
     assert_eq!(
         (s.shells().len(), measure::volume(&s)),
         (4, Rational::from(4))
     );
     // an L of three face-connected cubes and one on two of its edges: two shells
-    let s = union_of_unit_cubes(&[[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 1]]).unwrap();
+    let s = polycube(&[[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 1]]);
     assert_eq!(
         (s.shells().len(), measure::volume(&s)),
         (2, Rational::from(4))
@@ -372,7 +388,20 @@ fn polycubes_with_diagonal_contacts() {
     // seven face-connected cells bent round, and an eighth on both its ends' edges
     let mut cells = vec![[0, 0, 0], [1, 0, 0], [2, 0, 0], [2, 1, 0]];
     cells.extend([[2, 2, 0], [1, 2, 0], [0, 2, 0], [-1, 1, 0]]);
-    let s = union_of_unit_cubes(&cells).unwrap();
+    let s = polycube(&cells);
     assert_eq!(genera(&s), vec![0, 0]);
     assert_eq!(measure::volume(&s), Rational::from(8));
+    // a ring of eight cells (a torus) and a cube on one of its outer corners
+    let mut cells: Vec<[i64; 3]> = (0..9)
+        .filter(|&i| i != 4)
+        .map(|i| [i % 3, i / 3, 0])
+        .collect();
+    let torus = polycube(&cells);
+    assert_eq!(genera(&torus), vec![1]);
+    cells.push([3, 3, 1]);
+    let s = polycube(&cells);
+    let mut g = genera(&s);
+    g.sort_unstable();
+    assert_eq!(g, vec![0, 1]);
+    assert_eq!(measure::volume(&s), Rational::from(9));
 }
