@@ -129,19 +129,28 @@ fn an_empty_result_writes_nothing_and_exits_1() {
 }
 
 #[test]
-fn non_manifold_results_and_bad_arguments_are_clear_errors() {
+fn touching_results_are_split_and_bad_arguments_are_clear_errors() {
     let dir = scratch("errors");
     let a = make_box(&dir, "a", "0,0,0", "1,1,1");
     let e = make_box(&dir, "e", "1,1,0", "2,2,1");
     let out = dir.join("x.off");
-    let o = run(&["boolean", "union", arg(&a), arg(&e), "-o", arg(&out)]);
-    assert_eq!(o.status.code(), Some(2));
-    let err = text(&o.stderr);
-    assert!(
-        err.contains("(1, 1, 0)") && err.contains("(1, 1, 1)"),
-        "{err}"
-    );
-    assert!(!out.exists());
+    // two boxes sharing only an edge: the edge is split, each box its own shell
+    let o = run(&[
+        "boolean",
+        "union",
+        arg(&a),
+        arg(&e),
+        "-o",
+        arg(&out),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let v = json_of(&o);
+    assert_eq!(v["split_edges"], 1);
+    assert_eq!(v["shells"], 2);
+    assert_eq!(v["volume"], "2");
+    assert!(out.exists());
+    std::fs::remove_file(&out).unwrap();
     // one operand, an unknown operation, an output it cannot write, a missing file
     let o = run(&["boolean", "union", arg(&a), "-o", arg(&out)]);
     assert_eq!(o.status.code(), Some(2));

@@ -1,6 +1,7 @@
 //! Every shared OpenSCAD model through `steinitz csg` matches OpenSCAD's own
 //! render of it (the `.off` beside each `.scad`, written by OpenSCAD
-//! 2021.01): volume to 1e-6 relative, shells, genus per shell.
+//! 2021.01): shells, genus per shell, and the volume — exactly where the render's
+//! coordinates are integers, else to what its 6 printed digits allow.
 
 mod common;
 
@@ -36,13 +37,22 @@ fn shared_models_match_openscad_renders() {
         let name = scad.display();
         assert_eq!(ours["shells"], theirs["shells"], "{name}");
         assert_eq!(sorted(&ours["genus"]), sorted(&theirs["genus"]), "{name}");
-        let ours_v = json(&run_ok(&["info", arg(&out), "--json"]))["volume_approx"]
-            .as_f64()
-            .unwrap();
-        let theirs_v = theirs["volume_approx"].as_f64().unwrap();
-        assert!(
-            (ours_v - theirs_v).abs() <= 1e-6 * theirs_v.abs(),
-            "{name}: volume {ours_v} vs OpenSCAD's {theirs_v}"
-        );
+        let info = json(&run_ok(&["info", arg(&out), "--json"]));
+        let text = std::fs::read_to_string(&render).unwrap();
+        if text.lines().skip(1).all(|l| !l.contains('.')) {
+            // integer coordinates: OpenSCAD's render is exact, and so must the volume be
+            assert_eq!(info["volume"], theirs["volume"], "{name}");
+        } else {
+            // the render prints 6 significant digits (%g), which moves each coordinate by up
+            // to 5e-6 of itself: the volume agrees to that, not to 1e-6
+            let (ours_v, theirs_v) = (
+                info["volume_approx"].as_f64().unwrap(),
+                theirs["volume_approx"].as_f64().unwrap(),
+            );
+            assert!(
+                (ours_v - theirs_v).abs() <= 2e-5 * theirs_v.abs(),
+                "{name}: volume {ours_v} vs OpenSCAD's {theirs_v}"
+            );
+        }
     }
 }

@@ -136,30 +136,36 @@ fn one_inside_the_other_and_cavities() {
 }
 
 #[test]
-fn shared_edges_and_vertices_are_named() {
+fn shared_edges_and_vertices_are_split() {
     let a = cube([0, 0, 0], [1, 1, 1]);
     let e = cube([1, 1, 0], [2, 2, 1]);
-    match boolean(Union, &[&a, &e]) {
-        Err(BooleanError::NonManifoldEdge { from, to }) => {
-            assert_eq!((from.as_str(), to.as_str()), ("(1, 1, 0)", "(1, 1, 1)"));
-        }
-        other => panic!("expected the non-manifold edge, got {other:?}"),
-    }
+    // two cubes along an edge: the edge is split, one copy per cube
+    let r = boolean(Union, &[&a, &e]).unwrap();
+    // (the edge's two end vertices are split with it)
+    assert_eq!(r.report.split_edges, 1);
+    let u = r.solid.unwrap();
+    assert_eq!(u.shells().len(), 2);
+    assert_eq!(u.vertices().len(), 16);
+    assert_eq!(volume(&u), Rational::from(2));
+    identities(&a, &e);
+    // two cubes at a corner: the vertex is split
     let v = cube([1, 1, 1], [2, 2, 2]);
-    match boolean(Union, &[&a, &v]) {
-        Err(BooleanError::NonManifoldVertex { at }) => assert_eq!(at, "(1, 1, 1)"),
-        other => panic!("expected the non-manifold vertex, got {other:?}"),
-    }
+    let r = boolean(Union, &[&a, &v]).unwrap();
+    assert_eq!((r.report.split_edges, r.report.split_vertices), (0, 1));
+    assert_eq!(r.solid.unwrap().vertices().len(), 16);
+    identities(&a, &v);
     // the intersection of cubes sharing an edge is empty, the difference the first
     assert!(run(Inter, &[&a, &e]).is_none());
     assert!(same(&run(Diff, &[&a, &e]).unwrap(), &a));
     // a difference that leaves two parts touching along an edge
     let l = union_of_unit_cubes(&[[0, 0, 0], [1, 0, 0], [1, 1, 0]]).unwrap();
     let cut = cube([1, 0, 0], [2, 1, 1]);
-    assert!(matches!(
-        boolean(Diff, &[&l, &cut]),
-        Err(BooleanError::NonManifoldEdge { .. })
-    ));
+    let r = boolean(Diff, &[&l, &cut]).unwrap();
+    assert_eq!(r.report.split_edges, 1);
+    let d = r.solid.unwrap();
+    assert_eq!(d.shells().len(), 2);
+    assert_eq!(volume(&d), Rational::from(2));
+    identities(&l, &cut);
 }
 
 #[test]
@@ -291,9 +297,13 @@ fn shared_solids_with_moved_copies() {
             // (24, 18, 30), inside the original's top face: the difference
             // touches itself there
             let turned = r.apply_to_solid(&s).unwrap();
+            // there: a vertex of one part touches the inside of a face of
+            // the other, which no split makes a 2-manifold; refused, named
             match boolean(Diff, &[&s, &turned]) {
-                Err(BooleanError::NonManifoldVertex { at }) => assert_eq!(at, "(24, 18, 30)"),
-                other => panic!("expected the non-manifold vertex, got {other:?}"),
+                Err(BooleanError::Invalid(e)) => {
+                    assert!(e.to_string().contains("(24, 18, 30)"), "{name}: {e}");
+                }
+                other => panic!("{name}: expected the touching point named, got {other:?}"),
             }
         }
         assert!(same(&run(Union, &[&s, &s]).unwrap(), &s), "{name}: A ∪ A");

@@ -8,7 +8,7 @@
 //! many.
 
 use proptest::prelude::*;
-use steinitz_csg::{boolean, BooleanError, BooleanOp};
+use steinitz_csg::{boolean, BooleanOp};
 use steinitz_dual::canonical::canonical_form;
 use steinitz_exact::{AffineMap, Int, Rational};
 use steinitz_solid::measure::volume;
@@ -84,9 +84,8 @@ fn apply(s: &Solid, m: &Motion) -> Solid {
         .expect("a translation")
 }
 
-/// The result of a Boolean; `Err(())` when the exact result is not a
-/// 2-manifold (operands touching along an edge or at a vertex), which is
-/// reported, not built. Any other failure fails the test.
+/// The result of a Boolean (where parts of the exact result touch along an
+/// edge or at a vertex, it is split there); any failure fails the test.
 fn run(op: BooleanOp, a: &Solid, b: &Solid) -> Result<Option<Solid>, ()> {
     match boolean(op, &[a, b]) {
         Ok(r) => {
@@ -95,9 +94,6 @@ fn run(op: BooleanOp, a: &Solid, b: &Solid) -> Result<Option<Solid>, ()> {
                 assert!(s.euler_holds());
             }
             Ok(r.solid)
-        }
-        Err(BooleanError::NonManifoldEdge { .. } | BooleanError::NonManifoldVertex { .. }) => {
-            Err(())
         }
         Err(e) => panic!("{op:?} failed: {e}"),
     }

@@ -17,6 +17,22 @@ pub fn canonical_form(solid: &Solid) -> String {
     let vs = solid.vertices();
     let mut order: Vec<usize> = (0..vs.len()).collect();
     order.sort_by(|&a, &b| vs[a].cmp_lex(&vs[b]));
+    // copies of one point (where a repair split touching parts) are told
+    // apart by the planes of their faces, which differ from copy to copy
+    let planes_at = |v: usize| -> Vec<String> {
+        let mut p: Vec<String> = solid
+            .face_cycle(v)
+            .iter()
+            .map(|&f| format!("{:?}", solid.faces()[f].plane.coefficients()))
+            .collect();
+        p.sort();
+        p
+    };
+    for run in order.chunk_by_mut(|&a, &b| vs[a] == vs[b]) {
+        if run.len() > 1 {
+            run.sort_by_cached_key(|&v| planes_at(v));
+        }
+    }
     let mut rank = vec![0; vs.len()];
     for (r, &v) in order.iter().enumerate() {
         rank[v] = r;

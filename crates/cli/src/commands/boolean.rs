@@ -9,8 +9,6 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 use steinitz_csg::{boolean, BooleanOp};
-use steinitz_exact::number::rational_to_string;
-use steinitz_solid::measure;
 
 /// Which Boolean, as the command line names it.
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
@@ -59,70 +57,46 @@ pub fn run(
     let result = boolean(op, &refs).map_err(|e| anyhow!("{}: {e}", op.name()))?;
     let seconds = start.elapsed().as_secs_f64();
     let r = &result.report;
-    let Some(solid) = result.solid else {
+    if result.solid.is_none() {
         warnings.push(format!("the {} is empty; nothing was written", op.name()));
-        if json_out {
-            let v = json!({
-                "operation": op.name(),
-                "empty": true,
-                "valid": true,
-                "vertices": 0,
-                "faces": 0,
-                "shells": 0,
-                "genus": Vec::<usize>::new(),
-                "volume": "0",
-                "seconds": seconds,
-                "cut_faces": r.cut_faces,
-                "whole_faces": r.whole_faces,
-                "output": null,
-                "warnings": warnings,
-            });
-            println!("{v}");
-        } else {
-            for w in &warnings {
-                eprintln!("warning: {w}");
-            }
-        }
-        return Ok(ExitCode::from(1));
-    };
-    let valid = solid.check_geometry().is_ok() && solid.euler_holds();
-    steinitz_files::save(output, &solid, Some("made by steinitz boolean"))?;
-    let volume = rational_to_string(&measure::volume(&solid));
-    let genus: Vec<usize> = solid.shells().iter().map(|s| s.genus).collect();
+    }
+    let solid = result.solid.as_ref();
+    let mut v = super::csg::result_json(solid, seconds, &warnings);
+    v["operation"] = json!(op.name());
+    v["edges"] = json!(solid.map_or(0, |s| s.edges().len()));
+    v["valid"] = json!(solid.is_none_or(|s| s.check_geometry().is_ok() && s.euler_holds()));
+    v["cut_faces"] = json!(r.cut_faces);
+    v["whole_faces"] = json!(r.whole_faces);
+    v["split_edges"] = json!(r.split_edges);
+    v["split_vertices"] = json!(r.split_vertices);
+    v["output"] = json!(solid.map(|_| output.display().to_string()));
+    if let Some(s) = solid {
+        steinitz_files::save(output, s, Some("made by steinitz boolean"))?;
+    }
     if json_out {
-        let v = json!({
-            "operation": op.name(),
-            "empty": false,
-            "valid": valid,
-            "vertices": solid.vertices().len(),
-            "edges": solid.edges().len(),
-            "faces": solid.faces().len(),
-            "shells": solid.shells().len(),
-            "genus": genus,
-            "volume": volume,
-            "seconds": seconds,
-            "cut_faces": r.cut_faces,
-            "whole_faces": r.whole_faces,
-            "output": output.display().to_string(),
-            "warnings": warnings,
-        });
         println!("{v}");
     } else {
         for w in &warnings {
             eprintln!("warning: {w}");
         }
-        println!(
-            "{} of {} solids: V {}  E {}  F {}  shells {}  genus {:?}  volume {}  ({seconds:.3} s)",
-            op.name(),
-            inputs.len(),
-            solid.vertices().len(),
-            solid.edges().len(),
-            solid.faces().len(),
-            solid.shells().len(),
-            genus,
-            volume,
-        );
-        eprintln!("wrote {}", output.display());
+        if solid.is_some() {
+            println!(
+                "{} of {} solids: V {}  E {}  F {}  shells {}  genus {}  volume {}  ({seconds:.3} s)",
+                op.name(),
+                inputs.len(),
+                v["vertices"],
+                v["edges"],
+                v["faces"],
+                v["shells"],
+                v["genus"],
+                v["volume"].as_str().unwrap_or_default(),
+            );
+            eprintln!("wrote {}", output.display());
+        }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(if solid.is_some() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }

@@ -137,93 +137,19 @@ pub(crate) fn split_t_junctions(polys: &mut Polygons) {
     }
 }
 
-/// The first edge used by more than two polygons, as its two end points.
-fn non_manifold_edge(polys: &Polygons) -> Option<(usize, usize)> {
-    let mut count: HashMap<(usize, usize), u32> = HashMap::new();
-    for f in &polys.faces {
-        for i in 0..f.len() {
-            let (a, b) = (f[i], f[(i + 1) % f.len()]);
-            *count.entry((a.min(b), a.max(b))).or_default() += 1;
-        }
-    }
-    count
-        .into_iter()
-        .filter(|&(_, c)| c > 2)
-        .map(|(e, _)| e)
-        .min_by(|x, y| {
-            let p = |v: usize| &polys.points[v];
-            p(x.0).cmp_lex(p(y.0)).then_with(|| p(x.1).cmp_lex(p(y.1)))
-        })
-}
-
-/// The first vertex (least in lexicographic order) around which the
-/// polygons form more than one fan, when every edge is used once in each
-/// direction.
-fn non_manifold_vertex(polys: &Polygons) -> Option<usize> {
-    // corner = (polygon, position); the corner after `(p, i)` around its
-    // vertex is the one whose incoming edge is the twin of its outgoing edge
-    let mut by_incoming: HashMap<(usize, usize), (usize, usize)> = HashMap::new();
-    for (p, f) in polys.faces.iter().enumerate() {
-        for i in 0..f.len() {
-            let prev = f[(i + f.len() - 1) % f.len()];
-            if by_incoming.insert((prev, f[i]), (p, i)).is_some() {
-                return None;
-            }
-        }
-    }
-    let mut seen: HashSet<(usize, usize)> = HashSet::new();
-    let mut fans: HashMap<usize, u32> = HashMap::new();
-    for (p, f) in polys.faces.iter().enumerate() {
-        for (i, &v) in f.iter().enumerate() {
-            if seen.contains(&(p, i)) {
-                continue;
-            }
-            *fans.entry(v).or_default() += 1;
-            let mut c = (p, i);
-            loop {
-                if !seen.insert(c) {
-                    break;
-                }
-                let g = &polys.faces[c.0];
-                let next = g[(c.1 + 1) % g.len()];
-                match by_incoming.get(&(next, g[c.1])) {
-                    Some(&c_next) => c = c_next,
-                    None => return None,
-                }
-            }
-        }
-    }
-    fans.into_iter()
-        .filter(|&(_, n)| n > 1)
-        .map(|(v, _)| v)
-        .min_by(|&x, &y| polys.points[x].cmp_lex(&polys.points[y]))
-}
-
-/// Builds the solid bounded by the polygons (`None` for no polygons).
-pub(crate) fn build(polys: Polygons) -> Result<Option<Solid>, BooleanError> {
+/// Builds the solid bounded by the polygons (`None` for no polygons), with
+/// the build's repair splitting edges and vertices where parts of the exact
+/// result touch, so each part is a 2-manifold; returns how many were split.
+pub(crate) fn build(polys: Polygons) -> Result<(Option<Solid>, [usize; 2]), BooleanError> {
     if polys.faces.is_empty() {
-        return Ok(None);
-    }
-    if let Some((a, b)) = non_manifold_edge(&polys) {
-        let (pa, pb) = (&polys.points[a], &polys.points[b]);
-        let (from, to) = if pa.cmp_lex(pb) == Ordering::Greater {
-            (pb, pa)
-        } else {
-            (pa, pb)
-        };
-        return Err(BooleanError::NonManifoldEdge {
-            from: from.to_string(),
-            to: to.to_string(),
-        });
-    }
-    if let Some(v) = non_manifold_vertex(&polys) {
-        return Err(BooleanError::NonManifoldVertex {
-            at: polys.points[v].to_string(),
-        });
+        return Ok((None, [0, 0]));
     }
     let soup = Soup::new(polys.points, polys.faces);
     match build_solid(&soup, &BuildOptions::default()) {
-        Ok((solid, _)) => Ok(Some(solid)),
+        Ok((solid, report)) => Ok((
+            Some(solid),
+            [report.repairs.split_edges, report.repairs.split_vertices],
+        )),
         Err(e) => Err(BooleanError::Invalid(e)),
     }
 }

@@ -104,21 +104,6 @@ pub enum BooleanError {
     /// The result's faces did not form a valid solid.
     #[error("the result is not a valid solid")]
     Invalid(#[source] SolidError),
-    /// The exact result has an edge where four faces meet (two parts
-    /// touching along it), which a solid cannot have.
-    #[error("the result is not a 2-manifold: four faces meet along the edge from {from} to {to}")]
-    NonManifoldEdge {
-        /// One end, exactly.
-        from: String,
-        /// The other end, exactly.
-        to: String,
-    },
-    /// The exact result has a vertex where parts touch in one point.
-    #[error("the result is not a 2-manifold: parts touch at the vertex {at}")]
-    NonManifoldVertex {
-        /// The vertex, exactly.
-        at: String,
-    },
     /// An operand's faces could not be triangulated (not a valid solid).
     #[error("operand {operand} cannot be triangulated: {reason}")]
     Operand {
@@ -187,7 +172,9 @@ pub fn boolean(op: BooleanOp, operands: &[&Solid]) -> Result<BooleanResult, Bool
     }
     let mut welded = assemble::weld(polys);
     assemble::split_t_junctions(&mut welded);
-    let solid = assemble::build(welded)?;
+    let (solid, [split_edges, split_vertices]) = assemble::build(welded)?;
+    report.split_edges = split_edges;
+    report.split_vertices = split_vertices;
     Ok(BooleanResult { solid, report })
 }
 
