@@ -6,7 +6,7 @@
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
-use steinitz_exact::number::gcd_all;
+use steinitz_exact::number::{gcd_all, to_f64};
 use steinitz_exact::vector::{self, IVec3};
 use steinitz_exact::{intersect_planes, Int, Plane, Point};
 
@@ -47,8 +47,10 @@ impl LineKey {
     /// The position of `p` along the line: `dir · p`, increasing in the direction `dir`.
     pub fn param(&self, p: &Point) -> Param {
         let h = p.homogeneous();
+        let num = &self.dir[0] * &h[0] + &self.dir[1] * &h[1] + &self.dir[2] * &h[2];
         Param {
-            num: &self.dir[0] * &h[0] + &self.dir[1] * &h[1] + &self.dir[2] * &h[2],
+            approx: [to_f64(&num), p.homogeneous_approx()[3]],
+            num,
             den: h[3].clone(),
         }
     }
@@ -60,6 +62,8 @@ impl LineKey {
 pub(crate) struct Param {
     num: Int,
     den: Int,
+    /// The `f64` nearest `num` and `den`, for a filter that decides most comparisons without big products.
+    approx: [f64; 2],
 }
 
 impl PartialEq for Param {
@@ -78,7 +82,38 @@ impl PartialOrd for Param {
 
 impl Ord for Param {
     fn cmp(&self, other: &Self) -> Ordering {
+        if let Some(o) = filtered_cmp_products(self.approx, other.approx) {
+            return o;
+        }
+        if self.num == other.num && self.den == other.den {
+            return Ordering::Equal;
+        }
         (&self.num * &other.den).cmp(&(&other.num * &self.den))
+    }
+}
+
+/// The order of `a₀·b₁` and `b₀·a₁` from the `f64` values nearest the integers `a₀, a₁, b₀, b₁`, when the rounding
+/// cannot change it; `None` otherwise (the caller decides exactly).
+///
+/// Each value is within a relative `2⁻⁵²` of its integer (any rounding of the conversion), and each product adds one
+/// rounding of `2⁻⁵³`, so each computed product is within a relative `2⁻⁵⁰` of the exact one. Non-zero integers are
+/// at least 1 in magnitude, so products neither underflow nor lose relative precision; zero is exact. When the
+/// computed products differ by more than `2⁻⁴⁸` times the sum of their magnitudes, the exact products differ in the
+/// same direction. Infinite or NaN values (integers beyond the `f64` range) give `None`.
+pub(crate) fn filtered_cmp_products(a: [f64; 2], b: [f64; 2]) -> Option<Ordering> {
+    let x = a[0] * b[1];
+    let y = b[0] * a[1];
+    if !(x.is_finite() && y.is_finite()) {
+        return None;
+    }
+    let bound = (x.abs() + y.abs()) * f64::from_bits(0x3CF0_0000_0000_0000); // 2^-48
+    let d = x - y;
+    if d > bound {
+        Some(Ordering::Greater)
+    } else if -d > bound {
+        Some(Ordering::Less)
+    } else {
+        None
     }
 }
 
@@ -97,6 +132,10 @@ pub(crate) struct LocalLine {
     /// from outside the face (the side its plane's normal points to) looking along `key.dir`.
     pub sides: Vec<[Option<usize>; 2]>,
 }
+
+/// Up to this many lines (or neighbours), equal lines and crossings are found by comparing with every earlier one
+/// rather than by hashing: cheaper for the few lines most faces have.
+const SMALL: usize = 8;
 
 /// The arrangement of a face's neighbour lines in its plane.
 #[derive(Clone, Debug)]
@@ -122,12 +161,29 @@ impl Arrangement {
         plane: &Plane,
         neighbours: &[(usize, &Plane)],
     ) -> Result<Arrangement, ArrangementError> {
-        let mut index: HashMap<LineKey, usize> = HashMap::new();
+        let keys: Vec<LineKey> = neighbours
+            .iter()
+            .map(|&(g, q)| {
+                LineKey::of_planes(plane, q).ok_or(ArrangementError::ParallelNeighbour(g))
+            })
+            .collect::<Result<_, _>>()?;
+        // the line of each neighbour: the index of the first neighbour with an equal key
+        let first: Vec<usize> = if keys.len() <= SMALL {
+            (0..keys.len())
+                .map(|i| (0..i).find(|&j| keys[j] == keys[i]).unwrap_or(i))
+                .collect()
+        } else {
+            let mut index: HashMap<&LineKey, usize> = HashMap::with_capacity(keys.len());
+            (0..keys.len())
+                .map(|i| *index.entry(&keys[i]).or_insert(i))
+                .collect()
+        };
+        let mut line_of = vec![usize::MAX; keys.len()];
         let mut lines: Vec<LocalLine> = Vec::new();
         let mut cutting: Vec<&Plane> = Vec::new();
-        for &(g, q) in neighbours {
-            let key = LineKey::of_planes(plane, q).ok_or(ArrangementError::ParallelNeighbour(g))?;
-            let l = *index.entry(key.clone()).or_insert_with(|| {
+        for (i, key) in keys.into_iter().enumerate() {
+            if first[i] == i {
+                line_of[i] = lines.len();
                 lines.push(LocalLine {
                     key,
                     partners: Vec::new(),
@@ -135,20 +191,28 @@ impl Arrangement {
                     params: Vec::new(),
                     sides: Vec::new(),
                 });
-                cutting.push(q);
-                lines.len() - 1
-            });
-            lines[l].partners.push(g);
+                cutting.push(neighbours[i].1);
+            } else {
+                line_of[i] = line_of[first[i]];
+            }
+            lines[line_of[i]].partners.push(neighbours[i].0);
         }
         let mut points: Vec<Point> = Vec::new();
         let mut point_index: HashMap<Point, usize> = HashMap::new();
         for i in 0..lines.len() {
             for j in i + 1..lines.len() {
                 if let Some(p) = intersect_planes(plane, cutting[i], cutting[j]) {
-                    let id = *point_index.entry(p.clone()).or_insert_with(|| {
-                        points.push(p);
-                        points.len() - 1
-                    });
+                    let id = if lines.len() <= SMALL {
+                        points.iter().position(|q| *q == p).unwrap_or_else(|| {
+                            points.push(p);
+                            points.len() - 1
+                        })
+                    } else {
+                        *point_index.entry(p.clone()).or_insert_with(|| {
+                            points.push(p);
+                            points.len() - 1
+                        })
+                    };
                     lines[i].points.push(id);
                     lines[j].points.push(id);
                 }
@@ -192,16 +256,16 @@ fn trace_cells(plane: &Plane, points: usize, lines: &mut [LocalLine]) -> usize {
     };
     let head = |h: usize| tail(h ^ 1);
     let normal = plane.normal().map(Int::clone);
-    let direction = |h: usize| {
-        let d = &lines[segments[h / 2].0].key.dir;
-        if h & 1 == 0 {
-            d.clone()
-        } else {
-            vector::neg(d)
-        }
+    // half-edge `h` runs along its line's direction when even, against it when odd
+    let dir = |h: usize| &lines[segments[h / 2].0].key.dir;
+    let flip = |h: usize, o: Ordering| if h & 1 == 0 { o } else { o.reverse() };
+    // how `b` turns from `a`, seen from outside: `Greater` when counter-clockwise
+    let turn = |a: usize, b: usize| {
+        let t = vector::det(&normal, dir(a), dir(b)).cmp(&Int::ZERO);
+        flip(b, flip(a, t))
     };
-    // positive when `b` turns counter-clockwise from `a`, seen from outside
-    let turn = |a: &IVec3, b: &IVec3| vector::det(&normal, a, b);
+    // whether `b` points the same way along `a`'s direction (`Greater`) or against it
+    let along = |a: usize, b: usize| flip(b, flip(a, vector::dot(dir(a), dir(b)).cmp(&Int::ZERO)));
     let mut around: Vec<Vec<usize>> = vec![Vec::new(); points];
     for h in 0..2 * segments.len() {
         around[tail(h)].push(h);
@@ -212,22 +276,12 @@ fn trace_cells(plane: &Plane, points: usize, lines: &mut [LocalLine]) -> usize {
         if out.is_empty() {
             continue;
         }
-        let dirs: HashMap<usize, IVec3> = out.iter().map(|&h| (h, direction(h))).collect();
-        let reference = dirs[&out[0]].clone();
-        let half = |a: &IVec3| {
-            let t = turn(&reference, a);
-            u8::from(!(t > Int::ZERO || (t.is_zero() && vector::dot(&reference, a) > Int::ZERO)))
+        let reference = out[0];
+        let half = |a: usize| {
+            let t = turn(reference, a);
+            u8::from(!(t.is_gt() || (t.is_eq() && along(reference, a).is_gt())))
         };
-        out.sort_by(|&x, &y| {
-            let (a, b) = (&dirs[&x], &dirs[&y]);
-            half(a)
-                .cmp(&half(b))
-                .then_with(|| match turn(a, b).cmp(&Int::ZERO) {
-                    Ordering::Greater => Ordering::Less,
-                    Ordering::Less => Ordering::Greater,
-                    Ordering::Equal => Ordering::Equal,
-                })
-        });
+        out.sort_by(|&x, &y| half(x).cmp(&half(y)).then_with(|| turn(x, y).reverse()));
         for (i, &h) in out.iter().enumerate() {
             position[h] = i;
         }
@@ -252,9 +306,7 @@ fn trace_cells(plane: &Plane, points: usize, lines: &mut [LocalLine]) -> usize {
             h = next(h);
         }
         // cells are convex and turn left at every corner; the outer boundary turns right somewhere
-        let is_cell = cycle
-            .iter()
-            .all(|&h| turn(&direction(h), &direction(next(h))) > Int::ZERO);
+        let is_cell = cycle.iter().all(|&h| turn(h, next(h)).is_gt());
         if is_cell {
             for &h in &cycle {
                 left[h] = Some(cells);
@@ -340,5 +392,55 @@ mod tests {
         let a = LineKey::of_planes(&plane(1, 0, 0, 1), &plane(0, 1, 0, 2)).unwrap();
         let b = LineKey::of_planes(&plane(0, -1, 0, -2), &plane(1, 1, 0, 3)).unwrap();
         assert_eq!(a, b);
+    }
+
+    #[test]
+    fn the_float_filter_never_contradicts_the_exact_order() {
+        let mut rng = steinitz_testkit::Rng(7);
+        let big = |rng: &mut steinitz_testkit::Rng, bits: u32| {
+            let mut v = Int::from(rng.below(1 << 30) as i64 - (1 << 29));
+            for _ in 0..bits / 30 {
+                v = v * Int::from(1i64 << 30) + Int::from(rng.below(1 << 30) as i64);
+            }
+            v
+        };
+        let mut decided = 0;
+        for round in 0..4000 {
+            let bits = [20, 60, 200, 1100][round % 4];
+            let (a0, a1, b0) = (
+                big(&mut rng, bits),
+                big(&mut rng, bits),
+                big(&mut rng, bits),
+            );
+            // every fourth case a near tie: b₁ chosen so that a₀·b₁ is within a few units of b₀·a₁
+            let b1 = if round % 8 < 2 && !a0.is_zero() {
+                &b0 * &a1 / &a0 + Int::from(rng.below(3) as i64 - 1)
+            } else {
+                big(&mut rng, bits)
+            };
+            let exact = (&a0 * &b1).cmp(&(&b0 * &a1));
+            let f = |v: &Int| to_f64(v);
+            if let Some(o) = filtered_cmp_products([f(&a0), f(&a1)], [f(&b0), f(&b1)]) {
+                assert_eq!(o, exact, "{a0} {a1} {b0} {b1}");
+                decided += 1;
+            }
+        }
+        // the filter decides the clear cases (it is not vacuous)
+        assert!(decided > 2000, "{decided}");
+    }
+
+    #[test]
+    fn positions_along_a_line_compare_exactly_when_floats_tie() {
+        // two crossings 2^-70 apart on the x axis: their f64 positions are equal, the exact order is not
+        let key = LineKey::of_planes(&plane(0, 1, 0, 0), &plane(0, 0, 1, 0)).unwrap();
+        let s = Int::from(1i64 << 35) * Int::from(1i64 << 35);
+        let p =
+            Point::from_homogeneous(&s + Int::from(1), Int::ZERO, Int::ZERO, s.clone()).unwrap();
+        let q =
+            Point::from_homogeneous(&s + Int::from(2), Int::ZERO, Int::ZERO, s.clone()).unwrap();
+        let (tp, tq) = (key.param(&p), key.param(&q));
+        assert_eq!(tp.cmp(&tq), key.dir[0].cmp(&Int::ZERO));
+        assert_ne!(tp, tq);
+        assert_eq!(tp, key.param(&p.clone()));
     }
 }

@@ -214,41 +214,53 @@ impl Problem {
 
     /// Groups the faces' lines by line of space and splits each at every crossing any of its faces sees.
     fn cut_lines(&mut self) {
-        let mut lines: HashMap<arrangement::LineKey, Vec<(usize, usize)>> = HashMap::new();
-        let mut order: Vec<arrangement::LineKey> = Vec::new();
-        for (f, a) in self.arrangements.iter().enumerate() {
+        let Problem {
+            arrangements,
+            points,
+            pieces,
+        } = self;
+        // the faces' lines grouped by line of space, in the order of first appearance
+        let mut group_of: HashMap<&arrangement::LineKey, usize> = HashMap::new();
+        let mut groups: Vec<Vec<(usize, usize)>> = Vec::new();
+        for (f, a) in arrangements.iter().enumerate() {
             for (l, line) in a.lines.iter().enumerate() {
-                lines
-                    .entry(line.key.clone())
-                    .or_insert_with(|| {
-                        order.push(line.key.clone());
-                        Vec::new()
-                    })
-                    .push((f, l));
+                let next = groups.len();
+                let g = *group_of.entry(&line.key).or_insert(next);
+                if g == next {
+                    groups.push(Vec::new());
+                }
+                groups[g].push((f, l));
             }
         }
-        let mut interned: HashMap<Point, usize> = HashMap::new();
-        for (gid, key) in order.iter().enumerate() {
-            let members = &lines[key];
-            let mut cuts: Vec<(arrangement::Param, usize)> = Vec::new();
+        drop(group_of);
+        // the global id of each face's crossings, interned once per face and crossing
+        let mut global: Vec<Vec<usize>> = arrangements
+            .iter()
+            .map(|a| vec![usize::MAX; a.points.len()])
+            .collect();
+        let mut interned: HashMap<&Point, usize> = HashMap::new();
+        for (gid, members) in groups.iter().enumerate() {
+            let mut cuts: Vec<(&arrangement::Param, usize)> = Vec::new();
             for &(f, l) in members {
-                let a = &self.arrangements[f];
+                let a = &arrangements[f];
                 for (t, &p) in a.lines[l].params.iter().zip(&a.lines[l].points) {
-                    let id = *interned.entry(a.points[p].clone()).or_insert_with(|| {
-                        self.points.push(a.points[p].clone());
-                        self.points.len() - 1
-                    });
-                    cuts.push((t.clone(), id));
+                    if global[f][p] == usize::MAX {
+                        global[f][p] = *interned.entry(&a.points[p]).or_insert_with(|| {
+                            points.push(a.points[p].clone());
+                            points.len() - 1
+                        });
+                    }
+                    cuts.push((t, global[f][p]));
                 }
             }
-            cuts.sort_by(|a, b| a.0.cmp(&b.0));
-            cuts.dedup_by(|a, b| a.0 == b.0);
+            cuts.sort_by(|a, b| a.0.cmp(b.0));
+            cuts.dedup_by(|a, b| a.1 == b.1 || a.0 == b.0);
             let mut cursor = vec![0usize; members.len()];
             for w in cuts.windows(2) {
-                let (t0, t1) = (&w[0].0, &w[1].0);
+                let (t0, t1) = (w[0].0, w[1].0);
                 let mut sides = Vec::new();
                 for (m, &(f, l)) in members.iter().enumerate() {
-                    let line = &self.arrangements[f].lines[l];
+                    let line = &arrangements[f].lines[l];
                     let k = &mut cursor[m];
                     while *k + 1 < line.params.len() && line.params[*k + 1] <= *t0 {
                         *k += 1;
@@ -269,7 +281,7 @@ impl Problem {
                     }
                 }
                 if !sides.is_empty() {
-                    self.pieces.push(Piece {
+                    pieces.push(Piece {
                         ends: [w[0].1, w[1].1],
                         line: gid,
                         sides,
