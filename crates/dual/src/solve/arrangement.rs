@@ -439,7 +439,8 @@ mod tests {
         let q =
             Point::from_homogeneous(&s + Int::from(2), Int::ZERO, Int::ZERO, s.clone()).unwrap();
         let (tp, tq) = (key.param(&p), key.param(&q));
-        assert_eq!(tp.cmp(&tq), key.dir[0].cmp(&Int::ZERO));
+        // p comes first when the line runs towards +x
+        assert_eq!(tp.cmp(&tq), Int::ZERO.cmp(&key.dir[0]));
         assert_ne!(tp, tq);
         assert_eq!(tp, key.param(&p.clone()));
     }
