@@ -300,9 +300,7 @@ fn shared_solids_with_moved_copies() {
             // there: a vertex of one part touches the inside of a face of
             // the other, which no split makes a 2-manifold; refused, named
             match boolean(Diff, &[&s, &turned]) {
-                Err(BooleanError::Invalid(e)) => {
-                    assert!(e.to_string().contains("(24, 18, 30)"), "{name}: {e}");
-                }
+                Err(BooleanError::TouchesItself { at }) => assert_eq!(at, "(24, 18, 30)", "{name}"),
                 other => panic!("{name}: expected the touching point named, got {other:?}"),
             }
         }

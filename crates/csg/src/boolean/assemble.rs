@@ -8,7 +8,7 @@ use std::cmp::Ordering;
 use std::collections::{HashMap, HashSet};
 use steinitz_exact::predicates::triangles::cmp_coordinate;
 use steinitz_exact::{collinear, Point};
-use steinitz_solid::{build_solid, BuildOptions, Solid, Soup};
+use steinitz_solid::{build_solid, BuildOptions, Solid, SolidError, Soup};
 
 /// Polygons over welded points.
 pub(crate) struct Polygons {
@@ -145,11 +145,30 @@ pub(crate) fn build(polys: Polygons) -> Result<(Option<Solid>, [usize; 2]), Bool
         return Ok((None, [0, 0]));
     }
     let soup = Soup::new(polys.points, polys.faces);
-    match build_solid(&soup, &BuildOptions::default()) {
-        Ok((solid, report)) => Ok((
-            Some(solid),
-            [report.repairs.split_edges, report.repairs.split_vertices],
-        )),
+    // the split runs only where the exact result needs it
+    let strict = BuildOptions {
+        repair: false,
+        ..BuildOptions::default()
+    };
+    match build_solid(&soup, &strict) {
+        Ok((solid, _)) => Ok((Some(solid), [0, 0])),
+        Err(SolidError::NonManifoldEdge { .. } | SolidError::NonManifoldVertex { .. }) => {
+            match build_solid(&soup, &BuildOptions::default()) {
+                Ok((solid, report)) => Ok((
+                    Some(solid),
+                    [report.repairs.split_edges, report.repairs.split_vertices],
+                )),
+                Err(e) => Err(BooleanError::NotSplittable(e)),
+            }
+        }
+        // two faces of the result meeting at one of its vertices that is not a
+        // corner of both: the exact result touches itself there (a vertex on
+        // the inside of a face), which no split mends
+        Err(SolidError::NotEmbedded { at, .. })
+            if soup.points.iter().any(|p| p.to_string() == at) =>
+        {
+            Err(BooleanError::TouchesItself { at })
+        }
         Err(e) => Err(BooleanError::Invalid(e)),
     }
 }

@@ -104,6 +104,18 @@ pub enum BooleanError {
     /// The result's faces did not form a valid solid.
     #[error("the result is not a valid solid")]
     Invalid(#[source] SolidError),
+    /// The exact result touches itself at a point that is a vertex of one
+    /// face and lies on another (a corner touching the inside of a face),
+    /// which splitting edges and vertices cannot make a 2-manifold.
+    #[error("the result touches itself at {at}, a vertex on the inside of a face, which no split makes a 2-manifold")]
+    TouchesItself {
+        /// The point, exactly.
+        at: String,
+    },
+    /// The exact result touches itself along an edge or at a vertex where
+    /// the split into 2-manifolds did not give a valid solid.
+    #[error("the result touches itself and splitting it there did not give a valid solid")]
+    NotSplittable(#[source] SolidError),
     /// An operand's faces could not be triangulated (not a valid solid).
     #[error("operand {operand} cannot be triangulated: {reason}")]
     Operand {
