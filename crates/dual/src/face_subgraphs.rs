@@ -23,7 +23,7 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 use steinitz_base::parallel::map_in_order;
 use steinitz_base::DisjointSets;
 use steinitz_exact::{
-    intersect_planes, polygon_orientation, side, Plane, Point, Rational, Side, Sign,
+    intersect_planes, polygon_orientation, side, Int, Plane, Point, Rational, Side, Sign,
 };
 use steinitz_graph::biconnected::biconnected_components;
 use steinitz_graph::planarity::planar_embedding;
@@ -42,8 +42,17 @@ impl Sdr {
         let nf = self.fcg.nodes.len();
         let neighbours = self.fcg.neighbours();
         let planes: Vec<&Plane> = self.fcg.nodes.iter().map(|n| &n.plane).collect();
+        let shared: HashMap<(usize, usize), usize> = self
+            .fcg
+            .arcs
+            .iter()
+            .map(|a| {
+                let [u, v] = a.faces;
+                ((u.min(v), u.max(v)), a.edges)
+            })
+            .collect();
         let loops = map_in_order(nf, |f| {
-            face_loops(f, &planes, &neighbours).map_err(|why| {
+            face_loops(f, &planes, &neighbours, &shared).map_err(|why| {
                 DualError::NotDetermined(format!(
                     "the thesis' method cannot decide face {f}: {why}"
                 ))
@@ -82,8 +91,14 @@ fn face_loops(
     f: usize,
     planes: &[&Plane],
     neighbours: &[Vec<usize>],
+    shared: &HashMap<(usize, usize), usize>,
 ) -> Result<Vec<Vec<Point>>, String> {
-    let span = face_subgraph(f, planes, neighbours);
+    let (span, likely) = face_subgraph(f, planes, neighbours);
+    let along_lines = |graph_why: String| {
+        loops_along_lines(f, planes, neighbours, shared, &likely)
+            .and_then(|loops| orient(f, planes[f], loops))
+            .map_err(|why| format!("{graph_why}, and {why}"))
+    };
     let local: HashMap<usize, usize> = span.iter().enumerate().map(|(i, &g)| (g, i)).collect();
     let mut adj: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); span.len()];
     for (i, &g) in span.iter().enumerate() {
@@ -94,12 +109,15 @@ fn face_loops(
         }
     }
     let me = local[&f];
-    let first_hop = reduce_series(me, &mut adj).map_err(|(a, b)| {
-        format!(
-            "after series reduction its neighbours {} and {} are parallel in its face subgraph, so their order around it is not fixed",
-            span[a], span[b]
-        )
-    })?;
+    let first_hop = match reduce_series(me, &mut adj) {
+        Ok(hops) => hops,
+        Err((a, b)) => {
+            return along_lines(format!(
+                "after series reduction its neighbours {} and {} are parallel in its face subgraph, so the graph does not fix their order around it",
+                span[a], span[b]
+            ))
+        }
+    };
     let alive: Vec<usize> = (0..adj.len())
         .filter(|&v| v == me || !adj[v].is_empty())
         .collect();
@@ -138,7 +156,7 @@ fn face_loops(
         );
         let embedding = planar_embedding(&sub).ok_or("its face subgraph is not planar")?;
         if !is_triconnected(&sub) {
-            return Err(
+            return along_lines(
                 "a block of its face subgraph has a separation pair (faces sharing several edges)"
                     .into(),
             );
@@ -153,10 +171,15 @@ fn face_loops(
     orient(f, planes[f], out)
 }
 
-/// `f` and the faces of the circuits at its likely vertices, sorted (the nodes of `FCG_f`).
-fn face_subgraph(f: usize, planes: &[&Plane], neighbours: &[Vec<usize>]) -> Vec<usize> {
+/// `f` and the faces of the circuits at its likely vertices, sorted (the nodes of `FCG_f`), and the likely vertices.
+fn face_subgraph(
+    f: usize,
+    planes: &[&Plane],
+    neighbours: &[Vec<usize>],
+) -> (Vec<usize>, Vec<Point>) {
     let n = &neighbours[f];
     let mut seen_points: HashSet<Point> = HashSet::new();
+    let mut likely = Vec::new();
     let mut span: BTreeSet<usize> = BTreeSet::from([f]);
     for i in 0..n.len() {
         for j in i + 1..n.len() {
@@ -164,11 +187,114 @@ fn face_subgraph(f: usize, planes: &[&Plane], neighbours: &[Vec<usize>]) -> Vec<
                 continue;
             };
             if seen_points.insert(q.clone()) {
-                span.extend(circuit_faces(f, &q, planes, neighbours));
+                let circuit = circuit_faces(f, &q, planes, neighbours);
+                if !circuit.is_empty() {
+                    span.extend(circuit);
+                    likely.push(q);
+                }
             }
         }
     }
-    span.into_iter().collect()
+    (span.into_iter().collect(), likely)
+}
+
+/// The boundary loops of face `f` (unordered, unoriented) from its likely vertices and the geometry alone, where the
+/// face subgraph leaves the order of the loop open (a separation pair, parallel arcs after series reduction).
+///
+/// Every edge of `f` lies on the line where `f` meets a neighbour's plane, and the `k` edges `f` shares with the
+/// neighbours on one line (several when their planes hold the same line) are `k` disjoint segments of it. Their ends
+/// are the likely vertices on the line: when there are exactly `2k`, ordered by their exact parameter along the line
+/// they pair up, first with second, third with fourth, … into the edges. The edges then chain into loops at the
+/// vertices, each of which must end exactly two of them. This removes the flips and permutations the graph leaves
+/// free: the split components at a separation pair `{f, g}` sit where their faces' lines cross the line of `f` and
+/// `g`, and two neighbours parallel after reduction come in the order their lines meet `f`'s other lines.
+fn loops_along_lines(
+    f: usize,
+    planes: &[&Plane],
+    neighbours: &[Vec<usize>],
+    shared: &HashMap<(usize, usize), usize>,
+    likely: &[Point],
+) -> Result<Vec<Vec<Point>>, String> {
+    // one line per class of neighbours whose planes meet f's plane in the same line: (one of them, shared edges)
+    let mut lines: Vec<(usize, usize)> = Vec::new();
+    for &g in &neighbours[f] {
+        let k = shared.get(&(f.min(g), f.max(g))).copied().unwrap_or(1);
+        match lines
+            .iter_mut()
+            .find(|(r, _)| same_line(planes[f], planes[*r], planes[g]))
+        {
+            Some(line) => line.1 += k,
+            None => lines.push((g, k)),
+        }
+    }
+    let mut ends: HashMap<Point, Vec<Point>> = HashMap::new();
+    for &(g, k) in &lines {
+        let d = planes[f].normal_cross(planes[g]).map(Rational::from);
+        let mut on: Vec<(Rational, &Point)> = likely
+            .iter()
+            .filter(|q| side(planes[g], q) == Side::On)
+            .map(|q| {
+                let c = q.coords();
+                (&d[0] * &c[0] + &d[1] * &c[1] + &d[2] * &c[2], q)
+            })
+            .collect();
+        if on.len() != 2 * k {
+            return Err(format!(
+                "its line with face {g} holds {} likely vertices for {k} shared edges",
+                on.len()
+            ));
+        }
+        on.sort_by(|a, b| a.0.cmp(&b.0));
+        for pair in on.chunks(2) {
+            let (p, q) = (pair[0].1, pair[1].1);
+            ends.entry(p.clone()).or_default().push(q.clone());
+            ends.entry(q.clone()).or_default().push(p.clone());
+        }
+    }
+    if let Some((q, e)) = ends.iter().find(|(_, e)| e.len() != 2) {
+        return Err(format!(
+            "its likely vertex {q} ends {} of its edges",
+            e.len()
+        ));
+    }
+    // walk the loops from their lexicographically least vertices, so that the result does not depend on hashing
+    let mut starts: Vec<&Point> = ends.keys().collect();
+    starts.sort_by(|a, b| a.cmp_lex(b));
+    let mut done: HashSet<Point> = HashSet::new();
+    let mut loops = Vec::new();
+    for start in starts {
+        if done.contains(start) {
+            continue;
+        }
+        let mut l = vec![start.clone()];
+        done.insert(start.clone());
+        let (mut prev, mut at) = (start, &ends[start][0]);
+        while at != start {
+            if !done.insert(at.clone()) {
+                return Err(format!("its boundary passes twice through {at}"));
+            }
+            l.push(at.clone());
+            let next = ends[at].iter().find(|n| *n != prev).unwrap_or(prev);
+            (prev, at) = (at, next);
+        }
+        loops.push(l);
+    }
+    Ok(loops)
+}
+
+/// Whether the planes `g` and `h` meet the plane `f` in the same line: the three planes' coefficient vectors span
+/// only two dimensions (`g` and `h` not parallel to `f`).
+fn same_line(f: &Plane, g: &Plane, h: &Plane) -> bool {
+    let rows = [f.coefficients(), g.coefficients(), h.coefficients()];
+    let minor = |c: [usize; 3]| {
+        let m = |r: usize, k: usize| &rows[r][c[k]];
+        m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1))
+            - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0))
+            + m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0))
+    };
+    [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]
+        .into_iter()
+        .all(|c| minor(c) == Int::ZERO)
 }
 
 /// The faces through `q` reachable from `f` across arcs of faces through `q`, when they hold a simple circuit

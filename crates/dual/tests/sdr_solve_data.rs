@@ -1,5 +1,5 @@
 //! Rebuilding from the SDR alone on the shared data: every solid, written as its SDR (no vertex colours), is the
-//! only solution of the exact solver, and the thesis' face-subgraph method rebuilds every genus-0 one it decides.
+//! only solution of the exact solver, and the thesis' face-subgraph method rebuilds every genus-0 one.
 
 use std::path::Path;
 use steinitz_dual::canonical::canonical_form;
@@ -61,17 +61,11 @@ fn the_thesis_method_rebuilds_the_shared_genus_zero_solids() {
             continue;
         }
         let sdr = Sdr::of_solid(&solid, None).unwrap();
-        match sdr.rebuild_from_face_subgraphs() {
-            Ok(back) => {
-                assert_eq!(canonical_form(&back), canonical_form(&solid), "{name}");
-                rebuilt += 1;
-            }
-            // a notch splits the edge of two faces in two: the separation pair the method leaves undecided
-            Err(e) => assert!(
-                name == "fig9_notch.off" && e.to_string().contains("separation pair"),
-                "{name}: {e}"
-            ),
-        }
+        let back = sdr
+            .rebuild_from_face_subgraphs()
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(canonical_form(&back), canonical_form(&solid), "{name}");
+        rebuilt += 1;
     }
     assert!(rebuilt >= 130, "{rebuilt} rebuilt");
 }
@@ -93,8 +87,10 @@ fn the_shipped_hypercube_sdr_has_one_solution() {
 }
 
 #[test]
-fn a_notch_is_left_to_the_solver_with_the_reason() {
-    let data = steinitz_testkit::require_data!("a_notch_is_left_to_the_solver_with_the_reason");
+fn a_notch_is_rebuilt_by_the_thesis_method_and_counted_by_the_search() {
+    let data = steinitz_testkit::require_data!(
+        "a_notch_is_rebuilt_by_the_thesis_method_and_counted_by_the_search"
+    );
     let solid = load(&data.join("openscad/fig9_notch.off")).unwrap();
     let sdr = Sdr::of_solid(&solid, None).unwrap();
     let auto = sdr
@@ -102,9 +98,8 @@ fn a_notch_is_left_to_the_solver_with_the_reason() {
         .unwrap();
     assert_eq!(
         (auto.method, auto.solutions, auto.capped),
-        (Method::Solver, Some(1), false)
+        (Method::Thesis, Some(1), false)
     );
-    let why = auto.thesis_failure.unwrap();
-    assert!(why.contains("separation pair"), "{why}");
+    assert_eq!(auto.thesis_failure, None);
     assert_eq!(canonical_form(&auto.solids[0]), canonical_form(&solid));
 }
