@@ -166,7 +166,10 @@ fn face_loops(
             .into_iter()
             .map(|n| span[first_hop[&alive[nodes[n]]]])
             .collect();
-        out.push(corners(f, planes, &order)?);
+        match corners(f, planes, &order) {
+            Ok(l) => out.push(l),
+            Err(why) => return along_lines(why),
+        }
     }
     orient(f, planes[f], out)
 }
@@ -227,29 +230,65 @@ fn loops_along_lines(
             None => lines.push((g, k)),
         }
     }
-    let mut ends: HashMap<Point, Vec<Point>> = HashMap::new();
+    // each line: its shared edge count and its likely vertices (indices into `likely`) in order along it
+    let mut on_lines: Vec<(usize, usize, Vec<usize>)> = Vec::new();
     for &(g, k) in &lines {
         let d = planes[f].normal_cross(planes[g]).map(Rational::from);
-        let mut on: Vec<(Rational, &Point)> = likely
-            .iter()
-            .filter(|q| side(planes[g], q) == Side::On)
-            .map(|q| {
-                let c = q.coords();
-                (&d[0] * &c[0] + &d[1] * &c[1] + &d[2] * &c[2], q)
+        let mut on: Vec<(Rational, usize)> = (0..likely.len())
+            .filter(|&i| side(planes[g], &likely[i]) == Side::On)
+            .map(|i| {
+                let c = likely[i].coords();
+                (&d[0] * &c[0] + &d[1] * &c[1] + &d[2] * &c[2], i)
             })
             .collect();
-        if on.len() != 2 * k {
+        if on.len() < 2 * k || on.len() > MAX_ON_LINE {
             return Err(format!(
                 "its line with face {g} holds {} likely vertices for {k} shared edges",
                 on.len()
             ));
         }
         on.sort_by(|a, b| a.0.cmp(&b.0));
-        for pair in on.chunks(2) {
-            let (p, q) = (pair[0].1, pair[1].1);
-            ends.entry(p.clone()).or_default().push(q.clone());
-            ends.entry(q.clone()).or_default().push(p.clone());
+        on_lines.push((g, k, on.into_iter().map(|(_, i)| i).collect()));
+    }
+    // the lines where the edges are forced first, so that the search below prunes early
+    on_lines.sort_by_key(|(_, k, on)| choices(on.len(), 2 * k));
+    let mut search = EdgeSearch {
+        lines: &on_lines,
+        degree: vec![0; likely.len()],
+        left: vec![0; likely.len()],
+        chosen: Vec::new(),
+        found: None,
+        count: 0,
+        steps: 0,
+    };
+    for (_, _, on) in &on_lines {
+        for &i in on {
+            search.left[i] += 1;
         }
+    }
+    search.run(0);
+    if search.steps > MAX_STEPS {
+        return Err("too many ways to choose its edges among its likely vertices".into());
+    }
+    let edges = match (search.count, search.found) {
+        (1, Some(edges)) => edges,
+        (0, _) => {
+            return Err(
+                "no choice of edges among its likely vertices ends two at each vertex".into(),
+            )
+        }
+        (n, _) => {
+            return Err(format!(
+                "{}{n} choices of edges among its likely vertices end two at each vertex",
+                if n >= 2 { "at least " } else { "" }
+            ))
+        }
+    };
+    let mut ends: HashMap<Point, Vec<Point>> = HashMap::new();
+    for (p, q) in edges {
+        let (p, q) = (&likely[p], &likely[q]);
+        ends.entry(p.clone()).or_default().push(q.clone());
+        ends.entry(q.clone()).or_default().push(p.clone());
     }
     if let Some((q, e)) = ends.iter().find(|(_, e)| e.len() != 2) {
         return Err(format!(
@@ -280,6 +319,89 @@ fn loops_along_lines(
         loops.push(l);
     }
     Ok(loops)
+}
+
+/// The most likely vertices on one line of a face, and the most steps of the search for its edges.
+const MAX_ON_LINE: usize = 16;
+const MAX_STEPS: usize = 100_000;
+
+/// The number of ways to choose `k` of `n`, saturating.
+fn choices(n: usize, k: usize) -> usize {
+    (0..k).fold(1usize, |c, i| c.saturating_mul(n - i) / (i + 1))
+}
+
+/// The search for the edges of a face among its likely vertices: on each line, `2k` of the likely vertices on it,
+/// paired up in their order along it (first with second, …), such that every likely vertex ends no edge (it is no
+/// vertex of the face) or two.
+struct EdgeSearch<'a> {
+    /// Each line: one neighbour on it, its shared edge count, its likely vertices in order along it.
+    lines: &'a [(usize, usize, Vec<usize>)],
+    /// How many chosen edges end at each likely vertex.
+    degree: Vec<usize>,
+    /// How many lines not yet chosen hold each likely vertex.
+    left: Vec<usize>,
+    chosen: Vec<(usize, usize)>,
+    /// The first complete choice and how many there are (counting stops at 2).
+    found: Option<Vec<(usize, usize)>>,
+    count: usize,
+    steps: usize,
+}
+
+impl EdgeSearch<'_> {
+    fn run(&mut self, line: usize) {
+        if self.count >= 2 || self.steps > MAX_STEPS {
+            return;
+        }
+        self.steps += 1;
+        let Some((_, k, on)) = self.lines.get(line) else {
+            self.count += 1;
+            if self.found.is_none() {
+                self.found = Some(self.chosen.clone());
+            }
+            return;
+        };
+        for &i in on {
+            self.left[i] -= 1;
+        }
+        let mut pick = Vec::with_capacity(2 * k);
+        self.pick(line, on, 0, 2 * k, &mut pick);
+        for &i in on {
+            self.left[i] += 1;
+        }
+    }
+
+    /// Choose `want` more of `on[from..]` into `pick`, then go on to the next line.
+    fn pick(&mut self, line: usize, on: &[usize], from: usize, want: usize, pick: &mut Vec<usize>) {
+        if self.count >= 2 || self.steps > MAX_STEPS {
+            return;
+        }
+        if want == 0 {
+            let pairs: Vec<(usize, usize)> = pick.chunks(2).map(|p| (p[0], p[1])).collect();
+            for &(p, q) in &pairs {
+                self.degree[p] += 1;
+                self.degree[q] += 1;
+            }
+            // a vertex no later line holds must end no edge or two
+            let fits = on
+                .iter()
+                .all(|&i| self.degree[i] <= 2 && (self.left[i] > 0 || self.degree[i] != 1));
+            if fits {
+                self.chosen.extend(&pairs);
+                self.run(line + 1);
+                self.chosen.truncate(self.chosen.len() - pairs.len());
+            }
+            for &(p, q) in &pairs {
+                self.degree[p] -= 1;
+                self.degree[q] -= 1;
+            }
+            return;
+        }
+        for at in from..=on.len().saturating_sub(want) {
+            pick.push(on[at]);
+            self.pick(line, on, at + 1, want - 1, pick);
+            pick.pop();
+        }
+    }
 }
 
 /// Whether the planes `g` and `h` meet the plane `f` in the same line: the three planes' coefficient vectors span

@@ -85,6 +85,8 @@ fn every_shared_genus_zero_solid_is_rebuilt_by_the_thesis_method_alone() {
 
 #[test]
 fn random_genus_zero_orthogonal_solids_sharing_several_edges_are_mostly_decided() {
+    // measured: 58 of the 62 such solids in this sample are decided (two collinear edges meeting at a vertex,
+    // and two equally valid choices of edges, are left open)
     let mut rng = Rng(23);
     let solids = random_orthogonal_solids(240, 4, &mut rng);
     let (mut tried, mut decided) = (0, 0);
@@ -110,7 +112,7 @@ fn random_genus_zero_orthogonal_solids_sharing_several_edges_are_mostly_decided(
         "only {tried} genus-0 solids with faces sharing several edges"
     );
     assert!(
-        decided * 100 >= tried * 70,
+        decided * 100 >= tried * 90,
         "{decided} of {tried} decided; left open: {open:#?}"
     );
 }
