@@ -226,10 +226,31 @@ fn rebuild_from_the_sdr_alone() {
     run_ok(&["dual", arg(&holed), "-o", arg(&sdr)]);
     run_ok(&["rebuild", arg(&sdr), "-o", arg(&holed_back)]);
     run_ok(&["equal", arg(&holed), arg(&holed_back)]);
-    // two faces sharing two edges: beyond the thesis' methods, refused with the reason and nothing written
+    // two faces sharing two edges: the thesis' method orders them along their line
     let notch = data("openscad/fig9_notch.off");
-    let refused = dir.join("n.off");
+    let notch_back = dir.join("n.off");
     run_ok(&["dual", arg(&notch), "-o", arg(&sdr)]);
+    run_ok(&[
+        "rebuild",
+        arg(&sdr),
+        "-o",
+        arg(&notch_back),
+        "--method",
+        "thesis",
+    ]);
+    run_ok(&["equal", arg(&notch), arg(&notch_back)]);
+    // a second edge claimed between two faces that share one: beyond the thesis' method, refused with the reason
+    // and nothing written
+    let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&sdr).unwrap()).unwrap();
+    let single = v["arcs"]
+        .as_array_mut()
+        .unwrap()
+        .iter_mut()
+        .find(|a| a["edges"] == 1)
+        .unwrap();
+    single["edges"] = Value::from(2);
+    std::fs::write(&sdr, serde_json::to_string(&v).unwrap()).unwrap();
+    let refused = dir.join("r.off");
     let o = run_err(
         &[
             "rebuild",
@@ -239,7 +260,7 @@ fn rebuild_from_the_sdr_alone() {
             "--method",
             "thesis",
         ],
-        "separation pair",
+        "cannot decide",
     );
     assert!(stderr(&o).contains("--augmented"), "{}", stderr(&o));
     assert!(!refused.exists());

@@ -48,12 +48,7 @@ fn shared_solids_come_back_from_their_sdr() {
         assert_eq!(v["solutions"], 1, "{name}: {v}");
         assert_eq!(v["solutions_capped"], false, "{name}");
         assert!(v["seconds"].as_f64().unwrap() >= 0.0);
-        let expected = if name == "fig9_notch" {
-            "solver"
-        } else {
-            "thesis"
-        };
-        assert_eq!(v["method"], expected, "{name}: {v}");
+        assert_eq!(v["method"], "thesis", "{name}: {v}");
         let o = run(&["equal", arg(&original), arg(&back)]);
         assert!(o.status.success(), "{name}: {}", text(&o.stdout));
     }
@@ -103,6 +98,7 @@ fn sdrs_without_a_solid_or_beyond_the_method_are_refused() {
     ])
     .status
     .success());
+    // two faces sharing two edges: the thesis' method orders them along their line
     let o = run(&[
         "rebuild",
         arg(&sdr),
@@ -111,12 +107,7 @@ fn sdrs_without_a_solid_or_beyond_the_method_are_refused() {
         "--method",
         "thesis",
     ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        text(&o.stderr).contains("separation pair"),
-        "{}",
-        text(&o.stderr)
-    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
     // claim a second edge between two faces that share one: no solid has that SDR
     let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&sdr).unwrap()).unwrap();
     let arcs = v["arcs"].as_array_mut().unwrap();
@@ -124,6 +115,20 @@ fn sdrs_without_a_solid_or_beyond_the_method_are_refused() {
     single["edges"] = Value::from(2);
     let bad = dir.join("bad.sdr.json");
     std::fs::write(&bad, serde_json::to_string(&v).unwrap()).unwrap();
+    let o = run(&[
+        "rebuild",
+        arg(&bad),
+        "-o",
+        arg(&dir.join("b.off")),
+        "--method",
+        "thesis",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("likely vertices for 2 shared edges"),
+        "{}",
+        text(&o.stderr)
+    );
     let o = run(&["rebuild", arg(&bad), "-o", arg(&dir.join("b.off"))]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
