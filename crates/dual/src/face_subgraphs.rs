@@ -11,10 +11,15 @@
 //! the outer loop is the one enclosing the largest area and runs counter-clockwise seen from outside, holes
 //! clockwise.
 //!
-//! Where the thesis' conditions fail — `FCG_f` not planar (the thesis' "hypercube"), a separation pair in a block
-//! (two faces sharing several edges, which the thesis leaves open), parallel arcs at `f` after reduction (the order
-//! of two neighbours is not fixed) — the face is *not decided* and the error names it and the condition;
-//! [`crate::solve`]'s exact search decides every case. Cost: per face, `O(d²)` candidates for `d` neighbours, each
+//! Where the graph leaves the loop open — a separation pair in a block (two faces sharing several edges, which the
+//! thesis leaves open), parallel arcs at `f` after reduction (the order of two neighbours is not fixed) — the loop is
+//! read from the geometry instead: on each line of `f`, the likely vertices ordered by their exact parameter along it
+//! are the ends of the edges `f` shares with the neighbours on that line (their number is in the SDR), paired first
+//! with second, third with fourth; where a line holds more likely vertices than ends, the edges are the one choice
+//! among them that ends none or two at every vertex. The edges chain into the loops. What is still open — `FCG_f`
+//! not planar (the thesis' "hypercube"), two collinear edges of `f` meeting at a vertex, several choices of edges —
+//! leaves the face *not decided*, and the error names it and the condition; [`crate::solve`]'s exact search
+//! decides every case. Cost: per face, `O(d²)` candidates for `d` neighbours, each
 //! tested by a search over the faces through it, then linear-time planarity and triconnectivity on `FCG_f`.
 
 use crate::fcg::Sdr;
@@ -581,11 +586,23 @@ mod tests {
             primitives::prism(7, r(2), r(3)).unwrap(),
             // an L of three cubes and a box with a dent in its top (a face with a hole)
             primitives::union_of_unit_cubes(&[[0, 0, 0], [1, 0, 0], [0, 1, 0]]).unwrap(),
+            // a block with a notch cut into the middle of its top front edge: the top and the front share two
+            // edges (a separation pair of their face subgraphs)
+            primitives::union_of_unit_cubes(
+                &(0..20)
+                    .map(|i| [i % 5, i / 5 % 2, i / 10])
+                    .filter(|c| *c != [2, 0, 1])
+                    .collect::<Vec<_>>(),
+            )
+            .unwrap(),
         ];
+        let mut several = 0;
         for s in &solids {
             let sdr = Sdr::of_solid(s, None).unwrap();
             let back = sdr.rebuild_from_face_subgraphs().unwrap();
+            several += usize::from(sdr.fcg.arcs.iter().any(|a| a.edges > 1));
             assert_eq!(canonical_form(&back), canonical_form(s));
         }
+        assert_eq!(several, 1);
     }
 }
