@@ -10,7 +10,7 @@
 //!    ([`steinitz_solid::triangulate`]) and each triangle into convex
 //!    pieces by the planes of the other operands' faces that cross it, and
 //!    by the edge lines of coplanar faces of other operands. Every new
-//!    vertex is the point of three planes ([`split`]).
+//!    vertex is the point of three planes (`split`).
 //! 3. **Classify**: each piece's interior point is tested against each
 //!    other operand — covered by a coplanar face (the side then follows
 //!    from the orientation) or inside/outside by exact ray parity; the
@@ -20,7 +20,7 @@
 //!    a piece covered by a coplanar face of an earlier operand is left to
 //!    that operand, so coincident pieces are emitted once.
 //! 4. **Assemble**: the kept pieces are welded, their edges split where
-//!    neighbouring pieces have vertices ([`assemble`]), and the solid
+//!    neighbouring pieces have vertices (`assemble`), and the solid
 //!    builder merges coplanar pieces into canonical faces.
 
 mod assemble;

@@ -2,7 +2,7 @@
 //! overlapping boxes once.
 //!
 //! The boxes are sorted along a Morton (Z-order) curve of their centres and
-//! cut into leaves of [`LEAF`] consecutive boxes; the tree halves the leaf
+//! cut into leaves of `LEAF` consecutive boxes; the tree halves the leaf
 //! sequence at every level. The pairs are found by the classic
 //! self-traversal: a node's pairs are its children's pairs and the pairs
 //! between its two children, where two subtrees are compared only when
@@ -141,7 +141,7 @@ impl Bvh {
     }
 
     /// Every key that `f(a, b)` gives over the pairs of items whose boxes
-    /// overlap (each unordered pair once, named as for [`Bvh::least_pair`]),
+    /// overlap (each unordered pair once, named as for `Bvh::least_pair`),
     /// sorted: the same list whatever the thread count.
     pub fn all_pairs<K, F>(&self, f: &F) -> Vec<K>
     where
