@@ -102,9 +102,11 @@ fn broken() -> Vec<Row> {
     let none = Vec::new;
     vec![
         ("broken/empty.stl", Refused("file is empty"), none()),
+        // its 4-corner facet, read as one polygon, is not planar; its fan repeats the face y = 0, which the
+        // repair drops as a duplicate, leaving the tetrahedron (`--strict` refuses it)
         (
             "broken/fourVertices.ascii.stl",
-            Mesh(4, 4, "non-manifold edge 0-2"),
+            tet(),
             vec![ReadWarningKind::StlPolygonFacet { corners: 4 }],
         ),
         (
