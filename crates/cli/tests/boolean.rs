@@ -1,23 +1,15 @@
 //! `steinitz boolean` end to end: results, the JSON report, empty results,
 //! non-manifold results and bad arguments.
 
+mod common;
+
+use common::{arg, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use std::process::Output;
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).to_string()
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 fn scratch(name: &str) -> PathBuf {

@@ -1,8 +1,11 @@
 //! The `steinitz` command end to end: reports, round trips, and clear errors on bad input.
 
+mod common;
+
+use common::{arg, run, run_ok, stderr, stdout};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 /// The file `rel` of the shared data (a test using it starts with `require_data!`).
 fn data(rel: &str) -> PathBuf {
@@ -12,33 +15,6 @@ fn data(rel: &str) -> PathBuf {
 /// A fresh scratch folder for one test.
 fn scratch(name: &str) -> PathBuf {
     steinitz_testkit::scratch(&format!("cli-{name}"))
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).to_string()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).to_string()
-}
-
-/// A path as a command-line argument.
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-/// Runs the command and checks that it succeeds.
-fn run_ok(args: &[&str]) -> Output {
-    let o = run(args);
-    assert!(o.status.success(), "{args:?}: {}{}", stdout(&o), stderr(&o));
-    o
 }
 
 /// Runs the command and checks that it fails as an error (exit code 2)

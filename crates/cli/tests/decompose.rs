@@ -1,23 +1,14 @@
 //! `steinitz decompose`: the tree, the JSON object and the picture of a solid's splicing into convex parts, from a
 //! mesh, an SDR and an ASDR; bad inputs refused with exit 2; and the `graph` commands on SDR and ASDR files.
 
+mod common;
+
+use common::{arg, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).to_string()
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 fn solid(data: &Path, name: &str) -> PathBuf {

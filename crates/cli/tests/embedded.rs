@@ -2,16 +2,11 @@
 //! invalid (exit status 1) with the two faces and a common point; the
 //! commands that need a solid refuse them (exit status 2).
 
+mod common;
+
+use common::run;
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 /// Two cubes `[0, 2]³` and `[1, 3]³` in one OFF file.
 fn crossing_cubes() -> PathBuf {

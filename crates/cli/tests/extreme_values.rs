@@ -5,8 +5,10 @@
 //! `info`, `dual`, `rebuild` and the exact formats work on all of them, and
 //! an OFF file written from one reads back as the same solid.
 
+mod common;
+
+use common::{arg, run};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 /// The values tried, as they are written in the files.
 const VALUES: [&str; 8] = [
@@ -21,17 +23,6 @@ const VALUES: [&str; 8] = [
 ];
 
 const CUBE_FACES: &str = "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 /// Runs the command; it must end with a status of 0, 1 or 2 (never a panic
 /// or a signal) and, on 2, with an error message. Returns the status.

@@ -2,20 +2,11 @@
 //! load's reason first, then what can be known of the mesh — counts and the
 //! first examples of every kind of defect, in text and in `--json`.
 
+mod common;
+
+use common::{arg, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 /// `info --json --strict` on `path` (strict: the meshes here that the
 /// builder could repair are to be diagnosed as they are): the report,

@@ -4,39 +4,14 @@
 //! name their file once, solids at extreme scales, and `realize` of a mesh
 //! whose triangles merge into a few faces.
 
+mod common;
+
+use common::{arg, run, run_ok, stderr, stdout};
 #[path = "../../io/tests/glb_check/mod.rs"]
 mod glb_check;
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).to_string()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).to_string()
-}
-
-/// A path as a command-line argument.
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-/// Runs the command and checks that it succeeds.
-fn run_ok(args: &[&str]) -> Output {
-    let o = run(args);
-    assert!(o.status.success(), "{args:?}: {}{}", stdout(&o), stderr(&o));
-    o
-}
 
 /// Runs the command and checks that it fails with exit code 2 and a
 /// message containing every one of `needles`; returns the message.

@@ -2,23 +2,13 @@
 //! the JSON report gives the method and the proven number of solutions, `--all` writes every solution, and SDRs the
 //! chosen method cannot rebuild are refused with the reason.
 
-use serde_json::Value;
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::{arg, run};
+use serde_json::Value;
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).to_string()
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 #[test]

@@ -2,16 +2,12 @@
 //! and JSON), `--strict` refuses them as before; the output of `openscad` for
 //! touching solids loads with the volume its mesh has.
 
+mod common;
+
+use common::{arg, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 fn text(o: &Output) -> String {
     format!(
@@ -19,10 +15,6 @@ fn text(o: &Output) -> String {
         String::from_utf8_lossy(&o.stdout),
         String::from_utf8_lossy(&o.stderr)
     )
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 /// The unit cube's faces over corners `i` at `(i & 1, i >> 1 & 1, i >> 2 & 1)`,

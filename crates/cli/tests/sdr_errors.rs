@@ -1,23 +1,14 @@
 //! Malformed SDR and ASDR files: each class of defect is refused with exit status 2, the file named once, and the
 //! JSON path, face or arc that is wrong named in the message.
 
+mod common;
+
+use common::{arg, run};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).to_string()
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 /// The SDR and ASDR of the unit cube (written by `steinitz dual`, so the test follows the writer's numbering).

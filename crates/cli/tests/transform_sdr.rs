@@ -2,23 +2,15 @@
 //! what `transform` of the solid followed by `dual` in that frame gives; SDRs no method rebuilds move too; a motion
 //! that puts a face plane through the frame's origin is refused naming the face; other outputs rebuild.
 
+mod common;
+
+use common::{arg, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_steinitz"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use std::process::Output;
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).to_string()
-}
-
-fn arg(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 fn ok(args: &[&str]) -> Output {

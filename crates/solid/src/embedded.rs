@@ -222,9 +222,9 @@ impl FaceSet for SolidFaces<'_> {
 /// The boxes around the triangles (from `f64` boxes of their corners, rounded outward).
 fn triangle_boxes(points: &[Point], tris: &[Tri]) -> Vec<Aabb> {
     let vertex_boxes: Vec<Aabb> = if points.len() < PAR_MIN {
-        points.iter().map(vertex_box).collect()
+        points.iter().map(bvh::point_box).collect()
     } else {
-        points.par_iter().map(vertex_box).collect()
+        points.par_iter().map(bvh::point_box).collect()
     };
     let triangle_box = |t: &Tri| {
         let [a, b, c] = t.v.map(|v| &vertex_boxes[v as usize]);
@@ -345,51 +345,6 @@ impl LoopEdges {
             LoopEdges::Few(v) => v.contains(&e),
             LoopEdges::Many(s) => s.contains(&e),
         }
-    }
-}
-
-/// Unit roundoff of `f64`.
-const U: f64 = f64::EPSILON / 2.0;
-
-/// A box around the exact point, from its `f64` coordinates rounded
-/// outward to `f32`.
-fn vertex_box(p: &Point) -> Aabb {
-    let c = p.to_f64();
-    let mut b = [0f32; 6];
-    for k in 0..3 {
-        // `to_f64` divides two rounded integers (or rounds the quotient of
-        // huge ones once): within 3u relative, and below the normal range
-        // within a tiny absolute amount; 8u and the smallest normal cover it
-        // and the rounding of the subtraction and addition here
-        let (lo, hi) = if c[k].is_finite() {
-            let e = 8.0 * U * c[k].abs() + f64::MIN_POSITIVE;
-            (c[k] - e, c[k] + e)
-        } else {
-            (f64::NEG_INFINITY, f64::INFINITY)
-        };
-        b[k] = down_f32(lo);
-        b[k + 3] = up_f32(hi);
-    }
-    b
-}
-
-/// The largest `f32` not above `x`.
-fn down_f32(x: f64) -> f32 {
-    let r = x as f32;
-    if f64::from(r) > x {
-        r.next_down()
-    } else {
-        r
-    }
-}
-
-/// The smallest `f32` not below `x`.
-fn up_f32(x: f64) -> f32 {
-    let r = x as f32;
-    if f64::from(r) < x {
-        r.next_up()
-    } else {
-        r
     }
 }
 

@@ -10,48 +10,7 @@ use steinitz_solid::inside::ray_parity;
 use steinitz_solid::triangulate::triangulate;
 use steinitz_solid::{FaceId, Solid, VertexId};
 
-/// Unit roundoff of `f64`.
-const U: f64 = f64::EPSILON / 2.0;
-
-/// A box around the exact point, from its `f64` coordinates rounded
-/// outward to `f32` (boxes only skip pairs that cannot meet).
-pub(crate) fn point_box(p: &Point) -> Aabb {
-    let c = p.to_f64();
-    let mut b = [0f32; 6];
-    for k in 0..3 {
-        // `to_f64` is within a few units of roundoff; 8u and the smallest
-        // normal cover it and the rounding here
-        let (lo, hi) = if c[k].is_finite() {
-            let e = 8.0 * U * c[k].abs() + f64::MIN_POSITIVE;
-            (c[k] - e, c[k] + e)
-        } else {
-            (f64::NEG_INFINITY, f64::INFINITY)
-        };
-        b[k] = down_f32(lo);
-        b[k + 3] = up_f32(hi);
-    }
-    b
-}
-
-/// The largest `f32` not above `x`.
-fn down_f32(x: f64) -> f32 {
-    let r = x as f32;
-    if f64::from(r) > x {
-        r.next_down()
-    } else {
-        r
-    }
-}
-
-/// The smallest `f32` not below `x`.
-fn up_f32(x: f64) -> f32 {
-    let r = x as f32;
-    if f64::from(r) < x {
-        r.next_up()
-    } else {
-        r
-    }
-}
+pub(crate) use steinitz_solid::embedded::bvh::point_box;
 
 /// The smallest box holding both.
 pub(crate) fn box_union(a: &Aabb, b: &Aabb) -> Aabb {

@@ -13,9 +13,56 @@
 //! only skip pairs that cannot meet, so they need only contain their items.
 
 use rayon::prelude::*;
+use steinitz_exact::Point;
 
 /// A closed axis-aligned box: `[lo_x, lo_y, lo_z, hi_x, hi_y, hi_z]`.
 pub type Aabb = [f32; 6];
+
+/// Unit roundoff of `f64`.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// A box around the exact point, from its `f64` coordinates rounded
+/// outward to `f32`: it holds the point, whatever the rounding of
+/// `to_f64`.
+pub fn point_box(p: &Point) -> Aabb {
+    let c = p.to_f64();
+    let mut b = [0f32; 6];
+    for k in 0..3 {
+        // `to_f64` divides two rounded integers (or rounds the quotient of
+        // huge ones once): within 3u relative, and below the normal range
+        // within a tiny absolute amount; 8u and the smallest normal cover it
+        // and the rounding of the subtraction and addition here
+        let (lo, hi) = if c[k].is_finite() {
+            let e = 8.0 * U * c[k].abs() + f64::MIN_POSITIVE;
+            (c[k] - e, c[k] + e)
+        } else {
+            (f64::NEG_INFINITY, f64::INFINITY)
+        };
+        b[k] = down_f32(lo);
+        b[k + 3] = up_f32(hi);
+    }
+    b
+}
+
+/// The largest `f32` not above `x`.
+fn down_f32(x: f64) -> f32 {
+    let r = x as f32;
+    if f64::from(r) > x {
+        r.next_down()
+    } else {
+        r
+    }
+}
+
+/// The smallest `f32` not below `x`.
+fn up_f32(x: f64) -> f32 {
+    let r = x as f32;
+    if f64::from(r) < x {
+        r.next_up()
+    } else {
+        r
+    }
+}
 
 /// Boxes per leaf.
 const LEAF: usize = 8;

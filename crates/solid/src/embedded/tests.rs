@@ -249,7 +249,7 @@ fn vertex_boxes_contain_their_points() {
         Point::from_homogeneous(1.into(), 1.into(), 1.into(), big).unwrap(),
     ];
     for p in &cases {
-        let b = vertex_box(p);
+        let b = bvh::point_box(p);
         for k in 0..3 {
             let c = p.coord(k);
             let lo = b[k];
