@@ -82,6 +82,18 @@ pub enum SolidError {
         /// Its line.
         line: usize,
     },
+    /// An input polygon passes through one vertex twice (after equal points
+    /// are welded): it is pinched there, e.g. two polygons touching at a
+    /// point given as one.
+    #[error("face {face}{} touches itself at vertex {vertex}: its boundary passes through it twice", on_line(*.line))]
+    SelfTouchingFace {
+        /// Face index.
+        face: usize,
+        /// Its source line.
+        line: usize,
+        /// The vertex visited twice.
+        vertex: usize,
+    },
     /// A face's loops do not form one outer boundary with holes inside.
     #[error("face {face} has a boundary that is not one outer loop with holes: {reason}")]
     BadFaceBoundary {

@@ -405,3 +405,56 @@ fn polycubes_with_diagonal_contacts() {
     assert_eq!(g, vec![0, 1]);
     assert_eq!(measure::volume(&s), Rational::from(9));
 }
+
+/// Two unit cubes touching along the vertical edge x = y = 1, with their
+/// two bottom squares given as one polygon that passes through the corner
+/// (1, 1, 0) twice.
+fn cubes_with_pinched_bottom() -> (Pieces, usize) {
+    let mut p = Pieces::default();
+    p.cube([0, 0, 0]);
+    p.cube([1, 1, 0]);
+    let on_bottom =
+        |p: &Pieces, f: &Vec<usize>| f.iter().all(|&v| p.points[v].coords()[2] == Rational::ZERO);
+    let bottoms: Vec<usize> = (0..p.faces.len())
+        .filter(|&f| on_bottom(&p, &p.faces[f]))
+        .collect();
+    let corner = Point::from_ints(1, 1, 0);
+    let mut merged = Vec::new();
+    for &f in &bottoms {
+        let face = &p.faces[f];
+        let at = face.iter().position(|&v| p.points[v] == corner).unwrap();
+        merged.extend(face[at..].iter().chain(&face[..at]));
+    }
+    p.faces.remove(bottoms[1]);
+    p.faces.remove(bottoms[0]);
+    p.faces.push(merged);
+    let pinched = p.faces.len() - 1;
+    (p, pinched)
+}
+
+#[test]
+fn a_face_through_one_vertex_twice_is_split_there() {
+    let (p, pinched) = cubes_with_pinched_bottom();
+    let soup = p.soup();
+    match build_solid(&soup, &strict()) {
+        Err(e @ SolidError::SelfTouchingFace { face, .. }) => {
+            assert_eq!(face, pinched);
+            assert!(e.to_string().contains("touches itself at vertex"), "{e}");
+        }
+        other => panic!("{:?}", other.map(|_| ())),
+    }
+    let (s, r) = repaired(&soup);
+    assert_eq!(r.repairs.split_faces, 1);
+    assert_eq!(r.repairs.split_edges, 1);
+    assert_eq!(measure::volume(&s), Rational::from(2));
+    assert_eq!(r.face_map[pinched].len(), 2);
+    // as two bottom squares the soup needs only the edge split
+    let mut q = Pieces::default();
+    q.cube([0, 0, 0]);
+    q.cube([1, 1, 0]);
+    let (plain, _) = repaired(&q.soup());
+    assert_eq!(
+        (s.vertices().len(), s.faces().len()),
+        (plain.vertices().len(), plain.faces().len())
+    );
+}

@@ -70,6 +70,7 @@ pub fn report_json(path: &Path, l: &Loaded) -> Value {
                 "split_edges": r.split_edges,
                 "split_vertices": r.split_vertices,
                 "dissolved_slivers": r.dissolved_slivers,
+                "split_faces": r.split_faces,
                 "removed_duplicates": r.removed_duplicates,
                 "removed_walls": r.removed_walls,
             });
@@ -97,6 +98,11 @@ fn repairs_text(r: &Value) -> String {
             "dissolved_slivers",
             "zero-area face dissolved",
             "zero-area faces dissolved",
+        ),
+        (
+            "split_faces",
+            "face touching itself at a vertex split",
+            "faces touching themselves at a vertex split",
         ),
         (
             "removed_duplicates",

@@ -45,6 +45,9 @@ pub struct RepairCounts {
     /// Zero-area faces dropped: fewer than three distinct vertices, or all
     /// on one line (dissolved into the neighbour across the long edge).
     pub dissolved_slivers: usize,
+    /// Faces whose boundary passed through a vertex twice, split there into
+    /// polygons that do not (pieces without area dropped).
+    pub split_faces: usize,
     /// Faces dropped as exact copies of another face with the same orientation.
     pub removed_duplicates: usize,
     /// Pairs of faces with one vertex cycle in opposite orientations, both dropped.

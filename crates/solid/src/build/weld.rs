@@ -3,8 +3,9 @@
 //! Points are keyed by exact equality (hashed by their cached `f64`s where
 //! those are exact integers, so the hash agrees with equality), numbered in
 //! the order of their first occurrence. Afterwards every vertex is a
-//! distinct exact point, and every face lists welded vertices with no
-//! vertex repeated consecutively and at least three of them.
+//! distinct exact point, and every face lists at least three welded
+//! vertices, none twice (a face passing through a vertex twice is refused,
+//! or split there when repairing).
 
 use crate::error::SolidError;
 use crate::soup::Soup;
@@ -73,28 +74,29 @@ pub(crate) fn weld(soup: &Soup) -> Welded {
     }
 }
 
-/// The faces over welded vertices, the soup face each one is, and how many
-/// soup faces were dropped for having fewer than three vertices.
-pub(super) type WeldedFaces = (Vec<Vec<usize>>, Vec<usize>, usize);
+/// The faces over welded vertices, the soup face each one is, how many
+/// soup faces were dropped for having fewer than three vertices, and how
+/// many were split for passing through a vertex twice.
+pub(super) type WeldedFaces = (Vec<Vec<usize>>, Vec<usize>, usize, usize);
 
 /// The soup's faces over the welded vertices, repeated consecutive vertices
 /// (and a closing repeat of the first) dropped, with the soup face each one
 /// is. A face left with fewer than three is an error, or dropped when
-/// `repair` (it has no area; the count is the third value).
+/// `repair` (it has no area; the count is the third value). A face passing
+/// through one vertex twice is an error, or split there when `repair` into
+/// pieces that do not (the count is the fourth value).
 pub(super) fn welded_faces(
     soup: &Soup,
     remap: &[usize],
     repair: bool,
 ) -> Result<WeldedFaces, SolidError> {
+    // each soup face's pieces, and whether it was split
     let all = map_in_order(soup.faces.len(), |f| {
         let mut vs: Vec<usize> = soup.faces[f].iter().map(|&v| remap[v]).collect();
-        vs.dedup();
-        while vs.len() > 1 && vs.first() == vs.last() {
-            vs.pop();
-        }
+        close_up(&mut vs);
         if vs.len() < 3 {
             if repair {
-                return Ok(Vec::new());
+                return Ok((Vec::new(), false));
             }
             return Err(SolidError::ZeroAreaFace {
                 face: f,
@@ -102,19 +104,81 @@ pub(super) fn welded_faces(
                 reason: format!("only {} distinct consecutive vertices", vs.len()),
             });
         }
-        Ok(vs)
+        match repeated_vertex(&vs) {
+            None => Ok((vec![vs], false)),
+            Some(_) if repair => Ok((simple_pieces(vs), true)),
+            Some((i, _)) => Err(SolidError::SelfTouchingFace {
+                face: f,
+                line: soup.line(f),
+                vertex: vs[i],
+            }),
+        }
     })?;
-    let dropped = all.iter().filter(|vs| vs.is_empty()).count();
-    if dropped == 0 {
-        let n = all.len();
-        return Ok((all, (0..n).collect(), 0));
+    let split = all.iter().filter(|(_, split)| *split).count();
+    let dropped = all
+        .iter()
+        .filter(|(p, split)| p.is_empty() && !split)
+        .count();
+    let mut faces = Vec::with_capacity(all.len());
+    let mut input_of = Vec::with_capacity(all.len());
+    for (f, (pieces, _)) in all.into_iter().enumerate() {
+        for p in pieces {
+            faces.push(p);
+            input_of.push(f);
+        }
     }
-    let (input_of, faces): (Vec<usize>, Vec<Vec<usize>>) = all
-        .into_iter()
-        .enumerate()
-        .filter(|(_, vs)| !vs.is_empty())
-        .unzip();
-    Ok((faces, input_of, dropped))
+    Ok((faces, input_of, dropped, split))
+}
+
+/// Drops repeated consecutive vertices and closing repeats of the first.
+fn close_up(vs: &mut Vec<usize>) {
+    vs.dedup();
+    while vs.len() > 1 && vs.first() == vs.last() {
+        vs.pop();
+    }
+}
+
+/// The first pair of positions `(i, j)`, `i < j`, holding one vertex.
+fn repeated_vertex(vs: &[usize]) -> Option<(usize, usize)> {
+    if vs.len() <= 16 {
+        for j in 1..vs.len() {
+            if let Some(i) = vs[..j].iter().position(|&v| v == vs[j]) {
+                return Some((i, j));
+            }
+        }
+        return None;
+    }
+    let mut first = HashMap::with_capacity(vs.len());
+    for (j, &v) in vs.iter().enumerate() {
+        if let Some(&i) = first.get(&v) {
+            return Some((i, j));
+        }
+        first.insert(v, j);
+    }
+    None
+}
+
+/// A cycle cut at its repeated vertices into cycles that pass through each
+/// vertex once; pieces of fewer than three vertices (spikes) are dropped.
+fn simple_pieces(vs: Vec<usize>) -> Vec<Vec<usize>> {
+    let mut todo = vec![vs];
+    let mut out = Vec::new();
+    while let Some(mut vs) = todo.pop() {
+        close_up(&mut vs);
+        if vs.len() < 3 {
+            continue;
+        }
+        match repeated_vertex(&vs) {
+            None => out.push(vs),
+            Some((i, j)) => {
+                let inner: Vec<usize> = vs[i..j].to_vec();
+                vs.drain(i + 1..=j);
+                todo.push(vs);
+                todo.push(inner);
+            }
+        }
+    }
+    out
 }
 
 /// A point as a welding key: equal as exact points, hashed by the bits of
