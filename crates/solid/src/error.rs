@@ -83,7 +83,7 @@ pub enum SolidError {
         line: usize,
     },
     /// An input polygon passes through one vertex twice (after equal points
-    /// are welded): it is pinched there, e.g. two polygons touching at a
+    /// are welded) as polygons side by side: two polygons touching at a
     /// point given as one.
     #[error("face {face}{} touches itself at vertex {vertex}: its boundary passes through it twice", on_line(*.line))]
     SelfTouchingFace {

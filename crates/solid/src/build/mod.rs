@@ -124,7 +124,7 @@ pub fn build_solid(soup: &Soup, opts: &BuildOptions) -> Result<(Solid, BuildRepo
     let mut welded = weld::weld(soup);
     report.welded_points = soup.points.len() - welded.points.len();
     let (mut faces, mut input_of, degenerate, pinched) =
-        weld::welded_faces(soup, &welded.remap, opts.repair)?;
+        weld::welded_faces(soup, &welded.remap, &welded.points, opts.repair)?;
     report.repairs.dissolved_slivers = degenerate;
     report.repairs.split_faces = pinched;
     if faces.is_empty() {

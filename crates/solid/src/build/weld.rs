@@ -11,7 +11,8 @@ use crate::error::SolidError;
 use crate::soup::Soup;
 use std::collections::HashMap;
 use steinitz_base::parallel::map_in_order;
-use steinitz_exact::Point;
+use steinitz_exact::construct::newell_plane;
+use steinitz_exact::{Int, Point};
 
 /// The welded points of a soup.
 pub(crate) struct Welded {
@@ -83,11 +84,13 @@ pub(super) type WeldedFaces = (Vec<Vec<usize>>, Vec<usize>, usize, usize);
 /// (and a closing repeat of the first) dropped, with the soup face each one
 /// is. A face left with fewer than three is an error, or dropped when
 /// `repair` (it has no area; the count is the third value). A face passing
-/// through one vertex twice is an error, or split there when `repair` into
-/// pieces that do not (the count is the fourth value).
+/// through one vertex twice as polygons side by side is an error, or split
+/// there when `repair` into pieces that do not (the count is the fourth
+/// value); one running around a hole that touches it is kept.
 pub(super) fn welded_faces(
     soup: &Soup,
     remap: &[usize],
+    points: &[Point],
     repair: bool,
 ) -> Result<WeldedFaces, SolidError> {
     // each soup face's pieces, and whether it was split
@@ -104,15 +107,22 @@ pub(super) fn welded_faces(
                 reason: format!("only {} distinct consecutive vertices", vs.len()),
             });
         }
-        match repeated_vertex(&vs) {
-            None => Ok((vec![vs], false)),
-            Some(_) if repair => Ok((simple_pieces(vs), true)),
-            Some((i, _)) => Err(SolidError::SelfTouchingFace {
-                face: f,
-                line: soup.line(f),
-                vertex: vs[i],
-            }),
+        let Some((i, _)) = repeated_vertex(&vs) else {
+            return Ok((vec![vs], false));
+        };
+        let pieces = simple_pieces(vs.clone());
+        if !all_turn_alike(points, &vs, &pieces) {
+            // a loop around a hole that touches it: a valid face boundary
+            return Ok((vec![vs], false));
         }
+        if repair {
+            return Ok((pieces, true));
+        }
+        Err(SolidError::SelfTouchingFace {
+            face: f,
+            line: soup.line(f),
+            vertex: vs[i],
+        })
     })?;
     let split = all.iter().filter(|(_, split)| *split).count();
     let dropped = all
@@ -156,6 +166,23 @@ fn repeated_vertex(vs: &[usize]) -> Option<(usize, usize)> {
         first.insert(v, j);
     }
     None
+}
+
+/// Whether every piece of a pinched polygon turns the way the whole does
+/// (exact Newell normals): then the pieces are polygons side by side,
+/// touching at corners. A piece turning the other way is a hole the loop
+/// runs around, which the polygon keeps.
+fn all_turn_alike(points: &[Point], whole: &[usize], pieces: &[Vec<usize>]) -> bool {
+    let normal = |vs: &[usize]| newell_plane(points, vs).map(|p| p.normal().map(Clone::clone));
+    let Some(n) = normal(whole) else {
+        return false;
+    };
+    pieces.iter().all(|p| {
+        normal(p).is_some_and(|m| {
+            let dot = &m[0] * &n[0] + &m[1] * &n[1] + &m[2] * &n[2];
+            dot > Int::ZERO
+        })
+    })
 }
 
 /// A cycle cut at its repeated vertices into cycles that pass through each
