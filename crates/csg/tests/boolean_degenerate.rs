@@ -308,3 +308,21 @@ fn shared_solids_with_moved_copies() {
         assert!(run(Diff, &[&s, &s]).is_none(), "{name}: A ∖ A");
     }
 }
+
+/// A pentagonal prism turned about the x axis, cut by a square prism, then
+/// a box taken away: found by the random tests, where a crossing came out.
+#[test]
+fn chained_operations_on_turned_prisms() {
+    let turn = AffineMap::from_quaternion([-3, -3, 0, 0].map(|x| q(x, 1))).expect("a rotation");
+    let a = turn
+        .apply_to_solid(&prism(5, q(2, 1), q(1, 1)).unwrap())
+        .unwrap();
+    let a = moved(&a, [q(0, 6), q(8, 6), q(0, 6)]);
+    let b = moved(
+        &prism(4, q(3, 1), q(1, 1)).unwrap(),
+        [q(-3, 6), q(-8, 6), q(0, 6)],
+    );
+    let c = moved(&cube([0, -1, -1], [1, 2, 1]), [q(-6, 6), q(-5, 6), q(0, 6)]);
+    let ab = run(Inter, &[&a, &b]).expect("they overlap");
+    identities(&ab, &c);
+}

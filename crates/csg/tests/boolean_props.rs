@@ -8,13 +8,8 @@
 //! many.
 
 use proptest::prelude::*;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use steinitz_csg::{boolean, BooleanError, BooleanOp};
-use steinitz_solid::SolidError;
 
-/// Booleans run, and those refused as not embedded (see `run`).
-static RUNS: AtomicUsize = AtomicUsize::new(0);
-static REFUSED: AtomicUsize = AtomicUsize::new(0);
 use steinitz_dual::canonical::canonical_form;
 use steinitz_exact::{AffineMap, Int, Rational};
 use steinitz_solid::measure::volume;
@@ -95,7 +90,6 @@ fn apply(s: &Solid, m: &Motion) -> Solid {
 /// result touches the inside of a face, or where splitting a touching
 /// result fails, both refused by name; any other failure fails the test.
 fn run(op: BooleanOp, a: &Solid, b: &Solid) -> Result<Option<Solid>, ()> {
-    RUNS.fetch_add(1, Ordering::Relaxed);
     match boolean(op, &[a, b]) {
         Ok(r) => {
             if let Some(s) = &r.solid {
@@ -106,17 +100,6 @@ fn run(op: BooleanOp, a: &Solid, b: &Solid) -> Result<Option<Solid>, ()> {
         }
         // the one refusal of the rule: a vertex touching the inside of a face, named
         Err(BooleanError::TouchesItself { .. } | BooleanError::NotSplittable(_)) => Err(()),
-        // a known defect: some results of chained operations come out with two faces crossing, which the
-        // build's exact check refuses (so no invalid solid is returned); counted, and kept rare
-        Err(BooleanError::Invalid(SolidError::NotEmbedded { .. })) => {
-            let refused = REFUSED.fetch_add(1, Ordering::Relaxed) + 1;
-            let total = RUNS.load(Ordering::Relaxed);
-            assert!(
-                refused * 20 <= total + 20,
-                "{refused} of {total} Booleans refused as not embedded: more than 5 %"
-            );
-            Err(())
-        }
         Err(e) => panic!("{op:?} failed: {e}: {e:?}"),
     }
 }

@@ -165,6 +165,7 @@ pub fn boolean(op: BooleanOp, operands: &[&Solid]) -> Result<BooleanResult, Bool
         whole_faces(op, &ops, i, &whole, &mut polys)?;
     }
     report.cut_faces = touched.len();
+    let first_cut = polys.len();
     let pieces = map_in_order(touched.len(), |t| {
         let (i, f, cuts, coplanar) = &touched[t];
         cut_face(op, &ops, *i, *f, cuts, coplanar)
@@ -182,7 +183,7 @@ pub fn boolean(op: BooleanOp, operands: &[&Solid]) -> Result<BooleanResult, Bool
             );
         }
     }
-    let mut welded = assemble::weld(polys);
+    let mut welded = assemble::weld(polys, first_cut);
     assemble::split_t_junctions(&mut welded);
     let (solid, [split_edges, split_vertices]) = assemble::build(welded)?;
     report.split_edges = split_edges;
