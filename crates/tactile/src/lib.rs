@@ -11,6 +11,7 @@
 //! Units: mm, N, kPa (kPa · mm² = 10⁻³ N). The pad frame is described at [`Sensor`]. Nothing here is an exact
 //! geometric decision: the pad's readings are measurements, so everything is in doubles.
 
+pub mod analysis;
 pub mod contact;
 pub mod files;
 pub mod geometry;
@@ -19,6 +20,7 @@ pub mod rng;
 pub mod sensor;
 pub mod simulate;
 
+pub use analysis::{analyze, Analysis, AnalysisOptions};
 pub use contact::{Contact, ContactError, Foundation, PressureLaw};
 pub use files::{
     read_calibration, read_image, sidecar_path, write_calibration, write_image, FileError,

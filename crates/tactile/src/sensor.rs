@@ -54,12 +54,13 @@ impl Sensor {
         bits: 8,
     };
 
-    /// A large-field pad: 64 × 64 taxels at 2 mm (128 × 128 mm), 12-bit readings, full scale 100 kPa.
+    /// A large-field pad: 64 × 64 taxels at 2 mm (128 × 128 mm), 12-bit readings, full scale 50 kPa (a 1 kg
+    /// object on 10 cm² presses about 10 kPa).
     pub const LARGE_FIELD: Sensor = Sensor {
         rows: 64,
         cols: 64,
         pitch_mm: 2.0,
-        full_scale_kpa: 100.0,
+        full_scale_kpa: 50.0,
         bits: 12,
     };
 
@@ -154,7 +155,7 @@ pub struct ForcePlateNoise {
 }
 
 /// What makes a pad's readings differ from the ideal area-weighted pressure, applied in this order: blur, gain and
-/// offset, read noise, quantization with saturation, dead taxels. Offsets, read noise and the force plate's noise
+/// offset (baseline included), read noise, quantization with saturation, dead taxels. Offsets, read noise and the force plate's noise
 /// are standard deviations; `gain` is the standard deviation of the per-taxel gain around 1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NoiseModel {
@@ -162,7 +163,9 @@ pub struct NoiseModel {
     pub blur_taxels: f64,
     /// Per-taxel gain: standard deviation around 1.
     pub gain: f64,
-    /// Per-taxel offset: standard deviation as a fraction of full scale.
+    /// The zero-load reading of every taxel as a fraction of full scale, so that negative noise still reads.
+    pub baseline: f64,
+    /// Per-taxel offset around the baseline: standard deviation as a fraction of full scale.
     pub offset: f64,
     /// Read noise of every reading: standard deviation as a fraction of full scale.
     pub read: f64,
@@ -177,6 +180,7 @@ impl NoiseModel {
     pub const NONE: NoiseModel = NoiseModel {
         blur_taxels: 0.0,
         gain: 0.0,
+        baseline: 0.0,
         offset: 0.0,
         read: 0.0,
         dead: 0.0,
@@ -191,8 +195,9 @@ impl NoiseModel {
     pub const LOW: NoiseModel = NoiseModel {
         blur_taxels: 0.3,
         gain: 0.01,
-        offset: 0.002,
-        read: 0.001,
+        baseline: 0.002,
+        offset: 0.001,
+        read: 0.0005,
         dead: 0.0,
         force_plate: Some(ForcePlateNoise {
             fz_relative: 0.005,
@@ -205,8 +210,9 @@ impl NoiseModel {
     pub const REALISTIC: NoiseModel = NoiseModel {
         blur_taxels: 0.5,
         gain: 0.05,
-        offset: 0.005,
-        read: 0.005,
+        baseline: 0.005,
+        offset: 0.003,
+        read: 0.002,
         dead: 0.005,
         force_plate: Some(ForcePlateNoise {
             fz_relative: 0.01,
@@ -219,8 +225,9 @@ impl NoiseModel {
     pub const HIGH: NoiseModel = NoiseModel {
         blur_taxels: 0.8,
         gain: 0.1,
+        baseline: 0.02,
         offset: 0.01,
-        read: 0.015,
+        read: 0.005,
         dead: 0.02,
         force_plate: Some(ForcePlateNoise {
             fz_relative: 0.03,
@@ -260,6 +267,7 @@ mod tests {
         }
         let s = Sensor::LARGE_FIELD;
         assert_eq!(s.max_count(), 4095);
+        assert!((s.kpa_per_count() - 50.0 / 4095.0).abs() < 1e-15);
         assert_eq!(s.taxel_at([3.9, 0.1]), Some((0, 1)));
         assert_eq!(s.taxel_at([4.0, 2.0]), Some((1, 2)));
         assert_eq!(s.taxel_at([128.0, 1.0]), None);

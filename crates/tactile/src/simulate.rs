@@ -304,7 +304,7 @@ mod stream {
 /// Simulates the reading of `contact` on the pad.
 ///
 /// The ideal area-weighted pressure ([`integrate`]) is blurred (Gaussian, zero beyond the pad), then each taxel
-/// reads `gain · p + offset + read noise` (gain `~ N(1, σ_g)`, offset `~ N(0, σ_o·F)`, read noise `~ N(0, σ_r·F)`,
+/// reads `gain · p + offset + read noise`, the offset being the baseline plus a per-taxel part (gain `~ N(1, σ_g)`, offset `~ N(0, σ_o·F)`, read noise `~ N(0, σ_r·F)`,
 /// F the full scale), rounded to counts and clamped to `[0, 2^bits − 1]` (saturation); dead taxels read 0. The
 /// force plate, when the model has one, reads the weight and the centre of pressure with its own noise.
 pub fn simulate(
@@ -316,6 +316,7 @@ pub fn simulate(
     for (v, name) in [
         (n.blur_taxels, "blur"),
         (n.gain, "gain"),
+        (n.baseline, "baseline"),
         (n.offset, "offset"),
         (n.read, "read noise"),
         (n.dead, "dead fraction"),
@@ -339,7 +340,7 @@ pub fn simulate(
             .map(|_| (1.0 + n.gain * gains.normal()).max(0.0))
             .collect(),
         offset_kpa: (0..count)
-            .map(|_| n.offset * fs * offsets.normal())
+            .map(|_| (n.baseline + n.offset * offsets.normal()) * fs)
             .collect(),
         dead: (0..count).map(|_| deads.unit() < n.dead).collect(),
     };
