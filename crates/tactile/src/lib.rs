@@ -16,6 +16,7 @@ pub mod contact;
 pub mod files;
 pub mod geometry;
 pub mod image;
+pub mod matching;
 pub mod rng;
 pub mod sensor;
 pub mod simulate;
@@ -26,5 +27,6 @@ pub use files::{
     read_calibration, read_image, sidecar_path, write_calibration, write_image, FileError,
 };
 pub use image::{Calibration, ForcePlate, PressureMap, TactileImage};
+pub use matching::{match_footprint, FootprintMatch, MatchOptions, Placement};
 pub use sensor::{ForcePlateNoise, NoiseModel, Sensor};
 pub use simulate::{integrate, simulate, SimulateError, Simulation, SimulationOptions};
