@@ -300,13 +300,17 @@ impl Prepared {
                 target[2] - theta[2],
             ];
             let size = theta.iter().map(|v| v.abs()).fold(0.0, f64::max);
-            if d.iter().map(|v| v.abs()).fold(0.0, f64::max) <= 1e-14 * size || iterations > 200 {
+            let grad = sub(mat_vec(&m, theta), b);
+            let converged = d.iter().map(|v| v.abs()).fold(0.0, f64::max) <= 1e-14 * size
+                || grad.iter().all(|r| r.abs() <= 1e-15);
+            if converged || iterations > 200 {
                 break;
             }
-            // backtracking on Φ: the full step is Newton's; halve it while Φ does not decrease enough
-            let grad = sub(mat_vec(&m, theta), b);
+            // backtracking on Φ: the full step is Newton's; halve it while Φ does not decrease enough. Near the
+            // solution Φ changes by less than its rounding, so a step that shrinks the residual ‖F‖ is taken too.
             let slope = dot(grad, d);
             let phi0 = phi(theta, &m);
+            let res0 = dot(grad, grad);
             let mut t = 1.0;
             let mut next = target;
             for _ in 0..40 {
@@ -320,7 +324,9 @@ impl Prepared {
                     b: next[1],
                     c: next[2],
                 };
-                if phi(next, &self.moments(Some(hn))) <= phi0 + 1e-4 * t * slope {
+                let mn = self.moments(Some(hn));
+                let gn = sub(mat_vec(&mn, next), b);
+                if phi(next, &mn) <= phi0 + 1e-4 * t * slope || dot(gn, gn) < res0 {
                     break;
                 }
                 t *= 0.5;

@@ -171,3 +171,49 @@ fn readings_saturate_at_full_scale() {
     assert!(sim.image.counts.iter().any(|&v| v == s.max_count()));
     assert!(sim.image.counts.iter().all(|&v| v <= s.max_count()));
 }
+
+#[test]
+fn every_centre_of_pressure_inside_the_hull_has_a_law() {
+    // a grid of centres of pressure over an L (whose hull includes the notch) and a thin triangle, down to
+    // 0.2 mm from the hull's boundary: each must solve and conserve weight and centre of pressure
+    let s = Sensor::LARGE_FIELD;
+    let l = vec![vec![
+        [10.0, 10.0],
+        [50.0, 10.0],
+        [50.0, 22.0],
+        [24.0, 22.0],
+        [24.0, 40.0],
+        [10.0, 40.0],
+    ]];
+    let tri = vec![vec![[60.0, 60.0], [120.0, 62.0], [70.0, 75.0]]];
+    // the hulls as half-planes a·x + b·y ≤ c (counter-clockwise edges)
+    let hull_l = [
+        [10.0, 10.0],
+        [50.0, 10.0],
+        [50.0, 22.0],
+        [24.0, 40.0],
+        [10.0, 40.0],
+    ];
+    let hull_t = [[60.0, 60.0], [120.0, 62.0], [70.0, 75.0]];
+    let mut solved = 0;
+    for (poly, hull) in [(l, &hull_l[..]), (tri, &hull_t[..])] {
+        for i in 0..=60 {
+            for j in 0..=60 {
+                let p = [i as f64 * 2.0, j as f64 * 1.5];
+                let margin = (0..hull.len())
+                    .map(|k| {
+                        let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+                        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                        (dx * (p[1] - a[1]) - dy * (p[0] - a[0])) / dx.hypot(dy)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                if margin < 0.2 {
+                    continue;
+                }
+                check_conserved(&s, &contact(vec![poly.clone()], 2.0, p));
+                solved += 1;
+            }
+        }
+    }
+    assert!(solved > 400, "{solved}");
+}
