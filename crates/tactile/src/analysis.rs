@@ -23,7 +23,7 @@
 
 use crate::geometry::{inside_loop, signed_area};
 use crate::image::{Calibration, ForcePlate, PressureMap, TactileImage};
-use crate::sensor::{ForcePlateNoise, Sensor};
+use crate::sensor::{ForcePlateNoise, Sensor, SensorError};
 
 /// Choices of the analysis.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,7 +55,7 @@ impl Default for AnalysisOptions {
 }
 
 /// One connected region of loaded taxels.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Component {
     /// Its taxels above the threshold (row-major indices).
     pub taxels: Vec<usize>,
@@ -77,7 +77,7 @@ pub struct Component {
 }
 
 /// A force and centre of pressure with their standard deviations.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Fused {
     /// Force, N.
     pub force_n: f64,
@@ -90,7 +90,7 @@ pub struct Fused {
 }
 
 /// What an image shows.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Analysis {
     /// The (calibrated) pressure.
     pub pressure: PressureMap,
@@ -104,7 +104,7 @@ pub struct Analysis {
     pub objects: usize,
     /// Nothing above the threshold.
     pub empty: bool,
-    /// More than one object.
+    /// More than one object component (several objects, or one touching in separate places).
     pub several_objects: bool,
     /// Taxels at the largest count (their pressure is a lower bound).
     pub saturated: Vec<usize>,
@@ -120,6 +120,9 @@ pub struct Analysis {
 /// Why an image cannot be analysed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AnalysisError {
+    /// The image's sensor is not usable.
+    #[error("bad sensor: {0}")]
+    Sensor(#[from] SensorError),
     /// The calibration's maps are not the image's size.
     #[error("the calibration's {map} has {len} values, the pad has {taxels} taxels")]
     CalibrationSize {
@@ -147,6 +150,7 @@ pub fn analyze(
     options: &AnalysisOptions,
 ) -> Result<Analysis, AnalysisError> {
     let s = image.sensor;
+    s.validate()?;
     let n = s.len();
     if image.counts.len() != n {
         return Err(AnalysisError::ImageSize {

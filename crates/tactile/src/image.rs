@@ -5,7 +5,7 @@ use crate::sensor::Sensor;
 use serde::{Deserialize, Serialize};
 
 /// A pressure per taxel, kPa, row-major (`kpa[row · cols + col]`).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct PressureMap {
     /// The pad.
     pub sensor: Sensor,
@@ -59,7 +59,7 @@ pub struct ForcePlate {
 
 /// A raw pad reading: counts per taxel, row-major, each at most `2^bits − 1`, and the force plate's reading when
 /// the pad has one.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct TactileImage {
     /// The pad.
     pub sensor: Sensor,

@@ -3,7 +3,7 @@
 //! - [`sensor`]: the pad ([`Sensor`], presets) and its imperfections ([`NoiseModel`], presets).
 //! - [`contact`]: what touches ([`Contact`]: faces, edges, vertices, weight, centre of pressure) and the pressure
 //!   it makes on an elastic foundation ([`PressureLaw`]).
-//! - [`simulate`]: the exact area-weighted pressure image of a contact and a noisy reading of it.
+//! - [`mod@simulate`]: the exact area-weighted pressure image of a contact and a noisy reading of it.
 //! - [`files`]: tactile images as a 16-bit PNG of raw counts with a JSON sidecar, and calibration files.
 //! - [`analysis`]: pressure, segmentation, force and centre of pressure, sub-taxel outline, polygon fit.
 //! - [`matching`]: placing a candidate footprint on the pad to explain an observed image, with a score.

@@ -22,7 +22,7 @@ use crate::simulate::{blur, integrate_law};
 use std::f64::consts::{PI, TAU};
 
 /// Where a footprint lies on the pad: rest point q goes to `R(θ)·q + (x, y)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Placement {
     /// x translation, mm.
     pub x_mm: f64,
@@ -58,7 +58,7 @@ impl Default for MatchOptions {
 }
 
 /// The best placement of a candidate and how well it explains the image.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct FootprintMatch {
     /// The placement.
     pub placement: Placement,
@@ -144,21 +144,24 @@ impl Target<'_> {
     }
 }
 
-/// Finds the placement of `candidate` that best explains the main object of `analysis` (see the module docs).
+/// Finds the placement of `candidate` that best explains the objects of `analysis` — every component carrying at
+/// least 2 % of the largest one's force, since one object may touch in separate places — with the fused force and
+/// centre of pressure (see the module docs).
 pub fn match_footprint(
     analysis: &Analysis,
     candidate: &Contact,
     options: &MatchOptions,
 ) -> Result<FootprintMatch, MatchError> {
-    let Some(main) = analysis.components.first() else {
+    if analysis.objects == 0 {
         return Err(MatchError::EmptyObservation);
-    };
+    }
+    let objects = &analysis.components[..analysis.objects];
     // the candidate must have a law in its rest frame
     PressureLaw::solve(candidate, &options.foundation)?;
     let s = analysis.pressure.sensor;
-    // the object's pressure: its component and two rings of taxels around it (blur tails)
+    // the objects' pressure: their components and two rings of taxels around them (blur tails)
     let mut keep = vec![false; s.len()];
-    for &i in &main.taxels {
+    for &i in objects.iter().flat_map(|c| &c.taxels) {
         let (r, c) = ((i / s.cols) as isize, (i % s.cols) as isize);
         for dr in -2..=2 {
             for dc in -2..=2 {
@@ -179,14 +182,10 @@ pub fn match_footprint(
         })
         .collect();
     let norm2: f64 = observed.iter().map(|o| o * o).sum();
-    if norm2 <= 0.0 {
+    let Some(estimate) = analysis.fused.filter(|_| norm2 > 0.0) else {
         return Err(MatchError::EmptyObservation);
-    }
-    // one object: the fused estimate (force plate included); several: this component's own
-    let (cop, force) = match analysis.fused {
-        Some(f) if analysis.objects == 1 => (f.cop_mm, f.force_n),
-        _ => (main.cop_mm, main.force_n),
     };
+    let (cop, force) = (estimate.cop_mm, estimate.force_n);
     let mut target = Target {
         sensor: s,
         observed,
@@ -256,9 +255,9 @@ fn coarse_angles(analysis: &Analysis, candidate: &Contact, step_deg: f64) -> Vec
     let mut angles: Vec<f64> = (0..(TAU / step).ceil() as usize)
         .map(|k| k as f64 * step)
         .collect();
-    let observed: Vec<f64> = analysis.components[0]
-        .polygons
+    let observed: Vec<f64> = analysis.components[..analysis.objects]
         .iter()
+        .flat_map(|c| &c.polygons)
         .flatten()
         .flat_map(|lp| {
             (0..lp.len()).map(move |i| {

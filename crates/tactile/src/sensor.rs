@@ -93,9 +93,9 @@ impl Sensor {
         Ok(())
     }
 
-    /// The largest count, `2^bits − 1`.
+    /// The largest count, `2^bits − 1` (bits taken in 1 to 16, so an unchecked sensor cannot overflow).
     pub fn max_count(&self) -> u16 {
-        ((1u32 << self.bits) - 1) as u16
+        ((1u32 << self.bits.clamp(1, 16)) - 1) as u16
     }
 
     /// The pressure of one count, kPa.

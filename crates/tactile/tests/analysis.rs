@@ -230,3 +230,55 @@ fn a_small_pad_sees_a_small_box() {
     );
     assert_eq!(comp.polygons[0][0].len(), 4, "{:?}", comp.polygons);
 }
+
+#[test]
+fn arbitrary_images_are_analysed_without_panicking() {
+    use steinitz_tactile::{match_footprint, MatchOptions, TactileImage};
+    let mut rng = steinitz_testkit::Rng(0x9e37_79b9_7f4a_7c15);
+    let candidate = face(vec![BOX.to_vec()], 1.0, [0.0, 0.0]);
+    for k in 0..40 {
+        let sensor = if k % 2 == 0 {
+            Sensor::LORD_LIKE
+        } else {
+            Sensor {
+                rows: 1 + rng.below(12),
+                cols: 1 + rng.below(12),
+                ..Sensor::LARGE_FIELD
+            }
+        };
+        let max = u64::from(sensor.max_count()) + 1;
+        let kind = k % 4;
+        let counts = (0..sensor.len())
+            .map(|_| match kind {
+                0 => (rng.next_u64() % max) as u16,
+                1 => sensor.max_count(),
+                2 => 0,
+                _ => {
+                    if rng.chance(0.3) {
+                        (rng.next_u64() % max) as u16
+                    } else {
+                        0
+                    }
+                }
+            })
+            .collect();
+        let image = TactileImage {
+            sensor,
+            counts,
+            force_plate: None,
+        };
+        let a = analyze(&image, None, &AnalysisOptions::default()).unwrap();
+        assert_eq!(a.empty, a.components.is_empty());
+        // matching answers something or a named error
+        let _ = match_footprint(&a, &candidate, &MatchOptions::default());
+    }
+    let bad = TactileImage {
+        sensor: Sensor {
+            bits: 40,
+            ..Sensor::LORD_LIKE
+        },
+        counts: vec![0; 160],
+        force_plate: None,
+    };
+    assert!(analyze(&bad, None, &AnalysisOptions::default()).is_err());
+}

@@ -210,3 +210,51 @@ fn an_empty_image_and_a_tipping_candidate_are_errors() {
         Err(MatchError::Candidate(_))
     ));
 }
+
+#[test]
+fn a_small_pad_places_a_small_box() {
+    let candidate = boxed(12.0, 8.0, [5.0, 3.5]);
+    let truth = at(14.2, 8.7, 21.0);
+    let placed = candidate.placed(truth.x_mm, truth.y_mm, truth.theta_rad);
+    let sim = simulate(&Sensor::LORD_LIKE, &placed, &SimulationOptions::default()).unwrap();
+    let a = analyze(&sim.image, None, &AnalysisOptions::default()).unwrap();
+    let m = match_footprint(&a, &candidate, &MatchOptions::default()).unwrap();
+    let p = m.placement;
+    assert!(
+        (p.x_mm - truth.x_mm).hypot(p.y_mm - truth.y_mm) < 0.5,
+        "{p:?}"
+    );
+    assert!(
+        angle_gap(p.theta_rad, truth.theta_rad) < 0.5f64.to_radians(),
+        "{p:?}"
+    );
+}
+
+#[test]
+fn an_object_on_edges_and_a_vertex_is_placed() {
+    // a footprint without faces: two edges and a vertex around the centre of pressure
+    let candidate = Contact {
+        polygons: vec![],
+        segments: vec![
+            [[-15.0, -10.0], [15.0, -10.0]],
+            [[-15.0, -10.0], [-5.0, 14.0]],
+        ],
+        points: vec![[12.0, 9.0]],
+        weight_n: 2.0,
+        centre_of_pressure: [0.0, 0.0],
+    };
+    let truth = at(62.0, 58.0, 117.0);
+    let placed = candidate.placed(truth.x_mm, truth.y_mm, truth.theta_rad);
+    let sim = simulate(&Sensor::LARGE_FIELD, &placed, &SimulationOptions::default()).unwrap();
+    let a = analyze(&sim.image, None, &AnalysisOptions::default()).unwrap();
+    let m = match_footprint(&a, &candidate, &MatchOptions::default()).unwrap();
+    let p = m.placement;
+    assert!(
+        (p.x_mm - truth.x_mm).hypot(p.y_mm - truth.y_mm) < 0.5,
+        "{p:?}"
+    );
+    assert!(
+        angle_gap(p.theta_rad, truth.theta_rad) < 0.5f64.to_radians(),
+        "{p:?}"
+    );
+}
