@@ -7,7 +7,7 @@
 //!    of the readings by an iteration that starts from the lowest quarter and keeps the readings below
 //!    `median + 5σ` (σ from the 50 % and 84.1 % quantiles); the median (the zero-load reading) is subtracted
 //!    from every taxel, and the threshold is `k·σ` (k = [`AnalysisOptions::noise_sigmas`]) but at least two
-//!    counts.
+//!    counts. This assumes that at least a quarter of the pad is unloaded.
 //! 3. **Segmentation**: 8-connected components of the taxels above the threshold, sorted by force; a component is
 //!    an object when it carries at least 2 % of the largest one's force.
 //! 4. **Force and centre of pressure** of each component from its taxels and the ring of taxels around them

@@ -27,6 +27,8 @@ pub use files::{
     read_calibration, read_image, sidecar_path, write_calibration, write_image, FileError,
 };
 pub use image::{Calibration, ForcePlate, PressureMap, TactileImage};
-pub use matching::{match_footprint, FootprintMatch, MatchOptions, Placement};
+pub use matching::{
+    match_footprint, rank_candidates, FootprintMatch, MatchOptions, Placement, Ranked,
+};
 pub use sensor::{ForcePlateNoise, NoiseModel, Sensor};
 pub use simulate::{integrate, simulate, SimulateError, Simulation, SimulationOptions};

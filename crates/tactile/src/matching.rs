@@ -374,3 +374,50 @@ fn refine(target: &mut Target, start: Placement, radius: f64, pitch: f64) -> (f6
     simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
     (simplex[0].1, to(simplex[0].0))
 }
+
+/// How plausible a weight ratio (candidate weight over observed force) is when the observed force has relative
+/// standard deviation `sigma_rel`: `exp(−ln²(ratio) / (2·σ²))`, 1 for the right weight.
+pub fn weight_plausibility(ratio: f64, sigma_rel: f64) -> f64 {
+    if !(ratio.is_finite() && ratio > 0.0) {
+        return 0.0;
+    }
+    let l = ratio.ln() / sigma_rel.max(1e-6);
+    (-0.5 * l * l).exp()
+}
+
+/// One candidate's place in a ranking.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Ranked {
+    /// The candidate's index in the list given.
+    pub candidate: usize,
+    /// Its best placement.
+    pub found: FootprintMatch,
+    /// `score × weight_plausibility(weight_ratio, σ)`.
+    pub combined: f64,
+}
+
+/// Matches every candidate and ranks them by `combined` (best first; ties keep the given order). Candidates that
+/// cannot be matched (no pressure law) are left out; an image without objects is
+/// [`MatchError::EmptyObservation`]. `weight_sigma_rel` is the relative uncertainty of the observed force (for
+/// example the fused estimate's `force_sd_n / force_n`, or more to allow for unknown weights).
+pub fn rank_candidates(
+    analysis: &Analysis,
+    candidates: &[Contact],
+    options: &MatchOptions,
+    weight_sigma_rel: f64,
+) -> Result<Vec<Ranked>, MatchError> {
+    let mut ranked = Vec::new();
+    for (candidate, c) in candidates.iter().enumerate() {
+        match match_footprint(analysis, c, options) {
+            Ok(found) => ranked.push(Ranked {
+                candidate,
+                found,
+                combined: found.score * weight_plausibility(found.weight_ratio, weight_sigma_rel),
+            }),
+            Err(MatchError::EmptyObservation) => return Err(MatchError::EmptyObservation),
+            Err(MatchError::Candidate(_)) => {}
+        }
+    }
+    ranked.sort_by(|a, b| b.combined.total_cmp(&a.combined));
+    Ok(ranked)
+}

@@ -258,3 +258,31 @@ fn an_object_on_edges_and_a_vertex_is_placed() {
         "{p:?}"
     );
 }
+
+#[test]
+fn candidates_are_ranked_by_shape_and_weight() {
+    let truth = at(61.0, 63.0, 40.0);
+    let right = l_shape();
+    let a = observe(&right, truth, NoiseModel::LOW, 3);
+    let candidates = vec![
+        triangle(),
+        right.with_weight(5.0),          // the right shape, twice too heavy
+        boxed(10.0, 10.0, [30.0, 30.0]), // tips: left out
+        right.clone(),
+        ring(),
+    ];
+    let ranked = steinitz_tactile::matching::rank_candidates(
+        &a,
+        &candidates,
+        &MatchOptions::default(),
+        0.05,
+    )
+    .unwrap();
+    let order: Vec<usize> = ranked.iter().map(|r| r.candidate).collect();
+    assert_eq!(order.len(), 4);
+    assert_eq!(order[0], 3, "{ranked:?}");
+    assert!(
+        ranked[0].combined > 0.9 && ranked[1].combined < 0.6,
+        "{ranked:?}"
+    );
+}
