@@ -44,8 +44,8 @@ pub enum SensorError {
 }
 
 impl Sensor {
-    /// A small pad like the LORD LTS-200 class of the 1980s: 10 × 16 sites at 1.8 mm centres (18 × 28.8 mm),
-    /// 8-bit readings, full scale 200 kPa.
+    /// A small pad with the 10 × 16 sites of the LORD LTS-200 array of the 1980s: 1.8 mm pitch (18 × 28.8 mm),
+    /// 8-bit readings, full scale 200 kPa (chosen values, typical of such pads).
     pub const LORD_LIKE: Sensor = Sensor {
         rows: 10,
         cols: 16,

@@ -320,6 +320,18 @@ pub fn simulate(
         (n.offset, "offset"),
         (n.read, "read noise"),
         (n.dead, "dead fraction"),
+        (
+            n.force_plate.map_or(0.0, |f| f.fz_relative),
+            "force plate's relative Fz noise",
+        ),
+        (
+            n.force_plate.map_or(0.0, |f| f.fz_n),
+            "force plate's Fz noise",
+        ),
+        (
+            n.force_plate.map_or(0.0, |f| f.cop_mm),
+            "force plate's centre of pressure noise",
+        ),
     ] {
         if !(v.is_finite() && v >= 0.0) {
             return Err(SimulateError::Noise(name));

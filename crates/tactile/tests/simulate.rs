@@ -173,6 +173,54 @@ fn readings_saturate_at_full_scale() {
 }
 
 #[test]
+fn bad_noise_parameters_are_named_errors() {
+    use steinitz_tactile::{ForcePlateNoise, SimulateError};
+    let s = Sensor::LORD_LIKE;
+    let c = contact(vec![vec![rect(5.0, 4.0, 15.0, 14.0)]], 1.0, [10.0, 9.0]);
+    let bad = |noise: NoiseModel| {
+        simulate(
+            &s,
+            &c,
+            &SimulationOptions {
+                noise,
+                ..SimulationOptions::default()
+            },
+        )
+    };
+    assert!(matches!(
+        bad(NoiseModel {
+            read: -0.1,
+            ..NoiseModel::LOW
+        }),
+        Err(SimulateError::Noise(_))
+    ));
+    assert!(matches!(
+        bad(NoiseModel {
+            blur_taxels: f64::NAN,
+            ..NoiseModel::LOW
+        }),
+        Err(SimulateError::Noise(_))
+    ));
+    let plate = ForcePlateNoise {
+        fz_relative: 0.0,
+        fz_n: f64::INFINITY,
+        cop_mm: 0.0,
+    };
+    assert!(matches!(
+        bad(NoiseModel {
+            force_plate: Some(plate),
+            ..NoiseModel::LOW
+        }),
+        Err(SimulateError::Noise(_))
+    ));
+    assert!(bad(NoiseModel::HIGH.without_force_plate())
+        .unwrap()
+        .image
+        .force_plate
+        .is_none());
+}
+
+#[test]
 fn every_centre_of_pressure_inside_the_hull_has_a_law() {
     // a grid of centres of pressure over an L (whose hull includes the notch) and a thin triangle, down to
     // 0.2 mm from the hull's boundary: each must solve and conserve weight and centre of pressure
