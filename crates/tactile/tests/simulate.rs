@@ -265,3 +265,56 @@ fn every_centre_of_pressure_inside_the_hull_has_a_law() {
     }
     assert!(solved > 400, "{solved}");
 }
+
+#[test]
+fn random_star_polygons_with_star_holes_conserve_weight_and_centre_of_pressure() {
+    let s = Sensor::LARGE_FIELD;
+    let mut rng = steinitz_testkit::Rng(0x5eed_7ac7_11e5_0001);
+    let mut clipped = 0;
+    for _ in 0..60 {
+        let centre = [30.0 + 68.0 * rng.unit(), 30.0 + 68.0 * rng.unit()];
+        let star = |rng: &mut steinitz_testkit::Rng, n: usize, r0: f64, r1: f64| -> Vec<[f64; 2]> {
+            let phase = rng.unit();
+            (0..n)
+                .map(|k| {
+                    let a = (k as f64 + phase) / n as f64 * std::f64::consts::TAU;
+                    let r = r0 + (r1 - r0) * rng.unit();
+                    [centre[0] + r * a.cos(), centre[1] + r * a.sin()]
+                })
+                .collect()
+        };
+        let n = 5 + rng.below(12);
+        let outer = star(&mut rng, n, 12.0, 28.0);
+        let m = 3 + rng.below(6);
+        let hole = star(&mut rng, m, 2.0, 9.0);
+        // a centre of pressure somewhere in the footprint's outer loop
+        let cop = loop {
+            let p = [
+                centre[0] + 56.0 * (rng.unit() - 0.5),
+                centre[1] + 56.0 * (rng.unit() - 0.5),
+            ];
+            if inside(&outer, p) && !inside(&hole, p) {
+                break p;
+            }
+        };
+        let c = contact(vec![vec![outer, hole]], 0.5 + 5.0 * rng.unit(), cop);
+        if check_conserved(&s, &c) {
+            clipped += 1;
+        }
+    }
+    assert!(clipped > 10, "only {clipped} cases needed clipping");
+}
+
+/// Even–odd point-in-polygon.
+fn inside(lp: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut inn = false;
+    for i in 0..lp.len() {
+        let (a, b) = (lp[i], lp[(i + 1) % lp.len()]);
+        if (a[1] > p[1]) != (b[1] > p[1])
+            && p[0] < a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
+        {
+            inn = !inn;
+        }
+    }
+    inn
+}
