@@ -1,5 +1,7 @@
 //! Exact constructions: new points and planes from old ones.
 
+pub mod moments;
+pub mod rotation;
 pub mod triangles;
 
 use crate::number::{Int, Rational};
