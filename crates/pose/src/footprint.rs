@@ -4,7 +4,8 @@
 use crate::frame::RestFrame;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
-use steinitz_exact::predicates::{collinear, side, Side};
+use steinitz_exact::construct::plane_across;
+use steinitz_exact::predicates::{side, side_sign, Side, Sign};
 use steinitz_exact::{Plane, Point};
 use steinitz_solid::Solid;
 
@@ -63,11 +64,18 @@ pub struct Footprint {
     pub area: f64,
 }
 
-/// The dual point of the line through the exact points `a`, `b` of the
-/// plane, from their rest-frame images `p`, `q`; `None` when the line
-/// passes through `centre` (decided exactly).
-fn dual_of(a: &Point, b: &Point, p: [f64; 2], q: [f64; 2], centre: &Point) -> Option<[f64; 2]> {
-    if collinear(a, b, centre) {
+/// The dual point of the line through the exact points `a`, `b` of
+/// `plane`, from their rest-frame images `p`, `q`; `None` when the line
+/// passes through the centroid's projection, decided exactly: the centroid
+/// lies on the plane through `a b` perpendicular to `plane`.
+fn dual_of(
+    plane: &Plane,
+    (a, b): (&Point, &Point),
+    (p, q): ([f64; 2], [f64; 2]),
+    centroid: &Point,
+) -> Option<[f64; 2]> {
+    let across = plane_across(plane, a, b)?;
+    if side_sign(&across, centroid) == Sign::Zero {
         return None;
     }
     // (q_y − p_y) x − (q_x − p_x) y = p_x q_y − p_y q_x
@@ -76,12 +84,12 @@ fn dual_of(a: &Point, b: &Point, p: [f64; 2], q: [f64; 2], centre: &Point) -> Op
 }
 
 /// The footprint of `solid` resting on `plane` (a face plane of its convex
-/// hull, outward normal down), with the centroid's exact projection
-/// `centre` and the pose's rest frame.
-pub fn footprint(solid: &Solid, plane: &Plane, centre: &Point, frame: &RestFrame) -> Footprint {
+/// hull, outward normal down), with its exact centroid and the pose's rest
+/// frame.
+pub fn footprint(solid: &Solid, plane: &Plane, centroid: &Point, frame: &RestFrame) -> Footprint {
     let verts = solid.vertices();
     let flat = |v: usize| {
-        let p = frame.image(&verts[v], centre);
+        let p = frame.apply(verts[v].to_f64());
         [p[0], p[1]]
     };
     let mut used: HashSet<usize> = HashSet::new();
@@ -99,7 +107,12 @@ pub fn footprint(solid: &Solid, plane: &Plane, centre: &Point, frame: &RestFrame
                 .map(|k| {
                     let (a, b) = (ids[k], ids[(k + 1) % n]);
                     edges.insert((a.min(b), a.max(b)));
-                    dual_of(&verts[a], &verts[b], points[k], points[(k + 1) % n], centre)
+                    dual_of(
+                        plane,
+                        (&verts[a], &verts[b]),
+                        (points[k], points[(k + 1) % n]),
+                        centroid,
+                    )
                 })
                 .collect();
             area += shoelace(&points);
@@ -116,7 +129,7 @@ pub fn footprint(solid: &Solid, plane: &Plane, centre: &Point, frame: &RestFrame
             let (p, q) = (flat(a), flat(b));
             segments.push(Segment {
                 ends: [p, q],
-                dual: dual_of(&verts[a], &verts[b], p, q, centre),
+                dual: dual_of(plane, (&verts[a], &verts[b]), (p, q), centroid),
             });
             used.insert(a);
             used.insert(b);

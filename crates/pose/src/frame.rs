@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 use steinitz_base::vec3;
-use steinitz_exact::{Plane, Point};
+use steinitz_exact::Plane;
 
 /// A rigid motion `x ↦ R x + t` (floats) taking model coordinates to the
 /// rest frame of a pose.
@@ -23,7 +23,7 @@ pub struct RestFrame {
 impl RestFrame {
     /// The rest frame for resting on `plane` (outward normal pointing down
     /// after the motion) with the centroid's projection `projection`.
-    pub fn new(plane: &Plane, projection: &Point) -> RestFrame {
+    pub fn new(plane: &Plane, projection: [f64; 3]) -> RestFrame {
         let n = plane.unit_normal();
         let up = vec3::scale(n, -1.0);
         let mut k = 0;
@@ -37,8 +37,7 @@ impl RestFrame {
         let x = vec3::unit(vec3::sub(e, vec3::scale(n, n[k])));
         let y = vec3::cross(up, x);
         let rotation = [x, y, up];
-        let p = projection.to_f64();
-        let rp = mat_vec(&rotation, p);
+        let rp = mat_vec(&rotation, projection);
         RestFrame {
             rotation,
             translation: vec3::scale(rp, -1.0),
@@ -48,13 +47,6 @@ impl RestFrame {
     /// The image of a model point given as floats.
     pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
         vec3::add(mat_vec(&self.rotation, p), self.translation)
-    }
-
-    /// The image of the exact model point `p`, computed from the exact
-    /// difference `p − projection` (rounded once), so that points near the
-    /// origin of the rest frame keep their precision.
-    pub fn image(&self, p: &Point, projection: &Point) -> [f64; 3] {
-        mat_vec(&self.rotation, p.difference_f64(projection))
     }
 }
 

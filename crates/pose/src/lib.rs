@@ -92,8 +92,8 @@ pub fn index_solid(
         if face.tip.is_some() {
             continue;
         }
-        let frame = RestFrame::new(&face.plane, &face.projection);
-        let footprint = footprint::footprint(solid, &face.plane, &face.projection, &frame);
+        let frame = RestFrame::new(&face.plane, face.projection);
+        let footprint = footprint::footprint(solid, &face.plane, &g, &frame);
         let axis = face.plane.normal().map(Clone::clone);
         let relative_margin = face.margin / face.height;
         poses.push(Pose {

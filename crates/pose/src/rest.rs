@@ -22,9 +22,8 @@ use crate::PoseError;
 use std::collections::HashMap;
 use steinitz_base::vec3;
 use steinitz_exact::construct::plane_across;
-use steinitz_exact::number::{rational_to_f64, to_f64};
-use steinitz_exact::predicates::side_value;
-use steinitz_exact::{Int, Plane, Point, Rational};
+use steinitz_exact::predicates::{side_sign, side_value, Sign};
+use steinitz_exact::{Int, Plane, Point};
 use steinitz_solid::hull::convex_hull;
 use steinitz_solid::Solid;
 
@@ -50,8 +49,8 @@ pub struct HullFace {
     pub tip: Option<Tip>,
     /// The stable face that rolling from this face ends on (itself when stable).
     pub rests_on: usize,
-    /// The exact projection of the centroid onto the face's plane.
-    pub projection: Point,
+    /// The projection of the centroid onto the face's plane (floats).
+    pub projection: [f64; 3],
     /// The height of the centroid above the face's plane (floats, > 0).
     pub height: f64,
     /// For a stable face, the distance from the projection to the nearest
@@ -84,8 +83,9 @@ impl Rest {
     }
 }
 
-/// The signed distance `d_e` of the edge planes, kept exactly as the value
-/// of [`side_value`] and the squared norm of the plane's normal.
+/// The signed distance `d_e` of the centroid beyond an edge plane, kept
+/// exactly as the value of [`side_value`] and the squared norm of the
+/// plane's normal (`d_e = value / (w |n|)`, `w` the centroid's weight).
 struct EdgeValue {
     value: Int,
     norm2: Int,
@@ -97,12 +97,15 @@ impl EdgeValue {
         // both non-negative: compare value² / norm2
         &self.value * &self.value * &other.norm2 > &other.value * &other.value * &self.norm2
     }
+}
 
-    /// `d_e` in floats (`w` the centroid's homogeneous weight).
-    fn distance(&self, w: &Int) -> f64 {
-        let r = Rational::from_parts_signed(self.value.clone(), w.clone());
-        rational_to_f64(&r) / to_f64(&self.norm2).sqrt()
-    }
+/// The signed distance of the point `g` above `plane`, in floats (for
+/// coefficients of any size).
+pub(crate) fn distance_f64(plane: &Plane, g: [f64; 3]) -> f64 {
+    let n = plane.unit_normal();
+    let d = plane.distance_from_origin();
+    let d = if plane.offset() < &Int::ZERO { -d } else { d };
+    vec3::dot(n, g) - d
 }
 
 /// The resting analysis of `solid` with centre of mass `centroid`.
@@ -112,7 +115,6 @@ impl EdgeValue {
 /// [`PoseError::Rolling`] if rolling does not end (a defect: it cannot happen).
 pub fn rest(solid: &Solid, centroid: &Point) -> Result<Rest, PoseError> {
     let hull = convex_hull(solid.vertices()).map_err(PoseError::Hull)?;
-    let w = centroid.homogeneous()[3].clone();
     let verts = hull.vertices();
     // directed edge → the face traversing it
     let mut by_edge: HashMap<(usize, usize), usize> = HashMap::new();
@@ -121,43 +123,47 @@ pub fn rest(solid: &Solid, centroid: &Point) -> Result<Rest, PoseError> {
             by_edge.insert(e, f);
         }
     }
+    let g = centroid.to_f64();
     let mut faces = Vec::with_capacity(hull.faces().len());
     for (f, face) in hull.faces().iter().enumerate() {
         let l = &face.loops[0];
         let corners: Vec<Point> = l.iter().map(|&v| verts[v].clone()).collect();
-        let values: Vec<EdgeValue> = (0..l.len())
-            .map(|k| {
-                let (a, b) = (&corners[k], &corners[(k + 1) % l.len()]);
-                let across = plane_across(&face.plane, a, b).ok_or(PoseError::Degenerate)?;
-                Ok(EdgeValue {
-                    value: side_value(&across, centroid),
-                    norm2: across.normal_norm2(),
-                })
-            })
-            .collect::<Result<_, PoseError>>()?;
-        let mut tip: Option<usize> = None;
-        for (k, v) in values.iter().enumerate() {
-            if v.value >= Int::ZERO && tip.is_none_or(|t| v.beyond(&values[t])) {
-                tip = Some(k);
+        let across: Vec<Plane> = (0..l.len())
+            .map(|k| plane_across(&face.plane, &corners[k], &corners[(k + 1) % l.len()]))
+            .collect::<Option<_>>()
+            .ok_or(PoseError::Degenerate)?;
+        // exact signs first (filtered); exact values only where the centroid
+        // is on or beyond an edge plane, to choose the tipping edge
+        let mut tip: Option<(usize, EdgeValue)> = None;
+        for (k, e) in across.iter().enumerate() {
+            if side_sign(e, centroid) == Sign::Negative {
+                continue;
+            }
+            let v = EdgeValue {
+                value: side_value(e, centroid),
+                norm2: e.normal_norm2(),
+            };
+            if tip.as_ref().is_none_or(|(_, t)| v.beyond(t)) {
+                tip = Some((k, v));
             }
         }
-        let margin = match tip {
-            Some(t) => -values[t].distance(&w),
-            None => values
-                .iter()
-                .map(|v| -v.distance(&w))
-                .fold(f64::INFINITY, f64::min),
+        let distances: Vec<f64> = across.iter().map(|e| distance_f64(e, g)).collect();
+        let margin = match &tip {
+            Some((k, _)) => -distances[*k].max(0.0),
+            None => distances.iter().map(|d| -d).fold(f64::INFINITY, f64::min),
         };
-        let tip = tip.map(|k| {
+        let tip = tip.map(|(k, _)| {
             let (a, b) = (l[k], l[(k + 1) % l.len()]);
             Tip {
                 edge: k,
                 onto: by_edge[&(b, a)],
             }
         });
-        let (projection, height) = project(&face.plane, centroid);
+        let height = -distance_f64(&face.plane, g);
+        let unit = face.plane.unit_normal();
+        let projection = [0, 1, 2].map(|i| g[i] + height * unit[i]);
         faces.push(HullFace {
-            solid_angle: solid_angle(centroid, &corners),
+            solid_angle: solid_angle(g, &corners),
             plane: face.plane.clone(),
             corners,
             tip,
@@ -187,25 +193,11 @@ pub fn rest(solid: &Solid, centroid: &Point) -> Result<Rest, PoseError> {
     })
 }
 
-/// The exact projection of `g` onto `plane` along its normal, and the
-/// height of `g` below the plane (positive inside) in floats.
-fn project(plane: &Plane, g: &Point) -> (Point, f64) {
-    let n = plane.normal().map(|x| Rational::from(x.clone()));
-    let n2 = Rational::from(plane.normal_norm2());
-    let w = g.homogeneous()[3].clone();
-    // n·g − d = value / w
-    let excess = Rational::from_parts_signed(side_value(plane, g), w);
-    let f = &excess / &n2;
-    let p = g.translated(&n.map(|c| -(&f * c)));
-    let height = -rational_to_f64(&excess) / to_f64(&plane.normal_norm2()).sqrt();
-    (p, height)
-}
-
 /// The solid angle of the convex polygon `corners` seen from `g`, as the
 /// sum over a fan of Van Oosterom and Strackee's triangle formula
 /// `tan(Ω/2) = a·(b×c) / (|a||b||c| + (a·b)|c| + (a·c)|b| + (b·c)|a|)`.
-fn solid_angle(g: &Point, corners: &[Point]) -> f64 {
-    let v: Vec<[f64; 3]> = corners.iter().map(|c| c.difference_f64(g)).collect();
+fn solid_angle(g: [f64; 3], corners: &[Point]) -> f64 {
+    let v: Vec<[f64; 3]> = corners.iter().map(|c| vec3::sub(c.to_f64(), g)).collect();
     let mut total = 0.0;
     for k in 1..v.len() - 1 {
         let (a, b, c) = (v[0], v[k], v[k + 1]);
