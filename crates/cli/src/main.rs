@@ -274,6 +274,9 @@ enum Command {
         #[command(flatten)]
         opts: InputOptions,
     },
+    /// Indexes solids for recognition: exact mass properties and every stable resting pose with its probability,
+    /// margin, footprint, rest frame and symmetry, written as one index file (docs/recognition.md).
+    Index(commands::index::IndexArgs),
     /// Planar graph tools.
     Graph {
         #[command(subcommand)]
@@ -341,6 +344,7 @@ fn main() -> ExitCode {
             opts,
         } => commands::render::run(&input, &output, args, &opts),
         Command::Graph { command } => commands::graph::run(command),
+        Command::Index(args) => commands::index::run(&args),
         Command::Csg {
             input,
             output,

@@ -8,6 +8,7 @@ pub mod decompose;
 pub mod demo;
 pub mod dual;
 pub mod graph;
+pub mod index;
 pub mod info;
 pub mod primitive;
 pub mod realize;
