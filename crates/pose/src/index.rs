@@ -227,7 +227,7 @@ impl Index {
     }
 }
 
-/// serde_json's message without its trailing "at line L column C" (the
+/// `serde_json`'s message without its trailing "at line L column C" (the
 /// error names the place itself).
 fn strip_position(message: &str) -> String {
     match message.rfind(" at line ") {

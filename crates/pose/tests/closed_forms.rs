@@ -20,7 +20,7 @@ fn sum_of_probabilities(m: &Model) -> f64 {
 }
 
 /// The pose whose resting plane has outward normal along `n` (a positive multiple).
-fn pose_with_normal<'a>(m: &'a Model, n: [i64; 3]) -> &'a Pose {
+fn pose_with_normal(m: &Model, n: [i64; 3]) -> &Pose {
     m.poses
         .iter()
         .find(|p| {
@@ -71,13 +71,9 @@ fn box_mass_and_inertia_are_exact_closed_forms() {
         &twelfth * (sq(a) + sq(c)),
         &twelfth * (sq(a) + sq(b)),
     ];
-    for i in 0..3 {
+    for (i, d) in diag.iter().enumerate() {
         for j in 0..3 {
-            let want = if i == j {
-                diag[i].clone()
-            } else {
-                Rational::ZERO
-            };
+            let want = if i == j { d.clone() } else { Rational::ZERO };
             assert_eq!(m.inertia[i][j], want, "inertia[{i}][{j}]");
         }
     }

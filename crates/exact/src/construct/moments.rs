@@ -54,12 +54,14 @@ where
             }
         }
     }
-    for i in 0..3 {
-        for j in 0..i {
-            m[i][j] = &m[j][i] + &zero();
-        }
-    }
-    m
+    // the lower triangle mirrors the upper one
+    let [m0, m1, m2] = m;
+    let copy = |x: &N| x + &zero();
+    [
+        [copy(&m0[0]), copy(&m0[1]), copy(&m0[2])],
+        [copy(&m0[1]), copy(&m1[1]), copy(&m1[2])],
+        [copy(&m0[2]), copy(&m1[2]), copy(&m2[2])],
+    ]
 }
 
 #[cfg(test)]
@@ -77,10 +79,10 @@ mod tests {
             })
             .collect();
         let m = polygon_second_moments(&pts, cube::FACES.iter().map(<[usize; 4]>::as_slice));
-        for i in 0..3 {
-            for j in 0..3 {
+        for (i, row) in m.iter().enumerate() {
+            for (j, x) in row.iter().enumerate() {
                 let want = if i == j { 40 } else { 30 };
-                assert_eq!(m[i][j], Rational::from(want), "{i} {j}");
+                assert_eq!(x, &Rational::from(want), "{i} {j}");
             }
         }
         // the tetrahedron (0, e1, e2, e3) with halves as coordinates (the
