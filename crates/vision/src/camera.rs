@@ -338,7 +338,9 @@ pub fn camera_from_json(text: &str, path: &Path) -> Result<Camera, CameraError> 
     Ok(sidecar.camera)
 }
 
-/// Reads a camera sidecar file.
+/// Reads a camera sidecar file. Numbers written by [`write_camera`] (the
+/// shortest decimals that name their doubles) read back to within one unit
+/// in the last place.
 pub fn read_camera(path: &Path) -> Result<Camera, CameraError> {
     let read = |source| CameraError::Read {
         path: path.to_path_buf(),
@@ -381,6 +383,21 @@ mod tests {
 
     fn close(a: V3, b: V3, tol: f64) -> bool {
         (0..3).all(|i| (a[i] - b[i]).abs() <= tol)
+    }
+
+    /// serde_json reads decimals to within one unit in the last place, not
+    /// always to the nearest double.
+    fn same_camera(a: &Camera, b: &Camera) -> bool {
+        let near = |x: f64, y: f64| (x - y).abs() <= 4.0 * f64::EPSILON * x.abs().max(y.abs());
+        a.width == b.width
+            && a.height == b.height
+            && [(a.fx, b.fx), (a.fy, b.fy), (a.cx, b.cx), (a.cy, b.cy)]
+                .iter()
+                .all(|&(x, y)| near(x, y))
+            && (0..3).all(|i| {
+                near(a.translation_mm[i], b.translation_mm[i])
+                    && (0..3).all(|j| near(a.rotation[i][j], b.rotation[i][j]))
+            })
     }
 
     #[test]
@@ -429,7 +446,7 @@ mod tests {
         let cam = Camera::look_at([50.0, 40.0, 0.0], 250.0, 55.0, 200.0, (320, 240), 400.0);
         let text = camera_to_json(&cam);
         let back = camera_from_json(&text, Path::new("v.json")).unwrap();
-        assert_eq!(back, cam);
+        assert!(same_camera(&back, &cam));
 
         let bad = text.replace("\"fx\": 400.0", "\"fx\": \"wide\"");
         let e = camera_from_json(&bad, Path::new("v.json"))
@@ -470,7 +487,7 @@ mod tests {
         let path = dir.join("view.json");
         let cam = Camera::look_at([10.0, 10.0, 0.0], 200.0, 70.0, 0.0, (64, 48), 100.0);
         write_camera(&path, &cam).unwrap();
-        assert_eq!(read_camera(&path).unwrap(), cam);
+        assert!(same_camera(&read_camera(&path).unwrap(), &cam));
         let e = read_camera(&dir.join("missing.json"))
             .unwrap_err()
             .to_string();

@@ -9,14 +9,18 @@
 //!    [`LineOptions::angle_tolerance_deg`] of the region's mean direction (a
 //!    line between two faces keeps one side brighter all along, so the
 //!    direction, not just the orientation, is kept).
+//!    A region is cut where it bends: its pixels in order along it, split
+//!    recursively where one lies more than 1.5 px from the chord of its
+//!    part (Douglas–Peucker).
 //! 4. Fit: the total least squares line of the region's pixels, weighted by
 //!    gradient magnitude. Then, every pixel along it, the gradient component
 //!    across the line is sampled (bilinear) at offsets across it and its
 //!    peak placed by a parabola through the three samples around the
 //!    largest: sub-pixel edge points. The line is refitted to them twice,
 //!    dropping points more than 0.75 px off; the ends are the extreme
-//!    accepted points, then walked outwards while the cross gradient next to
-//!    the line stays above half its median.
+//!    accepted points, then walked outwards (up to 12 px) while the cross
+//!    gradient still peaks within 0.3 px of the line, above half its median
+//!    and within 14° of the line's normal.
 //! 5. Merge: segments on one line (angle under 0.75°, each end within 1 px of
 //!    the other's line) with a gap under 4 px become one.
 //!
@@ -83,10 +87,10 @@ pub struct LineOptions {
 impl Default for LineOptions {
     fn default() -> Self {
         LineOptions {
-            canny_low: 20.0,
-            canny_high: 45.0,
+            canny_low: 15.0,
+            canny_high: 35.0,
             blur_sigma: 1.0,
-            angle_tolerance_deg: 22.5,
+            angle_tolerance_deg: 15.0,
             min_pixels: 8,
             min_length_px: 8.0,
         }
@@ -292,6 +296,56 @@ fn regions(
     out
 }
 
+/// Splits a region where it bends: its pixels in order along its line,
+/// cut recursively (Douglas–Peucker) where a pixel lies more than
+/// `tolerance` from the chord of its part.
+fn split_bends(
+    region: &[(usize, usize)],
+    tolerance: f64,
+    min_pixels: usize,
+) -> Vec<Vec<(usize, usize)>> {
+    let pts: Vec<([f64; 2], f64)> = region
+        .iter()
+        .map(|&(x, y)| ([x as f64, y as f64], 1.0))
+        .collect();
+    let Some((c, d, _)) = fit_line(&pts) else {
+        return Vec::new();
+    };
+    let mut ordered = region.to_vec();
+    let t = |p: &(usize, usize)| (p.0 as f64 - c[0]) * d[0] + (p.1 as f64 - c[1]) * d[1];
+    ordered.sort_by(|a, b| t(a).total_cmp(&t(b)));
+    let mut out = Vec::new();
+    let mut stack = vec![ordered];
+    while let Some(part) = stack.pop() {
+        if part.len() < min_pixels {
+            continue;
+        }
+        let (a, b) = (part[0], part[part.len() - 1]);
+        let (ax, ay, bx, by) = (a.0 as f64, a.1 as f64, b.0 as f64, b.1 as f64);
+        let len = (bx - ax).hypot(by - ay);
+        let far = part
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let dist = if len == 0.0 {
+                    0.0
+                } else {
+                    ((p.0 as f64 - ax) * (by - ay) - (p.1 as f64 - ay) * (bx - ax)).abs() / len
+                };
+                (i, dist)
+            })
+            .max_by(|x, y| x.1.total_cmp(&y.1));
+        match far {
+            Some((i, dist)) if dist > tolerance && i > 0 && i + 1 < part.len() => {
+                stack.push(part[..=i].to_vec());
+                stack.push(part[i..].to_vec());
+            }
+            _ => out.push(part),
+        }
+    }
+    out
+}
+
 /// Fits and refines one region into a segment.
 fn refine(region: &[(usize, usize)], gx: &Field, gy: &Field) -> Option<Segment> {
     let pts: Vec<([f64; 2], f64)> = region
@@ -363,18 +417,20 @@ fn refine(region: &[(usize, usize)], gx: &Field, gy: &Field) -> Option<Segment> 
     let half = 0.5 * peaks[peaks.len() / 2];
     let on_edge = |t: f64| {
         let p = [c[0] + t * d[0], c[1] + t * d[1]];
-        (-2..=2).any(|k| {
-            let o = f64::from(k) * 0.25;
-            cross_gradient(gx, gy, [p[0] + o * n[0], p[1] + o * n[1]], n) >= half
+        // the edge goes on where the cross gradient still peaks on this
+        // line, pointing across it, not where it bends to the next edge
+        edge_peak(gx, gy, p, n).is_some_and(|(off, peak)| {
+            let q = [p[0] + off * n[0], p[1] + off * n[1]];
+            off.abs() <= 0.3 && peak >= half && cross_gradient(gx, gy, q, d).abs() <= 0.25 * peak
         })
     };
-    for _ in 0..8 {
+    for _ in 0..24 {
         if !on_edge(t0 - 0.5) {
             break;
         }
         t0 -= 0.5;
     }
-    for _ in 0..8 {
+    for _ in 0..24 {
         if !on_edge(t1 + 0.5) {
             break;
         }
@@ -433,7 +489,8 @@ pub fn extract_segments(image: &GrayImage, opts: &LineOptions) -> Vec<Segment> {
     let (gx, gy) = gradients(&blurred);
     let mut segs: Vec<Segment> = regions(&edges, &gx, &gy, opts)
         .iter()
-        .filter_map(|r| refine(r, &gx, &gy))
+        .flat_map(|r| split_bends(r, 1.5, opts.min_pixels))
+        .filter_map(|r| refine(&r, &gx, &gy))
         .collect();
     // merge until nothing changes
     loop {

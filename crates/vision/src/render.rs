@@ -272,17 +272,17 @@ impl Noise {
     }
 }
 
+/// The gray of a face with outward unit normal `n` (pad frame) under the
+/// options' light.
+pub fn face_gray(n: V3, opts: &RenderOptions) -> f64 {
+    let light = vec3::normalize(opts.light).unwrap_or([0.0, 0.0, 1.0]);
+    let s = 0.5 + 0.5 * vec3::dot(n, light);
+    opts.dark_gray + (opts.bright_gray - opts.dark_gray) * s
+}
+
 /// The gray of each face under the options' light.
 fn face_grays(placed: &Placed, opts: &RenderOptions) -> Vec<f64> {
-    let light = vec3::normalize(opts.light).unwrap_or([0.0, 0.0, 1.0]);
-    placed
-        .normals
-        .iter()
-        .map(|&n| {
-            let s = 0.5 + 0.5 * vec3::dot(n, light);
-            opts.dark_gray + (opts.bright_gray - opts.dark_gray) * s
-        })
-        .collect()
+    placed.normals.iter().map(|&n| face_gray(n, opts)).collect()
 }
 
 /// The gray of the pad or background along the ray through sample `(x, y)`.
