@@ -2,11 +2,14 @@
 //!
 //! The candidate's visible edges are predicted ([`crate::visible`]). A
 //! predicted edge and an observed segment match when their interpretation
-//! planes are the same plane to within the angle of
-//! [`ScoreOptions::pixel_tolerance`] pixels at the focal length (their
-//! spherical duals about the camera centre are that close, `acos |n₁·n₂|`),
-//! both ends of the observed segment lie within twice that many pixels of
-//! the predicted line, and the two overlap along the line. Each predicted
+//! planes are nearly one plane — their spherical duals about the camera
+//! centre are within `atan(δ/f) + 2δ/L` of each other (`acos |n₁·n₂|`), with
+//! `δ` = [`ScoreOptions::pixel_tolerance`], `f` the focal length and `L` the
+//! observed segment's length: moving a segment's ends by `δ` pixels shifts
+//! its plane by about `δ/f` and turns it, about the ray through the
+//! segment's middle, by up to about `2δ/L` — both ends of the observed
+//! segment lie within `δ` pixels of the predicted line, and the two overlap
+//! along the line. Each predicted
 //! edge is explained along the union of its overlaps with the segments that
 //! match it, and each observed segment along the union of its overlaps with
 //! the edges it matches. With `P` the predicted visible length, `E` its
@@ -127,7 +130,7 @@ pub fn score_predicted(
     predicted: Vec<VisibleEdge>,
     opts: &ScoreOptions,
 ) -> Score {
-    let max_angle = (opts.pixel_tolerance / camera.focal()).atan();
+    let shift = (opts.pixel_tolerance / camera.focal()).atan();
     let pred_segs: Vec<Segment> = predicted
         .iter()
         .map(|e| Segment {
@@ -166,10 +169,10 @@ pub fn score_predicted(
         for (j, (os, op)) in observed.iter().zip(&obs_planes).enumerate() {
             let Some(op) = op else { continue };
             let angle = pp.angle_to(op);
-            if angle > max_angle {
+            if angle > shift + 2.0 * opts.pixel_tolerance / os.length().max(1.0) {
                 continue;
             }
-            let off = 2.0 * opts.pixel_tolerance;
+            let off = opts.pixel_tolerance;
             if ps.line_distance(os.a).abs() > off || ps.line_distance(os.b).abs() > off {
                 continue;
             }
