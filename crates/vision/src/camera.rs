@@ -385,7 +385,7 @@ mod tests {
         (0..3).all(|i| (a[i] - b[i]).abs() <= tol)
     }
 
-    /// serde_json reads decimals to within one unit in the last place, not
+    /// `serde_json` reads decimals to within one unit in the last place, not
     /// always to the nearest double.
     fn same_camera(a: &Camera, b: &Camera) -> bool {
         let near = |x: f64, y: f64| (x - y).abs() <= 4.0 * f64::EPSILON * x.abs().max(y.abs());

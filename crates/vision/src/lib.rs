@@ -6,7 +6,7 @@
 //!
 //! - [`camera`]: the pinhole model and its JSON sidecar.
 //! - [`motion`]: `f64` rigid motions and a solid placed by one.
-//! - [`render`]: the z-buffer renderer (PNG + sidecar).
+//! - [`mod@render`]: the z-buffer renderer (PNG + sidecar).
 //! - [`visible`]: predicted visible edges (exact front faces; z-buffer
 //!   sampling for non-convex solids).
 //! - [`lines`]: Canny edges and sub-pixel line segments.

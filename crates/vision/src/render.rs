@@ -230,8 +230,24 @@ fn rasterize(buf: &mut FaceIdBuffer, t: [[f64; 3]; 3], face: u32) {
     let (w2x, w2y, w20) = edge(a, b);
     for y in lo_y as usize..=hi_y as usize {
         let yf = y as f64;
+        // the span of x where all three weights are ≥ 0, so thin triangles
+        // cost their area, not their bounding box
+        let (mut x0, mut x1) = (lo_x, hi_x);
+        for (ex, ey, e0) in [(w0x, w0y, w00), (w1x, w1y, w10), (w2x, w2y, w20)] {
+            let c = e0 + ey * yf;
+            if ex > 0.0 {
+                x0 = x0.max((-c / ex).ceil() - 1.0);
+            } else if ex < 0.0 {
+                x1 = x1.min((-c / ex).floor() + 1.0);
+            } else if c < 0.0 {
+                x1 = x0 - 1.0;
+            }
+        }
+        if x0 > x1 {
+            continue;
+        }
         let row = y * buf.width;
-        for x in lo_x as usize..=hi_x as usize {
+        for x in x0.max(lo_x) as usize..=x1.min(hi_x) as usize {
             let xf = x as f64;
             let l0 = w00 + w0x * xf + w0y * yf;
             let l1 = w10 + w1x * xf + w1y * yf;
