@@ -17,6 +17,10 @@ use steinitz_base::vec3;
 /// passes.
 pub const ROTATION_TOLERANCE: f64 = 1e-5;
 
+/// The largest image width or height a sidecar may give: the renderer
+/// allocates per sample, so a size from a file is bounded.
+pub const MAX_IMAGE_SIDE: u32 = 16_384;
+
 /// A calibrated pinhole camera looking at the pad.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Camera {
@@ -168,16 +172,15 @@ impl Camera {
             && uv[1] <= f64::from(self.height) - 0.5
     }
 
-    /// Checks what the type alone does not: sizes positive, numbers finite,
+    /// Checks what the type alone does not: sizes from 1 to [`MAX_IMAGE_SIDE`], numbers finite,
     /// focal lengths positive, `R` a rotation; the error names the JSON path
     /// (below `camera`) and the reason.
     pub fn validate(&self) -> Result<(), (String, String)> {
         let bad = |path: &str, reason: &str| Err((format!("camera.{path}"), reason.to_string()));
-        if self.width == 0 {
-            return bad("width", "must be positive");
-        }
-        if self.height == 0 {
-            return bad("height", "must be positive");
+        for (name, v) in [("width", self.width), ("height", self.height)] {
+            if v == 0 || v > MAX_IMAGE_SIDE {
+                return bad(name, &format!("must be 1 to {MAX_IMAGE_SIDE} pixels"));
+            }
         }
         for (name, v) in [("fx", self.fx), ("fy", self.fy)] {
             if !(v.is_finite() && v > 0.0) {
@@ -454,6 +457,12 @@ mod tests {
             .to_string();
         assert!(e.starts_with("v.json: line "), "{e}");
         assert!(e.contains("at camera.fx:"), "{e}");
+
+        let huge = text.replace("\"width\": 320", "\"width\": 4000000000");
+        let e = camera_from_json(&huge, Path::new("v.json"))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "v.json: at camera.width: must be 1 to 16384 pixels");
 
         let neg = text.replace("\"fx\": 400.0", "\"fx\": -4.0");
         let e = camera_from_json(&neg, Path::new("v.json"))

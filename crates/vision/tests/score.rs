@@ -110,3 +110,33 @@ fn unrelated_segments_lower_only_the_candidates_near_them() {
     let none = value(&empty, &truth, pose);
     assert_eq!((none.score, none.recall), (0.0, 0.0));
 }
+
+#[test]
+fn a_non_convex_candidate_is_scored_through_the_z_buffer() {
+    let Some(dir) =
+        steinitz_testkit::data_dir("a_non_convex_candidate_is_scored_through_the_z_buffer")
+    else {
+        return;
+    };
+    let path = dir.join("openscad").join("fig1_box_on_box.off");
+    let solid = steinitz_files::load(&path, &steinitz_files::LoadOptions::default())
+        .unwrap()
+        .solid;
+    assert!(!steinitz_vision::visible::is_convex(&solid));
+    let pose = RigidMotion::on_pad(0.3, [100.0, 80.0, 0.0]);
+    let camera = Camera::look_at([110.0, 100.0, 8.0], 300.0, 35.0, 230.0, (640, 480), 800.0);
+    let scene = observe(&solid, pose, camera);
+    let right = value(&scene, &solid, pose);
+    assert!(right.score > 0.7, "the truth scores {:.3}", right.score);
+    let turned = value(
+        &scene,
+        &solid,
+        RigidMotion::on_pad(0.3 + 10f64.to_radians(), [100.0, 80.0, 0.0]),
+    );
+    let moved = value(&scene, &solid, RigidMotion::on_pad(0.3, [103.0, 80.0, 0.0]));
+    eprintln!(
+        "box on box: truth {:.3}, turned {:.3}, moved {:.3}",
+        right.score, turned.score, moved.score
+    );
+    assert!(turned.score < 0.6 * right.score && moved.score < 0.6 * right.score);
+}
