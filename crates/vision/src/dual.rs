@@ -18,11 +18,13 @@
 //! ties the plane to the faces' dual points: the plane through `C` and the
 //! edge of faces with dual points `P₁`, `P₂` (about `o`) has the dual point
 //! where the dual line `P₁P₂` meets the dual plane of `C`,
-//! `{x : (C − o)·x = 1}` ([`edge_plane_dual_from_faces`]).
+//! `{x : (C − o)·x = 1}` ([`edge_plane_dual_from_faces`], and
+//! [`edge_plane_dual`] for a visible edge of a placed solid).
 
 use crate::camera::Camera;
 use crate::lines::Segment;
-use crate::motion::V3;
+use crate::motion::{Placed, V3};
+use crate::visible::VisibleEdge;
 use steinitz_base::vec3;
 
 /// A plane `normal · x = offset` in the pad frame through the camera centre,
@@ -107,6 +109,25 @@ pub fn edge_plane_dual_from_faces(p1: V3, p2: V3, c: V3, o: V3) -> Option<V3> {
     }
     let s = (1.0 - vec3::dot(c, p1)) / den;
     Some(vec3::add(p1, vec3::scale(d, s)))
+}
+
+/// A face's plane in the pad frame, `normal · x = offset` with `normal` a
+/// unit vector: the exact model plane, placed by the candidate's motion.
+pub fn placed_face_plane(placed: &Placed, face: usize) -> (V3, f64) {
+    let [a, b, c, d] = placed.solid.faces()[face].plane.to_f64_unit();
+    let normal = placed.motion.apply_direction([a, b, c]);
+    (normal, d + vec3::dot(normal, placed.motion.translation))
+}
+
+/// The dual point about `o` of the interpretation plane of a visible edge,
+/// from the dual points of its two faces (see the module documentation);
+/// `None` when a face plane or the interpretation plane passes through `o`.
+pub fn edge_plane_dual(camera: &Camera, placed: &Placed, edge: &VisibleEdge, o: V3) -> Option<V3> {
+    let [p1, p2] = edge.faces.map(|f| {
+        let (n, d) = placed_face_plane(placed, f);
+        plane_dual_point(n, d, o)
+    });
+    edge_plane_dual_from_faces(p1?, p2?, camera.centre(), o)
 }
 
 #[cfg(test)]

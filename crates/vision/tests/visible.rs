@@ -200,3 +200,28 @@ fn non_convex_visibility_matches_ray_casting() {
     let camera = Camera::look_at([100.0, 100.0, 10.0], 260.0, 25.0, 80.0, (640, 480), 700.0);
     check_against_rays("fig1_box_on_box", &box_on_box, &camera);
 }
+
+#[test]
+fn edge_plane_duals_follow_from_the_face_duals() {
+    use steinitz_vision::dual::{edge_plane_dual, InterpretationPlane};
+    let solid = box_solid(20, 10);
+    let placed = Placed::new(&solid, RigidMotion::on_pad(0.6, [120.0, 90.0, 0.0])).unwrap();
+    let camera = Camera::look_at([120.0, 90.0, 5.0], 250.0, 40.0, 70.0, (640, 480), 800.0);
+    // a reference point below the pad, on no face plane
+    let o = [117.0, 93.0, -40.0];
+    let edges = visible_edges(&camera, &placed, &VisibilityOptions::default());
+    assert!(edges.len() >= 6);
+    for e in &edges {
+        let direct = InterpretationPlane::of_space_segment(&camera, e.pad[0], e.pad[1])
+            .unwrap()
+            .dual_point(o)
+            .unwrap();
+        let via = edge_plane_dual(&camera, &placed, e, o).unwrap();
+        let scale = vec3::norm(direct);
+        assert!(
+            vec3::norm(vec3::sub(direct, via)) < 1e-9 * scale,
+            "edge {}: {direct:?} {via:?}",
+            e.edge
+        );
+    }
+}
