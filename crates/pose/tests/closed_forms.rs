@@ -323,3 +323,37 @@ fn the_index_round_trips_through_json() {
     let back = steinitz_pose::Index::from_json(&text, "lib.index").unwrap();
     assert_eq!(back, index);
 }
+
+#[test]
+fn non_convex_solids_touch_with_several_polygons_or_along_edges() {
+    use steinitz_solid::primitives::union_of_unit_cubes;
+    // a bridge: the bottom face of the hull touches the two feet, two squares
+    let bridge =
+        union_of_unit_cubes(&[[0, 0, 0], [2, 0, 0], [0, 0, 1], [1, 0, 1], [2, 0, 1]]).unwrap();
+    let m = model(&bridge);
+    assert!((sum_of_probabilities(&m) - 1.0).abs() < 1e-12);
+    let bottom = pose_with_normal(&m, [0, 0, -1]);
+    assert_eq!(bottom.footprint.contact, Contact::Face);
+    assert_eq!(bottom.footprint.polygons.len(), 2);
+    assert!((bottom.footprint.area - 2.0).abs() < 1e-12);
+    assert_eq!(bottom.symmetry, 2);
+    // an L seen from the side: the slanted hull face z − x = 1 touches only two
+    // edges; the centroid (7/6, 1/2, 5/6) projects to (1/2, 1/2, 3/2), inside it
+    let l = union_of_unit_cubes(&[[0, 0, 0], [1, 0, 0], [1, 0, 1]]).unwrap();
+    let m = model(&l);
+    assert!((sum_of_probabilities(&m) - 1.0).abs() < 1e-12);
+    let slant = pose_with_normal(&m, [-1, 0, 1]);
+    let f = &slant.footprint;
+    assert_eq!(f.contact, Contact::Edge);
+    assert!(f.polygons.is_empty() && f.points.is_empty());
+    assert_eq!(f.segments.len(), 2);
+    assert!((slant.margin - 0.5).abs() < 1e-12);
+    assert!((slant.height - 2.0 * 2f64.sqrt() / 3.0).abs() < 1e-12);
+    for s in &f.segments {
+        // each edge is 1 long and √2/2 from the centre of pressure: its dual point is at distance √2
+        let [p, q] = s.ends;
+        assert!(((p[0] - q[0]).hypot(p[1] - q[1]) - 1.0).abs() < 1e-12);
+        let [a, b] = s.dual.unwrap();
+        assert!((a.hypot(b) - 2f64.sqrt()).abs() < 1e-12);
+    }
+}
