@@ -108,3 +108,28 @@ fn bad_trees_are_named() {
         assert!(!out.exists());
     }
 }
+
+/// A `.scad` source and its includes are read under the input size limit
+/// like every other input, and must be UTF-8.
+#[test]
+fn scad_sources_are_bounded_and_utf8() {
+    let dir = steinitz_testkit::scratch("cli-csg-scad-bounded");
+    let big = dir.join("big.scad");
+    std::fs::write(&big, format!("cube(1);\n{}", "// padding\n".repeat(2000))).unwrap();
+    let out = dir.join("big.off");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_steinitz"))
+        .args(["csg", arg(&big), "-o", arg(&out)])
+        .env("STEINITZ_MAX_INPUT_BYTES", "4096")
+        .output()
+        .unwrap();
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(stderr(&o).contains("larger than the input limit of 4096 bytes"), "{}", stderr(&o));
+    assert!(!out.exists());
+    let main = dir.join("main.scad");
+    std::fs::write(&main, "include <latin1.scad>\ncube(1);\n").unwrap();
+    std::fs::write(dir.join("latin1.scad"), b"// caf\xe9\ncube(2);\n").unwrap();
+    let o = run(&["csg", arg(&main), "-o", arg(&out)]);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(stderr(&o).contains("not UTF-8 text"), "{}", stderr(&o));
+    let _ = std::fs::remove_dir_all(&dir);
+}

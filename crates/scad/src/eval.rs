@@ -513,7 +513,7 @@ impl Ev {
                 ));
                 return Ok(Vec::new());
             };
-            let text = std::fs::read_to_string(&full).map_err(|e| {
+            let text = crate::read_source(&full).map_err(|e| {
                 ScadError::new(
                     &here,
                     span.line as usize,
@@ -560,7 +560,7 @@ impl Ev {
                 self.warn(*span, format!("Can't open library '{path}'."));
                 continue;
             };
-            let text = std::fs::read_to_string(&full)
+            let text = crate::read_source(&full)
                 .map_err(|e| self.fatal(*span, format!("Can't open library '{path}': {e}")))?;
             let name = full.display().to_string();
             let id = self.add_file(

@@ -157,6 +157,14 @@ pub struct Program {
     pub echoes: Vec<String>,
 }
 
+/// The text of a source file, refused past the input size limit like every
+/// other input ([`steinitz_base::input::read_bounded`]) and when it is not
+/// UTF-8 (naming the line).
+pub(crate) fn read_source(path: &Path) -> Result<String, String> {
+    let bytes = steinitz_base::input::read_bounded(path).map_err(|e| e.to_string())?;
+    steinitz_base::input::utf8_text(bytes).map_err(|e| format!("the file is not UTF-8 text: {e}"))
+}
+
 /// Evaluates the `OpenSCAD` file at `path`; `defines` are `-D name=value` pairs whose values are `OpenSCAD` expressions
 /// that override top-level assignments. `include` and `use` are resolved relative to the including file, then
 /// along `OPENSCADPATH`.
@@ -165,7 +173,7 @@ pub struct Program {
 /// [`ScadError`] when the file cannot be read, has a syntax error, or evaluation stops (see [`ScadError`]).
 pub fn evaluate_file(path: &Path, defines: &[(String, String)]) -> Result<Program, ScadError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| {
+    let source = read_source(path).map_err(|e| {
         ScadError::new(
             &name,
             0,
@@ -173,8 +181,6 @@ pub fn evaluate_file(path: &Path, defines: &[(String, String)]) -> Result<Progra
             format!("Can't open input file '{name}': {e}"),
         )
     })?;
-    let source = String::from_utf8(bytes)
-        .map_err(|e| ScadError::new(&name, 0, None, format!("the file is not UTF-8 text: {e}")))?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     eval::run(source, name, dir, defines.to_vec())
 }
