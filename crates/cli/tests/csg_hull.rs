@@ -123,7 +123,11 @@ fn scad_sources_are_bounded_and_utf8() {
         .output()
         .unwrap();
     assert_eq!(code(&o), 2, "{}", stderr(&o));
-    assert!(stderr(&o).contains("larger than the input limit of 4096 bytes"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("larger than the input limit of 4096 bytes"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!out.exists());
     let main = dir.join("main.scad");
     std::fs::write(&main, "include <latin1.scad>\ncube(1);\n").unwrap();

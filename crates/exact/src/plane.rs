@@ -1,6 +1,6 @@
 //! Exact oriented planes.
 
-use crate::number::{bits, gcd_all, rational_to_f64, to_f64, Int, Rational};
+use crate::number::{bits, gcd_all, to_f64, Int, Rational};
 use crate::point::Point;
 use dashu_int::UBig;
 use std::hash::{Hash, Hasher};
@@ -349,19 +349,10 @@ impl Plane {
         Plane::from_rationals(&n, &d).expect("normal is nonzero")
     }
 
-    /// The rational coefficients as display floats `[A, B, C, D]` normalized to a unit normal.
+    /// The rational coefficients as display floats `[A, B, C, D]` normalized to a unit normal, for coefficients
+    /// of any size (see `unit_floats`): the normal is a finite unit vector.
     pub fn to_f64_unit(&self) -> [f64; 4] {
-        let [a, b, c, d] = self.approx;
-        let n = (a * a + b * b + c * c).sqrt();
-        if n.is_finite() && n > 0.0 {
-            return [a / n, b / n, c / n, d / n];
-        }
-        let r: Vec<f64> = self
-            .c
-            .iter()
-            .map(|v| rational_to_f64(&Rational::from(v.clone())))
-            .collect();
-        [r[0], r[1], r[2], r[3]]
+        self.unit_floats()
     }
 }
 
@@ -389,6 +380,23 @@ impl std::fmt::Display for Plane {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn unit_floats_of_huge_coefficients_are_a_unit_normal() {
+        // coefficients of about 1200 bits: their f64s overflow
+        let big = Int::from(3u8).pow(760);
+        let p = Plane::new(
+            big.clone(),
+            big.clone() + Int::ONE,
+            Int::ZERO,
+            big * Int::from(5u8),
+        )
+        .expect("a plane");
+        let [a, b, c, d] = p.to_f64_unit();
+        assert!((a * a + b * b + c * c - 1.0).abs() < 1e-12, "{a} {b} {c}");
+        assert!((b / a - 1.0).abs() < 1e-12 && c == 0.0);
+        assert!((d - 5.0 / 2f64.sqrt()).abs() < 1e-12, "{d}");
+    }
 
     #[test]
     fn planes_normalize_and_compare() {
