@@ -4,7 +4,11 @@
 //! n-ary difference. Each case runs in its own process so that its peak
 //! memory is its own; seconds and peak memory are printed per case, and,
 //! when `manifold3d` imports in python3, Manifold's time on the same
-//! meshes (pinned to one core with `taskset -c 0`) and the ratio.
+//! meshes (pinned to one core with `taskset -c 0`) and the ratio; when
+//! `openscad` is installed, OpenSCAD's whole run on the same meshes
+//! (`import` of OFF files and the Boolean, one core, stopped after
+//! `STEINITZ_BENCH_OPENSCAD_TIMEOUT` seconds, default 300;
+//! `STEINITZ_BENCH_NO_OPENSCAD=1` leaves it out).
 //!
 //! `cargo bench -p steinitz-csg --bench boolean` runs the default cases;
 //! `STEINITZ_BENCH_LARGE=1` adds the 1M-triangle spheres and the depth-4
@@ -181,6 +185,51 @@ fn manifold_seconds(mode: &str, solids: &[&Solid], dir: &Path) -> Option<f64> {
     secs
 }
 
+/// OpenSCAD's seconds (the whole run: importing the operands' OFF files,
+/// the Boolean by CGAL's Nef polyhedra, writing the result), or `None` when
+/// `openscad` is not installed; `Err` with a word when it failed or ran past
+/// `STEINITZ_BENCH_OPENSCAD_TIMEOUT` seconds (default 300).
+fn openscad_seconds(mode: &str, solids: &[&Solid], dir: &Path) -> Option<Result<f64, String>> {
+    let ok = Command::new("openscad")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        return None;
+    }
+    let mut imports = Vec::new();
+    for (i, s) in solids.iter().enumerate() {
+        let p = dir.join(format!("openscad_operand_{i}.off"));
+        write_off(s, &p);
+        imports.push(format!("import(\"{}\");", p.display()));
+    }
+    let body = match mode {
+        "difference" => format!("difference() {{ {} }}", imports.join(" ")),
+        "union" => format!("union() {{ {} }}", imports.join(" ")),
+        // one union per operand, innermost first
+        _ => imports[1..].iter().fold(imports[0].clone(), |acc, m| {
+            format!("union() {{ {acc} {m} }}")
+        }),
+    };
+    let script = dir.join("bench.scad");
+    std::fs::write(&script, body).ok()?;
+    let timeout = std::env::var("STEINITZ_BENCH_OPENSCAD_TIMEOUT").unwrap_or_else(|_| "300".into());
+    let start = Instant::now();
+    let out = Command::new("timeout")
+        .arg(&timeout)
+        .args(["taskset", "-c", "0", "openscad", "-o"])
+        .arg(dir.join("openscad_result.off"))
+        .arg(&script)
+        .output()
+        .ok()?;
+    let secs = start.elapsed().as_secs_f64();
+    Some(match out.status.code() {
+        Some(0) => Ok(secs),
+        Some(124) => Err(format!("over {timeout} s")),
+        _ => Err("failed".into()),
+    })
+}
+
 /// Runs one case in this process and prints its line.
 fn run_case(name: &str) {
     let dir = std::env::temp_dir().join(format!("steinitz-boolean-bench-{}", std::process::id()));
@@ -237,9 +286,14 @@ fn run_case(name: &str) {
     let peak = peak_mib();
     let vol = steinitz_solid::measure::volume(&result);
     let manifold = manifold_seconds(mode, &refs, &dir);
+    let openscad = if std::env::var_os("STEINITZ_BENCH_NO_OPENSCAD").is_some() {
+        None
+    } else {
+        openscad_seconds(mode, &refs, &dir)
+    };
     let _ = std::fs::remove_dir_all(&dir);
     println!(
-        "{name:18} operands {:5} input triangles {tris:8}  result V {:7} F {:7}  volume ≈ {:.6}  steinitz {secs:9.3} s  peak {peak:8.1} MiB  {}",
+        "{name:18} operands {:5} input triangles {tris:8}  result V {:7} F {:7}  volume ≈ {:.6}  steinitz {secs:9.3} s  peak {peak:8.1} MiB  {}{}",
         operands.len(),
         result.vertices().len(),
         result.faces().len(),
@@ -247,6 +301,11 @@ fn run_case(name: &str) {
         match manifold {
             Some(m) => format!("manifold {m:8.3} s  ratio {:7.2}", secs / m),
             None => "manifold: not installed".into(),
+        },
+        match openscad {
+            Some(Ok(o)) => format!("  openscad {o:8.3} s  ratio {:7.3}", secs / o),
+            Some(Err(why)) => format!("  openscad {why}"),
+            None => "  openscad: not installed".into(),
         }
     );
 }
