@@ -25,7 +25,8 @@ const VALUES: [&str; 8] = [
 const CUBE_FACES: &str = "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
 
 /// Runs the command; it must end with a status of 0, 1 or 2 (never a panic
-/// or a signal) and, on 2, with an error message. Returns the status.
+/// or a signal) and, on 2, with an error message as its last line (after
+/// any warnings about what reading changed). Returns the status.
 fn run_no_panic(args: &[&str]) -> i32 {
     let o = run(args);
     let err = String::from_utf8_lossy(&o.stderr);
@@ -35,7 +36,8 @@ fn run_no_panic(args: &[&str]) -> i32 {
         "{args:?}: status {code:?}\n{err}"
     );
     if code == Some(2) {
-        assert!(err.starts_with("error: "), "{args:?}: {err}");
+        let last = err.lines().last().unwrap_or("");
+        assert!(last.starts_with("error: "), "{args:?}: {err}");
     }
     code.unwrap_or(-1)
 }

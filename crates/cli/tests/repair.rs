@@ -95,6 +95,15 @@ fn info_reports_the_repairs_and_strict_refuses() {
     assert!(!out.exists());
     let o = run(&["convert", arg(&edge), arg(&out)]);
     assert!(o.status.success(), "{}", text(&o));
+    // and says on stderr that it repaired the file, naming it
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert!(
+        err.contains(&format!(
+            "warning: {}: repaired: 1 edge of more than two faces split",
+            edge.display()
+        )),
+        "{err}"
+    );
     // two stacked cubes: the square between them is an internal wall
     let wall = write(&dir, "wall.off", &cubes_off(&[[0, 0, 0], [0, 0, 1]]));
     let v = json_of(&run(&["info", "--json", arg(&wall)]));
@@ -111,6 +120,12 @@ fn info_reports_the_repairs_and_strict_refuses() {
     let o = run(&["info", "--json", arg(&cube)]);
     assert!(json_of(&o).get("repairs").is_none());
     assert!(!text(&run(&["info", arg(&cube)])).contains("repaired"));
+    let o = run(&["convert", arg(&cube), arg(&out)]);
+    assert!(
+        o.status.success() && !String::from_utf8_lossy(&o.stderr).contains("warning"),
+        "{}",
+        text(&o)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -47,8 +47,8 @@ pub fn run(
     let mut warnings: Vec<String> = Vec::new();
     let mut solids = Vec::with_capacity(inputs.len());
     for p in inputs {
-        let l = super::load(p, opts)?;
-        warnings.extend(l.warnings.iter().map(|w| format!("{}: {w}", p.display())));
+        let l = super::load_quietly(p, opts)?;
+        warnings.extend(super::info::load_notes(p, &l));
         solids.push(l.solid);
     }
     let op: BooleanOp = op.into();

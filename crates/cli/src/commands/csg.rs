@@ -155,12 +155,8 @@ pub fn run_hull(
     let mut points = Vec::new();
     let mut warnings = Vec::new();
     for path in inputs {
-        let l = super::load(path, opts)?;
-        warnings.extend(
-            l.warnings
-                .iter()
-                .map(|w| format!("{}: {w}", path.display())),
-        );
+        let l = super::load_quietly(path, opts)?;
+        warnings.extend(super::info::load_notes(path, &l));
         points.extend(l.solid.vertices().iter().cloned());
     }
     let hull = convex_hull(&points).map_err(|e| anyhow!("{e}"))?;

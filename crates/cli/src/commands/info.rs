@@ -64,19 +64,53 @@ pub fn report_json(path: &Path, l: &Loaded) -> Value {
             })),
         });
         // only when something was repaired: reports of clean meshes stay as they were
-        let r = &b.repairs;
-        if r.any() {
-            v["repairs"] = json!({
-                "split_edges": r.split_edges,
-                "split_vertices": r.split_vertices,
-                "dissolved_slivers": r.dissolved_slivers,
-                "split_faces": r.split_faces,
-                "removed_duplicates": r.removed_duplicates,
-                "removed_walls": r.removed_walls,
-            });
+        if b.repairs.any() {
+            v["repairs"] = repairs_json(&b.repairs);
         }
     }
     v
+}
+
+/// The `repairs` object of a report.
+fn repairs_json(r: &steinitz_solid::RepairCounts) -> Value {
+    json!({
+        "split_edges": r.split_edges,
+        "split_vertices": r.split_vertices,
+        "dissolved_slivers": r.dissolved_slivers,
+        "split_faces": r.split_faces,
+        "removed_duplicates": r.removed_duplicates,
+        "removed_walls": r.removed_walls,
+    })
+}
+
+/// What reading `path` changed or found, each naming the file, for commands
+/// other than `info` (which reports it in full): the readers' warnings, the
+/// repairs, a nearby exact realization, triangulated faces.
+pub fn load_notes(path: &Path, l: &Loaded) -> Vec<String> {
+    let mut out: Vec<String> = l.warnings.iter().map(ToString::to_string).collect();
+    let Some(b) = &l.build else {
+        return out;
+    };
+    let name = path.display();
+    if b.repairs.any() {
+        out.push(format!(
+            "{name}: repaired: {}",
+            repairs_text(&repairs_json(&b.repairs))
+        ));
+    }
+    if let Some(p) = &b.planarized {
+        out.push(format!(
+            "{name}: faces were planar only to rounding: an exact nearby realization moved vertices by up to {:.3e} of the diameter",
+            p.relative_displacement
+        ));
+    }
+    if !b.triangulated_faces.is_empty() {
+        out.push(format!(
+            "{name}: {} non-planar faces were triangulated",
+            b.triangulated_faces.len()
+        ));
+    }
+    out
 }
 
 /// The text line of the repairs in a report's `repairs` object: each
@@ -513,7 +547,7 @@ fn print_face_defects(v: &Value) {
 
 /// Runs `info`.
 pub fn run(path: &Path, json_out: bool, opts: &InputOptions) -> Result<ExitCode> {
-    match super::load(path, opts) {
+    match super::load_quietly(path, opts) {
         Ok(l) => {
             let v = report_json(path, &l);
             if json_out {

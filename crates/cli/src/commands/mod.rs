@@ -23,8 +23,20 @@ use steinitz_files::{FileError, LoadOptions, Loaded};
 /// Files larger than this get a progress spinner while they load.
 const SPINNER_BYTES: u64 = 4 << 20;
 
-/// Loads a solid with the command-line input options, showing a spinner for large files.
+/// Loads a solid with the command-line input options, showing a spinner for
+/// large files, and says on stderr what reading changed or found (warnings,
+/// repairs, a nearby exact realization), so that no command changes a solid
+/// silently.
 pub fn load(path: &Path, opts: &InputOptions) -> Result<Loaded> {
+    let loaded = load_quietly(path, opts)?;
+    for line in info::load_notes(path, &loaded) {
+        eprintln!("warning: {line}");
+    }
+    Ok(loaded)
+}
+
+/// [`load`] without the notes (for `info`, whose report holds them).
+pub fn load_quietly(path: &Path, opts: &InputOptions) -> Result<Loaded> {
     let mut lo = LoadOptions::default();
     if let Some(g) = &opts.grid {
         lo.grid = Some(crate::args::grid(g)?);
