@@ -192,7 +192,7 @@ pub fn recognize_touch(
         .collect();
     let by_distance = |a: &(f64, f64, (usize, usize), Contact),
                        b: &(f64, f64, (usize, usize), Contact)| {
-        a.0.max(a.1).total_cmp(&b.0.max(b.1)).then(a.2.cmp(&b.2))
+        (a.0 + a.1).total_cmp(&(b.0 + b.1)).then(a.2.cmp(&b.2))
     };
     let weighed = scored.iter().filter(|c| c.0 <= 1.0).count();
     let passing = scored.iter().filter(|c| c.0 <= 1.0 && c.1 <= 1.0).count();

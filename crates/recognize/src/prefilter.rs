@@ -3,7 +3,8 @@
 
 use steinitz_pose::footprint::Contact as ContactKind;
 use steinitz_tactile::analysis::Component;
-use steinitz_tactile::{Analysis, Contact, Foundation};
+use steinitz_tactile::geometry::{clip_loop, clip_segment};
+use steinitz_tactile::{Analysis, Contact, Foundation, PressureLaw};
 
 /// What the prefilter compares.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -14,12 +15,17 @@ pub struct Invariants {
     pub gyration_mm2: f64,
     /// `(λ₁ − λ₂) / (λ₁ + λ₂)` of the area's second-moment tensor about the centre of pressure, in [0, 1].
     pub anisotropy: f64,
+    /// The distance from the centre of pressure to the centroid of the area, mm (where the centre of mass sits
+    /// over the footprint).
+    pub offset_mm: f64,
 }
 
 /// The second-moment tensor `[∫x², ∫xy, ∫y²]` and area, accumulated.
 #[derive(Clone, Copy, Default)]
 struct Moments {
     area: f64,
+    x: f64,
+    y: f64,
     xx: f64,
     xy: f64,
     yy: f64,
@@ -28,6 +34,8 @@ struct Moments {
 impl Moments {
     fn add(&mut self, o: Moments, sign: f64) {
         self.area += sign * o.area;
+        self.x += sign * o.x;
+        self.y += sign * o.y;
         self.xx += sign * o.xx;
         self.xy += sign * o.xy;
         self.yy += sign * o.yy;
@@ -40,6 +48,8 @@ impl Moments {
             let (a, b) = (p[k], p[(k + 1) % p.len()]);
             let cr = a[0] * b[1] - b[0] * a[1];
             m.area += cr / 2.0;
+            m.x += cr * (a[0] + b[0]) / 6.0;
+            m.y += cr * (a[1] + b[1]) / 6.0;
             m.xx += cr * (a[0] * a[0] + a[0] * b[0] + b[0] * b[0]) / 12.0;
             m.yy += cr * (a[1] * a[1] + a[1] * b[1] + b[1] * b[1]) / 12.0;
             m.xy += cr * (a[0] * b[1] + 2.0 * a[0] * a[1] + 2.0 * b[0] * b[1] + b[0] * a[1]) / 24.0;
@@ -56,6 +66,8 @@ impl Moments {
     fn point(p: [f64; 2], w: f64) -> Moments {
         Moments {
             area: w,
+            x: w * p[0],
+            y: w * p[1],
             xx: w * p[0] * p[0],
             xy: w * p[0] * p[1],
             yy: w * p[1] * p[1],
@@ -74,12 +86,54 @@ impl Moments {
             } else {
                 0.0
             },
+            offset_mm: if self.area > 0.0 {
+                self.x.hypot(self.y) / self.area
+            } else {
+                0.0
+            },
         }
     }
 }
 
-/// The invariants of a candidate contact about its centre of pressure.
+/// The invariants of a candidate contact about its centre of pressure, over the part that presses: where the
+/// centre of pressure lies near the edge of the contact, its pressure law lifts part of it off the pad
+/// ([`PressureLaw`]), and only the rest shows in an image.
 pub fn of_contact(contact: &Contact, foundation: &Foundation) -> Invariants {
+    let lift = PressureLaw::solve(contact, foundation)
+        .ok()
+        .filter(|l| l.clipped)
+        .map(|l| l.support());
+    let mut clipped = Vec::new();
+    let contact = &match lift {
+        None => contact.clone(),
+        Some(h) => Contact {
+            polygons: contact
+                .polygons
+                .iter()
+                .map(|poly| {
+                    poly.iter()
+                        .map(|lp| {
+                            clip_loop(lp, h, &mut clipped);
+                            clipped.clone()
+                        })
+                        .filter(|lp| lp.len() >= 3)
+                        .collect()
+                })
+                .collect(),
+            segments: contact
+                .segments
+                .iter()
+                .filter_map(|&s| clip_segment(s, h))
+                .collect(),
+            points: contact
+                .points
+                .iter()
+                .copied()
+                .filter(|&p| h.value(p) > 0.0)
+                .collect(),
+            ..contact.clone()
+        },
+    };
     let o = contact.centre_of_pressure;
     let rel = |p: [f64; 2]| [p[0] - o[0], p[1] - o[1]];
     let mut m = Moments::default();
@@ -96,6 +150,8 @@ pub fn of_contact(contact: &Contact, foundation: &Foundation) -> Invariants {
         m.add(
             Moments {
                 area: w,
+                x: w * (a[0] + b[0]) / 2.0,
+                y: w * (a[1] + b[1]) / 2.0,
                 xx: w * (a[0] * a[0] + a[0] * b[0] + b[0] * b[0]) / 3.0,
                 xy: w * (2.0 * a[0] * a[1] + a[0] * b[1] + b[0] * a[1] + 2.0 * b[0] * b[1]) / 6.0,
                 yy: w * (a[1] * a[1] + a[1] * b[1] + b[1] * b[1]) / 3.0,
@@ -130,13 +186,29 @@ pub fn of_analysis(analysis: &Analysis, cop: [f64; 2]) -> Invariants {
     m.invariants()
 }
 
+/// The invariants of the observed objects' fitted outline polygons about the fused centre of pressure.
+pub fn of_outline(analysis: &Analysis, cop: [f64; 2]) -> Invariants {
+    let mut m = Moments::default();
+    for c in &analysis.components[..analysis.objects] {
+        for poly in &c.polygons {
+            for (i, lp) in poly.iter().enumerate() {
+                let pts: Vec<[f64; 2]> =
+                    lp.iter().map(|p| [p[0] - cop[0], p[1] - cop[1]]).collect();
+                m.add(Moments::of_loop(&pts), if i == 0 { 1.0 } else { -1.0 });
+            }
+        }
+    }
+    m.invariants()
+}
+
 /// How far the observed invariants are from a candidate's, in units of the tolerance (≤ 1 passes).
 ///
 /// The tolerances are the discretization errors of the pad on noise-free input, with a margin: the sub-taxel
 /// area is off by at most about a quarter taxel along the outline and a taxel at each corner, hence the
 /// tolerance `0.3 · area + 4 · pitch²`; the gyration, taken from taxel centres, by at most about a pitch
 /// squared plus a relative part, `0.3 · g + pitch²`; the anisotropy by `0.2` plus the relative error of the
-/// moments, which grows as the footprint shrinks towards a taxel (`pitch² / g`). An edge or vertex contact
+/// moments, which grows as the footprint shrinks towards a taxel (`pitch² / g`); the offset of the area's
+/// centroid from the centre of pressure by `0.3 · offset + pitch`. An edge or vertex contact
 /// presses an area the foundation only models, so its area and shape count four times less.
 pub fn distance(
     observed: &Invariants,
@@ -151,7 +223,9 @@ pub fn distance(
         / (0.3 * candidate.gyration_mm2.max(observed.gyration_mm2) + p2);
     let de = (observed.anisotropy - candidate.anisotropy).abs()
         / (0.2 + p2 / candidate.gyration_mm2.max(p2 / 4.0));
-    let d = da.max(dg).max(de);
+    let doff = (observed.offset_mm - candidate.offset_mm).abs()
+        / (0.3 * candidate.offset_mm.max(observed.offset_mm) + pitch);
+    let d = da.max(dg).max(de).max(doff);
     match kind {
         ContactKind::Face => d,
         ContactKind::Edge | ContactKind::Point => d / 4.0,

@@ -6,54 +6,72 @@
 
 mod common;
 
-use std::f64::consts::TAU;
 use steinitz_pose::{Index, Model};
 use steinitz_recognize::{
-    placed_motion, prefilter, recognize_touch, tactile_candidate, RecognizeOptions,
+    placed_motion, recognize_touch, tactile_candidate, weight_n, PadMotion, RecognizeOptions,
 };
-use steinitz_tactile::{Foundation, Placement};
+use steinitz_tactile::Placement;
 use steinitz_testkit::{all_required, data_files, require_data};
 
-/// The largest distance from a vertex placed by `a` to the nearest vertex placed by `b`, both ways: zero exactly
-/// when the two motions put the solid in the same place up to a symmetry of its vertices.
-fn vertex_distance(
-    verts: &[[f64; 3]],
-    a: &steinitz_recognize::PadMotion,
-    b: &steinitz_recognize::PadMotion,
-) -> f64 {
-    let pa: Vec<[f64; 3]> = verts.iter().map(|&v| a.apply(v)).collect();
-    let pb: Vec<[f64; 3]> = verts.iter().map(|&v| b.apply(v)).collect();
-    let one_way = |p: &[[f64; 3]], q: &[[f64; 3]]| {
-        p.iter()
-            .map(|x| {
-                q.iter()
-                    .map(|y| {
-                        ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2) + (x[2] - y[2]).powi(2))
-                            .sqrt()
-                    })
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .fold(0.0, f64::max)
-    };
-    one_way(&pa, &pb).max(one_way(&pb, &pa))
+/// The corners of a pose's footprint placed on the pad.
+fn placed_footprint(model: &Model, pose: usize, at: Placement) -> Vec<[f64; 2]> {
+    let c = tactile_candidate(model, &model.poses[pose]).placed(at.x_mm, at.y_mm, at.theta_rad);
+    let mut pts: Vec<[f64; 2]> = c.polygons.iter().flatten().flatten().copied().collect();
+    pts.extend(c.segments.iter().flatten());
+    pts.extend(&c.points);
+    pts
 }
 
-/// Two poses look alike to touch: same weight and the same footprint invariants.
-fn look_alike(a: &Model, pa: usize, b: &Model, pb: usize) -> bool {
-    let f = Foundation::default();
-    let (ca, cb) = (
-        tactile_candidate(a, &a.poses[pa]),
-        tactile_candidate(b, &b.poses[pb]),
-    );
-    let (ia, ib) = (
-        prefilter::of_contact(&ca, &f),
-        prefilter::of_contact(&cb, &f),
-    );
-    let close = |x: f64, y: f64| (x - y).abs() <= 1e-6 * x.abs().max(y.abs()).max(1.0);
-    close(ca.weight_n, cb.weight_n)
-        && close(ia.area_mm2, ib.area_mm2)
-        && close(ia.gyration_mm2, ib.gyration_mm2)
-        && close(ia.anisotropy, ib.anisotropy)
+/// The largest distance from a point of `p` to the nearest of `q`, both ways.
+fn hausdorff<const N: usize>(p: &[[f64; N]], q: &[[f64; N]]) -> f64 {
+    let d = |x: &[f64; N], y: &[f64; N]| (0..N).map(|i| (x[i] - y[i]).powi(2)).sum::<f64>().sqrt();
+    let one_way = |p: &[[f64; N]], q: &[[f64; N]]| {
+        p.iter()
+            .map(|x| q.iter().map(|y| d(x, y)).fold(f64::INFINITY, f64::min))
+            .fold(0.0, f64::max)
+    };
+    one_way(p, q).max(one_way(q, p))
+}
+
+/// Two placed poses feel the same: the same weight and the same placed footprint (corners within 0.5 mm both
+/// ways), so no tactile image can tell them apart — another model, or another pose of the same model whose
+/// footprint has more symmetry than the solid.
+fn feels_the_same(
+    a: &Model,
+    pa: usize,
+    at_a: Placement,
+    b: &Model,
+    pb: usize,
+    at_b: Placement,
+) -> bool {
+    let (wa, wb) = (weight_n(a), weight_n(b));
+    (wa - wb).abs() <= 1e-6 * wa.max(wb)
+        && hausdorff(
+            &placed_footprint(a, pa, at_a),
+            &placed_footprint(b, pb, at_b),
+        ) <= 0.5
+}
+
+/// The turn about the vertical between two placements of a solid, modulo its symmetries: the largest angle, seen
+/// from the placed centroid, between a vertex placed by `a` and the nearest vertex placed by `b`, over the
+/// vertices at least a quarter of the largest such distance from the vertical through the centroid.
+fn turn_deg(verts: &[[f64; 3]], centroid: [f64; 3], a: &PadMotion, b: &PadMotion) -> f64 {
+    let c = a.apply(centroid);
+    let pa: Vec<[f64; 3]> = verts.iter().map(|&v| a.apply(v)).collect();
+    let pb: Vec<[f64; 3]> = verts.iter().map(|&v| b.apply(v)).collect();
+    let radius = |p: &[f64; 3]| (p[0] - c[0]).hypot(p[1] - c[1]);
+    let far = pa.iter().map(radius).fold(0.0, f64::max) / 4.0;
+    let mut worst: f64 = 0.0;
+    for x in pa.iter().filter(|x| radius(x) >= far) {
+        let y = pb
+            .iter()
+            .min_by(|p, q| hausdorff(&[**p], &[*x]).total_cmp(&hausdorff(&[**q], &[*x])))
+            .unwrap();
+        let (u, v) = ([x[0] - c[0], x[1] - c[1]], [y[0] - c[0], y[1] - c[1]]);
+        let angle = (u[0] * v[1] - u[1] * v[0]).atan2(u[0] * v[0] + u[1] * v[1]);
+        worst = worst.max(angle.abs().to_degrees());
+    }
+    worst
 }
 
 #[test]
@@ -84,7 +102,7 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
         &[(64.0, 64.0, 0.0), (58.3, 69.1, 37.0)]
     };
     let options = RecognizeOptions::default();
-    let (mut queries, mut right, mut alike) = (0, 0, 0);
+    let (mut queries, mut right, mut alike, mut same_model_alike) = (0, 0, 0, 0);
     let mut failures = Vec::new();
     let started = std::time::Instant::now();
     for &m in &tested_models {
@@ -109,38 +127,44 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
                     ));
                     continue;
                 };
-                if top.model != m {
-                    if look_alike(model, p, &index.models[top.model], top.pose) {
-                        alike += 1;
-                    } else {
-                        failures.push(format!(
-                            "{} pose {p} at {x},{y},{deg}°: recognized as {} pose {} (score {:.4}, {} short-listed)",
-                            model.name, top.name, top.pose, top.score, got.short_listed
-                        ));
-                    }
-                    continue;
+                let at = Placement {
+                    x_mm: x,
+                    y_mm: y,
+                    theta_rad: theta,
+                };
+                let truth = placed_motion(&model.poses[p], at);
+                let mut off = f64::INFINITY;
+                let mut turn = f64::INFINITY;
+                if top.model == m {
+                    let pa: Vec<[f64; 3]> = vertices[m].iter().map(|&v| truth.apply(v)).collect();
+                    let pb: Vec<[f64; 3]> =
+                        vertices[m].iter().map(|&v| top.motion.apply(v)).collect();
+                    off = hausdorff(&pa, &pb);
+                    let g = model
+                        .centroid
+                        .each_ref()
+                        .map(steinitz_exact::number::rational_to_f64);
+                    turn = turn_deg(&vertices[m], g, &truth, &top.motion);
                 }
-                let truth = placed_motion(
-                    &model.poses[p],
-                    Placement {
-                        x_mm: x,
-                        y_mm: y,
-                        theta_rad: theta,
-                    },
-                );
-                let d = vertex_distance(&vertices[m], &truth, &top.motion);
-                let mut angle_ok = true;
-                if top.pose == p {
-                    let period = TAU / f64::from(model.poses[p].symmetry.max(1));
-                    let e = (top.placement.theta_rad - theta).rem_euclid(period);
-                    angle_ok = e.min(period - e) <= 0.5f64.to_radians();
-                }
-                if d <= 0.5 && angle_ok {
+                if off <= 0.5 && turn <= 0.5 {
                     right += 1;
+                } else if feels_the_same(
+                    model,
+                    p,
+                    at,
+                    &index.models[top.model],
+                    top.pose,
+                    top.placement,
+                ) {
+                    if top.model == m {
+                        same_model_alike += 1;
+                    } else {
+                        alike += 1;
+                    }
                 } else {
                     failures.push(format!(
-                        "{} pose {p} at {x},{y},{deg}°: answer pose {} at {:?}, vertices off by {d:.3} mm",
-                        model.name, top.pose, top.placement
+                        "{} pose {p} at {x},{y},{deg}°: answer {} pose {} at {:?} (score {:.4}, {} short-listed), vertices off by {off:.3} mm, turned {turn:.3}°",
+                        model.name, top.name, top.pose, top.placement, top.score, got.short_listed
                     ));
                 }
             }
@@ -148,7 +172,8 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
     }
     let secs = started.elapsed().as_secs_f64();
     eprintln!(
-        "recognized {right} of {queries} queries ({alike} congruent look-alikes) over {} poses of {} models, {:.1} ms per query",
+        "recognized {right} of {queries} queries exactly, {alike} as a congruent look-alike of another model, \
+         {same_model_alike} as another pose of the same model with the same footprint, over {} poses of {} models, {:.1} ms per query",
         index.models.iter().map(|m| m.poses.len()).sum::<usize>(),
         index.models.len(),
         1e3 * secs / f64::from(queries.max(1)),
@@ -159,7 +184,7 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
         failures.len(),
         failures.join("\n")
     );
-    assert_eq!(right + alike, queries);
+    assert_eq!(right + alike + same_model_alike, queries);
     assert!(
         queries >= 60,
         "a representative number of queries: {queries}"
