@@ -277,6 +277,14 @@ enum Command {
     /// Indexes solids for recognition: exact mass properties and every stable resting pose with its probability,
     /// margin, footprint, rest frame and symmetry, written as one index file (docs/recognition.md).
     Index(commands::index::IndexArgs),
+    /// Simulates sensors: the tactile image of an indexed model in one of its poses (docs/recognition.md).
+    Simulate {
+        #[command(subcommand)]
+        command: commands::simulate::SimulateCommand,
+    },
+    /// Recognizes by touch which indexed model lies on the tactile pad, in which pose and where
+    /// (docs/recognition.md).
+    Recognize(commands::recognize::RecognizeArgs),
     /// Planar graph tools.
     Graph {
         #[command(subcommand)]
@@ -345,6 +353,8 @@ fn main() -> ExitCode {
         } => commands::render::run(&input, &output, args, &opts),
         Command::Graph { command } => commands::graph::run(command),
         Command::Index(args) => commands::index::run(&args),
+        Command::Simulate { command } => commands::simulate::run(&command),
+        Command::Recognize(args) => commands::recognize::run(&args),
         Command::Csg {
             input,
             output,

@@ -12,7 +12,9 @@ pub mod index;
 pub mod info;
 pub mod primitive;
 pub mod realize;
+pub mod recognize;
 pub mod render;
+pub mod simulate;
 pub mod transform;
 
 use crate::InputOptions;
