@@ -103,6 +103,37 @@ pub struct Candidate {
     pub confidence: f64,
     /// The footprint match behind it.
     pub found: FootprintMatch,
+    /// The (model, pose) pairs that feel the same as this one (the same weight and a congruent pressing
+    /// footprint, told by the prefilter's invariants and [`prefilter::chirality`]) and so were not matched
+    /// apart: touch cannot tell them from this one.
+    pub congruent: Vec<(usize, usize)>,
+}
+
+/// A (model, pose) as the prefilter sees it.
+struct Scored {
+    /// `|ln(weight / force)|` in units of its tolerance.
+    weight: f64,
+    /// [`prefilter::distance`] of its invariants from the observed ones.
+    distance: f64,
+    /// (model, pose).
+    pair: (usize, usize),
+    /// Its tactile candidate.
+    contact: Contact,
+    /// Its invariants.
+    invariants: Invariants,
+}
+
+/// The same weight, invariants and chirality to rounding: congruent pressing footprints for touch.
+fn congruent(a: &Scored, chi_a: [f64; 2], b: &Scored, chi_b: [f64; 2]) -> bool {
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-7 * x.abs().max(y.abs()) + 1e-9;
+    let (i, j) = (&a.invariants, &b.invariants);
+    close(a.contact.weight_n, b.contact.weight_n)
+        && close(i.area_mm2, j.area_mm2)
+        && close(i.gyration_mm2, j.gyration_mm2)
+        && (i.anisotropy - j.anisotropy).abs() <= 1e-6
+        && close(i.offset_mm, j.offset_mm)
+        && (chi_a[0] - chi_b[0]).abs() <= 1e-6
+        && (chi_a[1] - chi_b[1]).abs() <= 1e-6
 }
 
 /// The ranked answers and what was considered.
@@ -177,44 +208,74 @@ pub fn recognize_touch(
     let observed = prefilter::of_analysis(&analysis, fused.cop_mm);
     let pitch = image.sensor.pitch_mm;
     let foundation = options.matching.foundation;
-    // (weight distance in tolerances, invariant distance, pair, contact)
-    let mut scored: Vec<(f64, f64, (usize, usize), Contact)> = pairs
+    let mut scored: Vec<Scored> = pairs
         .iter()
         .map(|&(m, p)| {
             let model = &index.models[m];
             let pose = &model.poses[p];
             let contact = tactile_candidate(model, pose);
-            let dw = (contact.weight_n / force).ln().abs() / (4.0 * sigma + 0.02);
-            let inv = prefilter::of_contact(&contact, &foundation);
-            let di = prefilter::distance(&observed, &inv, pose.footprint.contact, pitch);
-            (dw, di, (m, p), contact)
+            let weight = (contact.weight_n / force).ln().abs() / (4.0 * sigma + 0.02);
+            let invariants = prefilter::of_contact(&contact, &foundation);
+            let distance =
+                prefilter::distance(&observed, &invariants, pose.footprint.contact, pitch);
+            Scored {
+                weight,
+                distance,
+                pair: (m, p),
+                contact,
+                invariants,
+            }
         })
         .collect();
-    let by_distance = |a: &(f64, f64, (usize, usize), Contact),
-                       b: &(f64, f64, (usize, usize), Contact)| {
-        (a.0 + a.1).total_cmp(&(b.0 + b.1)).then(a.2.cmp(&b.2))
-    };
-    let weighed = scored.iter().filter(|c| c.0 <= 1.0).count();
-    let passing = scored.iter().filter(|c| c.0 <= 1.0 && c.1 <= 1.0).count();
-    scored.sort_by(by_distance);
-    let keep = if passing > 0 {
-        passing.min(options.short_list.max(1))
+    let weighed = scored.iter().filter(|c| c.weight <= 1.0).count();
+    let passing = scored
+        .iter()
+        .filter(|c| c.weight <= 1.0 && c.distance <= 1.0)
+        .count();
+    scored.sort_by(|a, b| {
+        (a.weight + a.distance)
+            .total_cmp(&(b.weight + b.distance))
+            .then(a.pair.cmp(&b.pair))
+    });
+    // one pose of each class of congruent ones: (kept entry, its chirality, the congruent pairs)
+    let mut kept: Vec<(Scored, [f64; 2], Vec<(usize, usize)>)> = Vec::new();
+    if passing > 0 {
+        for c in scored
+            .into_iter()
+            .filter(|c| c.weight <= 1.0 && c.distance <= 1.0)
+        {
+            if kept.len() >= options.short_list.max(1) {
+                break;
+            }
+            let chi = prefilter::chirality(&c.contact, &foundation);
+            if let Some(k) = kept.iter_mut().find(|k| congruent(&k.0, k.1, &c, chi)) {
+                k.2.push(c.pair);
+            } else {
+                kept.push((c, chi, Vec::new()));
+            }
+        }
     } else {
         flags.push(if weighed == 0 {
             Flag::WeightMismatch
         } else {
             Flag::NoInvariantMatch
         });
-        FALLBACK.min(scored.len())
-    };
-    scored.truncate(keep);
+        kept.extend(
+            scored
+                .into_iter()
+                .take(FALLBACK)
+                .map(|c| (c, [0.0; 2], Vec::new())),
+        );
+    }
+    let keep = kept.len();
     let mut candidates = Vec::new();
-    for (_, _, (m, p), contact) in &scored {
-        let Ok(found) = match_footprint(&analysis, contact, &options.matching) else {
+    for (c, _, twins) in kept {
+        let (m, p) = c.pair;
+        let Ok(found) = match_footprint(&analysis, &c.contact, &options.matching) else {
             continue;
         };
-        let model = &index.models[*m];
-        let pose = &model.poses[*p];
+        let model = &index.models[m];
+        let pose = &model.poses[p];
         let period = TAU / f64::from(pose.symmetry.max(1));
         let placement = Placement {
             theta_rad: found.placement.theta_rad.rem_euclid(period),
@@ -222,14 +283,15 @@ pub fn recognize_touch(
         };
         let score = (found.score * weight_plausibility(found.weight_ratio, sigma)).clamp(0.0, 1.0);
         candidates.push(Candidate {
-            model: *m,
+            model: m,
             name: model.name.clone(),
-            pose: *p,
+            pose: p,
             placement,
             motion: placed_motion(pose, placement),
             score,
             confidence: 0.0,
             found,
+            congruent: twins,
         });
     }
     candidates.sort_by(|a, b| {

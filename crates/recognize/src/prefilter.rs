@@ -95,45 +95,50 @@ impl Moments {
     }
 }
 
-/// The invariants of a candidate contact about its centre of pressure, over the part that presses: where the
-/// centre of pressure lies near the edge of the contact, its pressure law lifts part of it off the pad
-/// ([`PressureLaw`]), and only the rest shows in an image.
-pub fn of_contact(contact: &Contact, foundation: &Foundation) -> Invariants {
+/// The part of a candidate contact that presses: where the centre of pressure lies near the edge of the
+/// contact, its pressure law lifts part of it off the pad ([`PressureLaw`]), and only the rest shows in an image.
+pub fn loaded(contact: &Contact, foundation: &Foundation) -> Contact {
     let lift = PressureLaw::solve(contact, foundation)
         .ok()
         .filter(|l| l.clipped)
         .map(|l| l.support());
-    let mut clipped = Vec::new();
-    let contact = &match lift {
-        None => contact.clone(),
-        Some(h) => Contact {
-            polygons: contact
-                .polygons
-                .iter()
-                .map(|poly| {
-                    poly.iter()
-                        .map(|lp| {
-                            clip_loop(lp, h, &mut clipped);
-                            clipped.clone()
-                        })
-                        .filter(|lp| lp.len() >= 3)
-                        .collect()
-                })
-                .collect(),
-            segments: contact
-                .segments
-                .iter()
-                .filter_map(|&s| clip_segment(s, h))
-                .collect(),
-            points: contact
-                .points
-                .iter()
-                .copied()
-                .filter(|&p| h.value(p) > 0.0)
-                .collect(),
-            ..contact.clone()
-        },
+    let Some(h) = lift else {
+        return contact.clone();
     };
+    let mut clipped = Vec::new();
+    Contact {
+        polygons: contact
+            .polygons
+            .iter()
+            .map(|poly| {
+                poly.iter()
+                    .map(|lp| {
+                        clip_loop(lp, h, &mut clipped);
+                        clipped.clone()
+                    })
+                    .filter(|lp| lp.len() >= 3)
+                    .collect()
+            })
+            .collect(),
+        segments: contact
+            .segments
+            .iter()
+            .filter_map(|&s| clip_segment(s, h))
+            .collect(),
+        points: contact
+            .points
+            .iter()
+            .copied()
+            .filter(|&p| h.value(p) > 0.0)
+            .collect(),
+        ..contact.clone()
+    }
+}
+
+/// The invariants of a candidate contact about its centre of pressure, over the part that presses
+/// ([`loaded`]).
+pub fn of_contact(contact: &Contact, foundation: &Foundation) -> Invariants {
+    let contact = &loaded(contact, foundation);
     let o = contact.centre_of_pressure;
     let rel = |p: [f64; 2]| [p[0] - o[0], p[1] - o[1]];
     let mut m = Moments::default();
@@ -163,6 +168,102 @@ pub fn of_contact(contact: &Contact, foundation: &Foundation) -> Invariants {
         m.add(Moments::point(rel(p), foundation.point_area_mm2), 1.0);
     }
     m.invariants()
+}
+
+/// `z^a · z̄^b` for `z = x + i y`, as (real, imaginary).
+fn zz(p: [f64; 2], a: u32, b: u32) -> [f64; 2] {
+    let mul = |u: [f64; 2], v: [f64; 2]| [u[0] * v[0] - u[1] * v[1], u[0] * v[1] + u[1] * v[0]];
+    let mut r = [1.0, 0.0];
+    for _ in 0..a {
+        r = mul(r, p);
+    }
+    for _ in 0..b {
+        r = mul(r, [p[0], -p[1]]);
+    }
+    r
+}
+
+/// Two rotation-invariant numbers in [−1, 1] that change sign under a reflection, from the complex moments
+/// `c_pq = ∫ z^p z̄^q dA` of the pressing part of a contact about its centre of pressure:
+/// `Im(c₂₁ · c̄₁₀) / |c₂₁||c₁₀|` and `Im(c₂₀ · c̄₂₁²) / |c₂₀||c₂₁|²` (0 where a moment vanishes). With the
+/// [`Invariants`] and the weight they tell apart the poses that are not congruent, mirror images included, so
+/// that [`crate::recognize_touch`] matches one pose of each class of congruent ones.
+pub fn chirality(contact: &Contact, foundation: &Foundation) -> [f64; 2] {
+    let contact = &loaded(contact, foundation);
+    let o = contact.centre_of_pressure;
+    let rel = |p: [f64; 2]| [p[0] - o[0], p[1] - o[1]];
+    // three-point Gauss–Legendre on [0, 1]: exact for the degree-3 moments along a side
+    let gauss = [
+        (0.5 - 0.5 * 0.6f64.sqrt(), 5.0 / 18.0),
+        (0.5, 8.0 / 18.0),
+        (0.5 + 0.5 * 0.6f64.sqrt(), 5.0 / 18.0),
+    ];
+    let orders = [(1, 0), (2, 0), (2, 1)];
+    let mut c = [[0.0; 2]; 3];
+    let along = |a: [f64; 2], b: [f64; 2], k: usize| {
+        let (p, q) = orders[k];
+        let mut v = [0.0; 2];
+        for &(t, w) in &gauss {
+            let z = zz([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])], p, q);
+            v[0] += w * z[0];
+            v[1] += w * z[1];
+        }
+        v
+    };
+    for poly in &contact.polygons {
+        for (i, lp) in poly.iter().enumerate() {
+            let pts: Vec<[f64; 2]> = lp.iter().map(|&p| rel(p)).collect();
+            let n = pts.len();
+            let area: f64 = (0..n)
+                .map(|j| pts[j][0] * pts[(j + 1) % n][1] - pts[(j + 1) % n][0] * pts[j][1])
+                .sum();
+            let sign = area.signum() * if i == 0 { 1.0 } else { -1.0 };
+            for j in 0..n {
+                let (a, b) = (pts[j], pts[(j + 1) % n]);
+                let cross = a[0] * b[1] - b[0] * a[1];
+                for (k, ck) in c.iter_mut().enumerate() {
+                    // a homogeneous f of degree d: ∫∫ f dA = Σ (a × b) ∫₀¹ f(a + t(b − a)) dt / (d + 2)
+                    let (p, q) = orders[k];
+                    let v = along(a, b, k);
+                    let s = sign * cross / f64::from(p + q + 2);
+                    ck[0] += s * v[0];
+                    ck[1] += s * v[1];
+                }
+            }
+        }
+    }
+    for seg in &contact.segments {
+        let (a, b) = (rel(seg[0]), rel(seg[1]));
+        let w = (b[0] - a[0]).hypot(b[1] - a[1]) * foundation.line_width_mm;
+        for (k, ck) in c.iter_mut().enumerate() {
+            let v = along(a, b, k);
+            ck[0] += w * v[0];
+            ck[1] += w * v[1];
+        }
+    }
+    for &p in &contact.points {
+        for (k, ck) in c.iter_mut().enumerate() {
+            let (a, b) = orders[k];
+            let z = zz(rel(p), a, b);
+            ck[0] += foundation.point_area_mm2 * z[0];
+            ck[1] += foundation.point_area_mm2 * z[1];
+        }
+    }
+    let [c10, c20, c21] = c;
+    let abs = |z: [f64; 2]| z[0].hypot(z[1]);
+    let im_conj = |u: [f64; 2], v: [f64; 2]| u[1] * v[0] - u[0] * v[1];
+    let sq = |z: [f64; 2]| [z[0] * z[0] - z[1] * z[1], 2.0 * z[0] * z[1]];
+    let ratio = |num: f64, den: f64| {
+        if den > 1e-9 * (1.0 + num.abs()) && den > f64::MIN_POSITIVE {
+            (num / den).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        }
+    };
+    [
+        ratio(im_conj(c21, c10), abs(c21) * abs(c10)),
+        ratio(im_conj(c20, sq(c21)), abs(c20) * abs(c21).powi(2)),
+    ]
 }
 
 /// The invariants of the observed objects about the fused centre of pressure: each covered taxel a square of its
@@ -256,6 +357,37 @@ mod tests {
             assert!((i.gyration_mm2 - (xx + yy) / 8.0).abs() < 1e-12);
             assert!((i.anisotropy - (xx - yy) / (xx + yy)).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn chirality_is_kept_by_turns_and_flipped_by_mirrors() {
+        let c = Contact {
+            polygons: vec![vec![vec![[0.0, 0.0], [6.0, 0.0], [1.0, 2.0]]]],
+            segments: vec![],
+            points: vec![],
+            weight_n: 1.0,
+            centre_of_pressure: [2.0, 0.6],
+        };
+        let mirror = Contact {
+            polygons: vec![vec![c.polygons[0][0]
+                .iter()
+                .map(|p| [p[0], -p[1]])
+                .collect()]],
+            centre_of_pressure: [2.0, -0.6],
+            ..c.clone()
+        };
+        let f = Foundation::default();
+        let a = chirality(&c, &f);
+        let b = chirality(&c.placed(3.0, -2.0, 1.1), &f);
+        let m = chirality(&mirror, &f);
+        for k in 0..2 {
+            assert!((a[k] - b[k]).abs() < 1e-9, "{a:?} {b:?}");
+            assert!((a[k] + m[k]).abs() < 1e-9, "{a:?} {m:?}");
+        }
+        assert!(
+            a[0].abs() > 1e-3 || a[1].abs() > 1e-3,
+            "the triangle is chiral about its point: {a:?}"
+        );
     }
 
     #[test]
