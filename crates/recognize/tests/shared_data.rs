@@ -2,7 +2,9 @@
 //! placements, is recognized: the right model first (or a congruent look-alike), the pose within 0.5 mm and 0.5°
 //! modulo its symmetry. A plain `cargo test` takes a representative subset (every fourth convex solid, every
 //! OpenSCAD solid, up to three poses each, two placements); `STEINITZ_TEST_ALL=1` takes every pose of every solid
-//! at three placements. The library always holds every solid.
+//! at three placements. The library always holds every solid. Answers that touch cannot tell from the truth are
+//! counted apart: another model or another pose with the same weight and the same placed footprint, and a
+//! placement the pad does not resolve from the true one (the same noise-free image).
 
 mod common;
 
@@ -10,7 +12,8 @@ use steinitz_pose::{Index, Model};
 use steinitz_recognize::{
     placed_motion, recognize_touch, tactile_candidate, weight_n, PadMotion, RecognizeOptions,
 };
-use steinitz_tactile::Placement;
+use steinitz_tactile::matching::predict;
+use steinitz_tactile::{Foundation, Placement, Sensor};
 use steinitz_testkit::{all_required, data_files, require_data};
 
 /// The corners of a pose's footprint placed on the pad.
@@ -50,6 +53,29 @@ fn feels_the_same(
             &placed_footprint(a, pa, at_a),
             &placed_footprint(b, pb, at_b),
         ) <= 0.5
+}
+
+/// The two placed poses give the same noise-free image on the large pad to 0.1 % (relative root mean square):
+/// the pad does not resolve the difference (a 1 mm edge strip that stays inside one row of 2 mm taxels).
+fn same_image(
+    a: &Model,
+    pa: usize,
+    at_a: Placement,
+    b: &Model,
+    pb: usize,
+    at_b: Placement,
+) -> bool {
+    let f = Foundation::default();
+    let image = |m: &Model, p: usize, at: Placement| {
+        let c = tactile_candidate(m, &m.poses[p]);
+        predict(&Sensor::LARGE_FIELD, &c, at, c.weight_n, &f, 0.0).map(|map| map.kpa)
+    };
+    let (Ok(x), Ok(y)) = (image(a, pa, at_a), image(b, pb, at_b)) else {
+        return false;
+    };
+    let diff: f64 = x.iter().zip(&y).map(|(u, v)| (u - v).powi(2)).sum();
+    let norm: f64 = x.iter().map(|u| u * u).sum();
+    diff <= 1e-6 * norm
 }
 
 /// The turn about the vertical between two placements of a solid, modulo its symmetries: the largest angle, seen
@@ -102,7 +128,7 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
         &[(64.0, 64.0, 0.0), (58.3, 69.1, 37.0)]
     };
     let options = RecognizeOptions::default();
-    let (mut queries, mut right, mut alike, mut same_model_alike) = (0, 0, 0, 0);
+    let (mut queries, mut right, mut alike, mut same_model_alike, mut unresolved) = (0, 0, 0, 0, 0);
     let mut failures = Vec::new();
     let started = std::time::Instant::now();
     for &m in &tested_models {
@@ -161,6 +187,15 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
                     } else {
                         alike += 1;
                     }
+                } else if same_image(
+                    model,
+                    p,
+                    at,
+                    &index.models[top.model],
+                    top.pose,
+                    top.placement,
+                ) {
+                    unresolved += 1;
                 } else {
                     failures.push(format!(
                         "{} pose {p} at {x},{y},{deg}°: answer {} pose {} at {:?} (score {:.4}, {} short-listed), vertices off by {off:.3} mm, turned {turn:.3}°",
@@ -173,7 +208,8 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
     let secs = started.elapsed().as_secs_f64();
     eprintln!(
         "recognized {right} of {queries} queries exactly, {alike} as a congruent look-alike of another model, \
-         {same_model_alike} as another pose of the same model with the same footprint, over {} poses of {} models, {:.1} ms per query",
+         {same_model_alike} as another pose of the same model with the same footprint, \
+         {unresolved} at a placement giving the same image, over {} poses of {} models, {:.1} ms per query",
         index.models.iter().map(|m| m.poses.len()).sum::<usize>(),
         index.models.len(),
         1e3 * secs / f64::from(queries.max(1)),
@@ -184,7 +220,7 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
         failures.len(),
         failures.join("\n")
     );
-    assert_eq!(right + alike + same_model_alike, queries);
+    assert_eq!(right + alike + same_model_alike + unresolved, queries);
     assert!(
         queries >= 60,
         "a representative number of queries: {queries}"
