@@ -24,7 +24,7 @@ use steinitz_tactile::{
     Placement, TactileImage,
 };
 
-/// The longest short list the prefilter passes to the matcher.
+/// The longest short list the prefilter passes to the matcher (classes of congruent poses).
 pub const SHORT_LIST: usize = 12;
 /// How many nearest candidates are still matched when none passes the prefilter's tolerances.
 pub const FALLBACK: usize = 4;
@@ -109,6 +109,95 @@ pub struct Candidate {
     pub congruent: Vec<(usize, usize)>,
 }
 
+/// A short-listed pose standing for its class of congruent ones.
+struct Kept {
+    /// The pose.
+    entry: Scored,
+    /// Its [`prefilter::chirality`].
+    chirality: [f64; 2],
+    /// The congruent (model, pose) pairs it stands for.
+    twins: Vec<(usize, usize)>,
+}
+
+/// The prefilter (see [`recognize_touch`]): the short list, and the flag when nothing passed.
+fn short_list(
+    index: &Index,
+    pairs: &[(usize, usize)],
+    observed: &Invariants,
+    force: f64,
+    sigma: f64,
+    pitch: f64,
+    options: &RecognizeOptions,
+) -> (Vec<Kept>, Option<Flag>) {
+    let foundation = options.matching.foundation;
+    let mut scored: Vec<Scored> = pairs
+        .iter()
+        .map(|&(m, p)| {
+            let model = &index.models[m];
+            let pose = &model.poses[p];
+            let contact = tactile_candidate(model, pose);
+            let weight = (contact.weight_n / force).ln().abs() / (4.0 * sigma + 0.02);
+            let invariants = prefilter::of_contact(&contact, &foundation);
+            let distance =
+                prefilter::distance(observed, &invariants, pose.footprint.contact, pitch);
+            Scored {
+                weight,
+                distance,
+                pair: (m, p),
+                contact,
+                invariants,
+            }
+        })
+        .collect();
+    let weighed = scored.iter().filter(|c| c.weight <= 1.0).count();
+    let passing = scored
+        .iter()
+        .filter(|c| c.weight <= 1.0 && c.distance <= 1.0)
+        .count();
+    scored.sort_by(|a, b| {
+        (a.weight + a.distance)
+            .total_cmp(&(b.weight + b.distance))
+            .then(a.pair.cmp(&b.pair))
+    });
+    let mut flag = None;
+    let mut kept: Vec<Kept> = Vec::new();
+    if passing > 0 {
+        for c in scored
+            .into_iter()
+            .filter(|c| c.weight <= 1.0 && c.distance <= 1.0)
+        {
+            if kept.len() >= options.short_list.max(1) {
+                break;
+            }
+            let chi = prefilter::chirality(&c.contact, &foundation);
+            if let Some(k) = kept
+                .iter_mut()
+                .find(|k| congruent(&k.entry, k.chirality, &c, chi))
+            {
+                k.twins.push(c.pair);
+            } else {
+                kept.push(Kept {
+                    entry: c,
+                    chirality: chi,
+                    twins: Vec::new(),
+                });
+            }
+        }
+    } else {
+        flag = Some(if weighed == 0 {
+            Flag::WeightMismatch
+        } else {
+            Flag::NoInvariantMatch
+        });
+        kept.extend(scored.into_iter().take(FALLBACK).map(|c| Kept {
+            entry: c,
+            chirality: [0.0; 2],
+            twins: Vec::new(),
+        }));
+    }
+    (kept, flag)
+}
+
 /// A (model, pose) as the prefilter sees it.
 struct Scored {
     /// `|ln(weight / force)|` in units of its tolerance.
@@ -160,12 +249,15 @@ pub struct Recognition {
 /// 2. **Prefilter** over every (model, pose): the weight must agree with the observed force,
 ///    `|ln(weight / force)| ≤ 4σ + 0.02` with σ the fused force's relative standard deviation (at least
 ///    [`MIN_FORCE_SIGMA`]); then the contact area, the mean squared distance from the centre of pressure and the
-///    anisotropy of the second moments must agree within [`prefilter::distance`]'s tolerances. Those passing are
-///    sorted by that distance and at most `short_list` kept. On noise-free input the force is the weight to
-///    within the count quantization, and the invariants' tolerances are wider than the pad's discretization
-///    errors, so the right pose passes; it could only be cut by the length limit when more than `short_list`
-///    poses have nearly the same weight and invariants, which then is a set of near look-alikes. When nothing
-///    passes (noise, a model not in the index), the [`FALLBACK`] nearest are matched and flagged.
+///    anisotropy of the second moments and the centroid's offset, over the part of the footprint that presses,
+///    must agree within [`prefilter::distance`]'s tolerances. Those passing are sorted by the sum of the two
+///    distances; poses congruent to an earlier one (same weight, invariants and [`prefilter::chirality`]) join
+///    its [`Candidate::congruent`] instead of being matched again, and at most `short_list` classes are kept.
+///    On noise-free input the force is the weight to within the count quantization, and the invariants'
+///    tolerances are wider than the pad's discretization errors, so the right pose passes; it could only be cut
+///    by the length limit when more than `short_list` classes of poses have nearly the same weight and
+///    invariants. When nothing passes (noise, a model not in the index), the [`FALLBACK`] nearest are matched
+///    and flagged.
 /// 3. **Matching** of each short-listed footprint ([`steinitz_tactile::match_footprint`]); the combined score is
 ///    the match's score times `weight_plausibility(weight / force, σ)`.
 /// 4. **Confidence**: `score · softmax(score / T)` over the matched candidates, `T =` [`TEMPERATURE`], so a
@@ -206,70 +298,22 @@ pub fn recognize_touch(
     let force = fused.force_n;
     let sigma = (fused.force_sd_n / force).max(MIN_FORCE_SIGMA);
     let observed = prefilter::of_analysis(&analysis, fused.cop_mm);
-    let pitch = image.sensor.pitch_mm;
-    let foundation = options.matching.foundation;
-    let mut scored: Vec<Scored> = pairs
-        .iter()
-        .map(|&(m, p)| {
-            let model = &index.models[m];
-            let pose = &model.poses[p];
-            let contact = tactile_candidate(model, pose);
-            let weight = (contact.weight_n / force).ln().abs() / (4.0 * sigma + 0.02);
-            let invariants = prefilter::of_contact(&contact, &foundation);
-            let distance =
-                prefilter::distance(&observed, &invariants, pose.footprint.contact, pitch);
-            Scored {
-                weight,
-                distance,
-                pair: (m, p),
-                contact,
-                invariants,
-            }
-        })
-        .collect();
-    let weighed = scored.iter().filter(|c| c.weight <= 1.0).count();
-    let passing = scored
-        .iter()
-        .filter(|c| c.weight <= 1.0 && c.distance <= 1.0)
-        .count();
-    scored.sort_by(|a, b| {
-        (a.weight + a.distance)
-            .total_cmp(&(b.weight + b.distance))
-            .then(a.pair.cmp(&b.pair))
-    });
-    // one pose of each class of congruent ones: (kept entry, its chirality, the congruent pairs)
-    let mut kept: Vec<(Scored, [f64; 2], Vec<(usize, usize)>)> = Vec::new();
-    if passing > 0 {
-        for c in scored
-            .into_iter()
-            .filter(|c| c.weight <= 1.0 && c.distance <= 1.0)
-        {
-            if kept.len() >= options.short_list.max(1) {
-                break;
-            }
-            let chi = prefilter::chirality(&c.contact, &foundation);
-            if let Some(k) = kept.iter_mut().find(|k| congruent(&k.0, k.1, &c, chi)) {
-                k.2.push(c.pair);
-            } else {
-                kept.push((c, chi, Vec::new()));
-            }
-        }
-    } else {
-        flags.push(if weighed == 0 {
-            Flag::WeightMismatch
-        } else {
-            Flag::NoInvariantMatch
-        });
-        kept.extend(
-            scored
-                .into_iter()
-                .take(FALLBACK)
-                .map(|c| (c, [0.0; 2], Vec::new())),
-        );
-    }
+    let (kept, flag) = short_list(
+        index,
+        &pairs,
+        &observed,
+        force,
+        sigma,
+        image.sensor.pitch_mm,
+        options,
+    );
+    flags.extend(flag);
     let keep = kept.len();
     let mut candidates = Vec::new();
-    for (c, _, twins) in kept {
+    for Kept {
+        entry: c, twins, ..
+    } in kept
+    {
         let (m, p) = c.pair;
         let Ok(found) = match_footprint(&analysis, &c.contact, &options.matching) else {
             continue;

@@ -71,7 +71,11 @@ fn saturation_two_objects_and_unknown_weights_are_flagged_with_lower_confidence(
     saturated.counts[hot] = saturated.sensor.max_count();
     let got = recognize_touch(&index, &saturated, None, &options).unwrap();
     assert!(got.flags.contains(&Flag::Saturated), "{:?}", got.flags);
-    assert!(got.candidates[0].confidence <= 0.5, "{}", got.candidates[0].confidence);
+    assert!(
+        got.candidates[0].confidence <= 0.5,
+        "{}",
+        got.candidates[0].confidence
+    );
 
     let other = common::image_of(&index.models[1], 0, 30.0, 30.0, 1.0);
     let mut two = image.clone();
@@ -80,9 +84,15 @@ fn saturation_two_objects_and_unknown_weights_are_flagged_with_lower_confidence(
     }
     two.force_plate = None;
     let got = recognize_touch(&index, &two, None, &options).unwrap();
-    assert!(got.flags.contains(&Flag::SeveralComponents), "{:?}", got.flags);
     assert!(
-        got.candidates.first().is_none_or(|c| c.confidence < best && c.score < 0.95),
+        got.flags.contains(&Flag::SeveralComponents),
+        "{:?}",
+        got.flags
+    );
+    assert!(
+        got.candidates
+            .first()
+            .is_none_or(|c| c.confidence < best && c.score < 0.95),
         "one candidate cannot explain two objects: {:?}",
         got.candidates.first()
     );
@@ -95,5 +105,9 @@ fn saturation_two_objects_and_unknown_weights_are_flagged_with_lower_confidence(
     });
     let got = recognize_touch(&index, &heavy, None, &options).unwrap();
     assert!(got.flags.contains(&Flag::WeightMismatch), "{:?}", got.flags);
-    assert!(got.candidates.iter().all(|c| c.score < 0.1), "{:?}", got.candidates.first());
+    assert!(
+        got.candidates.iter().all(|c| c.score < 0.1),
+        "{:?}",
+        got.candidates.first()
+    );
 }

@@ -100,6 +100,55 @@ fn turn_deg(verts: &[[f64; 3]], centroid: [f64; 3], a: &PadMotion, b: &PadMotion
     worst
 }
 
+/// How an answer relates to the truth.
+enum Verdict {
+    /// The right model, its vertices within 0.5 mm and turned by at most 0.5° (modulo its symmetries).
+    Right,
+    /// Another pose of the right model that feels the same.
+    SameModelAlike,
+    /// Another model that feels the same.
+    Alike,
+    /// A placement the pad does not resolve from the truth.
+    Unresolved,
+}
+
+/// Judges the top answer for model `m` in pose `p` placed at `at`; the reason when it is wrong.
+fn judge(
+    index: &Index,
+    vertices: &[[f64; 3]],
+    (m, p, at): (usize, usize, Placement),
+    top: &steinitz_recognize::Candidate,
+) -> Result<Verdict, String> {
+    let model = &index.models[m];
+    let (other, pose, placement) = (&index.models[top.model], top.pose, top.placement);
+    let truth = placed_motion(&model.poses[p], at);
+    let mut off = f64::INFINITY;
+    let mut turn = f64::INFINITY;
+    if top.model == m {
+        let pa: Vec<[f64; 3]> = vertices.iter().map(|&v| truth.apply(v)).collect();
+        let pb: Vec<[f64; 3]> = vertices.iter().map(|&v| top.motion.apply(v)).collect();
+        off = hausdorff(&pa, &pb);
+        let g = model
+            .centroid
+            .each_ref()
+            .map(steinitz_exact::number::rational_to_f64);
+        turn = turn_deg(vertices, g, &truth, &top.motion);
+    }
+    if off <= 0.5 && turn <= 0.5 {
+        Ok(Verdict::Right)
+    } else if feels_the_same(model, p, at, other, pose, placement) {
+        Ok(if top.model == m {
+            Verdict::SameModelAlike
+        } else {
+            Verdict::Alike
+        })
+    } else if same_image(model, p, at, other, pose, placement) {
+        Ok(Verdict::Unresolved)
+    } else {
+        Err(format!("vertices off by {off:.3} mm, turned {turn:.3}°"))
+    }
+}
+
 #[test]
 fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
     let _data =
@@ -158,49 +207,15 @@ fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
                     y_mm: y,
                     theta_rad: theta,
                 };
-                let truth = placed_motion(&model.poses[p], at);
-                let mut off = f64::INFINITY;
-                let mut turn = f64::INFINITY;
-                if top.model == m {
-                    let pa: Vec<[f64; 3]> = vertices[m].iter().map(|&v| truth.apply(v)).collect();
-                    let pb: Vec<[f64; 3]> =
-                        vertices[m].iter().map(|&v| top.motion.apply(v)).collect();
-                    off = hausdorff(&pa, &pb);
-                    let g = model
-                        .centroid
-                        .each_ref()
-                        .map(steinitz_exact::number::rational_to_f64);
-                    turn = turn_deg(&vertices[m], g, &truth, &top.motion);
-                }
-                if off <= 0.5 && turn <= 0.5 {
-                    right += 1;
-                } else if feels_the_same(
-                    model,
-                    p,
-                    at,
-                    &index.models[top.model],
-                    top.pose,
-                    top.placement,
-                ) {
-                    if top.model == m {
-                        same_model_alike += 1;
-                    } else {
-                        alike += 1;
-                    }
-                } else if same_image(
-                    model,
-                    p,
-                    at,
-                    &index.models[top.model],
-                    top.pose,
-                    top.placement,
-                ) {
-                    unresolved += 1;
-                } else {
-                    failures.push(format!(
-                        "{} pose {p} at {x},{y},{deg}°: answer {} pose {} at {:?} (score {:.4}, {} short-listed), vertices off by {off:.3} mm, turned {turn:.3}°",
+                match judge(&index, &vertices[m], (m, p, at), top) {
+                    Ok(Verdict::Right) => right += 1,
+                    Ok(Verdict::SameModelAlike) => same_model_alike += 1,
+                    Ok(Verdict::Alike) => alike += 1,
+                    Ok(Verdict::Unresolved) => unresolved += 1,
+                    Err(why) => failures.push(format!(
+                        "{} pose {p} at {x},{y},{deg}°: answer {} pose {} at {:?} (score {:.4}, {} short-listed), {why}",
                         model.name, top.name, top.pose, top.placement, top.score, got.short_listed
-                    ));
+                    )),
                 }
             }
         }

@@ -19,7 +19,11 @@ pub fn indexed(path: &Path) -> (Model, Vec<[f64; 3]>) {
     let solid = load(path, &LoadOptions::default())
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .solid;
-    let pts: Vec<[f64; 3]> = solid.vertices().iter().map(|p| p.to_f64()).collect();
+    let pts: Vec<[f64; 3]> = solid
+        .vertices()
+        .iter()
+        .map(steinitz_exact::Point::to_f64)
+        .collect();
     let mut diameter: f64 = 0.0;
     for a in &pts {
         for b in &pts {
@@ -43,7 +47,11 @@ pub fn indexed(path: &Path) -> (Model, Vec<[f64; 3]>) {
     };
     let model = index_solid(&name, &path.display().to_string(), &solid, &options)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let verts = solid.vertices().iter().map(|p| p.to_f64()).collect();
+    let verts = solid
+        .vertices()
+        .iter()
+        .map(steinitz_exact::Point::to_f64)
+        .collect();
     (model, verts)
 }
 
