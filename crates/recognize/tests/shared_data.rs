@@ -1,8 +1,8 @@
 //! Every pose of the shared convex and OpenSCAD solids, simulated noise-free on the 64 × 64 pad at a few
 //! placements, is recognized: the right model first (or a congruent look-alike), the pose within 0.5 mm and 0.5°
 //! modulo its symmetry. A plain `cargo test` takes a representative subset (every fourth convex solid, every
-//! OpenSCAD solid, up to three poses each, two placements); `STEINITZ_TEST_ALL=1` takes every pose of every solid
-//! at three placements. The library always holds every solid. Answers that touch cannot tell from the truth are
+//! OpenSCAD solid, up to three poses each, two placements); `STEINITZ_RECOGNIZE_ALL=1` takes every pose of every
+//! solid at three placements (about 9 000 queries, half an hour on 2 cores, so not part of the CI run). The library always holds every solid. Answers that touch cannot tell from the truth are
 //! counted apart: another model or another pose with the same weight and the same placed footprint, and a
 //! placement the pad does not resolve from the true one (the same noise-free image).
 
@@ -14,7 +14,7 @@ use steinitz_recognize::{
 };
 use steinitz_tactile::matching::predict;
 use steinitz_tactile::{Foundation, Placement, Sensor};
-use steinitz_testkit::{all_required, data_files, require_data};
+use steinitz_testkit::{data_files, require_data};
 
 /// The corners of a pose's footprint placed on the pad.
 fn placed_footprint(model: &Model, pose: usize, at: Placement) -> Vec<[f64; 2]> {
@@ -153,7 +153,7 @@ fn judge(
 fn every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image() {
     let _data =
         require_data!("every_pose_of_the_shared_solids_is_recognized_from_a_noise_free_image");
-    let all = all_required();
+    let all = std::env::var_os("STEINITZ_RECOGNIZE_ALL").is_some();
     let convex = data_files("convex", "off");
     let openscad = data_files("openscad", "off");
     assert!(
