@@ -2,7 +2,7 @@
 //! at the vertices lying inside it (pieces of neighbouring faces are cut
 //! at different points of their common edges), then the solid builder.
 
-use super::operand::point_box;
+use super::operand::{box_union, point_box};
 use super::BooleanError;
 use std::cmp::Ordering;
 use std::collections::{HashMap, HashSet};
@@ -94,16 +94,7 @@ pub(crate) fn split_t_junctions(polys: &mut Polygons) {
     let point_box_of = |v: usize| point_box(&polys.points[v]);
     let boxes: Vec<[f32; 6]> = edges
         .iter()
-        .map(|&(a, b)| {
-            let (ba, bb) = (point_box_of(a), point_box_of(b));
-            std::array::from_fn(|k| {
-                if k < 3 {
-                    ba[k].min(bb[k])
-                } else {
-                    ba[k].max(bb[k])
-                }
-            })
-        })
+        .map(|&(a, b)| box_union(&point_box_of(a), &point_box_of(b)))
         .chain(vertices.iter().map(|&v| point_box_of(v)))
         .collect();
     let approx: Vec<[f64; 3]> = polys.points.iter().map(Point::to_f64).collect();

@@ -10,34 +10,9 @@ use steinitz_solid::inside::ray_parity;
 use steinitz_solid::triangulate::triangulate;
 use steinitz_solid::{FaceId, Solid, VertexId};
 
-pub(crate) use steinitz_solid::embedded::bvh::point_box;
-
-/// The smallest box holding both.
-pub(crate) fn box_union(a: &Aabb, b: &Aabb) -> Aabb {
-    [
-        a[0].min(b[0]),
-        a[1].min(b[1]),
-        a[2].min(b[2]),
-        a[3].max(b[3]),
-        a[4].max(b[4]),
-        a[5].max(b[5]),
-    ]
-}
-
-/// Whether the closed boxes meet.
-pub(crate) fn boxes_meet(a: &Aabb, b: &Aabb) -> bool {
-    (0..3).all(|k| a[k] <= b[k + 3] && b[k] <= a[k + 3])
-}
-
-/// The box holding nothing.
-pub(crate) const EMPTY: Aabb = [
-    f32::INFINITY,
-    f32::INFINITY,
-    f32::INFINITY,
-    f32::NEG_INFINITY,
-    f32::NEG_INFINITY,
-    f32::NEG_INFINITY,
-];
+pub(crate) use steinitz_solid::embedded::bvh::{
+    overlap as boxes_meet, point_box, union as box_union, EMPTY,
+};
 
 /// One operand of a Boolean, prepared.
 pub(crate) struct Operand<'a> {

@@ -83,7 +83,7 @@ pub fn overlap(a: &Aabb, b: &Aabb) -> bool {
 }
 
 /// The smallest box holding both.
-fn union(a: &Aabb, b: &Aabb) -> Aabb {
+pub fn union(a: &Aabb, b: &Aabb) -> Aabb {
     [
         a[0].min(b[0]),
         a[1].min(b[1]),
@@ -95,7 +95,7 @@ fn union(a: &Aabb, b: &Aabb) -> Aabb {
 }
 
 /// The box holding nothing (the neutral element of [`union`]).
-const EMPTY: Aabb = [
+pub const EMPTY: Aabb = [
     f32::INFINITY,
     f32::INFINITY,
     f32::INFINITY,
